@@ -1,0 +1,249 @@
+"""Univariate and bivariate integer polynomials on python-flint.
+
+Polynomials are ``flint.fmpz_poly`` (univariate) or ``flint.fmpz_mpoly`` in a
+fixed two-variable context (bivariate).  Rational input is brought to integer
+form once (a common denominator) and stays there.
+
+Real roots are isolated by flint's certified complex root finder
+(``arb_fmpz_poly_complex_roots``: real roots come back with an imaginary part
+that is *exactly* zero, which certifies that they are real) applied to each
+irreducible factor, then turned into rational isolating intervals that are
+checked by exact sign evaluation.  Refinement is exact bisection.
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+from math import lcm
+
+import flint
+
+__all__ = [
+    "fmpz_poly", "poly_from_fractions", "primitive", "sign_at", "value_at",
+    "real_roots_irreducible", "real_roots", "refine_interval", "irreducible_factors",
+    "BIVARIATE", "to_bivariate", "from_bivariate_x", "resultant_y",
+    "fq", "to_fraction", "arb_interval", "subs_x", "degree_y",
+]
+
+fmpz_poly = flint.fmpz_poly
+
+#: Two-variable context used by every bivariate computation: variables (x, y).
+BIVARIATE = flint.fmpz_mpoly_ctx.get(("x", "y"), "lex")
+
+
+def fq(q) -> flint.fmpq:
+    """A Python rational (int or Fraction) as an ``fmpq``."""
+    if isinstance(q, int):
+        return flint.fmpq(q)
+    return flint.fmpq(q.numerator, q.denominator)
+
+
+def to_fraction(q) -> Fraction:
+    """An ``fmpq``/``fmpz`` (or int) as a Fraction."""
+    if isinstance(q, flint.fmpq):
+        return Fraction(int(q.p), int(q.q))
+    return Fraction(int(q))
+
+
+def poly_from_fractions(coeffs) -> fmpz_poly:
+    """Integer polynomial proportional (by a positive factor) to the given
+    rational coefficients (constant term first)."""
+    coeffs = [Fraction(c) for c in coeffs]
+    den = 1
+    for c in coeffs:
+        den = lcm(den, c.denominator)
+    return fmpz_poly([int(c * den) for c in coeffs])
+
+
+def primitive(f: fmpz_poly) -> fmpz_poly:
+    """f divided by its content, with a positive leading coefficient."""
+    if f.is_zero():
+        return f
+    c = f.content()
+    if f.leading_coefficient() < 0:
+        c = -c
+    return f if c == 1 else f / c
+
+
+def value_at(f: fmpz_poly, q) -> Fraction:
+    """Exact value of f at the rational q."""
+    return to_fraction(f(fq(q)))
+
+
+def sign_at(f: fmpz_poly, q) -> int:
+    """Exact sign of f at the rational q."""
+    v = f(fq(q))
+    return (v > 0) - (v < 0)
+
+
+def irreducible_factors(f: fmpz_poly):
+    """The distinct irreducible factors of f (primitive, positive leading
+    coefficient), constants dropped."""
+    _, facs = f.factor()
+    return [primitive(g) for g, _ in facs if g.degree() > 0]
+
+
+def real_roots_irreducible(f: fmpz_poly):
+    """Real roots of an irreducible f of degree >= 2 as sorted disjoint
+    rational isolating intervals ``(lo, hi)``: f has exactly one real root in
+    the open interval and f(lo) f(hi) < 0.  Intervals are coarsened to short
+    dyadic end-points (small numbers keep later exact evaluation cheap)."""
+    balls = []
+    for z, _m in f.complex_roots():
+        if not z.imag.is_zero():
+            continue
+        m, r = z.real.mid(), z.real.rad()
+        mq = Fraction(*_man_exp_to_pq(m))
+        rq = Fraction(*_man_exp_to_pq(r))
+        balls.append((mq - rq, mq + rq))
+    balls.sort()
+    res = []
+    for i, (lo, hi) in enumerate(balls):
+        left = balls[i - 1][1] if i > 0 else None
+        right = balls[i + 1][0] if i + 1 < len(balls) else None
+        for k in (4, 16, 32, 64, 128, 256, None):
+            if k is None:
+                a, b = lo, hi
+            else:
+                s = 1 << k
+                a = Fraction(_floor(lo * s), s)
+                b = Fraction(-_floor(-hi * s), s)
+            if a == b or (left is not None and a <= left) or (right is not None and b >= right):
+                continue
+            if sign_at(f, a) * sign_at(f, b) < 0:
+                break
+        else:  # pragma: no cover - certified balls always give an interval
+            raise AssertionError("root isolation failed")
+        res.append((a, b))
+    return res
+
+
+def _floor(q: Fraction) -> int:
+    return q.numerator // q.denominator
+
+
+def _man_exp_to_pq(x):
+    man, exp = x.man_exp()
+    man, exp = int(man), int(exp)
+    if exp >= 0:
+        return man << exp, 1
+    return man, 1 << (-exp)
+
+
+def real_roots(f: fmpz_poly):
+    """All distinct real roots of a non-zero f, sorted, as a list of either
+    ``Fraction`` (rational roots) or ``(g, lo, hi)`` with g irreducible of
+    degree >= 2 and (lo, hi) isolating.  Sorting is exact."""
+    rats, algs = [], []
+    for g in irreducible_factors(f):
+        if g.degree() == 1:
+            c = g.coeffs()
+            rats.append(Fraction(-int(c[0]), int(c[1])))
+        else:
+            for lo, hi in real_roots_irreducible(g):
+                algs.append((g, lo, hi))
+    items = [(r, r, r) for r in rats] + [(lo, hi, (g, lo, hi)) for g, lo, hi in algs]
+    # Separate overlapping items by refinement, then sort by interval.
+    items = _separate(items)
+    items.sort(key=lambda it: it[0])
+    return [it[2] for it in items]
+
+
+def _separate(items):
+    changed = True
+    items = list(items)
+    while changed:
+        changed = False
+        items.sort(key=lambda it: it[0])
+        for i in range(len(items) - 1):
+            a, b = items[i], items[i + 1]
+            if a[1] >= b[0] and not (a[0] == a[1] and b[0] == b[1]):
+                items[i] = _halve(a)
+                items[i + 1] = _halve(b)
+                changed = True
+    return items
+
+
+def _halve(it):
+    lo, hi, v = it
+    if lo == hi:
+        return it
+    g, _, _ = v
+    lo, hi = refine_interval(g, lo, hi, (hi - lo) / 4)
+    return (lo, hi, (g, lo, hi))
+
+
+def refine_interval(f: fmpz_poly, lo: Fraction, hi: Fraction, width: Fraction):
+    """Bisect the isolating interval (lo, hi) of a root of the square-free f
+    until it is narrower than ``width``."""
+    slo = sign_at(f, lo)
+    while hi - lo >= width:
+        mid = (lo + hi) / 2
+        s = sign_at(f, mid)
+        if s == 0:  # a rational root: only for reducible f; shrink around it
+            eps = (hi - lo) / 1024
+            return mid - eps, mid + eps
+        if s == slo:
+            lo = mid
+        else:
+            hi = mid
+    return lo, hi
+
+
+def arb_interval(lo: Fraction, hi: Fraction) -> flint.arb:
+    """An arb ball containing the closed interval [lo, hi]."""
+    a = flint.arb(fq(lo))
+    if lo == hi:
+        return a
+    return a.union(flint.arb(fq(hi)))
+
+
+def to_bivariate(f: fmpz_poly, var: str):
+    """The univariate f as an element of BIVARIATE in the variable var."""
+    gx, gy = BIVARIATE.gens()
+    v = gx if var == "x" else gy
+    acc = BIVARIATE.from_dict({})
+    p = BIVARIATE.from_dict({(0, 0): 1})
+    for c in f.coeffs():
+        if c != 0:
+            acc += int(c) * p
+        p = p * v
+    return acc
+
+
+def from_bivariate_x(g) -> fmpz_poly:
+    """A BIVARIATE element free of y, as a univariate polynomial in x."""
+    d = g.to_dict()
+    if not d:
+        return fmpz_poly([])
+    deg = max(k[0] for k in d)
+    coeffs = [0] * (deg + 1)
+    for (i, j), c in d.items():
+        assert j == 0
+        coeffs[i] = int(c)
+    return fmpz_poly(coeffs)
+
+
+def resultant_y(a, b) -> fmpz_poly:
+    """Res_y(a, b) for a, b in BIVARIATE, as a univariate polynomial in x."""
+    return from_bivariate_x(a.resultant(b, "y"))
+
+
+def subs_x(g, q) -> fmpz_poly:
+    """g(q, y) for rational q, as an integer polynomial in y (scaled by the
+    positive factor den(q)^deg_x(g))."""
+    q = Fraction(q)
+    n, d = q.numerator, q.denominator
+    terms = g.to_dict()
+    if not terms:
+        return fmpz_poly([])
+    D = max(i for i, _ in terms)
+    degy = max(j for _, j in terms)
+    coeffs = [0] * (degy + 1)
+    for (i, j), c in terms.items():
+        coeffs[j] += int(c) * n ** i * d ** (D - i)
+    return fmpz_poly(coeffs)
+
+
+def degree_y(g) -> int:
+    terms = g.to_dict()
+    return max((j for _, j in terms), default=-1)

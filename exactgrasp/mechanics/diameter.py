@@ -1,0 +1,178 @@
+"""Contact events and the diameter function (paper section 1.1; [16]).
+
+The part rotated by theta touches the upper jaw at the feature of the support
+envelope holding theta and the lower jaw at the one holding theta + pi.
+Overlaying the envelope with itself shifted by pi gives the O(n) *contact
+events*: orientation intervals with a fixed (upper, lower) pair of features,
+vertex-vertex, arc-vertex, vertex-arc or arc-arc (Lemma 2's event pairs).
+
+On each event the diameter ``d(theta) = max y - min y`` has slope
+``d'(theta) = cross(p - q, n)`` (p, q the upper and lower contact, n the
+upper normal): the horizontal offset between the contacts in the gripper
+frame.  Its sign pattern decides the grasp function.  For two vertices d' is
+a decreasing sinusoid (d'' = -d), so one comparison at each end settles it;
+arcs go through :mod:`exactgrasp.parts.branch`.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..numbers import Orientation, certified_sign
+from ..parts.hull import Hull, SupportPiece
+from ..parts import branch
+
+__all__ = ["ContactEvent", "contact_events", "slope_runs", "diameter_float", "event_kind"]
+
+
+@dataclass(frozen=True, eq=False)
+class ContactEvent:
+    """Upper and lower contact features on theta in [start, end)."""
+
+    start: Orientation
+    end: Orientation
+    upper: SupportPiece
+    lower: SupportPiece
+
+    @property
+    def kind(self) -> str:
+        return event_kind(self.upper, self.lower)
+
+
+def event_kind(u, l) -> str:
+    return ("arc" if u.is_arc else "vertex") + "-" + ("arc" if l.is_arc else "vertex")
+
+
+def _rotate_min(pieces):
+    k = min(range(len(pieces)), key=lambda i: _K(pieces[i][0]))
+    return pieces[k:] + pieces[:k]
+
+
+class _K:
+    __slots__ = ("o",)
+
+    def __init__(self, o):
+        self.o = o
+
+    def __lt__(self, other):
+        return self.o < other.o
+
+
+def contact_events(hull: Hull):
+    """The contact events of a hull, in increasing theta from the smallest
+    breakpoint in [0, 2 pi), covering S^1 once (a linear merge)."""
+    up = _rotate_min([(p.start, p, "u") for p in hull.pieces])
+    lo = _rotate_min([(p.start.plus_pi(), p, "l") for p in hull.pieces])
+    # linear merge of two cyclically sorted lists (both now start at their minimum)
+    merged = []
+    i = j = 0
+    while i < len(up) or j < len(lo):
+        if j >= len(lo) or (i < len(up) and not lo[j][0] < up[i][0]):
+            merged.append(up[i]); i += 1
+        else:
+            merged.append(lo[j]); j += 1
+    # current pieces at the first breakpoint: the last of each list (wrap) unless replaced
+    cur_u, cur_l = up[-1][1], lo[-1][1]
+    events = []
+    n = len(merged)
+    k = 0
+    while k < n:
+        b = merged[k][0]
+        # apply every breakpoint equal to b
+        while k < n and merged[k][0] == b:
+            if merged[k][2] == "u":
+                cur_u = merged[k][1]
+            else:
+                cur_l = merged[k][1]
+            k += 1
+        nxt = merged[k][0] if k < n else merged[0][0]
+        events.append(ContactEvent(b, nxt, cur_u, cur_l))
+    return events
+
+
+def _vv_runs(e: ContactEvent):
+    (px, py), (qx, qy) = e.upper.feature.point, e.lower.feature.point
+    dx, dy = px - qx, py - qy
+    a, b = e.start, e.end
+    # D(theta) = cross(p - q, n) with n = (theta.y, theta.x): dx*theta.x - dy*theta.y
+    if type(dx) is int and type(dy) is int and type(a.x) is int and type(b.x) is int:
+        va = dx * a.x - dy * a.y
+        vb = dx * b.x - dy * b.y
+        sa, sb = (va > 0) - (va < 0), (vb > 0) - (vb < 0)
+    else:
+        f = lambda dx, dy, tx, ty: dx * tx - dy * ty  # noqa: E731
+        sa = certified_sign(f, dx, dy, a.x, a.y)
+        sb = certified_sign(f, dx, dy, b.x, b.y)
+    if sa > 0 and sb < 0:
+        star = Orientation(dy, dx)
+        return [(a, star, 1), (star, b, -1)]
+    if sa <= 0:
+        return [(a, b, -1)]
+    return [(a, b, 1)]
+
+
+def _event_runs(e: ContactEvent):
+    u, l = e.upper, e.lower
+    if not u.is_arc and not l.is_arc:
+        return _vv_runs(e)
+    if u.is_arc:
+        A = u.feature
+        lo, hi = _sorted(u.t_start, u.t_end)
+        t_from = u.t_start if e.start == u.start else A.param_at(e.start, lo, hi)
+        t_to = u.t_end if e.end == u.end else A.param_at(e.end, lo, hi)
+        if l.is_arc:
+            partner = branch.ArcPartner(l.feature, l.t_start, l.t_end, same_direction=False, kind="dprime")
+        else:
+            partner = branch.PointPartner(l.feature.point, kind="dprime")
+        return branch.sign_runs(A, t_from, t_to, e.start, e.end, partner)
+    # upper vertex, lower arc: drive by the lower arc's parameter
+    B = l.feature
+    lo, hi = _sorted(l.t_start, l.t_end)
+    s_from = l.t_start if e.start.plus_pi() == l.start else B.param_at(e.start.plus_pi(), lo, hi)
+    s_to = l.t_end if e.end.plus_pi() == l.end else B.param_at(e.end.plus_pi(), lo, hi)
+    partner = branch.PointPartner(u.feature.point, kind="dprime")
+    return branch.sign_runs(B, s_from, s_to, e.start, e.end, partner, flip=True)
+
+
+def _sorted(a, b):
+    return (a, b) if a < b else (b, a)
+
+
+def slope_runs(hull: Hull, events=None):
+    """The sign of d'(theta) as maximal runs ``(start, end, sign)`` covering
+    S^1 in increasing theta (sign in {-1, 0, 1}; 0 means d is constant)."""
+    events = contact_events(hull) if events is None else events
+    runs = []
+    for e in events:
+        for r in _event_runs(e):
+            if r[0] == r[1]:
+                continue
+            if runs and runs[-1][2] == r[2]:
+                runs[-1] = (runs[-1][0], r[1], r[2])
+            else:
+                runs.append(r)
+    if len(runs) > 1 and runs[0][2] == runs[-1][2]:
+        last = runs.pop()
+        runs[0] = (last[0], runs[0][1], last[2])
+    return runs
+
+
+# ------------------------------------------------------------ display only
+
+def diameter_float(hull: Hull, thetas, samples_per_arc: int = 400):
+    """d(theta) in floats at the given angles (radians), for plots only."""
+    pts = []
+    for item in hull.boundary():
+        if item[0] == "vertex":
+            pts.append((float(item[1][0]), float(item[1][1])))
+        else:
+            _, g, ta, tb = item
+            a, b = float(ta), float(tb)
+            for k in range(samples_per_arc + 1):
+                pts.append(g.arc.point_float(a + (b - a) * k / samples_per_arc))
+    out = []
+    for th in thetas:
+        s, c = math.sin(th), math.cos(th)
+        ys = [x * s + y * c for x, y in pts]
+        out.append(max(ys) - min(ys))
+    return out

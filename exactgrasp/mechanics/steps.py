@@ -1,0 +1,236 @@
+"""The step-ramp function value type (paper, section 1.1).
+
+A :class:`StepRampFunction` partitions S^1 into finitely many left-closed,
+right-open pieces: *steps* ``[a, c)`` on which Gamma is the constant fixed
+point ``b``, and *ramps* ``[u, v)`` on which Gamma is the identity.  Pieces are
+kept in counter-clockwise order, contiguous, covering one full turn
+(CONVENTIONS.md, "Frames and orientations").  Equality is exact, piece by
+piece.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..numbers import Orientation, Interval, ZERO
+from ..numbers.orientation import ccw_between
+
+__all__ = ["Piece", "StepRampFunction", "STEP", "RAMP"]
+
+STEP, RAMP = "step", "ramp"
+
+
+@dataclass(frozen=True, eq=False)
+class Piece:
+    """One step or ramp ``[start, end)``; ``fixed`` is the step's fixed point
+    (None for a ramp).  ``full`` marks a single piece covering all of S^1."""
+
+    kind: str
+    start: Orientation
+    end: Orientation
+    fixed: Orientation | None = None
+    full: bool = False
+
+    def __post_init__(self):
+        if self.kind not in (STEP, RAMP):
+            raise ValueError(f"kind must be 'step' or 'ramp', not {self.kind!r}")
+        if (self.kind == STEP) != (self.fixed is not None):
+            raise ValueError("a step has a fixed point and a ramp has none")
+
+    @property
+    def interval(self) -> Interval:
+        return Interval(self.start, self.end, full=self.full)
+
+    def contains(self, theta: Orientation) -> bool:
+        return self.full or ccw_between(self.start, theta, self.end)
+
+    def __eq__(self, other):
+        return (isinstance(other, Piece) and self.kind == other.kind and self.full == other.full
+                and self.start == other.start and self.end == other.end and self.fixed == other.fixed)
+
+    def __hash__(self):
+        return hash((self.kind, self.start, self.end))
+
+    def measure_degrees(self) -> float:
+        if self.full:
+            return 360.0
+        return (self.end - self.start).degrees()
+
+
+class StepRampFunction:
+    """An exact step-ramp function S^1 -> S^1.
+
+    Parameters
+    ----------
+    pieces : sequence of Piece
+        Contiguous counter-clockwise pieces covering one full turn.  They are
+        re-ordered so that the first piece has the smallest start in [0, 2 pi).
+
+    Raises
+    ------
+    ValueError
+        If the pieces are not contiguous or do not cover the circle once.
+    """
+
+    __slots__ = ("pieces", "_period")
+
+    def __init__(self, pieces):
+        pieces = list(pieces)
+        if not pieces:
+            raise ValueError("a step-ramp function needs at least one piece")
+        if len(pieces) == 1:
+            if not pieces[0].full:
+                raise ValueError("a single piece must cover the full circle")
+        else:
+            for a, b in zip(pieces, pieces[1:] + pieces[:1]):
+                if a.full or not a.end == b.start:
+                    raise ValueError("pieces are not contiguous")
+            k = min(range(len(pieces)), key=lambda i: _Key(pieces[i].start))
+            pieces = pieces[k:] + pieces[:k]
+            # one turn exactly: starts strictly increasing after rotation
+            for a, b in zip(pieces, pieces[1:]):
+                if not a.start < b.start:
+                    raise ValueError("pieces do not cover the circle exactly once")
+        self.pieces = tuple(pieces)
+        self._period = None
+
+    # ------------------------------------------------------------ queries
+    def piece_at(self, theta: Orientation) -> Piece:
+        """The piece containing theta (binary search on the sorted starts)."""
+        ps = self.pieces
+        if len(ps) == 1:
+            return ps[0]
+        lo, hi = 0, len(ps)  # find last piece with start <= theta
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            if ps[mid].start < theta or ps[mid].start == theta:
+                lo = mid
+            else:
+                hi = mid
+        if lo == 0 and theta < ps[0].start:
+            return ps[-1]
+        return ps[lo]
+
+    def __call__(self, theta: Orientation) -> Orientation:
+        p = self.piece_at(theta)
+        return theta if p.kind == RAMP else p.fixed
+
+    def steps(self):
+        return [p for p in self.pieces if p.kind == STEP]
+
+    def ramps(self):
+        return [p for p in self.pieces if p.kind == RAMP]
+
+    def fixed_points(self):
+        return [p.fixed for p in self.pieces if p.kind == STEP]
+
+    def image(self, interval: Interval) -> Interval | None:
+        """The image of ``[start, end)`` under Gamma: the smallest closed arc
+        containing Gamma of every point (paper, section 3: the convex hull of
+        the image set).  Returned as an Interval [lo, hi) whose closure is the
+        image; ``None`` when the image is a single point (returned as
+        ``Interval`` is impossible then) -- use :meth:`image_endpoints`."""
+        lo, hi = self.image_endpoints(interval)
+        if lo == hi:
+            return None
+        return Interval(lo, hi)
+
+    def image_endpoints(self, interval: Interval):
+        """(Gamma(start), sup of Gamma on the interval) for a monotone Gamma."""
+        if interval.full:
+            raise ValueError("the image of the full circle is the full circle")
+        lo = self(interval.start)
+        # the supremum: Gamma is non-decreasing, so look at the piece holding
+        # the end from the left
+        p = self._piece_left_of(interval.end)
+        hi = interval.end if p.kind == RAMP else p.fixed
+        return lo, hi
+
+    def _piece_left_of(self, theta: Orientation) -> Piece:
+        p = self.piece_at(theta)
+        if not p.full and p.start == theta:
+            i = self.pieces.index(p)
+            return self.pieces[i - 1]
+        return p
+
+    def period(self):
+        """(shift, count): the smallest rotation T = 2 pi * shift / count with
+        Gamma(theta + T) = Gamma(theta) + T, as an exact Orientation ``T`` and
+        its value in degrees.  A single full ramp (a disk) returns (None, 0.0):
+        every rotation is a symmetry."""
+        if self._period is None:
+            self._period = self._compute_period()
+        return self._period
+
+    def _compute_period(self):
+        ps = self.pieces
+        n = len(ps)
+        if n == 1:
+            return None, 0.0
+        for s in range(1, n + 1):
+            if n % s:
+                continue
+            if s == n:
+                return ZERO, 360.0
+            delta = ps[s].start - ps[0].start
+            if all(_same_shape(ps[i], ps[(i + s) % n], delta) for i in range(n)):
+                return delta, 360.0 * s / n
+        raise AssertionError("unreachable")  # pragma: no cover
+
+    def period_degrees(self) -> float:
+        return self.period()[1]
+
+    # ----------------------------------------------------------- equality
+    def __eq__(self, other):
+        if not isinstance(other, StepRampFunction):
+            return NotImplemented
+        return len(self.pieces) == len(other.pieces) and all(a == b for a, b in zip(self.pieces, other.pieces))
+
+    def __hash__(self):
+        return hash(len(self.pieces))
+
+    def __len__(self):
+        return len(self.pieces)
+
+    def __repr__(self):
+        body = ", ".join(
+            f"{p.kind}[{p.start.degrees():.3f},{p.start.degrees() + p.measure_degrees():.3f})"
+            + (f"->{p.fixed.degrees():.3f}" if p.fixed is not None else "")
+            for p in self.pieces)
+        return f"StepRampFunction({body})"
+
+    # ------------------------------------------------------------- output
+    def to_json(self) -> dict:
+        """The fields of CONVENTIONS.md: "period_deg" and "pieces"."""
+        out = []
+        for p in self.pieces:
+            s = p.start.degrees()
+            out.append({
+                "kind": p.kind,
+                "start_deg": s,
+                "end_deg": s + p.measure_degrees(),
+                "fixed_deg": None if p.fixed is None else p.fixed.degrees(),
+                "start": str(p.start),
+                "end": str(p.end),
+                "fixed": None if p.fixed is None else str(p.fixed),
+            })
+        return {"period_deg": self.period_degrees(), "pieces": out}
+
+
+def _same_shape(a: Piece, b: Piece, delta: Orientation) -> bool:
+    if a.kind != b.kind:
+        return False
+    if not (b.start == a.start + delta and b.end == a.end + delta):
+        return False
+    return a.fixed is None or b.fixed == a.fixed + delta
+
+
+class _Key:
+    """Sort key putting orientations in [0, 2 pi) order."""
+
+    __slots__ = ("o",)
+
+    def __init__(self, o):
+        self.o = o
+
+    def __lt__(self, other):
+        return self.o < other.o

@@ -1,0 +1,248 @@
+"""Exact orientations on S^1 (floor 2: numbers, no geometry).
+
+An :class:`Orientation` is an angle kept as a direction vector ``(x, y)``,
+``(x, y) != (0, 0)``, up to positive scaling: the angle is ``atan2(y, x)``.
+Coordinates are exact numbers (int, Fraction or :class:`~exactgrasp.numbers.Real`),
+so the angle is never rounded.  Sums and differences of angles are products of
+the direction vectors as complex numbers; for rational directions these are
+Gaussian integers and every operation stays in integer arithmetic.
+
+Angles are compared in the cyclic order of [0, 2 pi) (``angle_key`` order);
+intervals of S^1 are counter-clockwise from ``start`` to ``end``.  Angles
+follow CONVENTIONS.md: the counter-clockwise rotation of the part.
+"""
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from functools import total_ordering
+from math import gcd
+
+from .real import Real, certified_sign, as_real
+
+__all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI"]
+
+
+def _is_rat(v) -> bool:
+    return isinstance(v, (int, Fraction)) or (isinstance(v, Real) and v.is_rational())
+
+
+def _rat(v):
+    return v.to_fraction() if isinstance(v, Real) else v
+
+
+def _sgn(v) -> int:
+    if isinstance(v, Real):
+        return v.sign()
+    return (v > 0) - (v < 0)
+
+
+def _cross(ax, ay, bx, by) -> int:
+    if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
+        v = ax * by - ay * bx
+        return (v > 0) - (v < 0)
+    return certified_sign(lambda a, b, c, d: a * d - b * c, ax, ay, bx, by)
+
+
+def _dot(ax, ay, bx, by) -> int:
+    if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
+        v = ax * bx + ay * by
+        return (v > 0) - (v < 0)
+    return certified_sign(lambda a, b, c, d: a * c + b * d, ax, ay, bx, by)
+
+
+@total_ordering
+class Orientation:
+    """An exact angle, ``atan2(y, x)``.
+
+    Ordering (``<``) is that of the representative in [0, 2 pi).
+
+    >>> a = Orientation(3, 4); b = Orientation(-4, 3)
+    >>> b - a == Orientation(0, 1)          # they differ by exactly 90 degrees
+    True
+    >>> round((a + b).degrees(), 6)
+    196.260205
+    >>> str(Orientation(2, 0)), str(Orientation.atan(Fraction(1, 4)))
+    ('atan2(0, 1)', 'atan2(1, 4)')
+    """
+
+    __slots__ = ("x", "y", "_canon")
+
+    def __init__(self, x, y):
+        if _is_rat(x) and _is_rat(y):
+            x, y = _rat(x), _rat(y)
+            if isinstance(x, Fraction) or isinstance(y, Fraction):
+                fx, fy = Fraction(x), Fraction(y)
+                den = fx.denominator * fy.denominator // gcd(fx.denominator, fy.denominator)
+                x, y = int(fx * den), int(fy * den)
+            g = gcd(x, y)
+            if g == 0:
+                raise ValueError("Orientation of the zero vector")
+            if g != 1:
+                x, y = x // g, y // g
+        else:
+            if _sgn(x) == 0 and _sgn(y) == 0:
+                raise ValueError("Orientation of the zero vector")
+            if _is_rat(x):
+                x = _rat(x)
+            if _is_rat(y):
+                y = _rat(y)
+        self.x, self.y = x, y
+        self._canon = None
+
+    # ------------------------------------------------------------- makers
+    @classmethod
+    def atan(cls, mu) -> "Orientation":
+        """atan(mu) for an exact mu (the friction half-angle alpha)."""
+        return cls(1, mu)
+
+    @classmethod
+    def from_degrees_exact(cls, k: int) -> "Orientation":
+        """Multiples of 90 degrees exactly."""
+        return [ZERO, HALF_PI, PI, -HALF_PI][(k // 90) % 4] if k % 90 == 0 else None
+
+    # ------------------------------------------------------------ queries
+    def is_rational(self) -> bool:
+        return type(self.x) is int and type(self.y) is int
+
+    def half(self) -> int:
+        """0 when the angle is in [0, pi), 1 when in [pi, 2 pi)."""
+        sy = _sgn(self.y)
+        if sy > 0 or (sy == 0 and _sgn(self.x) > 0):
+            return 0
+        return 1
+
+    def _cmp(self, other: "Orientation") -> int:
+        h1, h2 = self.half(), other.half()
+        if h1 != h2:
+            return -1 if h1 < h2 else 1
+        c = _cross(self.x, self.y, other.x, other.y)
+        return -c  # cross > 0: other is counter-clockwise of self, so self < other
+
+    def __eq__(self, other):
+        if not isinstance(other, Orientation):
+            return NotImplemented
+        if self.is_rational() and other.is_rational():
+            return self.x == other.x and self.y == other.y
+        return _cross(self.x, self.y, other.x, other.y) == 0 and _dot(self.x, self.y, other.x, other.y) > 0
+
+    def __lt__(self, other):
+        if not isinstance(other, Orientation):
+            return NotImplemented
+        return self._cmp(other) < 0
+
+    def __hash__(self):
+        if self._canon is None:
+            if self.is_rational():
+                self._canon = (self.x, self.y)
+            else:
+                sx = _sgn(self.x)
+                if sx == 0:
+                    self._canon = (0, _sgn(self.y))
+                else:
+                    self._canon = (sx, as_real(self.y) / as_real(self.x))
+        return hash(self._canon)
+
+    # ---------------------------------------------------------- arithmetic
+    def __add__(self, other: "Orientation") -> "Orientation":
+        a, b, c, d = self.x, self.y, other.x, other.y
+        return Orientation(a * c - b * d, a * d + b * c)
+
+    def __sub__(self, other: "Orientation") -> "Orientation":
+        a, b, c, d = self.x, self.y, other.x, other.y
+        return Orientation(a * c + b * d, b * c - a * d)
+
+    def __neg__(self) -> "Orientation":
+        return Orientation(self.x, -self.y)
+
+    def plus_pi(self) -> "Orientation":
+        return Orientation(-self.x, -self.y)
+
+    def halved(self) -> "Orientation":
+        """The angle phi/2 where phi is this angle's representative in [0, 2 pi)."""
+        x, y = as_real(self.x), as_real(self.y)
+        r = Real.sqrt(x * x + y * y)
+        if self.half() == 0:
+            return Orientation(r + x, y) if _sgn(self.y) != 0 else Orientation(1, 0)
+        if _sgn(self.y) == 0:
+            return Orientation(0, 1)
+        return Orientation(-(r + x), -y)
+
+    def times(self, k: int) -> "Orientation":
+        """k times this angle (k >= 1)."""
+        acc = self
+        for _ in range(k - 1):
+            acc = acc + self
+        return acc
+
+    # ----------------------------------------------------------- display
+    def radians(self) -> float:
+        v = math.atan2(float(self.y), float(self.x))
+        return v + 2 * math.pi if v < 0 else v
+
+    def degrees(self) -> float:
+        """Float degrees in [0, 360), for display only."""
+        d = math.degrees(self.radians())
+        return 0.0 if d >= 360.0 else d
+
+    def __str__(self):
+        return f"atan2({self.y}, {self.x})"
+
+    def __repr__(self):
+        return f"Orientation({self.y!s} / {self.x!s}: {self.degrees():.6f} deg)"
+
+
+ZERO = Orientation(1, 0)
+HALF_PI = Orientation(0, 1)
+PI = Orientation(-1, 0)
+
+
+def ccw_between(a: Orientation, x: Orientation, b: Orientation) -> bool:
+    """True when x lies in the counter-clockwise half-open arc [a, b).
+    For a == b the arc is the whole circle."""
+    if a == b:
+        return True
+    if a < b:
+        return not (x < a) and x < b
+    return not (x < a) or x < b
+
+
+class Interval:
+    """A counter-clockwise arc ``[start, end)`` of S^1 (``start == end`` with
+    ``full=True`` is the whole circle)."""
+
+    __slots__ = ("start", "end", "full")
+
+    def __init__(self, start: Orientation, end: Orientation, full: bool = False):
+        self.start, self.end, self.full = start, end, full
+        if start == end and not full:
+            raise ValueError("empty interval")
+
+    def measure(self) -> Orientation:
+        """The measure as an angle in (0, 2 pi) (undefined for the full circle)."""
+        return self.end - self.start
+
+    def contains(self, x: Orientation) -> bool:
+        return self.full or ccw_between(self.start, x, self.end)
+
+    def measure_lt(self, other: "Interval") -> bool:
+        """|self| < |other|, exactly."""
+        if self.full:
+            return False
+        if other.full:
+            return True
+        return self.measure() < other.measure()
+
+    def midpoint(self) -> Orientation:
+        if self.full:
+            return self.start.plus_pi()
+        return self.start + self.measure().halved()
+
+    def __eq__(self, other):
+        return isinstance(other, Interval) and self.full == other.full and self.start == other.start and self.end == other.end
+
+    def __hash__(self):
+        return hash((self.start, self.end, self.full))
+
+    def __repr__(self):
+        return f"Interval([{self.start.degrees():.4f}, {self.end.degrees():.4f}) deg)"

@@ -1,0 +1,680 @@
+"""Exact real algebraic numbers (floor 2: numbers, no geometry).
+
+A :class:`Real` is either a rational (a ``Fraction``) or an algebraic number
+given by its minimal polynomial (irreducible, primitive, in ``Z[x]``, degree
+>= 2) and a rational open isolating interval (STYLE.md, item 5).  Equal numbers
+have the same minimal polynomial, which gives exact ``==`` and ``hash``.
+
+Decisions (sign, comparison, equality) go through one certified filter:
+arb ball enclosures first, exact reasoning only when the balls cannot decide
+(:data:`FILTER_STATS` counts both).  Arithmetic between algebraic numbers uses
+resultants and picks the right root of the (factored) eliminant with balls;
+arithmetic with rationals is a cheap change of variable.
+
+Exact strings read back with :func:`exactgrasp.parts.expr.parse_number`:
+rationals as ``"-3/2"``, quadratic irrationals in closed form with ``sqrt``,
+others as ``"root(x**3 - 3*x + 1, 3/2, 7/4)"`` (minimal polynomial, then an
+isolating interval).
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+from math import isqrt
+
+import flint
+
+from ..algebra import poly as P
+
+__all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "certified_sign", "to_ball", "poly_sign_at", "rational_between"]
+
+#: Counts of decisions taken by the ball filter and by exact fallback.
+FILTER_STATS = {"filter": 0, "exact": 0}
+
+_RATIONAL_TYPES = (int, Fraction)
+
+
+def is_exact_number(x) -> bool:
+    return isinstance(x, (int, Fraction, Real)) and not isinstance(x, bool)
+
+
+def as_real(x) -> "Real":
+    if isinstance(x, Real):
+        return x
+    return Real(x)
+
+
+class Real:
+    """An exact real algebraic number.
+
+    >>> r = Real.sqrt(2)
+    >>> r * r == 2
+    True
+    >>> (r + 1) > Fraction(12, 5)
+    True
+    >>> str(Real.sqrt(Fraction(3, 4)))
+    'sqrt(3)/2'
+    """
+
+    __slots__ = ("_q", "_f", "_lo", "_hi", "_balls", "_hash")
+
+    def __init__(self, value=0):
+        if isinstance(value, Real):
+            self._q, self._f, self._lo, self._hi = value._q, value._f, value._lo, value._hi
+        elif isinstance(value, _RATIONAL_TYPES) and not isinstance(value, bool):
+            self._q = Fraction(value)
+            self._f = self._lo = self._hi = None
+        else:
+            raise TypeError(f"Real() takes an int, Fraction or Real, not {type(value).__name__}")
+        self._balls = {}
+        self._hash = None
+
+    # ----------------------------------------------------------- construction
+    @classmethod
+    def _algebraic(cls, f, lo, hi) -> "Real":
+        """f irreducible primitive of degree >= 2, exactly one root in (lo, hi)."""
+        r = cls.__new__(cls)
+        r._q = None
+        r._f, r._lo, r._hi = f, Fraction(lo), Fraction(hi)
+        r._balls = {}
+        r._hash = None
+        return r
+
+    @classmethod
+    def root(cls, f, lo, hi) -> "Real":
+        """The unique root of the integer polynomial ``f`` (an ``fmpz_poly`` or
+        coefficient list, constant term first) in the open interval (lo, hi).
+
+        Raises ValueError when f does not have exactly one distinct real root
+        there (counted exactly).
+        """
+        if not isinstance(f, flint.fmpz_poly):
+            f = P.poly_from_fractions(f)
+        lo, hi = Fraction(lo), Fraction(hi)
+        if f.is_zero() or not lo < hi:
+            raise ValueError("root(): need a non-zero polynomial and lo < hi")
+        found = []
+        for it in P.real_roots(f):
+            if isinstance(it, Fraction):
+                if lo < it < hi:
+                    found.append(Real(it))
+            else:
+                g, a, b = it
+                x = cls._algebraic(g, a, b)
+                if x._gt_q(lo) and x._lt_q(hi):
+                    found.append(x)
+        if len(found) != 1:
+            raise ValueError(f"root(): the polynomial has {len(found)} real roots in ({lo}, {hi}), not exactly one")
+        return found[0]
+
+    @classmethod
+    def roots(cls, f):
+        """All distinct real roots of the non-zero integer polynomial f, increasing."""
+        out = []
+        for it in P.real_roots(f):
+            out.append(Real(it) if isinstance(it, Fraction) else cls._algebraic(*it))
+        return out
+
+    @classmethod
+    def sqrt(cls, x) -> "Real":
+        """The non-negative square root of x >= 0."""
+        x = as_real(x)
+        if x.sign() < 0:
+            raise ValueError("sqrt of a negative number")
+        if x._q is not None:
+            q = x._q
+            n, d = q.numerator, q.denominator
+            rn, rd = isqrt(n), isqrt(d)
+            if rn * rn == n and rd * rd == d:
+                return Real(Fraction(rn, rd))
+            f = flint.fmpz_poly([-n, 0, d])
+            return cls._from_candidates(f, lambda prec: x._ball(prec).sqrt())
+        g = x._f
+        coeffs = []
+        for c in g.coeffs():
+            coeffs += [int(c), 0]
+        f = flint.fmpz_poly(coeffs[:-1])
+        return cls._from_candidates(f, lambda prec: x._ball(prec).sqrt())
+
+    # --------------------------------------------------------------- queries
+    def is_rational(self) -> bool:
+        return self._q is not None
+
+    def to_fraction(self) -> Fraction:
+        if self._q is None:
+            raise ValueError(f"{self} is not rational")
+        return self._q
+
+    @property
+    def minimal_polynomial(self):
+        """Primitive minimal polynomial in Z[x] (an ``fmpz_poly``)."""
+        if self._q is not None:
+            return flint.fmpz_poly([-self._q.numerator, self._q.denominator])
+        return self._f
+
+    @property
+    def degree(self) -> int:
+        return 1 if self._q is not None else self._f.degree()
+
+    def isolating_interval(self):
+        if self._q is not None:
+            return self._q, self._q
+        return self._lo, self._hi
+
+    def _ball(self, prec: int = 64) -> flint.arb:
+        """An arb enclosure of radius below 2**-prec (relative to 1)."""
+        b = self._balls.get(prec)
+        if b is not None:
+            return b
+        old = flint.ctx.prec
+        flint.ctx.prec = prec + 16
+        try:
+            if self._q is not None:
+                b = flint.arb(P.fq(self._q))
+            else:
+                width = Fraction(1, 1 << prec) * max(1, abs(self._lo), abs(self._hi))
+                if self._hi - self._lo >= width:
+                    self._lo, self._hi = P.refine_interval(self._f, self._lo, self._hi, width)
+                b = P.arb_interval(self._lo, self._hi)
+        finally:
+            flint.ctx.prec = old
+        self._balls[prec] = b
+        return b
+
+    def __float__(self) -> float:
+        if self._q is not None:
+            return float(self._q)
+        return float(self._ball(60).mid())
+
+    def sign(self) -> int:
+        if self._q is not None:
+            return (self._q > 0) - (self._q < 0)
+        # An irreducible polynomial of degree >= 2 has no root 0.
+        while self._lo < 0 < self._hi:
+            self._lo, self._hi = P.refine_interval(self._f, self._lo, self._hi, (self._hi - self._lo) / 2)
+        return 1 if self._lo >= 0 else -1
+
+    # ------------------------------------------------------- rational helpers
+    def _lt_q(self, q: Fraction) -> bool:
+        """self < q for rational q (exact, no loop)."""
+        if self._q is not None:
+            return self._q < q
+        if q >= self._hi:
+            return True
+        if q <= self._lo:
+            return False
+        s_lo, s_q = P.sign_at(self._f, self._lo), P.sign_at(self._f, q)
+        return s_lo != s_q  # the root lies in (lo, q)
+
+    def _gt_q(self, q: Fraction) -> bool:
+        if self._q is not None:
+            return self._q > q
+        return not self._lt_q(q)  # q is never the root (irreducible, deg >= 2)
+
+    # ------------------------------------------------------------- compare
+    def _cmp(self, other) -> int:
+        """-1, 0, 1 for self <, ==, > other."""
+        if isinstance(other, _RATIONAL_TYPES):
+            other = Fraction(other)
+            if self._q is not None:
+                return (self._q > other) - (self._q < other)
+            return -1 if self._lt_q(other) else 1
+        if not isinstance(other, Real):
+            return NotImplemented
+        if other._q is not None:
+            return self._cmp(other._q)
+        if self._q is not None:
+            return -other._cmp(self._q)
+        # both algebraic
+        for prec in (64,):
+            a, b = self._ball(prec), other._ball(prec)
+            if a < b:
+                FILTER_STATS["filter"] += 1
+                return -1
+            if a > b:
+                FILTER_STATS["filter"] += 1
+                return 1
+        FILTER_STATS["exact"] += 1
+        if self._f == other._f:
+            lo, hi = max(self._lo, other._lo), min(self._hi, other._hi)
+            if lo < hi and P.sign_at(self._f, lo) * P.sign_at(self._f, hi) < 0:
+                return 0
+        prec = 128
+        while True:
+            a, b = self._ball(prec), other._ball(prec)
+            if a < b:
+                return -1
+            if a > b:
+                return 1
+            prec *= 2
+
+    def __eq__(self, other):
+        if not isinstance(other, (Real, int, Fraction)) or isinstance(other, bool):
+            return NotImplemented
+        if isinstance(other, Real) and self._q is None and other._q is None and self._f != other._f:
+            return False
+        if not isinstance(other, Real) and self._q is None:
+            return False
+        return self._cmp(other) == 0
+
+    def __ne__(self, other):
+        r = self.__eq__(other)
+        return r if r is NotImplemented else not r
+
+    def __lt__(self, other):
+        c = self._cmp(other)
+        return c if c is NotImplemented else c < 0
+
+    def __le__(self, other):
+        c = self._cmp(other)
+        return c if c is NotImplemented else c <= 0
+
+    def __gt__(self, other):
+        c = self._cmp(other)
+        return c if c is NotImplemented else c > 0
+
+    def __ge__(self, other):
+        c = self._cmp(other)
+        return c if c is NotImplemented else c >= 0
+
+    def __hash__(self):
+        if self._hash is None:
+            if self._q is not None:
+                self._hash = hash(self._q)
+            else:
+                self._hash = hash(tuple(int(c) for c in self._f.coeffs()))
+        return self._hash
+
+    def __bool__(self):
+        return self.sign() != 0
+
+    # ------------------------------------------------------------ arithmetic
+    @classmethod
+    def _from_candidates(cls, R, ball_of_value) -> "Real":
+        """The root of the non-zero integer polynomial R that the enclosures
+        ``ball_of_value(prec)`` single out."""
+        cands = cls.roots(R)
+        prec = 64
+        while True:
+            target = ball_of_value(prec)
+            hits = [c for c in cands if c._ball(prec).overlaps(target)]
+            if len(hits) == 1:
+                return hits[0]
+            if not hits:  # pragma: no cover - would be a bug in an eliminant
+                raise ArithmeticError("no root of the eliminant matches the value")
+            cands = hits
+            prec *= 2
+
+    def _shift(self, q: Fraction) -> "Real":
+        """self + q, exactly: the minimal polynomial of x + q is f(x - q)."""
+        if q == 0:
+            return self
+        # f(x - q): compose with a linear polynomial over Q, then clear denominators
+        f = flint.fmpq_poly([int(c) for c in self._f.coeffs()])
+        lin = flint.fmpq_poly([P.fq(-q), 1])
+        g = _fmpq_to_fmpz(f(lin))
+        return Real._algebraic(g, self._lo + q, self._hi + q)
+
+    def _scale(self, q: Fraction) -> "Real":
+        """self * q for rational q != 0: minimal polynomial f(x / q)."""
+        if q == 1:
+            return self
+        coeffs = [Fraction(int(c)) for c in self._f.coeffs()]
+        g = P.primitive(P.poly_from_fractions([c / q ** k for k, c in enumerate(coeffs)]))
+        lo, hi = self._lo * q, self._hi * q
+        if q < 0:
+            lo, hi = hi, lo
+        return Real._algebraic(g, lo, hi)
+
+    def __neg__(self):
+        if self._q is not None:
+            return Real(-self._q)
+        return self._scale(Fraction(-1))
+
+    def __pos__(self):
+        return self
+
+    def __abs__(self):
+        return -self if self.sign() < 0 else self
+
+    def __add__(self, other):
+        if isinstance(other, _RATIONAL_TYPES) and not isinstance(other, bool):
+            other = Fraction(other)
+            if self._q is not None:
+                return Real(self._q + other)
+            return self._shift(other)
+        if not isinstance(other, Real):
+            return NotImplemented
+        if other._q is not None:
+            return self + other._q
+        if self._q is not None:
+            return other._shift(self._q)
+        # Res_y(f(y), g(x - y))
+        x, y = P.BIVARIATE.gens()
+        fy = _in_var(self._f, y)
+        gxy = _compose(other._f, x - y)
+        R = P.resultant_y(fy, gxy)
+        return Real._from_candidates(R, lambda prec: self._ball(prec) + other._ball(prec))
+
+    __radd__ = __add__
+
+    def __sub__(self, other):
+        if isinstance(other, (Real, int, Fraction)) and not isinstance(other, bool):
+            return self + (-other)
+        return NotImplemented
+
+    def __rsub__(self, other):
+        return (-self) + other
+
+    def __mul__(self, other):
+        if isinstance(other, _RATIONAL_TYPES) and not isinstance(other, bool):
+            other = Fraction(other)
+            if self._q is not None:
+                return Real(self._q * other)
+            if other == 0:
+                return Real(0)
+            return self._scale(other)
+        if not isinstance(other, Real):
+            return NotImplemented
+        if other._q is not None:
+            return self * other._q
+        if self._q is not None:
+            return other * self._q
+        # Res_y(f(y), y^m g(x / y))
+        x, y = P.BIVARIATE.gens()
+        fy = _in_var(self._f, y)
+        m = other._f.degree()
+        gh = P.BIVARIATE.from_dict({})
+        for k, c in enumerate(other._f.coeffs()):
+            if c != 0:
+                gh += int(c) * x ** k * y ** (m - k)
+        R = P.resultant_y(fy, gh)
+        return Real._from_candidates(R, lambda prec: self._ball(prec) * other._ball(prec))
+
+    __rmul__ = __mul__
+
+    def inverse(self) -> "Real":
+        if self._q is not None:
+            if self._q == 0:
+                raise ZeroDivisionError("division by zero")
+            return Real(1 / self._q)
+        self.sign()  # ensures 0 is outside (lo, hi)
+        g = P.primitive(flint.fmpz_poly(list(reversed([int(c) for c in self._f.coeffs()]))))
+        return Real._algebraic(g, 1 / self._hi, 1 / self._lo)
+
+    def __truediv__(self, other):
+        if isinstance(other, _RATIONAL_TYPES) and not isinstance(other, bool):
+            if other == 0:
+                raise ZeroDivisionError("division by zero")
+            return self * (1 / Fraction(other))
+        if not isinstance(other, Real):
+            return NotImplemented
+        return self * other.inverse()
+
+    def __rtruediv__(self, other):
+        return self.inverse() * other
+
+    def __pow__(self, k):
+        if not isinstance(k, int) or isinstance(k, bool):
+            return NotImplemented
+        if k < 0:
+            return self.inverse() ** (-k)
+        acc, base = Real(1), self
+        while k:
+            if k & 1:
+                acc = acc * base
+            k >>= 1
+            if k:
+                base = base * base
+        return acc
+
+    @classmethod
+    def eval_poly(cls, coeffs, t: "Real") -> "Real":
+        """Exact value at t of the polynomial with rational coefficients
+        (constant term first), by one resultant."""
+        return cls.eval_rational_function(coeffs, [1], t)
+
+    @classmethod
+    def eval_rational_function(cls, num, den, t: "Real") -> "Real":
+        """Exact value of num(t)/den(t) (rational coefficients) at t; den(t) != 0."""
+        num = [Fraction(c) for c in num]
+        den = [Fraction(c) for c in den]
+        if t._q is not None:
+            return Real(_horner(num, t._q) / _horner(den, t._q))
+        # bring to integer coefficients with one common factor for both
+        from math import lcm
+        L = 1
+        for c in num + den:
+            L = lcm(L, c.denominator)
+        n = [int(c * L) for c in num]
+        d = [int(c * L) for c in den]
+        x, y = P.BIVARIATE.gens()
+        ft = _in_var(t._f, y)
+        Ny = _in_var(flint.fmpz_poly(n), y)
+        Dy = _in_var(flint.fmpz_poly(d), y)
+        R = P.resultant_y(ft, Dy * x - Ny)
+        nball = lambda prec: _horner_arb(n, t._ball(prec))  # noqa: E731
+        dball = lambda prec: _horner_arb(d, t._ball(prec))  # noqa: E731
+        return cls._from_candidates(R, lambda prec: nball(prec) / dball(prec))
+
+    # ------------------------------------------------------------- printing
+    def __str__(self):
+        if self._q is not None:
+            return str(self._q)
+        if self._f.degree() == 2:
+            return _quadratic_str(self)
+        lo, hi = self._coarse_interval()
+        return f"root({_poly_str(self._f)}, {lo}, {hi})"
+
+    def _coarse_interval(self):
+        """A short-numbered isolating interval (for printing)."""
+        for a, b in P.real_roots_irreducible(self._f):
+            x = Real._algebraic(self._f, a, b)
+            if x._cmp(self) == 0:
+                return a, b
+        return self._lo, self._hi  # pragma: no cover
+
+    def __repr__(self):
+        return f"Real({str(self)!r})" if self._q is None else f"Real({self._q!s})"
+
+
+# ---------------------------------------------------------------- helpers
+
+def _horner(coeffs, q):
+    acc = Fraction(0)
+    for c in reversed(coeffs):
+        acc = acc * q + c
+    return acc
+
+
+def _horner_arb(coeffs, b):
+    acc = flint.arb(0)
+    for c in reversed(coeffs):
+        acc = acc * b + c
+    return acc
+
+
+def _fmpq_to_fmpz(f: "flint.fmpq_poly") -> "flint.fmpz_poly":
+    coeffs = [Fraction(int(c.p), int(c.q)) for c in f.coeffs()]
+    return P.primitive(P.poly_from_fractions(coeffs))
+
+
+def _in_var(f, v):
+    acc = P.BIVARIATE.from_dict({})
+    pw = P.BIVARIATE.from_dict({(0, 0): 1})
+    for c in f.coeffs():
+        if c != 0:
+            acc += int(c) * pw
+        pw = pw * v
+    return acc
+
+
+def _compose(f, expr):
+    acc = P.BIVARIATE.from_dict({})
+    pw = P.BIVARIATE.from_dict({(0, 0): 1})
+    for c in f.coeffs():
+        if c != 0:
+            acc += int(c) * pw
+        pw = pw * expr
+    return acc
+
+
+def _poly_str(f) -> str:
+    terms = []
+    for k, c in reversed(list(enumerate(int(c) for c in f.coeffs()))):
+        if c == 0:
+            continue
+        mono = "" if k == 0 else ("x" if k == 1 else f"x**{k}")
+        if mono and abs(c) == 1:
+            body = mono
+        elif mono:
+            body = f"{abs(c)}*{mono}"
+        else:
+            body = str(abs(c))
+        sign = "-" if c < 0 else "+"
+        terms.append((sign, body))
+    out = ("-" if terms[0][0] == "-" else "") + terms[0][1]
+    for s, b in terms[1:]:
+        out += f" {s} {b}"
+    return out
+
+
+def _squarefree_split(n: int):
+    """n = k^2 * m with m square-free as far as trial division to 10^4 shows."""
+    k, m, p = 1, n, 2
+    while p * p <= m and p < 10000:
+        while m % (p * p) == 0:
+            m //= p * p
+            k *= p
+        p += 1 if p == 2 else 2
+    r = isqrt(m)
+    if r * r == m:
+        k, m = k * r, 1
+    return k, m
+
+
+def _quadratic_str(x: Real) -> str:
+    c0, c1, c2 = (int(c) for c in x._f.coeffs())
+    disc = c1 * c1 - 4 * c2 * c0
+    k, m = _squarefree_split(disc)
+    centre = Fraction(-c1, 2 * c2)
+    plus = x._gt_q(centre)
+    # x = centre +- (k / (2 c2)) sqrt(m)
+    coef = Fraction(k, 2 * c2)
+    if not plus:
+        coef = -coef
+    rad = f"sqrt({m})"
+    if coef == 1:
+        srad = rad
+    elif coef == -1:
+        srad = f"-{rad}"
+    elif coef.denominator == 1:
+        srad = f"{coef.numerator}*{rad}"
+    elif abs(coef.numerator) == 1:
+        srad = ("-" if coef < 0 else "") + f"{rad}/{coef.denominator}"
+    else:
+        srad = f"{coef.numerator}*{rad}/{coef.denominator}"
+    if centre == 0:
+        return srad
+    if srad.startswith("-"):
+        return f"{centre} - {srad[1:]}"
+    return f"{centre} + {srad}"
+
+
+def to_ball(x, prec: int = 64) -> flint.arb:
+    """An arb enclosure of an exact number (int, Fraction or Real)."""
+    if isinstance(x, Real):
+        return x._ball(prec)
+    if isinstance(x, int):
+        return flint.arb(x)
+    return flint.arb(P.fq(x))
+
+
+def certified_sign(fn, *args) -> int:
+    """Exact sign of ``fn(*args)`` for a polynomial expression ``fn`` written
+    with + - * only (STYLE.md, item 3: one filtered-predicate wrapper).
+
+    Rational arguments are evaluated exactly at once.  Otherwise the
+    expression is evaluated on arb balls; only when the ball contains 0 is it
+    recomputed with exact :class:`Real` arithmetic.  ``FILTER_STATS`` counts
+    which path decided.
+    """
+    if all(isinstance(a, _RATIONAL_TYPES) or (isinstance(a, Real) and a._q is not None) for a in args):
+        v = fn(*[a._q if isinstance(a, Real) else a for a in args])
+        return (v > 0) - (v < 0)
+    for prec in (64, 160):
+        v = fn(*[to_ball(a, prec) for a in args])
+        if v > 0:
+            FILTER_STATS["filter"] += 1
+            return 1
+        if v < 0:
+            FILTER_STATS["filter"] += 1
+            return -1
+    FILTER_STATS["exact"] += 1
+    v = fn(*[as_real(a) for a in args])
+    return as_real(v).sign()
+
+
+def poly_sign_at(f, x) -> int:
+    """Exact sign of the integer polynomial f (an ``fmpz_poly``) at the exact
+    number x.  For algebraic x: zero iff the minimal polynomial divides f;
+    otherwise ball evaluation at increasing precision decides (it must)."""
+    if f.is_zero():
+        return 0
+    if not isinstance(x, Real):
+        return P.sign_at(f, x)
+    if x._q is not None:
+        return P.sign_at(f, x._q)
+    coeffs = [int(c) for c in f.coeffs()]
+    prec = 64
+    b = _horner_arb(coeffs, x._ball(prec))
+    if b > 0 or b < 0:
+        FILTER_STATS["filter"] += 1
+        return 1 if b > 0 else -1
+    FILTER_STATS["exact"] += 1
+    if (f % x._f).is_zero():
+        return 0
+    while True:
+        prec *= 2
+        b = _horner_arb(coeffs, x._ball(prec))
+        if b > 0:
+            return 1
+        if b < 0:
+            return -1
+
+
+def rational_between(a, b) -> Fraction:
+    """A short rational strictly between the exact numbers a < b."""
+    a, b = as_real(a), as_real(b)
+    if a._q is not None and b._q is not None:
+        return _simplest_between(a._q, b._q)
+    # refine until the enclosures are disjoint, then pick between them
+    prec = 16
+    while True:
+        ha = a._q if a._q is not None else _upper(a, prec)
+        lb = b._q if b._q is not None else _lower(b, prec)
+        if ha < lb:
+            return _simplest_between(ha, lb) if (a._q is None or ha != a._q) and (b._q is None or lb != b._q) else _simplest_between(ha, lb)
+        prec *= 2
+
+
+def _upper(x: Real, prec) -> Fraction:
+    x._ball(prec)
+    return x._hi
+
+
+def _lower(x: Real, prec) -> Fraction:
+    x._ball(prec)
+    return x._lo
+
+
+def _simplest_between(a: Fraction, b: Fraction) -> Fraction:
+    """A rational with small denominator strictly inside (a, b), a < b."""
+    assert a < b
+    d = 1
+    while True:
+        # smallest multiple of 1/d strictly greater than a
+        n = (a * d).numerator // (a * d).denominator + 1
+        q = Fraction(n, d)
+        if q < b:
+            return q
+        d *= 2

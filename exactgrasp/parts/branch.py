@@ -1,0 +1,188 @@
+"""Sign of a contact polynomial along an arc (floor 3, predicates on input data).
+
+Two questions share one mechanism: along a convex arc piece A, parametrised by
+t, what is the sign of
+
+* ``support(A) - support(partner)`` (hull construction: is the arc outside a
+  point or another arc in that direction?), and
+* ``d'(theta)`` (the diameter function's slope, paper section 1.1 / [16]),
+  whose sign is ``cross(p - q, n)`` for upper contact p, lower contact q and
+  upper normal n?
+
+For a point partner the sign is that of one polynomial in t.  For an arc
+partner B the contact on B is tied to t by parallel tangents,
+``par(t, s) = Tx_A(t) Ty_B(s) - Ty_A(t) Tx_B(s) = 0`` (equation (2) of the
+paper); the branch is the irreducible factor F of par that holds the actual
+pairs, and sign changes can only happen at roots of ``Res_s(F, g)``.  Between
+candidate roots the sign is read at a rational t, where the partner's
+parameter s is an exactly isolated root.  When F divides g the sign is zero on
+the whole interval (d constant: a ramp).
+
+Signs are decided exactly (real algebraic numbers with a ball filter).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import lru_cache
+from math import lcm
+
+import flint
+
+from ..algebra import poly as P
+from ..numbers import Real, poly_sign_at, rational_between, Orientation
+
+__all__ = ["PointPartner", "ArcPartner", "sign_runs", "STATS"]
+
+#: counters: eliminations actually computed and served from cache
+STATS = {"eliminations": 0, "cache_hits": 0}
+
+
+@dataclass(frozen=True)
+class PointPartner:
+    point: tuple
+    kind: str  # "support" or "dprime"
+
+
+@dataclass(frozen=True, eq=False)
+class ArcPartner:
+    geom: object  # ArcGeom
+    s_start: object
+    s_end: object
+    same_direction: bool
+    kind: str
+
+
+def _int_scaled(px, py):
+    px, py = Fraction(px), Fraction(py)
+    L = lcm(px.denominator, py.denominator)
+    return int(px * L), int(py * L), L
+
+
+def point_poly(A, point, kind) -> flint.fmpz_poly:
+    """Univariate polynomial in t whose sign is the asked sign."""
+    px, py, L = _int_scaled(*point)
+    dx = A.X * L - A.W * px   # L W (x(t) - px)
+    dy = A.Y * L - A.W * py
+    if kind == "support":      # (c - p) . n,  n = sigma (Ty, -Tx)
+        f = dx * A.Ty - dy * A.Tx
+    else:                      # cross(c - q, n) = -sigma ((c-q) . T)
+        f = -(dx * A.Tx + dy * A.Ty)
+    return f if A.sigma > 0 else -f
+
+
+def _bx(f):
+    return P.to_bivariate(f, "x")
+
+
+def _by(f):
+    return P.to_bivariate(f, "y")
+
+
+@lru_cache(maxsize=4096)
+def _arc_system(akey, bkey, kind):
+    """par, g, and the factor list of par for arcs A (x = t) and B (y = s)."""
+    A, B = _GEOMS[akey], _GEOMS[bkey]
+    STATS["eliminations"] += 1
+    XA, YA, WA, TxA, TyA = (_bx(f) for f in (A.X, A.Y, A.W, A.Tx, A.Ty))
+    XB, YB, WB, TxB, TyB = (_by(f) for f in (B.X, B.Y, B.W, B.Tx, B.Ty))
+    par = TxA * TyB - TyA * TxB
+    dx = XA * WB - XB * WA
+    dy = YA * WB - YB * WA
+    if kind == "support":
+        g = dx * TyA - dy * TxA
+    else:
+        g = -(dx * TxA + dy * TyA)
+    if A.sigma < 0:
+        g = -g
+    _, facs = par.factor()
+    facs = [f for f, _ in facs if P.degree_y(f) > 0]
+    return par, g, tuple(facs), (TxA, TyA, TxB, TyB)
+
+
+_GEOMS = {}
+
+
+def _key(geom):
+    k = (geom.arc, str(geom.ta), str(geom.tb), geom.sigma)
+    _GEOMS.setdefault(k, geom)
+    return k
+
+
+def _partner_s(A, partner: ArcPartner, t, system):
+    """The partner parameter s paired with the rational t."""
+    par, g, facs, (TxA, TyA, TxB, TyB) = system
+    B = partner.geom
+    lo, hi = partner.s_start, partner.s_end
+    if hi < lo:
+        lo, hi = hi, lo
+    f = P.subs_x(par, t)
+    want = 1 if partner.same_direction else -1
+    txa, tya = P.value_at(A.Tx, t), P.value_at(A.Ty, t)
+    L = lcm(txa.denominator, tya.denominator)
+    dotp = B.Tx * int(txa * L) + B.Ty * int(tya * L)  # T_A(t) . T_B(s) as a poly in s
+    sign_sigma = A.sigma * B.sigma
+    found = []
+    for r in Real.roots(f):
+        if lo <= r <= hi and sign_sigma * poly_sign_at(dotp, r) == want:
+            found.append(r)
+    if len(found) != 1:  # pragma: no cover - injective Gauss maps make it unique
+        raise AssertionError(f"expected one paired parameter, found {len(found)}")
+    return found[0]
+
+
+def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner, flip=False):
+    """Runs ``(theta_start, theta_end, sign)`` covering [th_from, th_to) in
+    increasing theta, where theta runs with A's parameter from t_from to t_to.
+
+    ``flip``: A is the *lower* contact (its theta is the arc's plus pi).
+    """
+    lo, hi = (t_from, t_to) if t_from < t_to else (t_to, t_from)
+    if isinstance(partner, PointPartner):
+        f = point_poly(A, partner.point, partner.kind)
+        if f.is_zero():
+            return [(th_from, th_to, 0)]
+        cands = [r for r in Real.roots(f) if lo < r < hi]
+        signer = lambda t: poly_sign_at(f, t)  # noqa: E731
+    else:
+        system = _arc_system(_key(A), _key(partner.geom), partner.kind)
+        par, g, facs, _ = system
+        tm = rational_between(lo, hi)
+        sm = _partner_s(A, partner, tm, system)
+        F = None
+        for fac in facs:
+            if poly_sign_at(P.subs_x(fac, tm), sm) == 0:
+                F = fac
+                break
+        assert F is not None
+        if (g % F).is_zero():
+            return [(th_from, th_to, 0)]
+        R = P.resultant_y(F, g)
+        cands = [r for r in Real.roots(R) if lo < r < hi] if not R.is_zero() else []
+
+        def signer(t):
+            s = _partner_s(A, partner, t, system)
+            return poly_sign_at(P.subs_x(g, t), s)
+    bounds = [lo] + cands + [hi]
+    gaps = []
+    for a, b in zip(bounds, bounds[1:]):
+        tr = rational_between(a, b)
+        gaps.append((a, b, signer(tr)))
+    merged = []
+    for a, b, s in gaps:
+        if merged and merged[-1][2] == s:
+            merged[-1] = (merged[-1][0], b, s)
+        else:
+            merged.append((a, b, s))
+    # to theta
+    def th(t):
+        o = A.theta_at(t)
+        return o.plus_pi() if flip else o
+    runs = []
+    for a, b, s in merged:
+        ta_th = th_from if a == t_from else (th_to if a == t_to else th(a))
+        tb_th = th_from if b == t_from else (th_to if b == t_to else th(b))
+        runs.append((ta_th, tb_th, s) if t_from < t_to else (tb_th, ta_th, s))
+    if not t_from < t_to:
+        runs.reverse()
+    return runs

@@ -1,0 +1,304 @@
+"""Exact convex hull as a support envelope (floor 3).
+
+The hull of points and convex arc pieces is represented by its *support
+envelope*: the circle of orientations theta cut into pieces, each naming the
+feature (a vertex or a convex arc piece) that touches the upper jaw at that
+orientation (CONVENTIONS.md frame; paper section 1.1: only the convex hull
+matters).  Between consecutive pieces the hull boundary has a segment when the
+two support points differ (a bitangent, or a tangent from a point to an arc);
+its end-points on arcs are real algebraic (tangency parameters).
+
+Points use Andrew's monotone chain with exact orientation predicates.  Arcs
+are inserted one by one: on the part of the circle where an arc's orientation
+range overlaps a piece, the sign of (support of the arc - support of the
+piece) is found from the roots of one polynomial (point vs arc: tangent lines
+from the point) or of one resultant (arc vs arc: common tangents), sampled at
+rational parameters in between.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+from ..errors import DegeneratePartError, UnsupportedError
+from ..numbers import Orientation, Real, certified_sign, rational_between
+from ..numbers.orientation import ccw_between
+from .arcs import ArcGeom, convex_pieces
+from .model import PartSpec
+from . import branch
+
+__all__ = ["Vertex", "SupportPiece", "Hull", "convex_hull", "point_hull"]
+
+
+@dataclass(frozen=True)
+class Vertex:
+    """A hull vertex: an exact point."""
+
+    x: object
+    y: object
+
+    @property
+    def point(self):
+        return (self.x, self.y)
+
+    def is_rational(self):
+        return not (isinstance(self.x, Real) or isinstance(self.y, Real)) or (
+            Real(self.x).is_rational() if isinstance(self.x, Real) else True) and (
+            Real(self.y).is_rational() if isinstance(self.y, Real) else True)
+
+
+@dataclass(frozen=True, eq=False)
+class SupportPiece:
+    """Feature touching the upper jaw for theta in [start, end).
+
+    For an arc piece, ``t_start``/``t_end`` are its parameters at ``start``
+    and ``end``."""
+
+    feature: object  # Vertex | ArcGeom
+    start: Orientation
+    end: Orientation
+    t_start: object = None
+    t_end: object = None
+
+    @property
+    def is_arc(self):
+        return isinstance(self.feature, ArcGeom)
+
+    def support_point_start(self):
+        return self.feature.point if not self.is_arc else self.feature.point(self.t_start)
+
+    def support_point_end(self):
+        return self.feature.point if not self.is_arc else self.feature.point(self.t_end)
+
+
+class Hull:
+    """The convex hull of a part as a cyclic support envelope.
+
+    ``pieces`` are in increasing theta, contiguous, covering S^1 once.
+    """
+
+    def __init__(self, pieces, name="part", spec=None):
+        self.pieces = tuple(pieces)
+        self.name = name
+        self.spec = spec
+
+    @property
+    def is_polygon(self) -> bool:
+        return all(not p.is_arc for p in self.pieces)
+
+    def vertices(self):
+        """Hull vertices in counter-clockwise order (pieces run clockwise)."""
+        return [p.feature.point for p in reversed(self.pieces) if not p.is_arc]
+
+    def arcs(self):
+        return [p for p in self.pieces if p.is_arc]
+
+    def boundary(self):
+        """Counter-clockwise boundary items: ('vertex', p) and
+        ('arc', ArcGeom, t_from, t_to) (t_from -> t_to runs counter-clockwise)."""
+        out = []
+        for p in reversed(self.pieces):
+            if p.is_arc:
+                out.append(("arc", p.feature, p.t_end, p.t_start))
+            else:
+                out.append(("vertex", p.feature.point))
+        return out
+
+    def __repr__(self):
+        kinds = "".join("A" if p.is_arc else "v" for p in self.pieces)
+        return f"Hull({self.name!r}, {len(self.pieces)} pieces: {kinds})"
+
+
+# ----------------------------------------------------------------- points
+
+def _cross3(o, a, b):
+    return certified_sign(lambda ox, oy, ax, ay, bx, by: (ax - ox) * (by - oy) - (ay - oy) * (bx - ox),
+                          o[0], o[1], a[0], a[1], b[0], b[1])
+
+
+def _cross3_int(o, a, b):
+    v = (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    return (v > 0) - (v < 0)
+
+
+def point_hull(points):
+    """Strict convex hull (no collinear points) of exact points,
+    counter-clockwise, by Andrew's monotone chain.  Raises
+    DegeneratePartError when the points span no area."""
+    pts = sorted(set(points))
+    if all(type(c) is int for p in pts for c in p):
+        cross = _cross3_int
+    else:
+        cross = _cross3
+    if len(pts) < 3:
+        raise DegeneratePartError("the part needs at least three non-collinear points")
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    hull = lower[:-1] + upper[:-1]
+    if len(hull) < 3:
+        raise DegeneratePartError("the part has zero area (all points are collinear)")
+    return hull
+
+
+def polygon_envelope(verts):
+    """Support envelope of a convex polygon given counter-clockwise.
+
+    Edge i = v[i+1] - v[i] is flush with the upper jaw at theta_i =
+    atan2(e_y, -e_x); vertex i touches the upper jaw on [theta_i, theta_{i-1}).
+    """
+    n = len(verts)
+    th = []
+    for i in range(n):
+        (ax, ay), (bx, by) = verts[i], verts[(i + 1) % n]
+        th.append(Orientation(-(bx - ax), by - ay))
+    pieces = [SupportPiece(Vertex(*verts[i]), th[i], th[i - 1]) for i in range(n - 1, -1, -1)]
+    return pieces
+
+
+# ---------------------------------------------------------------- curves
+
+def convex_hull(spec: PartSpec) -> Hull:
+    """The exact convex hull of everything a part file lists."""
+    pts = [tuple(p) for p in spec.points]
+    geoms = []
+    for arc in spec.curves:
+        pieces, extra = convex_pieces(arc)
+        geoms += pieces
+        pts += [tuple(p) for p in extra]
+    if geoms and any(isinstance(c, Real) and not c.is_rational() for p in pts for c in p):
+        raise UnsupportedError("points with irrational coordinates together with curves are not supported yet")
+    pts = [tuple(_simplify(c) for c in p) for p in pts]
+    if geoms and not _spans_area(pts):
+        # points on the arcs are in the hull: a sample per piece gives a start
+        for g in geoms:
+            pts.append(tuple(_simplify(c) for c in g.point(rational_between(g.ta, g.tb))))
+    env = polygon_envelope(point_hull(pts))
+    for g in geoms:
+        env = _insert_arc(env, g)
+    env = _merge(env)
+    return Hull(env, name=spec.name, spec=spec)
+
+
+def _spans_area(pts) -> bool:
+    pts = list(set(pts))
+    if len(pts) < 3:
+        return False
+    o, a = pts[0], pts[1]
+    return any(_cross3(o, a, b) != 0 for b in pts[2:])
+
+
+def _simplify(c):
+    if isinstance(c, Real) and c.is_rational():
+        c = c.to_fraction()
+    if isinstance(c, Fraction) and c.denominator == 1:
+        return c.numerator
+    return c
+
+
+def _arc_piece(g: ArcGeom, start, end, t_start, t_end):
+    return SupportPiece(g, start, end, t_start, t_end)
+
+
+def _insert_arc(env, g: ArcGeom):
+    """Merge the arc piece g into the envelope."""
+    a0, a1, ta0, ta1 = g.theta_range()
+    out = []
+    for p in env:
+        lo, hi = _overlap(p.start, p.end, a0, a1)
+        if lo is None:
+            out.append(p)
+            continue
+        # before the overlap
+        if not lo == p.start:
+            out.append(_restrict(p, p.start, lo))
+        # on the overlap: sign of support(g) - support(p.feature)
+        tlo = ta0 if lo == a0 else g.param_at(lo)
+        thi = ta1 if hi == a1 else g.param_at(hi)
+        runs = branch.sign_runs(g, tlo, thi, lo, hi, _support_difference_spec(g, p))
+        for (s, e, sign) in runs:
+            if sign > 0:
+                out.append(_arc_piece(g, s, e, g.param_at(s, *_tsort(tlo, thi)) if not s == lo else tlo,
+                                      g.param_at(e, *_tsort(tlo, thi)) if not e == hi else thi))
+            else:
+                out.append(_restrict(p, s, e))
+        if not hi == p.end:
+            out.append(_restrict(p, hi, p.end))
+    return out
+
+
+def _tsort(a, b):
+    return (a, b) if a < b else (b, a)
+
+
+def _support_difference_spec(g: ArcGeom, p: SupportPiece):
+    if p.is_arc:
+        return branch.ArcPartner(p.feature, p.t_start, p.t_end, same_direction=True, kind="support")
+    return branch.PointPartner(p.feature.point, kind="support")
+
+
+def _restrict(p: SupportPiece, s, e) -> SupportPiece:
+    if not p.is_arc:
+        return SupportPiece(p.feature, s, e)
+    lo, hi = _tsort(p.t_start, p.t_end)
+    ts = p.t_start if s == p.start else p.feature.param_at(s, lo, hi)
+    te = p.t_end if e == p.end else p.feature.param_at(e, lo, hi)
+    return SupportPiece(p.feature, s, e, ts, te)
+
+
+def _overlap(s1, e1, s2, e2):
+    """Intersection of the ccw arcs [s1, e1) and [s2, e2) when it is a single
+    arc of positive measure (each arc is shorter than pi here), else (None, None)."""
+    if ccw_between(s1, s2, e1):
+        lo = s2
+    elif ccw_between(s2, s1, e2):
+        lo = s1
+    else:
+        return None, None
+    # end: whichever of e1, e2 comes first after lo
+    hi = e1 if _ccw_dist_lt(lo, e1, e2) else e2
+    if hi == lo:
+        return None, None
+    return lo, hi
+
+
+def _ccw_dist_lt(base, a, b):
+    """ccw distance base->a <= base->b (a == base counts as a full turn)."""
+    da = a - base
+    db = b - base
+    if a == base:
+        return False
+    if b == base:
+        return True
+    return da < db or da == db
+
+
+def _merge(env):
+    """Join consecutive pieces of the same feature; drop zero-measure pieces."""
+    env = [p for p in env if not p.start == p.end]
+    out = []
+    for p in env:
+        if out and out[-1].feature is p.feature and out[-1].end == p.start:
+            q = out.pop()
+            p = SupportPiece(p.feature, q.start, p.end, q.t_start, p.t_end)
+        out.append(p)
+    if len(out) > 1 and out[0].feature is out[-1].feature and out[-1].end == out[0].start:
+        q = out.pop()
+        out[0] = SupportPiece(q.feature, q.start, out[0].end, q.t_start, out[0].t_end)
+    if out and not isinstance(out[0].feature, ArcGeom):
+        pass
+    # Vertices compare by value: join equal vertices too
+    res = []
+    for p in out:
+        if res and not p.is_arc and not res[-1].is_arc and res[-1].feature == p.feature:
+            q = res.pop()
+            p = SupportPiece(p.feature, q.start, p.end)
+        res.append(p)
+    # rotate so the piece holding theta = 0 comes first (cosmetic)
+    return res
