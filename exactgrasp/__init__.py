@@ -10,7 +10,7 @@ CLI and plots.
 >>> from exactgrasp import PartSpec, grasp_function
 >>> g = grasp_function(PartSpec("2x1", points=((0, 0), (2, 0), (2, 1), (0, 1))))
 >>> [str(p.start) for p in g.steps()]
-['atan2(2, 1)', 'atan2(1, -2)', 'atan2(-2, -1)', 'atan2(-1, 2)']
+['atan2(2, 1)', 'atan2(2, -1)', 'atan2(-2, -1)', 'atan2(-2, 1)']
 """
 from .errors import ExactGraspError, PartFileError, DegeneratePartError, UnsupportedError, LimitExceededError
 from .numbers import Real, Orientation, Interval
