@@ -91,8 +91,13 @@ def contact_events(hull: Hull):
 
 
 def _vv_runs(e: ContactEvent):
-    (px, py), (qx, qy) = e.upper.feature.point, e.lower.feature.point
-    dx, dy = px - qx, py - qy
+    hp, hq = e.upper.feature.h, e.lower.feature.h
+    if hp is not None and hq is not None:
+        # p - q up to the positive factor 1/(Zp Zq)
+        dx, dy = hp[0] * hq[2] - hq[0] * hp[2], hp[1] * hq[2] - hq[1] * hp[2]
+    else:
+        (px, py), (qx, qy) = e.upper.feature.point, e.lower.feature.point
+        dx, dy = px - qx, py - qy
     a, b = e.start, e.end
     # D(theta) = cross(p - q, n) with n = (theta.y, theta.x): dx*theta.x - dy*theta.y
     if type(dx) is int and type(dy) is int and type(a.x) is int and type(b.x) is int:
@@ -104,7 +109,7 @@ def _vv_runs(e: ContactEvent):
         sa = certified_sign(f, dx, dy, a.x, a.y)
         sb = certified_sign(f, dx, dy, b.x, b.y)
     if sa > 0 and sb < 0:
-        star = Orientation(dy, dx)
+        star = Orientation._from_ints(dy, dx) if type(dx) is int and type(dy) is int else Orientation(dy, dx)
         return [(a, star, 1), (star, b, -1)]
     if sa <= 0:
         return [(a, b, -1)]

@@ -112,7 +112,25 @@ class Orientation:
             return 0
         return 1
 
+    @classmethod
+    def _from_ints(cls, x: int, y: int) -> "Orientation":
+        """Fast constructor for integer directions (not both zero)."""
+        o = cls.__new__(cls)
+        g = gcd(x, y)
+        if g != 1:
+            x, y = x // g, y // g
+        o.x, o.y, o._canon = x, y, None
+        return o
+
     def _cmp(self, other: "Orientation") -> int:
+        ax, ay, bx, by = self.x, self.y, other.x, other.y
+        if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
+            h1 = 0 if (ay > 0 or (ay == 0 and ax > 0)) else 1
+            h2 = 0 if (by > 0 or (by == 0 and bx > 0)) else 1
+            if h1 != h2:
+                return -1 if h1 < h2 else 1
+            v = ax * by - ay * bx
+            return (v < 0) - (v > 0)
         h1, h2 = self.half(), other.half()
         if h1 != h2:
             return -1 if h1 < h2 else 1
@@ -122,8 +140,9 @@ class Orientation:
     def __eq__(self, other):
         if not isinstance(other, Orientation):
             return NotImplemented
-        if self.is_rational() and other.is_rational():
-            return self.x == other.x and self.y == other.y
+        ax, ay, bx, by = self.x, self.y, other.x, other.y
+        if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
+            return ax == bx and ay == by
         return _cross(self.x, self.y, other.x, other.y) == 0 and _dot(self.x, self.y, other.x, other.y) > 0
 
     def __lt__(self, other):

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
+from math import gcd
 
 from ..errors import DegeneratePartError, UnsupportedError
 from ..numbers import Orientation, Real, certified_sign, rational_between
@@ -30,21 +31,53 @@ from . import branch
 __all__ = ["Vertex", "SupportPiece", "Hull", "convex_hull", "point_hull"]
 
 
-@dataclass(frozen=True)
 class Vertex:
-    """A hull vertex: an exact point."""
+    """A hull vertex: an exact point.
 
-    x: object
-    y: object
+    Rational points also carry homogeneous integer coordinates ``h = (X, Y,
+    Z)``, ``Z > 0``, point = (X/Z, Y/Z): every predicate on them is a sign of
+    an integer polynomial, with no Fraction arithmetic on the hot path.
+    """
+
+    __slots__ = ("_x", "_y", "h")
+
+    def __init__(self, x, y, h=None):
+        self._x, self._y, self.h = x, y, h
+
+    @classmethod
+    def from_h(cls, h):
+        return cls(None, None, h)
+
+    @property
+    def x(self):
+        if self._x is None:
+            X, Y, Z = self.h
+            self._x = _simplify(Fraction(X, Z))
+        return self._x
+
+    @property
+    def y(self):
+        if self._y is None:
+            X, Y, Z = self.h
+            self._y = _simplify(Fraction(Y, Z))
+        return self._y
 
     @property
     def point(self):
         return (self.x, self.y)
 
-    def is_rational(self):
-        return not (isinstance(self.x, Real) or isinstance(self.y, Real)) or (
-            Real(self.x).is_rational() if isinstance(self.x, Real) else True) and (
-            Real(self.y).is_rational() if isinstance(self.y, Real) else True)
+    def __eq__(self, other):
+        if not isinstance(other, Vertex):
+            return NotImplemented
+        if self.h is not None and other.h is not None:
+            return self.h == other.h  # canonical (reduced) homogeneous triples
+        return self.point == other.point
+
+    def __hash__(self):
+        return hash(self.point)
+
+    def __repr__(self):
+        return f"Vertex({self.x}, {self.y})"
 
 
 @dataclass(frozen=True, eq=False)
@@ -147,6 +180,72 @@ def point_hull(points):
     return hull
 
 
+def _homogeneous(p):
+    """Reduced integer (X, Y, Z), Z > 0, for a rational point."""
+    x, y = Fraction(_q(p[0])), Fraction(_q(p[1]))
+    Z = x.denominator * y.denominator // gcd(x.denominator, y.denominator)
+    X, Y = x.numerator * (Z // x.denominator), y.numerator * (Z // y.denominator)
+    return (X, Y, Z)
+
+
+def _q(c):
+    return c.to_fraction() if isinstance(c, Real) else c
+
+
+def _det_sign(a, b, c):
+    """Orientation of three homogeneous points (all Z > 0)."""
+    (X1, Y1, Z1), (X2, Y2, Z2), (X3, Y3, Z3) = a, b, c
+    v = X1 * (Y2 * Z3 - Y3 * Z2) - Y1 * (X2 * Z3 - X3 * Z2) + Z1 * (X2 * Y3 - X3 * Y2)
+    return (v > 0) - (v < 0)
+
+
+def _sort_h(hpts):
+    """Exact lexicographic sort of homogeneous points by (x, y): sort by
+    floats, then certify each adjacent pair exactly (a certified filter); fall
+    back to an exact sort when a pair is out of order."""
+    keyed = sorted(hpts, key=lambda h: (h[0] / h[2], h[1] / h[2]))
+    for a, b in zip(keyed, keyed[1:]):
+        cx = a[0] * b[2] - b[0] * a[2]
+        if cx > 0 or (cx == 0 and a[1] * b[2] - b[1] * a[2] > 0):
+            return sorted(hpts, key=lambda h: (Fraction(h[0], h[2]), Fraction(h[1], h[2])))
+    return keyed
+
+
+def rational_polygon_envelope(points):
+    """Support envelope of the hull of rational points, entirely in integer
+    arithmetic (the fast path for polygonal parts)."""
+    hs = set()
+    for p in points:
+        X, Y, Z = _homogeneous(p)
+        g = gcd(gcd(X, Y), Z)
+        hs.add((X // g, Y // g, Z // g))
+    pts = _sort_h(list(hs))
+    if len(pts) < 3:
+        raise DegeneratePartError("the part needs at least three non-collinear points")
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and _det_sign(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and _det_sign(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    hull = lower[:-1] + upper[:-1]
+    if len(hull) < 3:
+        raise DegeneratePartError("the part has zero area (all points are collinear)")
+    n = len(hull)
+    th = []
+    mk = Orientation._from_ints
+    for i in range(n):
+        X1, Y1, Z1 = hull[i]
+        X2, Y2, Z2 = hull[(i + 1) % n]
+        # edge direction (x2 - x1, y2 - y1) up to the positive factor 1/(Z1 Z2)
+        ex, ey = X2 * Z1 - X1 * Z2, Y2 * Z1 - Y1 * Z2
+        th.append(mk(-ex, ey))
+    return [SupportPiece(Vertex.from_h(hull[i]), th[i], th[i - 1]) for i in range(n - 1, -1, -1)]
+
+
 def polygon_envelope(verts):
     """Support envelope of a convex polygon given counter-clockwise.
 
@@ -175,6 +274,8 @@ def convex_hull(spec: PartSpec) -> Hull:
     if geoms and any(isinstance(c, Real) and not c.is_rational() for p in pts for c in p):
         raise UnsupportedError("points with irrational coordinates together with curves are not supported yet")
     pts = [tuple(_simplify(c) for c in p) for p in pts]
+    if not geoms and all(not isinstance(c, Real) or c.is_rational() for p in pts for c in p):
+        return Hull(_merge(rational_polygon_envelope(pts)), name=spec.name, spec=spec)
     if geoms and not _spans_area(pts):
         # points on the arcs are in the hull: a sample per piece gives a start
         for g in geoms:
