@@ -21,7 +21,7 @@ __all__ = [
     "fmpz_poly", "poly_from_fractions", "primitive", "sign_at", "value_at",
     "real_roots_irreducible", "real_roots", "refine_interval", "irreducible_factors",
     "BIVARIATE", "to_bivariate", "from_bivariate_x", "resultant_y",
-    "fq", "to_fraction", "arb_interval", "subs_x", "degree_y",
+    "fq", "to_fraction", "arb_interval", "ROOT_BALLS", "subs_x", "degree_y",
 ]
 
 fmpz_poly = flint.fmpz_poly
@@ -94,10 +94,11 @@ def real_roots_irreducible(f: fmpz_poly):
         m, r = z.real.mid(), z.real.rad()
         mq = Fraction(*_man_exp_to_pq(m))
         rq = Fraction(*_man_exp_to_pq(r))
-        balls.append((mq - rq, mq + rq))
-    balls.sort()
+        balls.append((mq - rq, mq + rq, z.real))
+    balls.sort(key=lambda b: b[0])
     res = []
-    for i, (lo, hi) in enumerate(balls):
+    key = tuple(int(c) for c in f.coeffs())
+    for i, (lo, hi, ball) in enumerate(balls):
         left = balls[i - 1][1] if i > 0 else None
         right = balls[i + 1][0] if i + 1 < len(balls) else None
         for k in (4, 16, 32, 64, 128, 256, None):
@@ -114,7 +115,15 @@ def real_roots_irreducible(f: fmpz_poly):
         else:  # pragma: no cover - certified balls always give an interval
             raise AssertionError("root isolation failed")
         res.append((a, b))
+        if len(ROOT_BALLS) > 100000:
+            ROOT_BALLS.clear()
+        ROOT_BALLS[(key, a, b)] = ball
     return res
+
+
+#: certified enclosures found by the root finder, keyed by (coefficients, lo, hi):
+#: a number made from an isolating interval starts with a tight ball for free.
+ROOT_BALLS = {}
 
 
 def _floor(q: Fraction) -> int:

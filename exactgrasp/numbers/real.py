@@ -77,6 +77,9 @@ class Real:
         r._f, r._lo, r._hi = f, Fraction(lo), Fraction(hi)
         r._balls = {}
         r._hash = None
+        ball = P.ROOT_BALLS.get((tuple(int(c) for c in f.coeffs()), r._lo, r._hi))
+        if ball is not None:
+            r._balls["root"] = ball
         return r
 
     @classmethod
@@ -165,6 +168,10 @@ class Real:
         b = self._balls.get(prec)
         if b is not None:
             return b
+        rb = self._balls.get("root")
+        if rb is not None and rb.rad() < flint.arb(2) ** (-prec) * max(1, abs(float(rb.mid()))):
+            self._balls[prec] = rb
+            return rb
         old = flint.ctx.prec
         flint.ctx.prec = prec + 16
         try:
