@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import math
 import os
+import textwrap
+from typing import NamedTuple
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
@@ -68,24 +70,33 @@ SUPPORTED_FORMATS = tuple(sorted(FigureCanvasAgg(Figure()).get_supported_filetyp
 def part_outline(hull, samples_per_arc: int = 120):
     """The hull boundary as float points for drawing.
 
-    Returns ``(outline, arcs, vertices)``: ``outline`` is the closed
+    Returns ``(outline, arcs, vertices, segments)``: ``outline`` is the closed
     counter-clockwise polyline (segments are straight, arcs sampled),
-    ``arcs`` a list of sampled polylines, one per arc piece, and ``vertices``
-    the hull vertices.
+    ``arcs`` a list of sampled polylines, one per arc piece, ``vertices`` the
+    hull vertices and ``segments`` the straight sides as point pairs.
     """
-    outline, arcs, vertices = [], [], []
+    outline, arcs, vertices, ends = [], [], [], []
     for item in hull.boundary():
         if item[0] == "vertex":
             p = (float(item[1][0]), float(item[1][1]))
             outline.append(p)
             vertices.append(p)
+            ends.append((p, p))
         else:
             _, geom, t_from, t_to = item
             a, b = float(t_from), float(t_to)
             pts = [geom.arc.point_float(a + (b - a) * k / samples_per_arc) for k in range(samples_per_arc + 1)]
             outline.extend(pts)
             arcs.append(pts)
-    return outline, arcs, vertices
+            ends.append((pts[0], pts[-1]))
+    xs = [p[0] for p in outline] or [0.0]
+    ys = [p[1] for p in outline] or [0.0]
+    tol = 1e-9 * max(1.0, max(xs) - min(xs), max(ys) - min(ys))
+    segments = []
+    for (_, a), (b, _) in zip(ends, ends[1:] + ends[:1]):
+        if math.hypot(a[0] - b[0], a[1] - b[1]) > tol:
+            segments.append((a, b))
+    return outline, arcs, vertices, segments
 
 
 def _rotate(points, theta):
@@ -96,12 +107,15 @@ def _rotate(points, theta):
 def gamma_segments(gamma):
     """Unwrapped display geometry of a step-ramp function over [0, 360] degrees.
 
-    Returns a list of ``(kind, x0, x1, y0, y1, fixed)`` with ``x`` the initial
-    orientation and ``y`` the final one, in degrees.  Values are unwrapped so
-    that Gamma is monotone: on a piece starting at ``s`` the value lies in
-    ``[s, s + 360)``; the piece that wraps past 360 is drawn a second time
-    shifted by -360.  ``fixed`` is the unwrapped fixed point of a step (None
-    for a ramp).  Segments are clipped to [0, 360].
+    Returns a list of :class:`Segment` ``(kind, x0, x1, y0, y1, fixed,
+    closed_start, open_end)`` with ``x`` the initial orientation and ``y`` the
+    final one, in degrees.  Values are unwrapped so that Gamma is monotone: on
+    a piece starting at ``s`` the value lies in ``[s, s + 360)``; the piece
+    that wraps past 360 is drawn a second time shifted by -360.  ``fixed`` is
+    the unwrapped fixed point of a step (None for a ramp).  Segments are
+    clipped to [0, 360]; ``closed_start``/``open_end`` say whether the
+    segment's ends are the piece's own (left-closed, right-open) ends rather
+    than clipping points.
     """
     out = []
     for p in gamma.pieces:
@@ -118,18 +132,32 @@ def gamma_segments(gamma):
             lo, hi = max(x0, 0.0), min(x1, 360.0)
             if hi <= lo:
                 continue
+            own_start, own_end = lo == x0 and not p.full, hi == x1 and not p.full
             if p.kind == "step":
-                out.append(("step", lo, hi, f + shift, f + shift, f + shift))
+                out.append(Segment("step", lo, hi, f + shift, f + shift, f + shift, own_start, own_end))
             else:
-                out.append(("ramp", lo, hi, lo, hi, None))
-    out.sort(key=lambda r: r[1])
+                out.append(Segment("ramp", lo, hi, lo, hi, None, own_start, own_end))
+    out.sort(key=lambda r: r.x0)
     return out
+
+
+class Segment(NamedTuple):
+    """One drawn piece of Gamma (see :func:`gamma_segments`)."""
+
+    kind: str
+    x0: float
+    x1: float
+    y0: float
+    y1: float
+    fixed: float | None
+    closed_start: bool
+    open_end: bool
 
 
 # ------------------------------------------------------------------ drawing
 
 def _new_figure(width, height):
-    fig = Figure(figsize=(width, height), dpi=DPI)
+    fig = Figure(figsize=(width, height), dpi=DPI, layout="constrained")
     FigureCanvasAgg(fig)
     return fig
 
@@ -141,7 +169,7 @@ def _degree_axis(axis, major=90, minor=45):
 
 
 def _draw_part(ax, hull, title="part at \u03b8 = 0\u00b0 between the jaws", jaws=True, theta=0.0):
-    outline, arcs, vertices = part_outline(hull)
+    outline, arcs, vertices, segments = part_outline(hull)
     if theta:
         outline, vertices = _rotate(outline, theta), _rotate(vertices, theta)
         arcs = [_rotate(a, theta) for a in arcs]
@@ -187,13 +215,15 @@ def _draw_part(ax, hull, title="part at \u03b8 = 0\u00b0 between the jaws", jaws
     else:
         ax.set_xlim(xmin - pad, xmax + pad)
         ax.set_ylim(ymin - pad, ymax + pad)
-    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_aspect("equal", adjustable="box")
     ax.set_xticks([])
     ax.set_yticks([])
     for side in ("left", "bottom", "top", "right"):
         ax.spines[side].set_visible(False)
     ax.set_title(title)
-    handles = [Line2D([], [], color=_PART_EDGE, linewidth=1.4, label="segment")]
+    handles = []
+    if segments:
+        handles.append(Line2D([], [], color=_PART_EDGE, linewidth=1.4, label="segment"))
     if arcs:
         handles.append(Line2D([], [], color=_ARC, linewidth=2.2, label="arc"))
     if vertices:
@@ -210,28 +240,29 @@ def _draw_gamma(ax, gamma):
             label="45\u00b0 line (\u0393(\u03b8) = \u03b8)")
     ys = [0.0, 360.0]
     fixed = set()
-    for kind, x0, x1, y0, y1, f in segs:
-        color = _STEP if kind == "step" else _RAMP
-        ax.plot([x0, x1], [y0, y1], color=color, linewidth=2.2, solid_capstyle="butt", zorder=3)
-        ys += [y0, y1]
-        if f is not None and -1e-9 <= f <= 360 + 1e-9:
-            fixed.add(round(f, 9))
+    for sg in segs:
+        color = _STEP if sg.kind == "step" else _RAMP
+        ax.plot([sg.x0, sg.x1], [sg.y0, sg.y1], color=color, linewidth=2.2, solid_capstyle="butt", zorder=3)
+        ys += [sg.y0, sg.y1]
+        if sg.fixed is not None and sg.x0 - 1e-9 <= sg.fixed <= sg.x1 + 1e-9:
+            fixed.add(round(sg.fixed, 9))
     # left-closed, right-open: filled dot at the left end, open at the right
-    ends = [(x1, y1, _STEP if k == "step" else _RAMP) for k, x0, x1, y0, y1, f in segs if x1 < 360.0 - 1e-9]
-    starts = [(x0, y0, _STEP if k == "step" else _RAMP) for k, x0, x1, y0, y1, f in segs if x0 > 1e-9]
-    for x, y, c in ends:
-        ax.plot([x], [y], marker="o", markersize=5.5, markerfacecolor="white", markeredgecolor=c,
-                markeredgewidth=1.4, linestyle="none", zorder=4)
-    for x, y, c in starts:
-        ax.plot([x], [y], marker="o", markersize=5.5, color=c, linestyle="none", zorder=5)
+    for sg in segs:
+        color = _STEP if sg.kind == "step" else _RAMP
+        if sg.open_end:
+            ax.plot([sg.x1], [sg.y1], marker="o", markersize=5.5, markerfacecolor="white", markeredgecolor=color,
+                    markeredgewidth=1.4, linestyle="none", zorder=4, clip_on=False)
+        if sg.closed_start:
+            ax.plot([sg.x0], [sg.y0], marker="o", markersize=5.5, color=color, linestyle="none", zorder=5,
+                    clip_on=False)
     # faint jump connectors make the monotone staircase easy to read
-    for (k1, a0, a1, b0, b1, f1), (k2, c0, c1, d0, d1, f2) in zip(segs, segs[1:]):
-        if abs(a1 - c0) < 1e-9 and abs(b1 - d0) > 1e-9:
-            ax.plot([a1, a1], [b1, d0], color=_GRID, linewidth=1.0, linestyle="--", zorder=0.5)
+    for a, b in zip(segs, segs[1:]):
+        if abs(a.x1 - b.x0) < 1e-9 and abs(a.y1 - b.y0) > 1e-9:
+            ax.plot([a.x1, a.x1], [a.y1, b.y0], color="#c7ccd4", linewidth=0.9, linestyle="--", zorder=0.5)
     fx = sorted(fixed)
     if fx:
-        ax.plot(fx, fx, linestyle="none", marker="D", markersize=5, markerfacecolor=_MIN,
-                markeredgecolor="white", markeredgewidth=0.8, zorder=6)
+        ax.plot(fx, fx, linestyle="none", marker="D", markersize=6.5, markerfacecolor=_MIN,
+                markeredgecolor="white", markeredgewidth=0.9, zorder=6, clip_on=False)
     lo, hi = min(ys), max(ys)
     ax.set_xlim(0, 360)
     ax.set_ylim(min(lo, 0.0) - 12, max(hi, 360.0) + 12)
@@ -242,16 +273,22 @@ def _draw_gamma(ax, gamma):
     ax.set_axisbelow(True)
     ax.set_xlabel("initial orientation \u03b8")
     ax.set_ylabel("final orientation \u0393(\u03b8)  (unwrapped)")
-    handles = [
-        Line2D([], [], color=_STEP, linewidth=2.2, label="step"),
-        Line2D([], [], color=_RAMP, linewidth=2.2, label="ramp"),
-        Line2D([], [], color=_INK, linestyle=(0, (1.2, 2.2)), linewidth=1.0, label="45\u00b0 line"),
-        Line2D([], [], color=_MIN, marker="D", markersize=5, markeredgecolor="white", linestyle="none",
-               label="fixed point"),
-        Line2D([], [], color=_INK, marker="o", markersize=5, linestyle="none", label="closed end"),
-        Line2D([], [], color=_INK, marker="o", markersize=5, markerfacecolor="white", linestyle="none",
-               label="open end"),
-    ]
+    kinds = {sg.kind for sg in segs}
+    handles = []
+    if "step" in kinds:
+        handles.append(Line2D([], [], color=_STEP, linewidth=2.2, label="step"))
+    if "ramp" in kinds:
+        handles.append(Line2D([], [], color=_RAMP, linewidth=2.2, label="ramp"))
+    handles.append(Line2D([], [], color=_INK, linestyle=(0, (1.2, 2.2)), linewidth=1.0, label="45\u00b0 line"))
+    if fx:
+        handles.append(Line2D([], [], color=_MIN, marker="D", markersize=6, markeredgecolor="white",
+                              linestyle="none", label="fixed point"))
+    if any(sg.closed_start or sg.open_end for sg in segs):
+        handles += [
+            Line2D([], [], color=_INK, marker="o", markersize=5, linestyle="none", label="closed end"),
+            Line2D([], [], color=_INK, marker="o", markersize=5, markerfacecolor="white", linestyle="none",
+                   label="open end"),
+        ]
     ax.legend(handles=handles, loc="upper left", ncol=2, handlelength=1.6, columnspacing=1.0)
 
 
@@ -260,6 +297,13 @@ def _save(fig, path, format=None):
         ext = os.path.splitext(os.fspath(path))[1].lstrip(".").lower()
         format = ext or "png"
     fig.savefig(path, dpi=DPI, format=format, facecolor="white")
+
+
+def _title(name, rest):
+    text = f"{name}: {rest}"
+    if len(text) <= 72:
+        return text
+    return textwrap.fill(name, 90) + "\n" + rest
 
 
 def _summary(gamma):
@@ -292,18 +336,15 @@ def plot_grasp(hull, gamma, path, title=None, format=None):
     import matplotlib
 
     with matplotlib.rc_context(_STYLE):
-        fig = _new_figure(11.5, 5.4)
-        gs = fig.add_gridspec(1, 2, width_ratios=[1.25, 1.0], wspace=0.08)
-        ax = fig.add_subplot(gs[0, 0])
+        fig = _new_figure(10.5, 5.2)
+        ax, axp = fig.subplots(1, 2, width_ratios=[1.2, 1.0])
         _draw_gamma(ax, gamma)
         ax.set_title("zero-friction grasp function \u0393")
         ax.set_aspect("equal", adjustable="box")
-        axp = fig.add_subplot(gs[0, 1])
         _draw_part(axp, hull)
         name = getattr(hull, "name", "part")
-        fig.suptitle(title if title is not None else f"{name}: {_summary(gamma)}",
-                     fontsize=12.5, fontweight="semibold", color=_INK)
-        fig.tight_layout()
+        fig.suptitle(title if title is not None else _title(name, _summary(gamma)),
+                     fontsize=12.5, fontweight="bold", color=_INK)
         _save(fig, path, format)
 
 
@@ -334,10 +375,8 @@ def plot_part(hull, path, gamma=None, events=None, title=None, format=None):
 
     with matplotlib.rc_context(_STYLE):
         fig = _new_figure(11.5, 4.9)
-        gs = fig.add_gridspec(1, 2, width_ratios=[0.8, 1.35], wspace=0.12)
-        axp = fig.add_subplot(gs[0, 0])
+        axp, ax = fig.subplots(1, 2, width_ratios=[0.8, 1.35])
         _draw_part(axp, hull, title="part as its file draws it (\u03b8 = 0\u00b0)", jaws=False)
-        ax = fig.add_subplot(gs[0, 1])
         for p in gamma.pieces:
             if p.kind == "ramp":
                 s = p.start.degrees()
@@ -364,10 +403,10 @@ def plot_part(hull, path, gamma=None, events=None, title=None, format=None):
         maxs = maxs + [360.0] if maxs and maxs[0] == 0.0 else maxs
         if mins:
             ax.plot(mins, [d_at(m) for m in mins], linestyle="none", marker="v", markersize=7,
-                    color=_MIN, markeredgecolor="white", markeredgewidth=0.8, zorder=5)
+                    color=_MIN, markeredgecolor="white", markeredgewidth=0.8, zorder=5, clip_on=False)
         if maxs:
             ax.plot(maxs, [d_at(m) for m in maxs], linestyle="none", marker="^", markersize=7,
-                    color=_MAX, markeredgecolor="white", markeredgewidth=0.8, zorder=5)
+                    color=_MAX, markeredgecolor="white", markeredgewidth=0.8, zorder=5, clip_on=False)
         lo, hi = min(d), max(d)
         span = max(hi - lo, 1e-6 * max(1.0, hi))
         ax.set_ylim(lo - 0.12 * span, hi + 0.18 * span)
@@ -386,10 +425,9 @@ def plot_part(hull, path, gamma=None, events=None, title=None, format=None):
         ]
         if any(p.kind == "ramp" for p in gamma.pieces):
             handles.append(Rectangle((0, 0), 1, 1, color=_RAMP, alpha=0.15, label="ramp (d constant)"))
-        ax.legend(handles=handles, loc="upper center", ncol=len(handles), bbox_to_anchor=(0.5, 1.0),
+        ax.legend(handles=handles, loc="upper center", ncol=len(handles), bbox_to_anchor=(0.5, -0.13),
                   handlelength=1.5, columnspacing=1.0, fontsize=8)
         name = getattr(hull, "name", "part")
-        fig.suptitle(title if title is not None else f"{name}: {len(events)} contact events, {_summary(gamma)}",
-                     fontsize=12.5, fontweight="semibold", color=_INK)
-        fig.tight_layout()
+        fig.suptitle(title if title is not None else _title(name, f"{len(events)} contact events, {_summary(gamma)}"),
+                     fontsize=12.5, fontweight="bold", color=_INK)
         _save(fig, path, format)
