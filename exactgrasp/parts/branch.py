@@ -41,7 +41,7 @@ STATS = {"eliminations": 0, "cache_hits": 0}
 @dataclass(frozen=True)
 class PointPartner:
     point: tuple
-    kind: str  # "support" or "dprime"
+    kind: object  # "support" (d), "dprime" (D = d') or ("comb", kD, kd): kD D + kd d
 
 
 @dataclass(frozen=True, eq=False)
@@ -50,7 +50,7 @@ class ArcPartner:
     s_start: object
     s_end: object
     same_direction: bool
-    kind: str
+    kind: object
 
 
 def _int_scaled(px, py):
@@ -64,11 +64,20 @@ def point_poly(A, point, kind) -> flint.fmpz_poly:
     px, py, L = _int_scaled(*point)
     dx = A.X * L - A.W * px   # L W (x(t) - px)
     dy = A.Y * L - A.W * py
-    if kind == "support":      # (c - p) . n,  n = sigma (Ty, -Tx)
-        f = dx * A.Ty - dy * A.Tx
-    else:                      # cross(c - q, n) = -sigma ((c-q) . T)
-        f = -(dx * A.Tx + dy * A.Ty)
+    support = dx * A.Ty - dy * A.Tx       # (c - p) . n,  n = sigma (Ty, -Tx)
+    dprime = -(dx * A.Tx + dy * A.Ty)     # cross(c - q, n) = -sigma ((c-q) . T)
+    f = _combine(kind, support, dprime)
     return f if A.sigma > 0 else -f
+
+
+def _combine(kind, support, dprime):
+    """kind "support" -> d, "dprime" -> D, ("comb", kD, kd) -> kD D + kd d."""
+    if kind == "support":
+        return support
+    if kind == "dprime":
+        return dprime
+    _, kD, kd = kind
+    return dprime * kD + support * kd
 
 
 def _bx(f):
@@ -89,10 +98,7 @@ def _arc_system(akey, bkey, kind):
     par = TxA * TyB - TyA * TxB
     dx = XA * WB - XB * WA
     dy = YA * WB - YB * WA
-    if kind == "support":
-        g = dx * TyA - dy * TxA
-    else:
-        g = -(dx * TxA + dy * TyA)
+    g = _combine(kind, dx * TyA - dy * TxA, -(dx * TxA + dy * TyA))
     if A.sigma < 0:
         g = -g
     _, facs = par.factor()
