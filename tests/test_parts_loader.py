@@ -368,7 +368,7 @@ def test_builtin_contents():
     sides = {(p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 for p, q in ((a, b), (b, c), (c, a))}
     assert len(sides) == 3  # scalene
     pie = load_builtin("pie-40")
-    assert "40 degrees" in pie.name
+    assert pie.name == "pie-40"
     assert pie.points == ((0, 0),) and (pie.curves[0].t0, pie.curves[0].t1) == (F(-3, 17), F(3, 17))
     assert len(load_builtin("disk").curves) == 4
     assert len(load_builtin("stadium").curves) == 2
