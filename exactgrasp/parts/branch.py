@@ -137,11 +137,15 @@ def _partner_s(A, partner: ArcPartner, t, system):
     return found[0]
 
 
-def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner, flip=False):
+def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner, flip=False,
+              merge_equal=True):
     """Runs ``(theta_start, theta_end, sign)`` covering [th_from, th_to) in
     increasing theta, where theta runs with A's parameter from t_from to t_to.
 
     ``flip``: A is the *lower* contact (its theta is the arc's plus pi).
+    ``merge_equal=False`` keeps zeros at which the sign does not change (a
+    touching zero) as run boundaries: open sets defined by a strict
+    inequality exclude them.
     """
     lo, hi = (t_from, t_to) if t_from < t_to else (t_to, t_from)
     if isinstance(partner, PointPartner):
@@ -176,7 +180,7 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
         gaps.append((a, b, signer(tr)))
     merged = []
     for a, b, s in gaps:
-        if merged and merged[-1][2] == s:
+        if merge_equal and merged and merged[-1][2] == s:
             merged[-1] = (merged[-1][0], b, s)
         else:
             merged.append((a, b, s))

@@ -1,0 +1,258 @@
+"""Frictional orientations F (paper section 2, Lemmas 1 and 2; eqs. (3)-(6)).
+
+A contact configuration is frictional when the open segment joining the two
+contacts lies strictly inside both friction cones (CONVENTIONS.md).  With
+parallel jaws both cones are about the jaw normal n, so the two conditions
+(3) and (4) coincide: with upper contact p, lower contact q,
+
+    |D| < mu * d,   D = cross(p - q, n) (= d'),   d = (p - q) . n (= d > 0),
+
+i.e. the angle between p - q and the jaw normal is below alpha = atan(mu).
+For mu = a / b the interval boundaries are the zeros of ``b D - a d`` and
+``b D + a d`` on each contact event (systems (5) and (6) with the absolute
+value removed by keeping the sign of each side: no squaring).
+
+* vertex-vertex: p - q is constant, so F is the open arc of half-width alpha
+  around the orientation where p - q is vertical (exact: orientation sums);
+* arc-vertex / vertex-arc: roots of one polynomial in the arc parameter;
+* arc-arc: roots of Res_s(F_branch, b D -+ a d), F_branch the factor of the
+  parallel-tangent equation (2) holding the contact pairs
+  (:mod:`exactgrasp.parts.branch`, one elimination per event pair, cached).
+
+Only the O(n) contact events are solved (Lemma 2).  F is open; intervals that
+abut at an event boundary are joined (the boundary configuration is then
+frictional from both sides).
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+from ..numbers import Orientation, Interval, certified_sign
+from ..numbers.orientation import ccw_between
+from ..parts import branch
+from ..parts.hull import Hull
+from .diameter import contact_events, ContactEvent, _sorted
+
+__all__ = ["FrictionalSet", "frictional_orientations", "parse_mu"]
+
+
+def parse_mu(mu) -> Fraction:
+    """mu as an exact non-negative rational."""
+    q = Fraction(mu)
+    if q < 0:
+        raise ValueError("mu must be >= 0")
+    return q
+
+
+class FrictionalSet:
+    """The set F of frictional orientations: finitely many disjoint open arcs
+    ``(start, end)`` in increasing order, or the whole circle."""
+
+    def __init__(self, intervals, full=False, mu=None):
+        self.intervals = tuple(intervals)
+        self.full = full
+        self.mu = mu
+
+    def contains(self, theta: Orientation) -> bool:
+        if self.full:
+            return True
+        for a, b in self.intervals:
+            if ccw_between(a, theta, b) and not theta == a:
+                return True
+        return False
+
+    def closure_contains(self, theta: Orientation) -> bool:
+        if self.full:
+            return True
+        return any(ccw_between(a, theta, b) or theta == b for a, b in self.intervals)
+
+    def is_empty(self) -> bool:
+        return not self.full and not self.intervals
+
+    def __len__(self):
+        return len(self.intervals)
+
+    def __iter__(self):
+        return iter(self.intervals)
+
+    def to_json(self):
+        if self.full:
+            return {"full": True, "intervals": [{"start_deg": 0.0, "end_deg": 360.0, "start": "atan2(0, 1)",
+                                                 "end": "atan2(0, 1)"}]}
+        out = []
+        for a, b in self.intervals:
+            s = a.degrees()
+            out.append({"start_deg": s, "end_deg": s + (b - a).degrees(), "start": str(a), "end": str(b)})
+        return {"full": False, "intervals": out}
+
+    def __repr__(self):
+        if self.full:
+            return "FrictionalSet(all of S^1)"
+        body = ", ".join(f"({a.degrees():.4f}, {a.degrees() + (b - a).degrees():.4f})" for a, b in self.intervals)
+        return f"FrictionalSet({body})"
+
+
+# ------------------------------------------------------------ per event
+
+def _vv_frictional(e: ContactEvent, alpha: Orientation):
+    """Frictional sub-arcs of a vertex-vertex event: theta within alpha of the
+    orientation where p - q is vertical."""
+    hp, hq = e.upper.feature.h, e.lower.feature.h
+    if hp is not None and hq is not None:
+        dx, dy = hp[0] * hq[2] - hq[0] * hp[2], hp[1] * hq[2] - hq[1] * hp[2]
+        star = Orientation._from_ints(dy, dx)
+    else:
+        (px, py), (qx, qy) = e.upper.feature.point, e.lower.feature.point
+        star = Orientation(py - qy, px - qx)
+    lo, hi = star - alpha, star + alpha
+    return _intersect_arcs(lo, hi, e.start, e.end)
+
+
+def _intersect_arcs(lo, hi, s, e):
+    """Open arc (lo, hi) (measure < pi) intersected with [s, e): a list of
+    (a, b) arcs (offsets from s decide; no wrap inside one event)."""
+    E = e - s
+    off = lambda x: x - s  # noqa: E731
+    ol, oh = off(lo), off(hi)
+    if not oh < ol and not ol == oh:   # (lo, hi) does not wrap past s
+        a, b = ol, oh
+        pieces = [(a, b)]
+    else:                               # s lies inside [lo, hi): two parts
+        pieces = [(Orientation(1, 0), oh), (ol, None)]
+    out = []
+    for a, b in pieces:
+        if b is None:
+            if ol < E:
+                out.append((s + ol, e))
+            continue
+        if not a < E:
+            continue
+        bb = b if b < E else E
+        if a < bb:
+            out.append((s + a, s + bb if not bb == E else e))
+    return [(x if not x == s else s, y) for x, y in out]
+
+
+def _arc_runs(e: ContactEvent, kind):
+    """Sign runs of a contact polynomial (kind as in branch) on an arc event."""
+    u, l = e.upper, e.lower
+    if u.is_arc:
+        A = u.feature
+        lo, hi = _sorted(u.t_start, u.t_end)
+        t_from = u.t_start if e.start == u.start else A.param_at(e.start, lo, hi)
+        t_to = u.t_end if e.end == u.end else A.param_at(e.end, lo, hi)
+        if l.is_arc:
+            partner = branch.ArcPartner(l.feature, l.t_start, l.t_end, same_direction=False, kind=kind)
+        else:
+            partner = branch.PointPartner(l.feature.point, kind=kind)
+        return branch.sign_runs(A, t_from, t_to, e.start, e.end, partner, merge_equal=False)
+    B = l.feature
+    lo, hi = _sorted(l.t_start, l.t_end)
+    s_from = l.t_start if e.start.plus_pi() == l.start else B.param_at(e.start.plus_pi(), lo, hi)
+    s_to = l.t_end if e.end.plus_pi() == l.end else B.param_at(e.end.plus_pi(), lo, hi)
+    partner = branch.PointPartner(u.feature.point, kind=kind)
+    return branch.sign_runs(B, s_from, s_to, e.start, e.end, partner, flip=True, merge_equal=False)
+
+
+def _runs_where(runs, pred):
+    return [(a, b) for a, b, s in runs if pred(s)]
+
+
+def _intersect_lists(xs, ys, s):
+    """Intersection of two sorted lists of arcs inside one event starting at s."""
+    out = []
+    for a1, b1 in xs:
+        for a2, b2 in ys:
+            oa = max(a1 - s, a2 - s) if not (a1 == s or a2 == s) else (a2 - s if a1 == s else a1 - s)
+            if a1 == s and a2 == s:
+                oa = None
+            ob1, ob2 = _end_off(b1, s), _end_off(b2, s)
+            ob = ob1 if ob1 < ob2 else ob2
+            a = s if oa is None else s + oa
+            b = b1 if ob is ob1 else b2
+            if oa is None or oa < ob:
+                out.append((a, b))
+    return out
+
+
+def _end_off(b, s):
+    o = b - s
+    return _FULL if o == _ZERO else o
+
+
+class _Full:
+    """An offset larger than every other (the end of an event at its start)."""
+
+    def __lt__(self, other):
+        return False
+
+    def __gt__(self, other):
+        return True
+
+
+_FULL = _Full()
+_ZERO = Orientation(1, 0)
+
+
+def _event_frictional(e: ContactEvent, mu: Fraction, alpha: Orientation):
+    if not e.upper.is_arc and not e.lower.is_arc:
+        return _vv_frictional(e, alpha)
+    a, b = mu.numerator, mu.denominator
+    minus = _arc_runs(e, ("comb", b, -a))   # b D - a d < 0
+    plus = _arc_runs(e, ("comb", b, a))     # b D + a d > 0
+    return _intersect_lists(_runs_where(minus, lambda s: s < 0), _runs_where(plus, lambda s: s > 0), e.start)
+
+
+def _contact_points(e: ContactEvent, theta: Orientation):
+    """Exact upper and lower contact points of the event at theta."""
+    def pt(piece, th):
+        if not piece.is_arc:
+            return piece.feature.point
+        lo, hi = _sorted(piece.t_start, piece.t_end)
+        return piece.feature.point(piece.feature.param_at(th, lo, hi))
+    return pt(e.upper, theta), pt(e.lower, theta.plus_pi())
+
+
+def _strict(e: ContactEvent, theta: Orientation, mu: Fraction) -> bool:
+    """Is the event's configuration at theta strictly frictional (|D| < mu d)?"""
+    (px, py), (qx, qy) = _contact_points(e, theta)
+    a, b = mu.numerator, mu.denominator
+    nx, ny = theta.y, theta.x
+    D = lambda px, py, qx, qy, nx, ny: (px - qx) * ny - (py - qy) * nx  # noqa: E731
+    d = lambda px, py, qx, qy, nx, ny: (px - qx) * nx + (py - qy) * ny  # noqa: E731
+    args = (px, py, qx, qy, nx, ny)
+    s1 = certified_sign(lambda *v: D(*v) * b - d(*v) * a, *args)
+    s2 = certified_sign(lambda *v: D(*v) * b + d(*v) * a, *args)
+    return s1 < 0 and s2 > 0
+
+
+def frictional_orientations(hull: Hull, mu, events=None) -> FrictionalSet:
+    """The exact set F of frictional orientations of a part at friction mu."""
+    mu = parse_mu(mu)
+    if mu == 0:
+        return FrictionalSet((), mu=mu)
+    alpha = Orientation.atan(mu)
+    events = contact_events(hull) if events is None else events
+    arcs = []  # (a, b, event at a, event at b)
+    for e in events:
+        for a, b in _event_frictional(e, mu, alpha):
+            arcs.append([a, b, e, e])
+
+    def joins(left, right):
+        # abutting arcs join when the configuration at the junction is
+        # strictly frictional on both sides (never at a zero of |D| - mu d)
+        th = left[1]
+        return _strict(left[3], th, mu) and (right[2] is left[3] or _strict(right[2], th, mu))
+
+    out = []
+    for arc in arcs:
+        if out and out[-1][1] == arc[0] and joins(out[-1], arc):
+            out[-1] = [out[-1][0], arc[1], out[-1][2], arc[3]]
+        else:
+            out.append(arc)
+    if len(out) > 1 and out[-1][1] == out[0][0] and joins(out[-1], out[0]):
+        last = out.pop()
+        out[0] = [last[0], out[0][1], last[2], out[0][3]]
+    if len(out) == 1 and out[0][0] == out[0][1] and joins(out[0], out[0]):
+        return FrictionalSet((), full=True, mu=mu)
+    return FrictionalSet([(a, b) for a, b, _, _ in out], mu=mu)
