@@ -1,0 +1,259 @@
+"""Grasp maps under Coulomb friction (paper sections 1.3, 2 (Theorem 1), 3.3).
+
+Every reading of CONVENTIONS.md is built from the zero-friction grasp
+function Gamma and the frictional set F by walking each step of Gamma along
+the path the part actually rotates on: on the *up* part ``[a, b)`` of a step
+with fixed point b the orientation increases towards b, on the *down* part
+``(b, c)`` it decreases towards b.  Ramps of Gamma do not move.
+
+* deterministic, ``"path"`` (default): the part wedges where its rotation
+  first meets F: at theta itself on F, else at the first boundary point of F
+  on the way, else at Gamma(theta).
+* deterministic, ``"literal"``: the paper's formula, Gamma_d = id on F and
+  Gamma off F (proof of Theorem 1).
+* non-deterministic, ``"interval"`` (the paper's words): a start in F ends
+  anywhere in the closed arc between theta and Gamma(theta); off F at
+  Gamma(theta).
+* non-deterministic, ``"wedge"`` (default): from every start the part may
+  stop at any point of the closure of F on its way, or at Gamma(theta).
+
+The single-valued Gamma_1 = max and Gamma_2 = min of the outcome set (paper,
+Figure 12) are step-ramp functions; pieces are left-closed and right-open,
+so at an isolated boundary point the value is that of the piece holding it.
+"""
+from __future__ import annotations
+
+from ..numbers import Orientation, Interval
+from ..numbers.orientation import ccw_between
+from .steps import Piece, StepRampFunction, STEP, RAMP
+from .friction import FrictionalSet, _intersect_arcs
+
+__all__ = ["deterministic_map", "NondeterministicMap", "DETERMINISTIC_READINGS",
+           "NONDETERMINISTIC_READINGS"]
+
+DETERMINISTIC_READINGS = ("path", "literal")
+NONDETERMINISTIC_READINGS = ("wedge", "interval")
+
+_ID = "id"
+
+
+def _f_arcs_in(F: FrictionalSet, s: Orientation, e: Orientation):
+    """F intersected with [s, e) as sorted open arcs (a, b) (a may equal s)."""
+    if F.full:
+        return [(s, e)]
+    out = []
+    for lo, hi in F.intervals:
+        out += _intersect_arcs(lo, hi, s, e)
+    out.sort(key=lambda ab: _Off(ab[0], s))
+    return out
+
+
+class _Off:
+    __slots__ = ("o",)
+
+    def __init__(self, x, s):
+        self.o = None if x == s else x - s
+
+    def __lt__(self, other):
+        if self.o is None:
+            return other.o is not None
+        if other.o is None:
+            return False
+        return self.o < other.o
+
+
+def _segments(gamma: StepRampFunction):
+    """Yield (kind, s, e, b): kind "up" (increasing to b), "down" (decreasing
+    to b) or "ramp"; each a left-closed right-open arc [s, e)."""
+    for p in gamma.pieces:
+        if p.kind == RAMP:
+            yield ("ramp", p.start, p.end, None, p.full)
+            continue
+        b = p.fixed
+        if not b == p.start:
+            yield ("up", p.start, b, b, False)
+        if not b == p.end:
+            yield ("down", b, p.end, b, False)
+
+
+def _walk(kind, s, e, b, arcs, rule):
+    """Pieces (start, end, value) for one segment; value is an Orientation or
+    _ID.  ``rule(kind, gap_start, gap_end, prev_f_end, next_f_start)`` gives the
+    value of a non-frictional gap."""
+    out = []
+    cur = s
+    prev_end = None
+    for (fa, fb) in arcs:
+        if not fa == cur:
+            out.append((cur, fa, rule(kind, cur, fa, prev_end, fa, b)))
+        out.append((fa, fb, _ID))
+        cur, prev_end = fb, fb
+    if not cur == e:
+        out.append((cur, e, rule(kind, cur, e, prev_end, None, b)))
+    return out
+
+
+def _rule_path(kind, g0, g1, prev_f_end, next_f_start, b):
+    if kind == "up":
+        return next_f_start if next_f_start is not None else b
+    return prev_f_end if prev_f_end is not None else b
+
+
+def _rule_gamma(kind, g0, g1, prev_f_end, next_f_start, b):
+    return b
+
+
+def _build(gamma: StepRampFunction, F: FrictionalSet, choose):
+    """Assemble a step-ramp function; ``choose(kind)`` returns the gap rule
+    and whether F is an identity ramp on that kind of segment."""
+    pieces = []
+    if F.full:
+        return StepRampFunction([Piece(RAMP, Orientation(1, 0), Orientation(1, 0), None, full=True)])
+    for kind, s, e, b, full in _segments(gamma):
+        if kind == "ramp":
+            if full:
+                return gamma
+            pieces.append((s, e, _ID))
+            continue
+        rule, f_is_id = choose(kind)
+        arcs = _f_arcs_in(F, s, e) if f_is_id else []
+        pieces += _walk(kind, s, e, b, arcs, rule)
+    return _assemble(pieces)
+
+
+def _assemble(pieces):
+    merged = []
+    for s, e, v in pieces:
+        if s == e:
+            continue
+        if merged and _same(merged[-1][2], v) and merged[-1][1] == s:
+            merged[-1] = (merged[-1][0], e, v)
+        else:
+            merged.append((s, e, v))
+    if len(merged) > 1 and _same(merged[0][2], merged[-1][2]):
+        last = merged.pop()
+        merged[0] = (last[0], merged[0][1], last[2])
+    if len(merged) == 1:
+        s, e, v = merged[0]
+        if v is _ID:
+            return StepRampFunction([Piece(RAMP, s, s, None, full=True)])
+    out = [Piece(RAMP, s, e) if v is _ID else Piece(STEP, s, e, v) for s, e, v in merged]
+    return StepRampFunction(out)
+
+
+def _same(u, v):
+    if u is _ID or v is _ID:
+        return u is v
+    return u == v
+
+
+def deterministic_map(gamma: StepRampFunction, F: FrictionalSet, reading: str = "path") -> StepRampFunction:
+    """Gamma_d under deterministic friction, in the "path" or "literal" reading."""
+    if reading not in DETERMINISTIC_READINGS:
+        raise ValueError(f"reading must be one of {', '.join(DETERMINISTIC_READINGS)}, not {reading!r}")
+    rule = _rule_path if reading == "path" else _rule_gamma
+    return _build(gamma, F, lambda kind: (rule, True))
+
+
+class NondeterministicMap:
+    """Gamma_n: the set-valued grasp map under non-deterministic friction."""
+
+    def __init__(self, gamma: StepRampFunction, F: FrictionalSet, reading: str = "wedge"):
+        if reading not in NONDETERMINISTIC_READINGS:
+            raise ValueError(f"reading must be one of {', '.join(NONDETERMINISTIC_READINGS)}, not {reading!r}")
+        self.gamma, self.F, self.reading = gamma, F, reading
+        self._upper = self._lower = None
+
+    @property
+    def upper(self) -> StepRampFunction:
+        """Gamma_1 = max of the outcomes (paper, Figure 12)."""
+        if self._upper is None:
+            self._upper = self._single(maximum=True)
+        return self._upper
+
+    @property
+    def lower(self) -> StepRampFunction:
+        """Gamma_2 = min of the outcomes."""
+        if self._lower is None:
+            self._lower = self._single(maximum=False)
+        return self._lower
+
+    def _single(self, maximum: bool):
+        if self.reading == "interval":
+            # on F the outcomes are the whole arc [theta, Gamma(theta)]: the max
+            # on an up segment is Gamma, on a down segment theta (and the other
+            # way round for the min); off F only Gamma(theta)
+            def choose(kind):
+                moving_to_max = (kind == "up") == maximum
+                return _rule_gamma, not moving_to_max
+        else:
+            # wedge: outcomes are closure(F) on the way plus Gamma(theta): the
+            # far end is Gamma(theta), the near end is the first wedge point
+            def choose(kind):
+                moving_to_max = (kind == "up") == maximum
+                return (_rule_gamma, False) if moving_to_max else (_rule_path, True)
+        return _build(self.gamma, self.F, choose)
+
+    def outcomes(self, theta: Orientation):
+        """The outcome set of a start theta: a list of closed arcs (lo, hi),
+        counter-clockwise from lo to hi (a point is (x, x))."""
+        g = self.gamma
+        p = g.piece_at(theta)
+        if p.kind == RAMP:
+            return [(theta, theta)]
+        b = p.fixed
+        if theta == b:
+            return [(b, b)]
+        up = ccw_between(p.start, theta, b) if not b == p.start else False
+        lo, hi = (theta, b) if up else (b, theta)
+        if self.reading == "interval":
+            if self.F.contains(theta):
+                return [(lo, hi)]
+            return [(b, b)]
+        # wedge: closure(F) on the closed path plus b
+        out = []
+        if self.F.full:
+            return [(lo, hi)]
+        for fa, fb in self.F.intervals:
+            for a, c in _closed_intersection(fa, fb, lo, hi):
+                out.append((a, c))
+        out.append((b, b))
+        return _union_sorted(out, lo)
+
+    def to_json(self):
+        return {"frictional": self.F.to_json()["intervals"], "upper": self.upper.to_json(),
+                "lower": self.lower.to_json()}
+
+
+def _closed_intersection(fa, fb, lo, hi):
+    """closure((fa, fb)) intersected with the closed arc [lo, hi]."""
+    res = []
+    if lo == hi:
+        if ccw_between(fa, lo, fb) or lo == fb:
+            res.append((lo, lo))
+        return res
+    for a, c in _intersect_arcs(fa, fb, lo, hi):
+        res.append((a, c))
+    if fb == lo:
+        res.append((lo, lo))
+    if ccw_between(fa, hi, fb) or hi == fb or hi == fa:
+        if not any(c == hi for _, c in res):
+            res.append((hi, hi) if not ccw_between(fa, hi, fb) or hi == fa else (hi, hi))
+    return res
+
+
+def _union_sorted(arcs, base):
+    arcs = sorted(arcs, key=lambda ac: _Off(ac[0], base))
+    out = []
+    for a, c in arcs:
+        if out and (out[-1][1] == a or _inside(out[-1], a, base)):
+            if not _inside(out[-1], c, base):
+                out[-1] = (out[-1][0], c)
+        else:
+            out.append((a, c))
+    return out
+
+
+def _inside(arc, x, base):
+    a, c = arc
+    return x == a or x == c or (not a == c and ccw_between(a, x, c))
