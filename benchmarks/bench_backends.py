@@ -154,7 +154,8 @@ def library_cells(spec_out):
         GA = ArcGeom(arc(A), Fraction(0), Fraction(1), 1)
         GB = ArcGeom(arc(B), Fraction(0), Fraction(1), 1)
         # __wrapped__: bypass the lru_cache so every run computes
-        return branch._arc_system.__wrapped__(branch._key(GA), branch._key(GB), "dprime")
+        par, facs, tangents, support, dprime = branch._pair_system.__wrapped__(branch._key(GA), branch._key(GB))
+        return par, dprime, facs, tangents
 
     def branch_factor(par, g, facs):
         """The factors F of par with deg_s F > 0 that do not divide g (as in

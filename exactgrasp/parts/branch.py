@@ -89,8 +89,10 @@ def _by(f):
 
 
 @lru_cache(maxsize=4096)
-def _arc_system(akey, bkey, kind):
-    """par, g, and the factor list of par for arcs A (x = t) and B (y = s)."""
+def _pair_system(akey, bkey):
+    """For arcs A (x = t) and B (y = s): the parallel-tangent polynomial
+    par (eq. (2)), its irreducible factors, the tangents, and the two contact
+    polynomials D (= d', kind "dprime") and d (kind "support")."""
     A, B = _GEOMS[akey], _GEOMS[bkey]
     STATS["eliminations"] += 1
     XA, YA, WA, TxA, TyA = (_bx(f) for f in (A.X, A.Y, A.W, A.Tx, A.Ty))
@@ -98,12 +100,19 @@ def _arc_system(akey, bkey, kind):
     par = TxA * TyB - TyA * TxB
     dx = XA * WB - XB * WA
     dy = YA * WB - YB * WA
-    g = _combine(kind, dx * TyA - dy * TxA, -(dx * TxA + dy * TyA))
+    support = dx * TyA - dy * TxA
+    dprime = -(dx * TxA + dy * TyA)
     if A.sigma < 0:
-        g = -g
+        support, dprime = -support, -dprime
     _, facs = par.factor()
-    facs = [f for f, _ in facs if P.degree_y(f) > 0]
-    return par, g, tuple(facs), (TxA, TyA, TxB, TyB)
+    facs = tuple(f for f, _ in facs if P.degree_y(f) > 0)
+    return par, facs, (TxA, TyA, TxB, TyB), support, dprime
+
+
+def _arc_system(akey, bkey, kind):
+    """(par, g, factors, tangents) with g the contact polynomial of kind."""
+    par, facs, tangents, support, dprime = _pair_system(akey, bkey)
+    return par, _combine(kind, support, dprime), facs, tangents
 
 
 _GEOMS = {}
@@ -137,6 +146,78 @@ def _partner_s(A, partner: ArcPartner, t, system):
     return found[0]
 
 
+_BRANCH = {}
+
+
+def branch_factor(A, partner: ArcPartner, lo, hi):
+    """The irreducible factor of the parallel-tangent polynomial (2) that
+    holds the contact pairs of A (t in (lo, hi)) and the partner arc: found by
+    an exact zero test at one rational pair, then cached per pair of arcs."""
+    akey, bkey = _key(A), _key(partner.geom)
+    ck = (akey, bkey, partner.same_direction)
+    F = _BRANCH.get(ck)
+    if F is not None:
+        STATS["cache_hits"] += 1
+        return F
+    system = _arc_system(akey, bkey, "support")
+    facs = system[2]
+    tm = rational_between(lo, hi)
+    sm = _partner_s(A, partner, tm, system)
+    for fac in facs:
+        if poly_sign_at(P.subs_x(fac, tm), sm) == 0:
+            F = fac
+            break
+    assert F is not None
+    _BRANCH[ck] = F
+    return F
+
+
+#: three variables: x = t (arc A), y = s (arc B), z = mu (kept symbolic)
+TRIVARIATE = flint.fmpz_mpoly_ctx.get(("x", "y", "z"), "lex")
+_ELIM = {}
+
+
+def _lift3(g):
+    return TRIVARIATE.from_dict({(i, j, 0): int(c) for (i, j), c in g.to_dict().items()})
+
+
+def eliminant(akey, bkey, kind, F):
+    """Res_s(F, g) for the contact polynomial g of ``kind``, in t.
+
+    For friction kinds ("comb", b, -+a) the elimination is done once with mu
+    symbolic, R(t, mu) = Res_s(F, D - mu d), and every rational mu = a/b is a
+    substitution (a mu sweep never eliminates again)."""
+    if not (isinstance(kind, tuple) and kind[0] == "comb"):
+        ck = (akey, bkey, kind, str(F))
+        R = _ELIM.get(ck)
+        if R is None:
+            R = P.resultant_y(F, _arc_system(akey, bkey, kind)[1])
+            _ELIM[ck] = R
+        else:
+            STATS["cache_hits"] += 1
+        return R
+    _, kD, kd = kind
+    ck = (akey, bkey, "mu", str(F))
+    Rz = _ELIM.get(ck)
+    if Rz is None:
+        _, _, _, sup, dpr = _pair_system(akey, bkey)
+        D, d = _lift3(dpr), _lift3(sup)
+        z = TRIVARIATE.gens()[2]
+        Rz = _lift3(F).resultant(D - z * d, "y")  # in x, z
+        _ELIM[ck] = Rz
+        STATS["eliminations"] += 1
+    else:
+        STATS["cache_hits"] += 1
+    # kD D + kd d = kD (D - mu d) with mu = -kd / kD, kD > 0
+    num, den = -kd, kD
+    k = max((e[2] for e in Rz.to_dict()), default=0)
+    coeffs = {}
+    for (i, _j, e), c in Rz.to_dict().items():
+        coeffs[i] = coeffs.get(i, 0) + int(c) * num ** e * den ** (k - e)
+    deg = max(coeffs, default=-1)
+    return flint.fmpz_poly([coeffs.get(i, 0) for i in range(deg + 1)])
+
+
 def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner, flip=False,
               merge_equal=True):
     """Runs ``(theta_start, theta_end, sign)`` covering [th_from, th_to) in
@@ -155,19 +236,13 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
         cands = [r for r in Real.roots(f) if lo < r < hi]
         signer = lambda t: poly_sign_at(f, t)  # noqa: E731
     else:
-        system = _arc_system(_key(A), _key(partner.geom), partner.kind)
+        akey, bkey = _key(A), _key(partner.geom)
+        system = _arc_system(akey, bkey, partner.kind)
         par, g, facs, _ = system
-        tm = rational_between(lo, hi)
-        sm = _partner_s(A, partner, tm, system)
-        F = None
-        for fac in facs:
-            if poly_sign_at(P.subs_x(fac, tm), sm) == 0:
-                F = fac
-                break
-        assert F is not None
+        F = branch_factor(A, partner, lo, hi)
         if (g % F).is_zero():
             return [(th_from, th_to, 0)]
-        R = P.resultant_y(F, g)
+        R = eliminant(akey, bkey, partner.kind, F)
         cands = [r for r in Real.roots(R) if lo < r < hi] if not R.is_zero() else []
 
         def signer(t):
