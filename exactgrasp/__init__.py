@@ -17,6 +17,8 @@ from .numbers import Real, Orientation, Interval
 from .parts.model import PartSpec, RationalArc
 from .parts.hull import Hull, convex_hull
 from .mechanics import StepRampFunction, Piece, grasp_function, contact_events, slope_runs
+from .mechanics import (FrictionalSet, frictional_orientations, deterministic_map, NondeterministicMap,
+                        Bounds, theorem3_bounds)
 
 __version__ = "0.1.0"
 
@@ -24,4 +26,6 @@ __all__ = [
     "ExactGraspError", "PartFileError", "DegeneratePartError", "UnsupportedError", "LimitExceededError",
     "Real", "Orientation", "Interval", "PartSpec", "RationalArc", "Hull", "convex_hull",
     "StepRampFunction", "Piece", "grasp_function", "contact_events", "slope_runs",
+    "FrictionalSet", "frictional_orientations", "deterministic_map", "NondeterministicMap",
+    "Bounds", "theorem3_bounds",
 ]

@@ -1,0 +1,276 @@
+"""Friction bounds of Theorem 3 and Figure 13 (paper section 3.3).
+
+* ``alpha1``: the minimum fixed-point offset over all steps, the offset of a
+  step [a, c) with fixed point b being min(b - a, c - b);
+* ``alpha2``: the maximum step measure.  The paper writes "the measure of this
+  step is simply |c - b|"; the measure of [a, c) is |c - a|, and only that
+  reading makes statement 2's proof work (alpha >= |c - a| / 2 on every step
+  is what makes the frictional arcs around a and c cover the step), so
+  exactgrasp implements |c - a| and keeps |c - b| available for comparison;
+* ``mu1 = tan(alpha1)``, ``mu2 = tan(alpha2)`` (None when alpha2 >= pi/2);
+* the critical friction of Figure 13: the largest mu for which no fixed point
+  is frictional.  "A fixed point is frictional" has two readings, both
+  implemented: ``"closure"`` (the paper's Figure 13: frictional as soon as the
+  configurations on *either* side are, i.e. b in the closure of F; threshold
+  min of the two side slopes |d'|/d) and ``"interior"`` (b in the open set F:
+  both sides frictional; threshold the larger slope).  The paper states that
+  for polygons the closure threshold equals tan(alpha1); exactgrasp checks it
+  instead of assuming it;
+* ``mu_disk``: the friction at and above which F is all of S^1, i.e. the
+  supremum of |d'| / d (for mu > mu_disk the part behaves like a disk).
+
+All values are exact (``Real``; rationals for rational polygons).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+from ..numbers import Orientation, Real, as_real, rational_between
+from ..parts import branch
+from ..parts.hull import Hull
+from .diameter import contact_events, _sorted
+from .friction import frictional_orientations, _contact_points
+from .grasp import grasp_function
+from .steps import StepRampFunction
+
+__all__ = ["Bounds", "theorem3_bounds", "step_offsets", "tan_of", "slope_ratio", "mu_disk",
+           "critical_friction", "fixed_points_frictional"]
+
+HALF_PI = Orientation(0, 1)
+
+
+def tan_of(a: Orientation):
+    """tan of an angle in [0, pi/2) (exact); None for angles >= pi/2 (read
+    as "no bound": infinite for mu1, "none" for mu2)."""
+    if not a < HALF_PI:
+        return None
+    return as_real(a.y) / as_real(a.x) if not (isinstance(a.x, int) and isinstance(a.y, int)) else Fraction(a.y, a.x)
+
+
+def step_offsets(gamma: StepRampFunction):
+    """Per step: (measure c - a, offset min(b - a, c - b), c - b)."""
+    out = []
+    for p in gamma.steps():
+        meas = p.end - p.start
+        left = p.fixed - p.start
+        right = p.end - p.fixed
+        off = left if left < right else right
+        if p.fixed == p.start or p.fixed == p.end:
+            off = Orientation(1, 0)
+        out.append((meas, off, right))
+    return out
+
+
+def slope_ratio(event, theta: Orientation):
+    """|d'| / d = |D| / d of the event's configuration at theta (exact)."""
+    (px, py), (qx, qy) = _contact_points(event, theta)
+    nx, ny = theta.y, theta.x
+    D = (as_real(px) - qx) * ny - (as_real(py) - qy) * nx
+    d = (as_real(px) - qx) * nx + (as_real(py) - qy) * ny
+    r = abs(D) / d
+    return r.to_fraction() if r.is_rational() else r
+
+
+def _events_at(events, theta):
+    """(event on the left of theta, event on the right of theta)."""
+    left = right = None
+    for i, e in enumerate(events):
+        if e.start == theta:
+            right = e
+            left = events[i - 1]
+            return left, right
+    from ..numbers.orientation import ccw_between
+    for e in events:
+        if ccw_between(e.start, theta, e.end):
+            return e, e
+    raise ValueError("orientation not covered")  # pragma: no cover
+
+
+READINGS = ("closure", "interior")
+
+
+def critical_friction(hull: Hull, gamma: StepRampFunction | None = None, events=None, reading="closure"):
+    """(mu_crit, per_fixed_point): every fixed point is non-frictional iff
+    mu <= mu_crit (Figure 13), in the given reading (module docstring).
+    Smooth fixed points (d' = 0 inside an arc contact) give 0: they are
+    frictional for every mu > 0."""
+    if reading not in READINGS:
+        raise ValueError(f"reading must be one of {', '.join(READINGS)}, not {reading!r}")
+    pick = min if reading == "closure" else max
+    gamma = grasp_function(hull) if gamma is None else gamma
+    events = contact_events(hull) if events is None else events
+    per = []
+    for b in gamma.fixed_points():
+        l, r = _events_at(events, b)
+        v = pick(slope_ratio(l, b), slope_ratio(r, b)) if l is not r else slope_ratio(l, b)
+        per.append((b, v))
+    if not per:
+        return None, per
+    return min(v for _, v in per), per
+
+
+def fixed_points_frictional(hull: Hull, mu, gamma=None, reading="closure"):
+    """The fixed points of Gamma that are frictional at friction mu: in the
+    closure of F ("closure", Figure 13) or in F itself ("interior")."""
+    gamma = grasp_function(hull) if gamma is None else gamma
+    F = frictional_orientations(hull, mu)
+    test = F.closure_contains if reading == "closure" else F.contains
+    return [b for b in gamma.fixed_points() if test(b)]
+
+
+# ---------------------------------------------------------------- mu_disk
+
+def _interior_candidates(e):
+    """Values of |D| / d at the interior critical points of |D| / d on an
+    arc event (a superset: the binary search below keeps the true one)."""
+    u, l = e.upper, e.lower
+    out = []
+    if u.is_arc and l.is_arc:
+        A, B = u.feature, l.feature
+        partner = branch.ArcPartner(B, l.t_start, l.t_end, same_direction=False, kind="dprime")
+        lo, hi = _sorted(u.t_start, u.t_end)
+        F = branch.branch_factor(A, partner, lo, hi)
+        akey, bkey = branch._key(A), branch._key(B)
+        _, _, _, d, D = branch._pair_system(akey, bkey)
+        x, y = branch.P.BIVARIATE.gens()
+        Dt, Ds, dt, ds = D.derivative("x"), D.derivative("y"), d.derivative("x"), d.derivative("y")
+        J = (Dt * d - D * dt) * F.derivative("y") - (Ds * d - D * ds) * F.derivative("x")
+        T3 = branch.TRIVARIATE
+        z = T3.gens()[2]
+        R1 = branch._lift3(F).resultant(branch._lift3(J), "y")          # in x
+        R2 = branch._lift3(F).resultant(branch._lift3(D) - z * branch._lift3(d), "y")  # in x, z
+        if R1.is_zero() or R2.is_zero():
+            return out
+        # factor by factor: a factor of R1 that also divides R2 (e.g. the
+        # weight W's complex zeros) carries no constraint and is skipped
+        _, facs = R1.factor()
+        for f, _m in facs:
+            if f.is_constant():
+                continue
+            R = f.resultant(R2, "x")  # in z
+            if R.is_zero():
+                continue
+            coeffs = {}
+            for (_i, _j, k), c in R.to_dict().items():
+                coeffs[k] = coeffs.get(k, 0) + int(c)
+            deg = max(coeffs, default=-1)
+            poly = branch.flint.fmpz_poly([coeffs.get(k, 0) for k in range(deg + 1)])
+            if not poly.is_zero() and poly.degree() > 0:
+                out += [abs(r) for r in Real.roots(poly)]
+        return out
+    # one arc and one point: univariate
+    if u.is_arc:
+        A, pt = u.feature, l.feature.point
+        lo, hi = _sorted(u.t_start, u.t_end)
+    else:
+        A, pt = l.feature, u.feature.point
+        lo, hi = _sorted(l.t_start, l.t_end)
+    D = branch.point_poly(A, pt, "dprime")
+    d = branch.point_poly(A, pt, "support")
+    J = D.derivative() * d - D * d.derivative()
+    if J.is_zero():
+        return out
+    for t in Real.roots(J):
+        if lo < t < hi:
+            out.append(abs(Real.eval_rational_function([int(c) for c in D.coeffs()],
+                                                        [int(c) for c in d.coeffs()], t)))
+    return out
+
+
+def mu_disk(hull: Hull, events=None):
+    """The friction at and above which F = S^1: sup over theta of |d'| / d.
+
+    Candidates are |D|/d at every event boundary and at interior critical
+    points (roots of one eliminant per arc event); the supremum is the
+    candidate c with F_mu = S^1 just above c and not at c (exact tests at
+    rational mu between candidates: F_mu = S^1 exactly when mu > sup)."""
+    events = contact_events(hull) if events is None else events
+    cands = set()
+    for e in events:
+        cands.add(as_real(slope_ratio(e, e.start)))
+        # the limit at the event's end, with this event's contacts
+        cands.add(as_real(slope_ratio(e, e.end)))
+        if e.upper.is_arc or e.lower.is_arc:
+            cands.update(as_real(c) for c in _interior_candidates(e))
+    cs = sorted(cands)
+    if all(not (e.upper.is_arc or e.lower.is_arc) for e in events):
+        best = cs[-1]
+        return best.to_fraction() if best.is_rational() else best
+
+    def full_above(i):
+        q = rational_between(cs[i], cs[i + 1]) if i + 1 < len(cs) else (
+            Fraction(int(float(cs[i])) + 1) if cs[i].is_rational() or True else None)
+        if q <= 0:
+            return False
+        return frictional_orientations(hull, q, events).full
+    lo, hi = 0, len(cs) - 1  # answer index in [lo, hi]; full_above(hi) is True
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if full_above(mid):
+            hi = mid
+        else:
+            lo = mid + 1
+    best = cs[lo]
+    return best.to_fraction() if best.is_rational() else best
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """Theorem 3 quantities; angle fields are None for a part without steps."""
+
+    alpha1: Orientation | None
+    alpha2: Orientation | None
+    alpha2_paper: Orientation | None   # max |c - b|, the paper's literal formula
+    mu1: object
+    mu2: object
+    mu2_paper: object
+    mu_critical: object                # closure reading (Figure 13)
+    mu_critical_interior: object
+    mu_disk: object
+
+    def to_json(self):
+        def ex(v):
+            return None if v is None else str(v)
+
+        def fl(v):
+            return None if v is None else float(v)
+        has_steps = self.alpha1 is not None
+        return {
+            "mu1": ex(self.mu1) if self.mu1 is not None else ("inf" if has_steps else None),
+            "mu1_float": fl(self.mu1) if self.mu1 is not None else (float("inf") if has_steps else None),
+            "mu2": ex(self.mu2) if self.mu2 is not None else "none",
+            "mu2_float": fl(self.mu2),
+            "mu_disk": ex(self.mu_disk), "mu_disk_float": fl(self.mu_disk),
+            "mu_critical": ex(self.mu_critical), "mu_critical_float": fl(self.mu_critical),
+            "mu_critical_interior": ex(self.mu_critical_interior),
+            "mu_critical_interior_float": fl(self.mu_critical_interior),
+            "alpha1": ex(self.alpha1), "alpha1_deg": self.alpha1.degrees() if has_steps else None,
+            "alpha2": ex(self.alpha2), "alpha2_deg": (self.alpha2.degrees() or 360.0) if has_steps else None,
+            "mu2_paper_reading": ex(self.mu2_paper) if self.mu2_paper is not None else "none",
+        }
+
+
+def theorem3_bounds(hull: Hull, gamma: StepRampFunction | None = None) -> Bounds:
+    """alpha1, alpha2, mu1, mu2, the critical friction and mu_disk, exactly."""
+    gamma = grasp_function(hull) if gamma is None else gamma
+    events = contact_events(hull)
+    offs = step_offsets(gamma)
+    if not offs:  # a disk-like part: F is everything for any mu > 0
+        return Bounds(None, None, None, None, None, None, None, None, mu_disk(hull, events))
+    a1 = min((o for _, o, _ in offs), key=_Key)
+    a2 = max((m for m, _, _ in offs), key=_Key)
+    a2p = max((r for _, _, r in offs), key=_Key)
+    mc, _ = critical_friction(hull, gamma, events, "closure")
+    mi, _ = critical_friction(hull, gamma, events, "interior")
+    return Bounds(a1, a2, a2p, tan_of(a1), tan_of(a2), tan_of(a2p), mc, mi, mu_disk(hull, events))
+
+
+class _Key:
+    __slots__ = ("o",)
+
+    def __init__(self, o):
+        self.o = o
+
+    def __lt__(self, other):
+        return self.o < other.o
