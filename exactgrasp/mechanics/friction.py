@@ -48,10 +48,13 @@ class FrictionalSet:
     """The set F of frictional orientations: finitely many disjoint open arcs
     ``(start, end)`` in increasing order, or the whole circle."""
 
-    def __init__(self, intervals, full=False, mu=None):
+    def __init__(self, intervals, full=False, mu=None, boundary_counts=()):
         self.intervals = tuple(intervals)
         self.full = full
         self.mu = mu
+        #: per arc event: (kind, kappa, roots of b D - a d, roots of b D + a d)
+        #: found inside the event (Lemma 1 bounds them by 2 kappa^2 + kappa - 1 each)
+        self.boundary_counts = tuple(boundary_counts)
 
     def contains(self, theta: Orientation) -> bool:
         if self.full:
@@ -194,12 +197,15 @@ _FULL = _Full()
 _ZERO = Orientation(1, 0)
 
 
-def _event_frictional(e: ContactEvent, mu: Fraction, alpha: Orientation):
+def _event_frictional(e: ContactEvent, mu: Fraction, alpha: Orientation, counts=None):
     if not e.upper.is_arc and not e.lower.is_arc:
         return _vv_frictional(e, alpha)
     a, b = mu.numerator, mu.denominator
     minus = _arc_runs(e, ("comb", b, -a))   # b D - a d < 0
     plus = _arc_runs(e, ("comb", b, a))     # b D + a d > 0
+    if counts is not None:
+        kappa = max(p.feature.arc.degree for p in (e.upper, e.lower) if p.is_arc)
+        counts.append((e.kind, kappa, len(minus) - 1, len(plus) - 1))
     return _intersect_lists(_runs_where(minus, lambda s: s < 0), _runs_where(plus, lambda s: s > 0), e.start)
 
 
@@ -234,8 +240,9 @@ def frictional_orientations(hull: Hull, mu, events=None) -> FrictionalSet:
     alpha = Orientation.atan(mu)
     events = contact_events(hull) if events is None else events
     arcs = []  # (a, b, event at a, event at b)
+    counts = []
     for e in events:
-        for a, b in _event_frictional(e, mu, alpha):
+        for a, b in _event_frictional(e, mu, alpha, counts):
             arcs.append([a, b, e, e])
 
     def joins(left, right):
@@ -254,5 +261,5 @@ def frictional_orientations(hull: Hull, mu, events=None) -> FrictionalSet:
         last = out.pop()
         out[0] = [last[0], out[0][1], last[2], out[0][3]]
     if len(out) == 1 and out[0][0] == out[0][1] and joins(out[0], out[0]):
-        return FrictionalSet((), full=True, mu=mu)
-    return FrictionalSet([(a, b) for a, b, _, _ in out], mu=mu)
+        return FrictionalSet((), full=True, mu=mu, boundary_counts=counts)
+    return FrictionalSet([(a, b) for a, b, _, _ in out], mu=mu, boundary_counts=counts)
