@@ -465,6 +465,10 @@ class Real:
 
     # ------------------------------------------------------------- printing
     def __str__(self):
+        with _unlimited_int_str():
+            return self._str()
+
+    def _str(self):
         if self._q is not None:
             return str(self._q)
         if self._f.degree() == 2:
@@ -485,6 +489,22 @@ class Real:
 
 
 # ---------------------------------------------------------------- helpers
+
+class _unlimited_int_str:
+    """Exact output may need integers longer than Python's default 4300-digit
+    str() limit; lift it while printing (input limits are enforced by the
+    parser, not by this)."""
+
+    def __enter__(self):
+        import sys
+        self._old = sys.get_int_max_str_digits()
+        sys.set_int_max_str_digits(0)
+
+    def __exit__(self, *exc):
+        import sys
+        sys.set_int_max_str_digits(self._old)
+        return False
+
 
 def _horner(coeffs, q):
     acc = Fraction(0)

@@ -60,6 +60,13 @@ class RationalArc:
         for den, name in ((xd, "x"), (yd, "y")):
             if den.is_zero():
                 raise ValueError(f"the denominator of {name}(t) is zero")
+        # cancel common factors first: (t - 1)/(t - 1) has no pole
+        gx, gy = xn.gcd(xd), yn.gcd(yd)
+        if gx.degree() > 0:
+            xn, xd = xn / gx, xd / gx
+        if gy.degree() > 0:
+            yn, yd = yn / gy, yd / gy
+        for den, name in ((xd, "x"), (yd, "y")):
             if _has_root_in_closed(den, t0, t1):
                 raise ValueError(f"{name}(t) has a pole in [{t0}, {t1}]")
         # x = (xn/xd) * sx, y = (yn/yd) * sy with rational sx, sy
