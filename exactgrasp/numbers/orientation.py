@@ -175,7 +175,12 @@ class Orientation:
         return Orientation(self.x, -self.y)
 
     def plus_pi(self) -> "Orientation":
-        return Orientation(-self.x, -self.y)
+        x, y = self.x, self.y
+        if type(x) is int and type(y) is int:  # already reduced
+            o = Orientation.__new__(Orientation)
+            o.x, o.y, o._canon = -x, -y, None
+            return o
+        return Orientation(-x, -y)
 
     def halved(self) -> "Orientation":
         """The angle phi/2 where phi is this angle's representative in [0, 2 pi)."""

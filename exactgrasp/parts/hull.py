@@ -182,6 +182,8 @@ def point_hull(points):
 
 def _homogeneous(p):
     """Reduced integer (X, Y, Z), Z > 0, for a rational point."""
+    if type(p[0]) is int and type(p[1]) is int:
+        return (p[0], p[1], 1)
     x, y = Fraction(_q(p[0])), Fraction(_q(p[1]))
     Z = x.denominator * y.denominator // gcd(x.denominator, y.denominator)
     X, Y = x.numerator * (Z // x.denominator), y.numerator * (Z // y.denominator)
