@@ -11,6 +11,14 @@ scripts, tests and servers.
   theta = 0 between the jaws on the right.
 * :func:`plot_part` -- the part on the left, the diameter function d(theta)
   on the right with the contact-event boundaries and the local extrema.
+* :func:`plot_friction_cones` -- the paper's Figure 3: the part at one
+  orientation between the jaws, the friction cones at both contacts and the
+  segment joining them; whether the configuration is frictional is decided
+  exactly by the library (``F.contains``), never from the drawing.
+* :func:`plot_friction_map` -- the paper's Figures 8 and 11: a friction grasp
+  map (Gamma_d, or Gamma_1 and Gamma_2) over the zero-friction Gamma, with the
+  frictional orientations F shaded and drawn as thick lines below the theta
+  axis; the part on the right.
 
 Angles follow CONVENTIONS.md: theta is the counter-clockwise rotation of the
 part relative to the gripper, whose jaws are parallel to the x-axis.
@@ -25,10 +33,13 @@ from typing import NamedTuple
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.patches import Polygon, Rectangle
+from matplotlib.patches import Polygon, Rectangle, Wedge
 from matplotlib.ticker import MultipleLocator
 
-__all__ = ["plot_grasp", "plot_part", "part_outline", "gamma_segments", "SUPPORTED_FORMATS"]
+from .numbers import PI
+
+__all__ = ["plot_grasp", "plot_part", "plot_friction_cones", "plot_friction_map", "part_outline",
+           "gamma_segments", "frictional_spans", "SUPPORTED_FORMATS"]
 
 DPI = 150
 
@@ -110,8 +121,11 @@ def gamma_segments(gamma):
     Returns a list of :class:`Segment` ``(kind, x0, x1, y0, y1, fixed,
     closed_start, open_end)`` with ``x`` the initial orientation and ``y`` the
     final one, in degrees.  Values are unwrapped so that Gamma is monotone: on
-    a piece starting at ``s`` the value lies in ``[s, s + 360)``; the piece
-    that wraps past 360 is drawn a second time shifted by -360.  ``fixed`` is
+    a piece starting at ``s`` a step's value lies in ``(s - 180, s + 180]``
+    (the part turns by less than half a turn; a zero-friction step holds its
+    fixed point, so its value is in ``[s, s + 180]``, while a friction map's
+    step may send its piece backwards, to a point before its start); the
+    piece that wraps past 360 is drawn a second time shifted by -360.  ``fixed`` is
     the unwrapped fixed point of a step (None for a ramp).  Segments are
     clipped to [0, 360]; ``closed_start``/``open_end`` say whether the
     segment's ends are the piece's own (left-closed, right-open) ends rather
@@ -122,8 +136,12 @@ def gamma_segments(gamma):
         s = p.start.degrees()
         e = s + p.measure_degrees()
         if p.kind == "step":
-            # offset of the fixed point inside the step, from exact arithmetic
-            off = 0.0 if p.fixed == p.start else (p.fixed - p.start).degrees()
+            # offset of the fixed point from the step's start, signed and
+            # decided exactly: more than half a turn forward is backward
+            o = p.fixed - p.start
+            off = 0.0 if p.fixed == p.start else o.degrees()
+            if PI < o:
+                off -= 360.0
             f = s + off
         else:
             f = None
@@ -430,4 +448,339 @@ def plot_part(hull, path, gamma=None, events=None, title=None, format=None):
         name = getattr(hull, "name", "part")
         fig.suptitle(title if title is not None else _title(name, f"{len(events)} contact events, {_summary(gamma)}"),
                      fontsize=12.5, fontweight="bold", color=_INK)
+        _save(fig, path, format)
+
+
+# ------------------------------------------------------------------ friction
+
+_FRIC = "#2a9d55"          # the frictional orientations F
+_GAMMA0 = "#8b95a3"        # the zero-friction Gamma under a friction map
+_UPPER = "#e07a1f"         # Gamma_1 = max of the outcomes
+_LOWER = "#1f5fa8"         # Gamma_2 = min of the outcomes
+_BAND = "#b9a7d6"          # the range of outcomes between Gamma_2 and Gamma_1
+_CONE = "#f2b134"
+_SEG_OK = "#2a9d55"
+_SEG_NO = "#d1495b"
+
+
+def frictional_spans(F):
+    """The frictional set F as float spans ``(lo, hi)`` of [0, 360] degrees
+    (display only), in increasing order; an arc across 0 degrees is split in
+    two.  Each span is an *open* arc of F (clipping points at 0 and 360
+    excepted)."""
+    if F.full:
+        return [(0.0, 360.0)]
+    out = []
+    for a, b in F.intervals:
+        s = a.degrees()
+        e = s + (360.0 if a == b else (b - a).degrees())
+        for shift in (0.0, -360.0):
+            lo, hi = max(s + shift, 0.0), min(e + shift, 360.0)
+            if hi > lo:
+                out.append((lo, hi))
+    return sorted(out)
+
+
+def _mu_text(mu) -> str:
+    from fractions import Fraction
+
+    q = Fraction(mu)
+    return str(q) if q.denominator == 1 else f"{q} = {float(q):g}"
+
+
+def _draw_f_strip(ax, F, theta_deg=None, label="F"):
+    """The frictional orientations as thick lines on a strip below a theta
+    axis (the paper's Figure 11(b)); open ends are hollow circles."""
+    spans = frictional_spans(F)
+    for lo, hi in spans:
+        ax.plot([lo, hi], [0, 0], color=_FRIC, linewidth=6, solid_capstyle="butt", zorder=2)
+    if not F.full:
+        for lo, hi in spans:
+            for x in (lo, hi):
+                if 0.0 < x < 360.0:
+                    ax.plot([x], [0], marker="o", markersize=5.5, markerfacecolor="white",
+                            markeredgecolor=_FRIC, markeredgewidth=1.4, linestyle="none", zorder=3)
+    ax.axhline(0, color=_GRID, linewidth=1.0, zorder=1)
+    if theta_deg is not None:
+        ax.plot([theta_deg], [0], marker="v", markersize=8, color=_INK, linestyle="none", zorder=4,
+                clip_on=False, transform=ax.transData)
+        ax.annotate(f"\u03b8 = {theta_deg:.4g}\u00b0", (theta_deg, 0), xytext=(0, 7), textcoords="offset points",
+                    ha="center", va="bottom", fontsize=8, color=_INK)
+    ax.set_xlim(0, 360)
+    ax.set_ylim(-1, 1)
+    ax.set_yticks([0])
+    ax.set_yticklabels([label])
+    ax.tick_params(axis="y", length=0, labelsize=9, labelcolor=_FRIC)
+    for side in ("left", "top", "right"):
+        ax.spines[side].set_visible(False)
+    _degree_axis(ax.xaxis)
+
+
+def _draw_map(ax, fn, step_color, ramp_color, linewidth=2.2, alpha=1.0, zorder=3, markers=True):
+    """Draw one step-ramp function (unwrapped); returns its y values."""
+    segs = gamma_segments(fn)
+    ys = []
+    for sg in segs:
+        color = step_color if sg.kind == "step" else ramp_color
+        ax.plot([sg.x0, sg.x1], [sg.y0, sg.y1], color=color, linewidth=linewidth, alpha=alpha,
+                solid_capstyle="butt", zorder=zorder)
+        ys += [sg.y0, sg.y1]
+    if markers:
+        for sg in segs:
+            color = step_color if sg.kind == "step" else ramp_color
+            if sg.open_end:
+                ax.plot([sg.x1], [sg.y1], marker="o", markersize=5, markerfacecolor="white", markeredgecolor=color,
+                        markeredgewidth=1.3, linestyle="none", zorder=zorder + 0.6, clip_on=False)
+            if sg.closed_start:
+                ax.plot([sg.x0], [sg.y0], marker="o", markersize=5, color=color, linestyle="none",
+                        zorder=zorder + 0.7, clip_on=False)
+    for a, b in zip(segs, segs[1:]):
+        if abs(a.x1 - b.x0) < 1e-9 and abs(a.y1 - b.y0) > 1e-9:
+            ax.plot([a.x1, a.x1], [a.y1, b.y0], color="#c7ccd4", linewidth=0.9, linestyle="--", zorder=0.5)
+    return ys
+
+
+def _value_at(segs, x):
+    """The unwrapped value of :func:`gamma_segments` output at x (display)."""
+    for sg in segs:
+        if sg.x0 <= x < sg.x1 or (x == sg.x1 == 360.0):
+            return sg.y0 if sg.kind == "step" else x
+    return None
+
+
+def plot_friction_map(hull, gamma, F, maps, path, title=None, format=None, band=None, map_title=None):
+    """Draw friction grasp maps in the style of the paper's Figures 8, 11, 12.
+
+    Parameters
+    ----------
+    hull : Hull
+        The part (drawn on the right at theta = 0 between the jaws).
+    gamma : StepRampFunction
+        The zero-friction grasp function, drawn dotted in grey.
+    F : FrictionalSet
+        The frictional orientations: shaded as vertical bands and drawn as
+        thick lines on a strip below the theta axis (Figure 11(b)).
+    maps : dict[str, StepRampFunction]
+        Label -> map.  One map (Gamma_d) is drawn like Figure 2 (steps blue,
+        ramps red); two maps (Gamma_1, Gamma_2, in that order) are drawn in
+        orange and blue.  An empty dict draws Gamma itself over F.
+    path : str, path-like or binary file
+        Where to write the image (format from the extension unless given).
+    band : bool, optional
+        Shade the range between two maps (the outcomes of the
+        non-deterministic map lie between Gamma_2 and Gamma_1); default: when
+        exactly two maps are given.
+    title, map_title : str, optional
+        Figure title and the title over the maps.
+
+    The fixed points of Gamma are marked on the 45 degree line: filled when
+    they are not in the closure of F, hollow red when friction can disturb
+    them (Theorem 3); both decided exactly with ``F.closure_contains``.
+
+    References
+    ----------
+    Rao & Goldberg (1994), sections 2 and 3.3, Figures 8, 11 and 12.
+    """
+    import matplotlib
+
+    items = list(maps.items())
+    if band is None:
+        band = len(items) == 2
+    with matplotlib.rc_context(_STYLE):
+        fig = _new_figure(11.5, 5.9)
+        ax, axp = fig.subplots(1, 2, width_ratios=[1.35, 0.75])
+        spans = frictional_spans(F)
+        for lo, hi in spans:
+            ax.axvspan(lo, hi, color=_FRIC, alpha=0.10, linewidth=0, zorder=0)
+        ax.plot([0, 360], [0, 360], linestyle=(0, (1.2, 2.2)), color=_INK, linewidth=1.0, zorder=1)
+        ys = [0.0, 360.0]
+        handles = []
+        if items:
+            g_segs = gamma_segments(gamma)
+            for sg in g_segs:
+                ax.plot([sg.x0, sg.x1], [sg.y0, sg.y1], color=_GAMMA0, linewidth=1.8,
+                        linestyle=(0, (1.0, 1.8)), dash_capstyle="round", zorder=1.5)
+                ys += [sg.y0, sg.y1]
+            handles.append(Line2D([], [], color=_GAMMA0, linewidth=1.8, linestyle=(0, (1.0, 1.8)),
+                                  label="\u0393 (zero friction)"))
+        if band and len(items) == 2:
+            sa, sb = gamma_segments(items[0][1]), gamma_segments(items[1][1])
+            xs = sorted({k * 0.05 for k in range(7201)} | {x for sg in sa + sb for x in (sg.x0, sg.x1)})
+            hi_v = [_value_at(sa, x) for x in xs]
+            lo_v = [_value_at(sb, x) for x in xs]
+            ok = [(x, a, b) for x, a, b in zip(xs, hi_v, lo_v) if a is not None and b is not None]
+            ax.fill_between([o[0] for o in ok], [min(o[1], o[2]) for o in ok], [max(o[1], o[2]) for o in ok],
+                            color=_BAND, alpha=0.45, linewidth=0, zorder=1.2)
+            handles.append(Rectangle((0, 0), 1, 1, color=_BAND, alpha=0.6, label="outcomes lie in between"))
+        if len(items) == 1:
+            label, fn = items[0]
+            ys += _draw_map(ax, fn, _STEP, _RAMP)
+            kinds = {p.kind for p in fn.pieces}
+            if "step" in kinds:
+                handles.append(Line2D([], [], color=_STEP, linewidth=2.2, label=f"{label}: step"))
+            if "ramp" in kinds:
+                handles.append(Line2D([], [], color=_RAMP, linewidth=2.2, label=f"{label}: ramp"))
+        elif items:
+            styles = [(_UPPER, 4.4, 0.55, 3.0), (_LOWER, 1.9, 1.0, 3.5)]
+            for k, (label, fn) in enumerate(items):
+                color, lw, alpha, z = styles[k % len(styles)]
+                ys += _draw_map(ax, fn, color, color, linewidth=lw, alpha=alpha, zorder=z)
+                handles.append(Line2D([], [], color=color, linewidth=lw, alpha=alpha, label=label))
+        else:
+            ys += _draw_map(ax, gamma, _STEP, _RAMP)
+            handles.append(Line2D([], [], color=_STEP, linewidth=2.2, label="\u0393 (zero friction): step"))
+            if gamma.ramps():
+                handles.append(Line2D([], [], color=_RAMP, linewidth=2.2, label="\u0393 (zero friction): ramp"))
+        # fixed points of Gamma: disturbed by friction or not (exact test)
+        calm, shaken = [], []
+        for b in gamma.fixed_points():
+            (shaken if F.closure_contains(b) else calm).append(b.degrees())
+        for xs_, style in ((calm, dict(markerfacecolor=_MIN, markeredgecolor="white")),
+                           (shaken, dict(markerfacecolor="white", markeredgecolor=_SEG_NO))):
+            pts = sorted(set(round(v, 9) for v in xs_))
+            pts = pts + [360.0] if pts and pts[0] == 0.0 else pts
+            if pts:
+                ax.plot(pts, pts, linestyle="none", marker="D", markersize=6.5, markeredgewidth=1.2,
+                        zorder=6, clip_on=False, **style)
+        handles.append(Line2D([], [], color=_INK, linestyle=(0, (1.2, 2.2)), linewidth=1.0, label="45\u00b0 line"))
+        handles.append(Rectangle((0, 0), 1, 1, color=_FRIC, alpha=0.25, label="frictional orientations F"))
+        if calm:
+            handles.append(Line2D([], [], marker="D", markersize=6, markerfacecolor=_MIN, markeredgecolor="white",
+                                  linestyle="none", label="fixed point of \u0393, not frictional"))
+        if shaken:
+            handles.append(Line2D([], [], marker="D", markersize=6, markerfacecolor="white",
+                                  markeredgecolor=_SEG_NO, markeredgewidth=1.2, linestyle="none",
+                                  label="fixed point of \u0393 in cl F"))
+        handles += [
+            Line2D([], [], color=_INK, marker="o", markersize=5, linestyle="none", label="closed end"),
+            Line2D([], [], color=_INK, marker="o", markersize=5, markerfacecolor="white", linestyle="none",
+                   label="open end"),
+        ]
+        lo, hi = min(ys), max(ys)
+        ax.set_xlim(0, 360)
+        ax.set_ylim(min(lo, 0.0) - 12, max(hi, 360.0) + 12)
+        _degree_axis(ax.xaxis)
+        _degree_axis(ax.yaxis)
+        ax.grid(True, which="major", color=_GRID, linewidth=0.7)
+        ax.grid(True, which="minor", color=_GRID, linewidth=0.4, alpha=0.6)
+        ax.set_axisbelow(True)
+        ax.set_aspect("equal", adjustable="box")
+        ax.tick_params(axis="x", labelbottom=False)
+        ax.set_ylabel("final orientation  (unwrapped)")
+        ax.set_title(map_title if map_title is not None else
+                     ("grasp map under friction" if items else "zero-friction \u0393 and the frictional set F"))
+        ax.legend(handles=handles, loc="upper left", ncol=2, handlelength=1.6, columnspacing=1.0, fontsize=7.8)
+        strip = ax.inset_axes([0.0, -0.085, 1.0, 0.06])
+        _draw_f_strip(strip, F)
+        strip.set_xlabel("initial orientation \u03b8")
+        _draw_part(axp, hull)
+        name = getattr(hull, "name", "part")
+        mu = getattr(F, "mu", None)
+        rest = f"\u03bc = {_mu_text(mu)}" if mu is not None else "friction"
+        fig.suptitle(title if title is not None else _title(name, rest), fontsize=12.5, fontweight="bold",
+                     color=_INK)
+        _save(fig, path, format)
+
+
+def _event_at(events, theta):
+    from .numbers import ccw_between
+
+    for e in events:
+        if ccw_between(e.start, theta, e.end):
+            return e
+    return events[0]  # pragma: no cover - events cover S^1
+
+
+def plot_friction_cones(hull, theta, mu, path, title=None, format=None, F=None):
+    """Draw a contact configuration with its friction cones (the paper's
+    Figure 3).
+
+    The part rotated by ``theta`` sits between the jaws; at both contacts a
+    shaded wedge of half-angle alpha = atan(mu) about the jaw normal points
+    into the part, and the segment joining the contacts is drawn.  The title
+    says whether the configuration is frictional, decided exactly with
+    ``F.contains(theta)`` (F = :func:`~exactgrasp.mechanics.frictional_orientations`),
+    never from the drawing.  A strip below shows F over [0, 360) degrees with
+    theta marked.
+
+    Parameters
+    ----------
+    hull : Hull
+    theta : Orientation
+        The exact orientation of the part.
+    mu : Fraction, int or str
+        The friction coefficient, an exact rational >= 0.
+    path : str, path-like or binary file
+    F : FrictionalSet, optional
+        F at this mu when already computed.
+
+    References
+    ----------
+    Rao & Goldberg (1994), section 2, Figure 3 and equations (3), (4).
+    """
+    import matplotlib
+
+    from .mechanics import contact_events, frictional_orientations
+    from .mechanics.friction import _contact_points, parse_mu
+
+    mu = parse_mu(mu)
+    if F is None:
+        F = frictional_orientations(hull, mu)
+    frictional = F.contains(theta)
+    p, q = _contact_points(_event_at(contact_events(hull), theta), theta)
+    th = theta.radians()
+    (px, py), (qx, qy) = _rotate([(float(p[0]), float(p[1])), (float(q[0]), float(q[1]))], th)
+    alpha = math.degrees(math.atan(float(mu)))
+    name = getattr(hull, "name", "part")
+    with matplotlib.rc_context(_STYLE):
+        fig = _new_figure(7.8, 7.4)
+        ax, strip = fig.subplots(2, 1, height_ratios=[1.0, 0.07])
+        _draw_part(ax, hull, title="friction cones of half-angle \u03b1 = atan(\u03bc) about the jaw normals, "
+                                   "pointing into the part", theta=th)
+        ax.title.set_fontsize(9.5)
+        d = py - qy
+        reach = 0.55 * d
+        for (cx, cy), axis in (((px, py), 270.0), ((qx, qy), 90.0)):
+            if alpha > 0:
+                ax.add_patch(Wedge((cx, cy), reach, axis - alpha, axis + alpha, facecolor=_CONE, alpha=0.32,
+                                   edgecolor="none", zorder=6))
+                ax.add_patch(Wedge((cx, cy), reach, axis - alpha, axis + alpha, facecolor="none",
+                                   edgecolor="#b7791f", linewidth=1.0, zorder=6.1))
+            ny = -1.0 if axis == 270.0 else 1.0
+            ax.plot([cx, cx], [cy, cy + ny * reach * 1.08], color="#b7791f", linewidth=0.9,
+                    linestyle=(0, (4, 3)), zorder=6.2)
+        seg_color = _SEG_OK if frictional else _SEG_NO
+        ax.plot([px, qx], [py, qy], color=seg_color, linewidth=2.4, zorder=7, solid_capstyle="round")
+        ax.plot([px, qx], [py, qy], linestyle="none", marker="o", markersize=7, color=seg_color,
+                markeredgecolor="white", markeredgewidth=1.0, zorder=8)
+        phi = math.degrees(math.atan2(abs(px - qx), py - qy))
+        ax.text(0.02, 0.98, f"\u03b1 = atan(\u03bc) = {alpha:.3f}\u00b0 (cone half-angle)\n"
+                            f"segment to the jaw normal: \u03c6 = {phi:.3f}\u00b0",
+                transform=ax.transAxes, ha="left", va="top", fontsize=8.5, color=_INK)
+        handles = [
+            Rectangle((0, 0), 1, 1, facecolor=_CONE, alpha=0.45, edgecolor="#b7791f", label="friction cone"),
+            Line2D([], [], color=seg_color, linewidth=2.4, marker="o", markersize=6,
+                   label="segment joining the contacts"),
+            Line2D([], [], color="#b7791f", linewidth=0.9, linestyle=(0, (4, 3)), label="jaw normal"),
+        ]
+        leg = ax.get_legend()
+        if leg is not None:  # the part's own legend, less its jaw contacts (drawn over here)
+            extra = [h for h in leg.legend_handles if h.get_label() != "contact"]
+            for h in extra:
+                if h.get_label() == "segment":
+                    h.set_label("straight side")
+            leg.remove()
+            handles = extra + handles
+        ax.legend(handles=handles, loc="lower center", ncol=3, bbox_to_anchor=(0.5, -0.01), handlelength=1.6,
+                  columnspacing=1.0, fontsize=8)
+        _draw_f_strip(strip, F, theta.degrees())
+        strip.set_xlabel(f"orientation \u03b8; thick: frictional orientations F at \u03bc = {_mu_text(mu)}")
+        verdict = ("frictional: the open segment joining the contacts lies inside both cones"
+                   if frictional else "not frictional: the segment joining the contacts leaves the cones")
+        head = f"{name}, \u03bc = {_mu_text(mu)}, \u03b8 = {theta.degrees():.4f}\u00b0"
+        if title is None:
+            title, color = head + "\n" + verdict, (_SEG_OK if frictional else _SEG_NO)
+        else:
+            color = _INK
+        fig.suptitle(title, fontsize=12, fontweight="bold", color=color)
         _save(fig, path, format)

@@ -182,10 +182,32 @@ def _halve(it):
 
 
 def refine_interval(f: fmpz_poly, lo: Fraction, hi: Fraction, width: Fraction):
-    """Bisect the isolating interval (lo, hi) of a root of the square-free f
-    until it is narrower than ``width``."""
+    """Shrink the isolating interval (lo, hi) of a simple root of the
+    square-free f until it is narrower than ``width``.
+
+    Newton's method in floating arb arithmetic proposes a point; an exact sign
+    test on a small dyadic interval around it certifies the result (a
+    certified filter).  When the proposal fails, exact bisection steps follow,
+    so the answer is always exact.
+    """
     slo = sign_at(f, lo)
+    if hi - lo < width:
+        return lo, hi
+    df = f.derivative()
+    tries = 0
     while hi - lo >= width:
+        if tries < 3:
+            tries += 1
+            cand = _newton_guess(f, df, lo, hi, width)
+            if cand is not None:
+                a, b = cand
+                if lo < a < b < hi:
+                    sa, sb = sign_at(f, a), sign_at(f, b)
+                    if sa != 0 and sb != 0 and sa != sb:
+                        if sa == slo:
+                            lo, hi = a, b
+                            slo = sa
+                            continue
         mid = (lo + hi) / 2
         s = sign_at(f, mid)
         if s == 0:  # a rational root: only for reducible f; shrink around it
@@ -196,6 +218,45 @@ def refine_interval(f: fmpz_poly, lo: Fraction, hi: Fraction, width: Fraction):
         else:
             hi = mid
     return lo, hi
+
+
+def _newton_guess(f, df, lo, hi, width):
+    """A dyadic interval of width about width/4 around Newton's estimate of
+    the root in (lo, hi), or None (floating proposal, certified by the caller)."""
+    import math
+    bits = max(64, int(-math.log2(float(width)) if width > 0 else 64) + 64)
+    old = flint.ctx.prec
+    flint.ctx.prec = bits
+    try:
+        x = flint.arb(fq((lo + hi) / 2))
+        for _ in range(200):
+            fx, dx = f(x), df(x)
+            if dx.is_zero() or not dx.is_finite():
+                return None
+            step = fx / dx
+            x = (x - step).mid()
+            if abs(float(step.mid())) < float(width) / 1e6 and _ok(x, lo, hi):
+                break
+        else:
+            return None
+        m = Fraction(*_man_exp_to_pq(x))
+    except (ValueError, ZeroDivisionError, OverflowError):
+        return None
+    finally:
+        flint.ctx.prec = old
+    k = max(1, -int(math.floor(math.log2(float(width)))) + 2)
+    s = 1 << k
+    a = Fraction(_floor(m * s) - 1, s)
+    b = Fraction(_floor(m * s) + 2, s)
+    return a, b
+
+
+def _ok(x, lo, hi):
+    try:
+        v = Fraction(*_man_exp_to_pq(x))
+    except Exception:
+        return False
+    return lo <= v <= hi
 
 
 def arb_interval(lo: Fraction, hi: Fraction) -> flint.arb:

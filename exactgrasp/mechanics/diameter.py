@@ -19,20 +19,22 @@ import math
 from dataclasses import dataclass
 
 from ..numbers import Orientation, certified_sign
-from ..parts.hull import Hull, SupportPiece
+from ..parts.hull import Hull, SupportPiece, Vertex
 from ..parts import branch
 
 __all__ = ["ContactEvent", "contact_events", "slope_runs", "diameter_float", "event_kind"]
 
 
-@dataclass(frozen=True, eq=False)
 class ContactEvent:
     """Upper and lower contact features on theta in [start, end)."""
 
-    start: Orientation
-    end: Orientation
-    upper: SupportPiece
-    lower: SupportPiece
+    __slots__ = ("start", "end", "upper", "lower")
+
+    def __init__(self, start: Orientation, end: Orientation, upper: SupportPiece, lower: SupportPiece):
+        self.start, self.end, self.upper, self.lower = start, end, upper, lower
+
+    def __repr__(self):
+        return f"ContactEvent({self.kind}, [{self.start.degrees():.4f}, {self.end.degrees():.4f}))"
 
     @property
     def kind(self) -> str:
@@ -44,8 +46,13 @@ def event_kind(u, l) -> str:
 
 
 def _rotate_min(pieces):
-    k = min(range(len(pieces)), key=lambda i: _K(pieces[i][0]))
-    return pieces[k:] + pieces[:k]
+    """Rotate a cyclically sorted list to start at its smallest key: the
+    only descent of the sequence."""
+    n = len(pieces)
+    for i in range(1, n):
+        if pieces[i][0] < pieces[i - 1][0]:
+            return pieces[i:] + pieces[:i]
+    return pieces
 
 
 class _K:
@@ -118,7 +125,7 @@ def _vv_runs(e: ContactEvent):
 
 def _event_runs(e: ContactEvent):
     u, l = e.upper, e.lower
-    if not u.is_arc and not l.is_arc:
+    if u.feature.__class__ is Vertex and l.feature.__class__ is Vertex:
         return _vv_runs(e)
     if u.is_arc:
         A = u.feature
@@ -148,8 +155,9 @@ def slope_runs(hull: Hull, events=None):
     S^1 in increasing theta (sign in {-1, 0, 1}; 0 means d is constant)."""
     events = contact_events(hull) if events is None else events
     runs = []
+    vv = _vv_runs if hull.is_polygon else None
     for e in events:
-        for r in _event_runs(e):
+        for r in (vv(e) if vv else _event_runs(e)):
             if r[0] == r[1]:
                 continue
             if runs and runs[-1][2] == r[2]:

@@ -33,20 +33,20 @@ def grasp_from_runs(runs) -> StepRampFunction:
         if sign != 0:  # pragma: no cover - d is periodic, so it has extrema
             raise AssertionError("d' of one sign all around")
         return StepRampFunction([Piece(RAMP, s, s, None, full=True)])
+    mk = Piece._fast
     pieces = []
     for s, e, sign in runs:
         if sign == 0:
-            pieces.append(Piece(RAMP, s, e))
+            pieces.append(mk(RAMP, s, e))
             continue
         target = e if sign < 0 else s
         if pieces and pieces[-1].kind == STEP and pieces[-1].fixed == target:
-            prev = pieces.pop()
-            pieces.append(Piece(STEP, prev.start, e, target))
+            pieces[-1].end = e
         else:
-            pieces.append(Piece(STEP, s, e, target))
+            pieces.append(mk(STEP, s, e, target))
     if len(pieces) > 1 and pieces[0].kind == STEP and pieces[-1].kind == STEP and pieces[0].fixed == pieces[-1].fixed:
         last = pieces.pop()
-        pieces[0] = Piece(STEP, last.start, pieces[0].end, last.fixed)
+        pieces[0] = mk(STEP, last.start, pieces[0].end, last.fixed)
     if len(pieces) == 1:  # a single step all around cannot happen (period pi)
         raise AssertionError("single step covering the circle")  # pragma: no cover
-    return StepRampFunction(pieces)
+    return StepRampFunction._trusted(pieces)

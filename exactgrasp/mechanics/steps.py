@@ -9,7 +9,6 @@ piece.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 
 from ..numbers import Orientation, Interval, ZERO
 from ..numbers.orientation import ccw_between
@@ -19,22 +18,29 @@ __all__ = ["Piece", "StepRampFunction", "STEP", "RAMP"]
 STEP, RAMP = "step", "ramp"
 
 
-@dataclass(frozen=True, eq=False)
 class Piece:
     """One step or ramp ``[start, end)``; ``fixed`` is the step's fixed point
-    (None for a ramp).  ``full`` marks a single piece covering all of S^1."""
+    (None for a ramp).  ``full`` marks a single piece covering all of S^1.
+    Immutable by convention (``__slots__``, no setters are used)."""
 
-    kind: str
-    start: Orientation
-    end: Orientation
-    fixed: Orientation | None = None
-    full: bool = False
+    __slots__ = ("kind", "start", "end", "fixed", "full")
 
-    def __post_init__(self):
-        if self.kind not in (STEP, RAMP):
-            raise ValueError(f"kind must be 'step' or 'ramp', not {self.kind!r}")
-        if (self.kind == STEP) != (self.fixed is not None):
+    def __init__(self, kind, start, end, fixed=None, full=False):
+        if kind not in (STEP, RAMP):
+            raise ValueError(f"kind must be 'step' or 'ramp', not {kind!r}")
+        if (kind == STEP) != (fixed is not None):
             raise ValueError("a step has a fixed point and a ramp has none")
+        self.kind, self.start, self.end, self.fixed, self.full = kind, start, end, fixed, full
+
+    @classmethod
+    def _fast(cls, kind, start, end, fixed=None):
+        """Unchecked constructor for internal use on the hot path."""
+        p = cls.__new__(cls)
+        p.kind, p.start, p.end, p.fixed, p.full = kind, start, end, fixed, False
+        return p
+
+    def __repr__(self):
+        return f"Piece({self.kind}, {self.start!r}, {self.end!r}, {self.fixed!r})"
 
     @property
     def interval(self) -> Interval:
@@ -72,6 +78,20 @@ class StepRampFunction:
     """
 
     __slots__ = ("pieces", "_period")
+
+    @classmethod
+    def _trusted(cls, pieces):
+        """Internal constructor for pieces already known to be contiguous and
+        to cover the circle once; only rotates them to the canonical start."""
+        pieces = list(pieces)
+        k = 0
+        for i in range(1, len(pieces)):
+            if pieces[i].start < pieces[k].start:
+                k = i
+        self = cls.__new__(cls)
+        self.pieces = tuple(pieces[k:] + pieces[:k])
+        self._period = None
+        return self
 
     def __init__(self, pieces):
         pieces = list(pieces)

@@ -138,6 +138,8 @@ class Orientation:
         return -c  # cross > 0: other is counter-clockwise of self, so self < other
 
     def __eq__(self, other):
+        if self is other:
+            return True
         if not isinstance(other, Orientation):
             return NotImplemented
         ax, ay, bx, by = self.x, self.y, other.x, other.y

@@ -110,14 +110,11 @@ class Hull:
     ``pieces`` are in increasing theta, contiguous, covering S^1 once.
     """
 
-    def __init__(self, pieces, name="part", spec=None):
+    def __init__(self, pieces, name="part", spec=None, is_polygon=None):
         self.pieces = tuple(pieces)
         self.name = name
         self.spec = spec
-
-    @property
-    def is_polygon(self) -> bool:
-        return all(not p.is_arc for p in self.pieces)
+        self.is_polygon = all(not p.is_arc for p in self.pieces) if is_polygon is None else is_polygon
 
     def vertices(self):
         """Hull vertices in counter-clockwise order (pieces run clockwise)."""
@@ -184,7 +181,11 @@ def _homogeneous(p):
     """Reduced integer (X, Y, Z), Z > 0, for a rational point."""
     if type(p[0]) is int and type(p[1]) is int:
         return (p[0], p[1], 1)
-    x, y = Fraction(_q(p[0])), Fraction(_q(p[1]))
+    x, y = p[0], p[1]
+    if not isinstance(x, Fraction):
+        x = Fraction(_q(x))
+    if not isinstance(y, Fraction):
+        y = Fraction(_q(y))
     Z = x.denominator * y.denominator // gcd(x.denominator, y.denominator)
     X, Y = x.numerator * (Z // x.denominator), y.numerator * (Z // y.denominator)
     return (X, Y, Z)
@@ -219,8 +220,11 @@ def rational_polygon_envelope(points):
     hs = set()
     for p in points:
         X, Y, Z = _homogeneous(p)
-        g = gcd(gcd(X, Y), Z)
-        hs.add((X // g, Y // g, Z // g))
+        if Z != 1:
+            g = gcd(gcd(X, Y), Z)
+            if g != 1:
+                X, Y, Z = X // g, Y // g, Z // g
+        hs.add((X, Y, Z))
     pts = _sort_h(list(hs))
     if len(pts) < 3:
         raise DegeneratePartError("the part needs at least three non-collinear points")
@@ -275,9 +279,10 @@ def convex_hull(spec: PartSpec) -> Hull:
         pts += [tuple(p) for p in extra]
     if geoms and any(isinstance(c, Real) and not c.is_rational() for p in pts for c in p):
         raise UnsupportedError("points with irrational coordinates together with curves are not supported yet")
-    pts = [tuple(_simplify(c) for c in p) for p in pts]
     if not geoms and all(not isinstance(c, Real) or c.is_rational() for p in pts for c in p):
-        return Hull(_merge(rational_polygon_envelope(pts)), name=spec.name, spec=spec)
+        # a strict hull: consecutive vertices differ, no merging needed
+        return Hull(rational_polygon_envelope(pts), name=spec.name, spec=spec, is_polygon=True)
+    pts = [tuple(_simplify(c) for c in p) for p in pts]
     if geoms and not _spans_area(pts):
         # points on the arcs are in the hull: a sample per piece gives a start
         for g in geoms:
