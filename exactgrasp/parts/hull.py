@@ -288,6 +288,7 @@ def convex_hull(spec: PartSpec) -> Hull:
         for g in geoms:
             pts.append(tuple(_simplify(c) for c in g.point(rational_between(g.ta, g.tb))))
     env = polygon_envelope(point_hull(pts))
+    env = _rotate_to_zero(env, range(len(env)))
     for g in geoms:
         env = _insert_arc(env, g)
     env = _merge(env)
@@ -314,31 +315,87 @@ def _arc_piece(g: ArcGeom, start, end, t_start, t_end):
     return SupportPiece(g, start, end, t_start, t_end)
 
 
-def _insert_arc(env, g: ArcGeom):
-    """Merge the arc piece g into the envelope."""
-    a0, a1, ta0, ta1 = g.theta_range()
+def _locate(env, theta):
+    """Index of the piece holding theta.  Invariant: env[0] holds angle 0, so
+    the starts of env[1:] increase in [0, 2 pi) order (binary search)."""
+    lo, hi = 1, len(env)  # find the last i >= 1 with env[i].start <= theta
+    if hi == 1 or theta < env[1].start:
+        return 0
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        st = env[mid].start
+        if st < theta or st == theta:
+            lo = mid
+        else:
+            hi = mid
+    p = env[lo]
+    if not ccw_between(p.start, theta, p.end):
+        return 0  # theta lies in the wrapping piece env[0]
+    return lo
+
+
+_ANGLE0 = Orientation(1, 0)
+
+
+def _rotate_to_zero(env, candidates):
+    """Rotate env so that the piece holding angle 0 comes first; it is one
+    of ``candidates`` (indices) when the list changed there."""
+    for k in candidates:
+        p = env[k]
+        if ccw_between(p.start, _ANGLE0, p.end):
+            return env[k:] + env[:k]
+    return env
+
+
+def _split_piece(g, p, a0, a1, ta0, ta1):
+    """Pieces replacing the envelope piece p where the arc piece g (theta
+    range [a0, a1)) overlaps it."""
+    lo, hi = _overlap(p.start, p.end, a0, a1)
+    if lo is None:
+        return None
     out = []
-    for p in env:
-        lo, hi = _overlap(p.start, p.end, a0, a1)
-        if lo is None:
-            out.append(p)
-            continue
-        # before the overlap
-        if not lo == p.start:
-            out.append(_restrict(p, p.start, lo))
-        # on the overlap: sign of support(g) - support(p.feature)
-        tlo = ta0 if lo == a0 else g.param_at(lo)
-        thi = ta1 if hi == a1 else g.param_at(hi)
-        runs = branch.sign_runs(g, tlo, thi, lo, hi, _support_difference_spec(g, p))
-        for (s, e, sign) in runs:
-            if sign > 0:
-                out.append(_arc_piece(g, s, e, g.param_at(s, *_tsort(tlo, thi)) if not s == lo else tlo,
-                                      g.param_at(e, *_tsort(tlo, thi)) if not e == hi else thi))
-            else:
-                out.append(_restrict(p, s, e))
-        if not hi == p.end:
-            out.append(_restrict(p, hi, p.end))
+    if not lo == p.start:
+        out.append(_restrict(p, p.start, lo))
+    # on the overlap: sign of support(g) - support(p.feature)
+    tlo = ta0 if lo == a0 else g.param_at(lo)
+    thi = ta1 if hi == a1 else g.param_at(hi)
+    runs = branch.sign_runs(g, tlo, thi, lo, hi, _support_difference_spec(g, p))
+    for (s, e, sign) in runs:
+        if sign > 0:
+            out.append(_arc_piece(g, s, e, g.param_at(s, *_tsort(tlo, thi)) if not s == lo else tlo,
+                                  g.param_at(e, *_tsort(tlo, thi)) if not e == hi else thi))
+        else:
+            out.append(_restrict(p, s, e))
+    if not hi == p.end:
+        out.append(_restrict(p, hi, p.end))
     return out
+
+
+def _insert_arc(env, g: ArcGeom):
+    """Merge the arc piece g into the envelope: locate the pieces its
+    orientation range overlaps by binary search, split only those."""
+    a0, a1, ta0, ta1 = g.theta_range()
+    n = len(env)
+    i0 = _locate(env, a0)
+    run = []
+    k = 0
+    while k < n:
+        rep = _split_piece(g, env[(i0 + k) % n], a0, a1, ta0, ta1)
+        if rep is None:
+            break
+        run.append(rep)
+        k += 1
+    if not run:
+        return env
+    new = [q for rep in run for q in rep]
+    if i0 + k <= n:
+        out = env[:i0] + new + env[i0 + k:]
+        touched = range(i0, i0 + len(new))
+    else:  # the run wrapped past the end of the list
+        r = (i0 + k) - n
+        out = new + env[r:i0]
+        touched = range(len(new))
+    return _rotate_to_zero(out, touched) if any(j == 0 for j in range(i0, i0 + k)) or i0 + k > n else out
 
 
 def _tsort(a, b):
