@@ -153,15 +153,18 @@ class Orientation:
         return self._cmp(other) < 0
 
     def __hash__(self):
+        # canonical key: (sign of x, slope y/x) or (0, sign of y); a rational
+        # slope is a Fraction whatever the coordinates, so equal orientations
+        # hash equal (Real hashes a rational like the Fraction it equals)
         if self._canon is None:
-            if self.is_rational():
-                self._canon = (self.x, self.y)
+            sx = _sgn(self.x)
+            if sx == 0:
+                self._canon = (0, _sgn(self.y))
+            elif self.is_rational():
+                self._canon = (sx, Fraction(self.y, self.x))
             else:
-                sx = _sgn(self.x)
-                if sx == 0:
-                    self._canon = (0, _sgn(self.y))
-                else:
-                    self._canon = (sx, as_real(self.y) / as_real(self.x))
+                k = as_real(self.y) / as_real(self.x)
+                self._canon = (sx, k.to_fraction() if k.is_rational() else k)
         return hash(self._canon)
 
     # ---------------------------------------------------------- arithmetic
