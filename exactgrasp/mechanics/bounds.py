@@ -199,8 +199,10 @@ def mu_disk(hull: Hull, events=None):
         return best.to_fraction() if best.is_rational() else best
 
     def full_above(i):
-        q = rational_between(cs[i], cs[i + 1]) if i + 1 < len(cs) else (
-            Fraction(int(float(cs[i])) + 1) if cs[i].is_rational() or True else None)
+        if i + 1 < len(cs):
+            q = rational_between(cs[i], cs[i + 1])
+        else:  # any rational above the largest candidate
+            q = rational_between(cs[i], cs[i] + 1)
         if q <= 0:
             return False
         return frictional_orientations(hull, q, events).full

@@ -179,6 +179,20 @@ class Orientation:
     def __neg__(self) -> "Orientation":
         return Orientation(self.x, -self.y)
 
+    def simplified(self) -> "Orientation":
+        """The same angle with integer coordinates when its direction is
+        rational (an algebraic computation; cheap for rational input)."""
+        if self.is_rational():
+            return self
+        sx = _sgn(self.x)
+        if sx == 0:
+            return Orientation(0, _sgn(self.y))
+        k = as_real(self.y) / as_real(self.x)
+        if not k.is_rational():
+            return self
+        q = k.to_fraction()
+        return Orientation(sx * q.denominator, sx * q.numerator)
+
     def plus_pi(self) -> "Orientation":
         x, y = self.x, self.y
         if type(x) is int and type(y) is int:  # already reduced

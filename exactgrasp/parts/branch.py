@@ -261,7 +261,7 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
             merged.append((a, b, s))
     # to theta
     def th(t):
-        o = A.theta_at(t)
+        o = A.theta_at(t).simplified()
         return o.plus_pi() if flip else o
     runs = []
     for a, b, s in merged:
