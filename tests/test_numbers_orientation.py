@@ -11,8 +11,16 @@ from hypothesis import strategies as st
 
 from exactgrasp.numbers import HALF_PI, PI, ZERO, Interval, Orientation, Real, ccw_between, to_ball
 
-mpmath.mp.dps = 50
-TWO_PI = 2 * mpmath.pi
+
+@pytest.fixture(autouse=True, scope="module")
+def _mp_digits():
+    """Work at 50 digits whatever other modules set."""
+    with mpmath.workdps(50):
+        yield
+
+
+def two_pi():
+    return 2 * mpmath.pi
 
 
 def mp_angle(o: Orientation):
@@ -27,7 +35,7 @@ def mp_angle(o: Orientation):
         q = F(v)
         return mpmath.mpf(q.numerator) / q.denominator
     a = mpmath.atan2(mpv(o.y), mpv(o.x))
-    return a + TWO_PI if a < 0 else a
+    return a + two_pi() if a < 0 else a
 
 
 def deg(d):
@@ -115,6 +123,15 @@ def test_hash_consistent_after_halving_and_doubling():
     b = a.halved().times(2)  # ((sqrt5 + 2)^2 - 1, 2 (sqrt5 + 2)) = (8 + 4 sqrt5, 4 + 2 sqrt5)
     assert a == b
     assert b in {a}
+
+
+def test_from_degrees_exact():
+    assert Orientation.from_degrees_exact(0) == ZERO
+    assert Orientation.from_degrees_exact(90) == HALF_PI
+    assert Orientation.from_degrees_exact(180) == PI
+    assert Orientation.from_degrees_exact(-90) == Orientation(0, -1)
+    assert Orientation.from_degrees_exact(450) == HALF_PI
+    assert Orientation.from_degrees_exact(45) is None
 
 
 def test_degrees_display():
@@ -223,9 +240,9 @@ def test_order_matches_mpmath(a, b):
         assert a != b
     # the sum is the sum of angles modulo 2 pi
     s = mp_angle(a + b)
-    expected = mpmath.fmod(ma + mb, TWO_PI)
+    expected = mpmath.fmod(ma + mb, two_pi())
     gap = abs(s - expected)
-    assert min(gap, TWO_PI - gap) < mpmath.mpf(10) ** -40
+    assert min(gap, two_pi() - gap) < mpmath.mpf(10) ** -40
     assert abs(a.degrees() - float(ma * 180 / mpmath.pi)) < 1e-9 or abs(abs(a.degrees() - float(ma * 180 / mpmath.pi)) - 360) < 1e-9
 
 
@@ -233,6 +250,6 @@ def test_order_matches_mpmath(a, b):
 @given(rational_orientation, st.integers(min_value=1, max_value=7))
 def test_times_matches_mpmath(a, k):
     got = mp_angle(a.times(k))
-    expected = mpmath.fmod(k * mp_angle(a), TWO_PI)
+    expected = mpmath.fmod(k * mp_angle(a), two_pi())
     gap = abs(got - expected)
-    assert min(gap, TWO_PI - gap) < mpmath.mpf(10) ** -40
+    assert min(gap, two_pi() - gap) < mpmath.mpf(10) ** -40

@@ -212,7 +212,11 @@ class Orientation:
         return Orientation(-(r + x), -y)
 
     def times(self, k: int) -> "Orientation":
-        """k times this angle (k >= 1)."""
+        """k times this angle (any integer k)."""
+        if k == 0:
+            return ZERO
+        if k < 0:
+            return (-self).times(-k)
         acc = self
         for _ in range(k - 1):
             acc = acc + self
@@ -226,7 +230,10 @@ class Orientation:
     def degrees(self) -> float:
         """Float degrees in [0, 360), for display only."""
         d = math.degrees(self.radians())
-        return 0.0 if d >= 360.0 else d
+        if d >= 360.0 or (d == 0.0 and not self.half() == 0):
+            # a float cannot show an angle a hair below 360: keep the order
+            return 0.0 if self == ZERO else math.nextafter(360.0, 0.0)
+        return d
 
     def __str__(self):
         return f"atan2({self.y}, {self.x})"

@@ -404,7 +404,9 @@ class Real:
             if self._q == 0:
                 raise ZeroDivisionError("division by zero")
             return Real(1 / self._q)
-        self.sign()  # ensures 0 is outside (lo, hi)
+        # make 0 lie strictly outside the closed isolating interval
+        while self._lo <= 0 <= self._hi:
+            self._lo, self._hi = P.refine_interval(self._f, self._lo, self._hi, (self._hi - self._lo) / 2)
         g = P.primitive(flint.fmpz_poly(list(reversed([int(c) for c in self._f.coeffs()]))))
         return Real._algebraic(g, 1 / self._hi, 1 / self._lo)
 
@@ -672,6 +674,8 @@ def poly_sign_at(f, x) -> int:
 def rational_between(a, b) -> Fraction:
     """A short rational strictly between the exact numbers a < b."""
     a, b = as_real(a), as_real(b)
+    if not a < b:
+        raise ValueError("rational_between(a, b) needs a < b")
     if a._q is not None and b._q is not None:
         return _simplest_between(a._q, b._q)
     # refine until the enclosures are disjoint, then pick between them
