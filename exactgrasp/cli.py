@@ -3,6 +3,9 @@
 Sub-commands::
 
     exactgrasp grasp PART [--json] [--plot FILE.png] [--model MODEL] [--mu MU] [--reading READING]
+    exactgrasp frictional PART --mu MU [--json] [--plot FILE.png] [--cones THETA]
+    exactgrasp bounds PART [--json]
+    exactgrasp closedform FAMILY [--json]
     exactgrasp show PART [--plot FILE.png] [--json]
     exactgrasp demo [--out DIR]
     exactgrasp parts
@@ -30,19 +33,24 @@ import os
 import sys
 import tempfile
 from fractions import Fraction
+from typing import NamedTuple
 
 from . import __version__
 from .errors import ExactGraspError
 
-__all__ = ["main", "build_parser", "grasp_report", "show_report", "MODELS", "READINGS"]
+__all__ = ["main", "build_parser", "grasp_report", "show_report", "frictional_report", "nondeterministic_report",
+           "bounds_report", "parse_theta", "MODELS", "READINGS"]
 
 PROG = "exactgrasp"
 
-#: friction models (CONVENTIONS.md, "Friction"); only "zero" is implemented
+#: friction models (CONVENTIONS.md, "Friction")
 MODELS = ("zero", "deterministic", "nondeterministic")
-#: readings of each model, default first
+#: readings of each model, default first (the library's DETERMINISTIC_READINGS
+#: and NONDETERMINISTIC_READINGS; a test checks they agree)
 READINGS = {"zero": (), "deterministic": ("path", "literal"), "nondeterministic": ("wedge", "interval")}
-_NOT_IMPLEMENTED_ISSUE = {"deterministic": 3, "nondeterministic": 3}
+_MU_HELP = "an exact rational >= 0 such as 1/4 or 0.25"
+#: a degree value closer than this to a boundary of F is refused (see parse_theta)
+CONES_TOLERANCE_DEG = 1e-9
 
 DEMO_PARTS = ("pie-40", "rectangle-2x1")
 DEFAULT_DEMO_DIR = "exactgrasp-demo"
@@ -79,13 +87,43 @@ def build_parser() -> argparse.ArgumentParser:
                                    "full turn, with every angle exact and in degrees.")
     g.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
     g.add_argument("--json", action="store_true", help="print JSON (CONVENTIONS.md fields) instead of a table")
-    g.add_argument("--plot", metavar="FILE", help="write a Figure-2-style plot (format from the extension, e.g. .png)")
-    g.add_argument("--model", choices=MODELS, default="zero", help="friction model (default: zero)")
-    g.add_argument("--mu", metavar="MU", help="friction coefficient, an exact rational such as 1/4 or 0.25 "
-                                              "(ignored by the zero model)")
+    g.add_argument("--plot", metavar="FILE", help="write a plot: Figure 2 style for zero friction, Figures 8 and 11 "
+                                                  "style (the map over Gamma, F shaded) for the friction models; "
+                                                  "format from the extension, e.g. .png")
+    g.add_argument("--model", choices=MODELS, default="zero",
+                   help="friction model (default: zero); deterministic and nondeterministic need --mu")
+    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {_MU_HELP} (ignored by the zero model)")
     g.add_argument("--reading", choices=sorted({r for rs in READINGS.values() for r in rs}),
                    help="reading of the friction model: deterministic: path (default) or literal; "
                         "nondeterministic: wedge (default) or interval")
+
+    f = sub.add_parser("frictional", help="the frictional orientations F of a part at friction mu",
+                       description="Compute the exact set F of frictional orientations: the orientations at which "
+                                   "the open segment joining the two contacts lies strictly inside both friction "
+                                   "cones of half-angle atan(mu) (the paper's equations (3) and (4)). F is a "
+                                   "union of open intervals.")
+    f.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
+    f.add_argument("--mu", metavar="MU", required=True, help=f"friction coefficient, {_MU_HELP}")
+    f.add_argument("--json", action="store_true", help="print JSON (CONVENTIONS.md fields) instead of a table")
+    f.add_argument("--cones", metavar="THETA",
+                   help="also decide one orientation: exactly as atan2(Y, X), or in degrees (a number; exact "
+                        "for multiples of 45, otherwise a nearby exact orientation is used and reported); "
+                        "with --plot, draw its friction cones (Figure 3)")
+    f.add_argument("--plot", metavar="FILE",
+                   help="write a plot: with --cones the contact configuration and its friction cones, "
+                        "otherwise F over the zero-friction grasp function")
+
+    b = sub.add_parser("bounds", help="the friction bounds of Theorem 3 (mu1, mu2, critical friction, mu_disk)",
+                       description="Compute the exact friction bounds of Theorem 3 (section 3.3): mu1 = "
+                                   "tan(alpha1), mu2 = tan(alpha2), the critical friction of Figure 13 and "
+                                   "mu_disk, above which every orientation is frictional.")
+    b.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
+    b.add_argument("--json", action="store_true", help="print JSON instead of text")
+
+    c = sub.add_parser("closedform", help="derive the closed-form friction condition of a family of parts",
+                       description="Derive closed-form conditions (exactgrasp.closedforms) for a family of parts.")
+    c.add_argument("family", metavar="FAMILY", help="the family's name")
+    c.add_argument("--json", action="store_true", help="print JSON instead of text")
 
     s = sub.add_parser("show", help="hull summary and diameter function d(theta) of a part",
                        description="Summarise a part's exact convex hull (vertices, arcs, contact events) and "
@@ -123,15 +161,119 @@ def _parse_mu(text):
 
 
 def _check_model(args):
+    """(model, reading, mu) from the options, validated before any work:
+    the reading must belong to the model (default: its first reading) and
+    the friction models need --mu."""
     model = args.model
     if args.reading is not None and args.reading not in READINGS[model]:
         if not READINGS[model]:
             raise UsageError(f"--reading does not apply to --model {model}")
         raise UsageError(f"--reading {args.reading} is not a reading of --model {model} "
                          f"(choose from {', '.join(READINGS[model])})")
-    _parse_mu(args.mu)
-    if model != "zero":
-        raise UsageError(f"--model {model} is not implemented yet (issue {_NOT_IMPLEMENTED_ISSUE[model]})")
+    mu = _parse_mu(args.mu)
+    if model == "zero":
+        return model, None, mu
+    if mu is None:
+        raise UsageError(f"--model {model} needs --mu MU, {_MU_HELP}")
+    return model, args.reading or READINGS[model][0], mu
+
+
+_EXACT_45 = ((1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1))
+
+
+def _split_args(inner):
+    """Split ``a, b`` at top-level commas (roots in exact forms have commas)."""
+    parts, depth, cur = [], 0, []
+    for ch in inner:
+        if ch in "([":
+            depth += 1
+        elif ch in ")]":
+            depth -= 1
+        if ch == "," and depth == 0:
+            parts.append("".join(cur))
+            cur = []
+        else:
+            cur.append(ch)
+    parts.append("".join(cur))
+    return [p.strip() for p in parts]
+
+
+def _near_orientation(deg: float):
+    """An exact rational direction within about 1e-10 degrees of ``deg``."""
+    import math
+
+    from .numbers import Orientation
+
+    r = math.radians(deg)
+    c, s = Fraction(math.cos(r)).limit_denominator(10 ** 6), Fraction(math.sin(r)).limit_denominator(10 ** 6)
+    return Orientation(c, s)
+
+
+class ThetaArg(NamedTuple):
+    """An orientation given on the command line (:func:`parse_theta`)."""
+
+    theta: "object"        # the exact Orientation decided on
+    exact: bool            # is it exactly the orientation given?
+    note: str | None       # what stood in for an inexact angle
+    degrees: float | None  # the degree value given (None for atan2)
+
+
+def parse_theta(text) -> ThetaArg:
+    """An orientation from the command line: ``(theta, exact, note, degrees)``.
+
+    ``atan2(Y, X)`` (Y, X exact numbers, e.g. the strings of the JSON output)
+    is exact.  A number is an angle in degrees: exact when it is a multiple
+    of 45 (the only rational degree values with a rational tangent), otherwise
+    an exact rational direction within 1e-10 degrees stands in for it and
+    ``exact`` is False; the caller then refuses angles within
+    CONES_TOLERANCE_DEG of a boundary of F, where the stand-in could decide
+    differently from the angle meant.
+    """
+    import re
+
+    from .numbers import Orientation
+    from .parts.expr import ExprError, parse_number
+
+    t = text.strip()
+    m = re.fullmatch(r"atan2\s*\((.*)\)", t, flags=re.S)
+    if m:
+        args = _split_args(m.group(1))
+        if len(args) != 2:
+            raise UsageError(f"--cones {text}: atan2 takes two numbers, atan2(Y, X)")
+        try:
+            y, x = (parse_number(a) for a in args)
+        except ExprError as e:
+            raise UsageError(f"--cones {text}: {getattr(e, 'reason', e)}") from None
+        try:
+            return ThetaArg(Orientation(x, y), True, None, None)
+        except ValueError:
+            raise UsageError(f"--cones {text}: atan2(0, 0) is not an orientation") from None
+    try:
+        deg = parse_number(t)
+    except ExprError as e:
+        raise UsageError(f"--cones {text}: {getattr(e, 'reason', e)} (give degrees, such as 30, "
+                         f"or an exact atan2(Y, X))") from None
+    if not isinstance(deg, (int, Fraction)):
+        raise UsageError(f"--cones {text}: give degrees as a rational number, or the orientation as atan2(Y, X)")
+    deg = Fraction(deg)
+    if (deg / 45).denominator == 1:
+        x, y = _EXACT_45[int(deg / 45) % 8]
+        return ThetaArg(Orientation(x, y), True, None, float(deg))
+    theta = _near_orientation(float(deg))
+    note = (f"{text} deg is not an exact orientation (its tangent is irrational); used the exact orientation "
+            f"{theta}, within 1e-10 deg of it; give --cones 'atan2(Y, X)' to decide an exact orientation")
+    return ThetaArg(theta, False, note, float(deg))
+
+
+def _check_cones_robust(text, theta_deg, F):
+    """For a degree value: its exact stand-in must be decided (exactly) like
+    the stand-ins of its neighbours CONES_TOLERANCE_DEG away."""
+    here = F.contains(_near_orientation(theta_deg))
+    for d in (-CONES_TOLERANCE_DEG, CONES_TOLERANCE_DEG):
+        if F.contains(_near_orientation(theta_deg + d)) != here:
+            raise UsageError(f"--cones {text}: within {CONES_TOLERANCE_DEG:g} deg of a boundary of F; "
+                             f"give the orientation exactly as atan2(Y, X) (the JSON of 'exactgrasp "
+                             f"frictional' lists the boundaries)")
 
 
 def _check_plot_target(path):
@@ -185,11 +327,77 @@ def _part_name(spec, hull):
     return getattr(spec, "name", None) or getattr(hull, "name", None) or "part"
 
 
-def grasp_report(name, gamma, model="zero") -> dict:
+def _friction(hull, mu, where):
+    """F at mu, with the part named in a one-line error."""
+    from .mechanics import frictional_orientations
+
+    return _named(where, frictional_orientations, hull, mu)
+
+
+def _named(where, fn, *args):
+    try:
+        return fn(*args)
+    except ExactGraspError as e:
+        if str(where) not in str(e):
+            raise ExactGraspError(f"{where}: {e}") from e
+        raise
+
+
+def grasp_report(name, gamma, model="zero", reading=None, mu=None) -> dict:
     """The JSON object of ``exactgrasp grasp --json``: CONVENTIONS.md's
-    "period_deg" and "pieces", plus "part" and "model"."""
+    "period_deg" and "pieces", plus "part" and "model"; the deterministic
+    model adds "reading" and "mu" (exact, e.g. "1/4")."""
     out = {"part": name, "model": model}
+    if model != "zero":
+        out["reading"] = reading
+        out["mu"] = str(mu)
     out.update(gamma.to_json())
+    return out
+
+
+def nondeterministic_report(name, nmap, reading, mu) -> dict:
+    """``grasp --model nondeterministic --json``: "part", "model", "reading",
+    "mu"; "frictional" (the intervals of F, as in ``frictional --json``);
+    "upper" (Gamma_1, the max of the outcomes) and "lower" (Gamma_2, the min),
+    each with "period_deg" and "pieces"."""
+    out = {"part": name, "model": "nondeterministic", "reading": reading, "mu": str(mu)}
+    out.update(nmap.to_json())
+    out["frictional"] = _sorted_intervals(nmap.F)
+    return out
+
+
+def _sorted_intervals(F):
+    """F's JSON intervals in increasing start (the piece-list rule of
+    CONVENTIONS.md), ordered by the exact start orientations."""
+    items = F.to_json()["intervals"]
+    if F.full or len(items) != len(F.intervals):
+        return items
+    order = sorted(range(len(items)), key=lambda i: _OrientationKey(F.intervals[i][0]))
+    return [items[i] for i in order]
+
+
+class _OrientationKey:
+    __slots__ = ("o",)
+
+    def __init__(self, o):
+        self.o = o
+
+    def __lt__(self, other):
+        return self.o < other.o
+
+
+def frictional_report(name, F, mu) -> dict:
+    """``frictional --json``: "part", "mu", "model" ("frictional"), "full"
+    (F is all of S^1) and "intervals": the open arcs of F in increasing
+    "start_deg", each with "start_deg", "end_deg" (= start_deg + measure, so
+    it may pass 360) and the exact "start", "end"."""
+    return {"part": name, "mu": str(mu), "model": "frictional", "full": F.full, "intervals": _sorted_intervals(F)}
+
+
+def bounds_report(name, bounds) -> dict:
+    """``bounds --json``: "part" and the fields of ``Bounds.to_json()``."""
+    out = {"part": name}
+    out.update(bounds.to_json())
     return out
 
 
@@ -290,15 +498,32 @@ def _table(rows, headers, align):
     return "\n".join(lines)
 
 
-def grasp_text(name, gamma, model="zero") -> str:
+def _mu_text(mu) -> str:
+    return str(mu) if mu.denominator == 1 else f"{mu} = {float(mu):g}"
+
+
+def _model_line(model, reading=None, mu=None) -> str:
+    if model == "zero":
+        return "model: zero friction"
+    return f"model: {model} friction, reading {reading}, mu = {_mu_text(mu)}"
+
+
+def _counts(gamma) -> str:
     steps = len(gamma.steps())
     ramps = len(gamma.ramps())
-    head = [f"part: {name}",
-            f"model: {model} friction" if model == "zero" else f"model: {model}",
-            f"{steps} step{'s' if steps != 1 else ''}, {ramps} ramp{'s' if ramps != 1 else ''}, "
-            f"period {_period_text(gamma)}",
-            "pieces are left-closed, right-open [start, end); angles in degrees (floats, for display) "
-            "and exact"]
+    return (f"{steps} step{'s' if steps != 1 else ''}, {ramps} ramp{'s' if ramps != 1 else ''}, "
+            f"period {_period_text(gamma)}")
+
+
+_PIECES_NOTE = "pieces are left-closed, right-open [start, end); angles in degrees (floats, for display) and exact"
+
+
+def grasp_text(name, gamma, model="zero", reading=None, mu=None) -> str:
+    head = [f"part: {name}", _model_line(model, reading, mu), _counts(gamma), _PIECES_NOTE]
+    return "\n".join(head) + "\n\n" + _pieces_table(gamma)
+
+
+def _pieces_table(gamma) -> str:
     rows = []
     for i, p in enumerate(gamma.pieces, 1):
         s = p.start.degrees()
@@ -306,9 +531,83 @@ def grasp_text(name, gamma, model="zero") -> str:
         rows.append([str(i), p.kind, f"{s:.4f}", f"{e:.4f}",
                      "-" if p.fixed is None else f"{p.fixed.degrees():.4f}",
                      str(p.start), "-" if p.fixed is None else str(p.fixed)])
-    table = _table(rows, ["#", "kind", "start deg", "end deg", "fixed deg", "start (exact)", "fixed (exact)"],
-                   [">", "<", ">", ">", ">", "<", "<"])
-    return "\n".join(head) + "\n\n" + table
+    return _table(rows, ["#", "kind", "start deg", "end deg", "fixed deg", "start (exact)", "fixed (exact)"],
+                  [">", "<", ">", ">", ">", "<", "<"])
+
+
+def _f_summary(F) -> str:
+    if F.full:
+        return "F is the whole circle: every orientation is frictional (the part behaves like a disk)"
+    if not F.intervals:
+        return "F is empty: no orientation is frictional"
+    n = len(F.intervals)
+    total = sum(iv["end_deg"] - iv["start_deg"] for iv in F.to_json()["intervals"])
+    return f"F: {n} open interval{'s' if n != 1 else ''} (start, end), {total:.4f} deg of 360"
+
+
+def _intervals_table(F) -> str:
+    rows = []
+    for i, iv in enumerate(_sorted_intervals(F), 1):
+        rows.append([str(i), f"{iv['start_deg']:.4f}", f"{iv['end_deg']:.4f}",
+                     f"{iv['end_deg'] - iv['start_deg']:.4f}", iv["start"], iv["end"]])
+    return _table(rows, ["#", "start deg", "end deg", "measure", "start (exact)", "end (exact)"],
+                  [">", ">", ">", ">", "<", "<"])
+
+
+def frictional_text(name, F, mu) -> str:
+    import math
+
+    lines = [f"part: {name}",
+             f"frictional orientations at mu = {_mu_text(mu)}; friction half-angle alpha = atan(mu) = "
+             f"{math.degrees(math.atan(float(mu))):.4f} deg",
+             _f_summary(F),
+             "theta is in F when the open segment joining the contacts lies strictly inside both friction "
+             "cones; angles in degrees (floats, for display) and exact"]
+    if F.intervals and not F.full:
+        lines += ["", _intervals_table(F)]
+    return "\n".join(lines)
+
+
+def nondeterministic_text(name, nmap, reading, mu) -> str:
+    F = nmap.F
+    parts = [f"part: {name}", _model_line("nondeterministic", reading, mu), _PIECES_NOTE, "",
+             "frictional orientations " + _f_summary(F)]
+    if F.intervals and not F.full:
+        parts += ["", _intervals_table(F)]
+    for label, fn in (("Gamma_1 = max of the outcomes (upper)", nmap.upper),
+                      ("Gamma_2 = min of the outcomes (lower)", nmap.lower)):
+        parts += ["", f"{label}: {_counts(fn)}", "", _pieces_table(fn)]
+    return "\n".join(parts)
+
+
+def _bound_value(report, key) -> str:
+    v, f = report[key], report.get(key + "_float")
+    if v is None:
+        return "none"
+    if f is None or v in ("inf", "none") or v == f"{f:g}":
+        return v
+    return f"{v} (= {f:.6g})"
+
+
+def bounds_text(report) -> str:
+    r = report
+    lines = [f"part: {r['part']}",
+             "friction bounds of Theorem 3 (Rao & Goldberg 1994, section 3.3), exact, floats for display"]
+    if r.get("alpha1") is None:
+        lines.append("Gamma has no step (every orientation is a ramp): Theorem 3 does not apply")
+    else:
+        lines += [
+            f"  mu1 = tan(alpha1) = {_bound_value(r, 'mu1')}; alpha1 = {r['alpha1_deg']:.4f} deg, the smallest "
+            f"fixed-point offset: when no fixed point is frictional, a plan orients the part for mu < mu1",
+            f"  mu2 = tan(alpha2) = {_bound_value(r, 'mu2')}; alpha2 = {r['alpha2_deg']:.4f} deg, the largest "
+            f"step measure: no plan is guaranteed for mu >= mu2"
+            + (" (none: alpha2 >= 90 deg)" if r["mu2"] == "none" else ""),
+            f"  critical friction (Figure 13): {_bound_value(r, 'mu_critical')}: no fixed point is in the closure "
+            f"of F exactly when mu <= it; {_bound_value(r, 'mu_critical_interior')} for fixed points in F itself",
+        ]
+    lines.append(f"  mu_disk = {_bound_value(r, 'mu_disk')}: for mu above it every orientation is frictional "
+                 f"and the part behaves like a disk")
+    return "\n".join(lines)
 
 
 def show_text(report) -> str:
@@ -386,20 +685,215 @@ def _json_text(obj) -> str:
 # ---------------------------------------------------------------- commands
 
 def _cmd_grasp(args, out):
-    _check_model(args)
+    model, reading, mu = _check_model(args)
     fmt = _check_plot_target(args.plot) if args.plot else None
     spec, hull, gamma = _analyse(args.part)
     name = _part_name(spec, hull)
-    text = _json_text(grasp_report(name, gamma, args.model)) if args.json else grasp_text(name, gamma, args.model) + "\n"
-    if args.plot:
-        from .plotting import plot_grasp
+    where = getattr(spec, "source", None) or args.part
+    data = None
+    if model == "zero":
+        text = _json_text(grasp_report(name, gamma)) if args.json else grasp_text(name, gamma) + "\n"
+        if args.plot:
+            from .plotting import plot_grasp
 
-        data = _render(plot_grasp, hull, gamma, format=fmt)
+            data = _render(plot_grasp, hull, gamma, format=fmt)
+    else:
+        from .mechanics import NondeterministicMap, deterministic_map
+
+        F = _friction(hull, mu, where)
+        if model == "deterministic":
+            gd = _named(where, deterministic_map, gamma, F, reading)
+            text = (_json_text(grasp_report(name, gd, model, reading, mu)) if args.json
+                    else grasp_text(name, gd, model, reading, mu) + "\n")
+            maps = {f"$\\Gamma_d$ ({reading})": gd}
+            map_title = "$\\Gamma_d$: grasp map under deterministic friction"
+        else:
+            nmap = NondeterministicMap(gamma, F, reading)
+            upper, lower = _named(where, lambda: nmap.upper), _named(where, lambda: nmap.lower)
+            text = (_json_text(nondeterministic_report(name, nmap, reading, mu)) if args.json
+                    else nondeterministic_text(name, nmap, reading, mu) + "\n")
+            maps = {"\u0393\u2081 = max of the outcomes": upper, "\u0393\u2082 = min of the outcomes": lower}
+            map_title = "\u0393\u2099: non-deterministic friction, as \u0393\u2081 and \u0393\u2082"
+        if args.plot:
+            from .plotting import plot_friction_map
+
+            title = f"{name}: {model} friction, \u03bc = {_plot_mu(mu)}, reading \u201c{reading}\u201d"
+            data = _render(plot_friction_map, hull, gamma, F, maps, format=fmt, title=title, map_title=map_title)
+    if data is not None:
         _atomic_write(args.plot, data)
         if not args.json:
             text += f"\nplot written to {args.plot}\n"
     out.write(text)
     return 0
+
+
+def _plot_mu(mu) -> str:
+    return str(mu) if mu.denominator == 1 else f"{mu} = {float(mu):g}"
+
+
+def _cmd_frictional(args, out):
+    mu = _parse_mu(args.mu)
+    cones = parse_theta(args.cones) if args.cones is not None else None
+    fmt = _check_plot_target(args.plot) if args.plot else None
+    spec, hull, gamma = _analyse(args.part)
+    name = _part_name(spec, hull)
+    where = getattr(spec, "source", None) or args.part
+    F = _friction(hull, mu, where)
+    report = frictional_report(name, F, mu)
+    text = frictional_text(name, F, mu) + "\n"
+    if cones is not None:
+        theta, exact, note, asked_deg = cones
+        if not exact:
+            _check_cones_robust(args.cones, asked_deg, F)
+        frictional = F.contains(theta)
+        report["cones"] = {"input": args.cones, "theta": str(theta), "theta_deg": theta.degrees(),
+                           "exact_input": exact, "frictional": frictional}
+        text += (f"\nat theta = {theta.degrees():.6f} deg ({theta}): "
+                 + ("frictional (the segment joining the contacts lies inside both friction cones)"
+                    if frictional else "not frictional") + "\n")
+        if note:
+            text += f"note: {note}\n"
+    data = None
+    if args.plot:
+        from .plotting import plot_friction_cones, plot_friction_map
+
+        if cones is not None:
+            data = _render(plot_friction_cones, hull, cones[0], mu, format=fmt, F=F)
+        else:
+            data = _render(plot_friction_map, hull, gamma, F, {}, format=fmt,
+                           title=f"{name}: frictional orientations F at \u03bc = {_plot_mu(mu)}")
+    if data is not None:
+        _atomic_write(args.plot, data)
+        if not args.json:
+            text += f"\nplot written to {args.plot}\n"
+    out.write(_json_text(report) if args.json else text)
+    return 0
+
+
+def _cmd_bounds(args, out):
+    from .mechanics import theorem3_bounds
+
+    spec, hull, gamma = _analyse(args.part)
+    name = _part_name(spec, hull)
+    where = getattr(spec, "source", None) or args.part
+    report = bounds_report(name, _named(where, theorem3_bounds, hull, gamma))
+    out.write(_json_text(report) if args.json else bounds_text(report) + "\n")
+    return 0
+
+
+def _cmd_closedform(args, out):
+    import importlib
+
+    try:
+        closedforms = importlib.import_module(f"{__package__}.closedforms")
+    except ModuleNotFoundError as e:
+        if e.name != f"{__package__}.closedforms":
+            raise  # a module it needs is missing: a bug, not a user error
+        raise UsageError("closed forms are not available in this version (the module exactgrasp.closedforms "
+                         "is missing)") from None
+    families = getattr(closedforms, "FAMILIES", None)
+    derive = getattr(closedforms, "derive", None)
+    if families is None or not callable(derive):
+        raise UsageError("closed forms are not available in this version (exactgrasp.closedforms has no "
+                         "FAMILIES or derive)")
+    names = [str(f) for f in families]
+    if args.family not in names:
+        raise UsageError(f"unknown family {args.family!r} (choose from {', '.join(names)})")
+    result = derive(args.family)
+    report = {"family": args.family}
+    if isinstance(result, dict):  # "_" fields (sympy objects) are internal
+        report.update({k: v for k, v in result.items() if not str(k).startswith("_")})
+    else:
+        report["result"] = result
+    if args.json:
+        out.write(json.dumps(report, indent=2, default=str) + "\n")
+    else:
+        out.write(closedform_text(report) + "\n")
+    return 0
+
+
+def closedform_text(report) -> str:
+    """A derivation of ``exactgrasp.closedforms.derive`` for reading: the
+    family, its parameters and assumptions, the threshold and condition, the
+    results and per-region cases, the numbered derivation steps and a summary
+    of the exact checks against the library.  Unknown fields are printed as
+    "key: value" (nested fields indented); fields starting with "_" are
+    internal and left out."""
+    import textwrap
+
+    lines = []
+    width = 100
+
+    def wrap(text, first, rest):
+        return textwrap.wrap(str(text), width, initial_indent=first, subsequent_indent=rest,
+                             break_long_words=False, break_on_hyphens=False) or [first.rstrip()]
+
+    def put(key, value, indent):
+        pad = "  " * indent
+        label = str(key)
+        if isinstance(value, dict):
+            lines.append(f"{pad}{label}:")
+            for k, v in value.items():
+                put(k, v, indent + 1)
+        elif isinstance(value, (list, tuple)):
+            lines.append(f"{pad}{label}:")
+            for v in value:
+                if isinstance(v, (dict, list, tuple)):
+                    put("-", v, indent + 1)
+                else:
+                    lines.extend(wrap(v, pad + "  - ", pad + "    "))
+        else:
+            lines.extend(wrap(value, f"{pad}{label}: ", pad + "    "))
+
+    def instance(inst):
+        if isinstance(inst, dict):
+            return ", ".join(f"{k} = {v}" for k, v in inst.items())
+        return str(inst)
+
+    done = set()
+    for key in ("family", "parameters", "assumptions", "threshold", "condition"):
+        if key in report:
+            v = report[key]
+            put(key, ", ".join(map(str, v)) if key == "parameters" and isinstance(v, (list, tuple)) else v, 0)
+            done.add(key)
+    if isinstance(report.get("results"), dict):
+        lines.append("")
+        put("results", report["results"], 0)
+        done.add("results")
+    if isinstance(report.get("cases"), (list, tuple)):
+        lines.append("")
+        lines.append("cases:")
+        for case in report["cases"]:
+            if isinstance(case, dict) and "region" in case:
+                lines.append(f"  where {case['region']}:")
+                for k, v in case.items():
+                    if k != "region":
+                        put(k, v, 2)
+            else:
+                put("-", case, 1)
+        done.add("cases")
+    if isinstance(report.get("derivation"), (list, tuple)):
+        lines.append("")
+        lines.append("derivation:")
+        for i, step in enumerate(report["derivation"], 1):
+            lines.extend(wrap(step, f"  {i:2d}. ", "      "))
+        done.add("derivation")
+    checked = report.get("checked")
+    if isinstance(checked, (list, tuple)) and all(isinstance(c, dict) for c in checked):
+        ok = sum(1 for c in checked if c.get("equal") is True)
+        lines.append("")
+        lines.append(f"checked against the exact library at rational instances: {ok} of {len(checked)} equal")
+        for c in checked:
+            verdict = "equal" if c.get("equal") is True else "DIFFERENT"
+            lines.extend(wrap(f"{c.get('quantity', '?')} at {instance(c.get('instance'))}: {verdict}",
+                              "  - ", "    "))
+        done.add("checked")
+    rest = [k for k in report if k not in done and not str(k).startswith("_")]
+    if rest:
+        lines.append("")
+        for k in rest:
+            put(k, report[k], 0)
+    return "\n".join(lines)
 
 
 def _cmd_show(args, out):
@@ -470,7 +964,8 @@ def _cmd_parts(args, out):
     return 0
 
 
-_COMMANDS = {"grasp": _cmd_grasp, "show": _cmd_show, "demo": _cmd_demo, "parts": _cmd_parts}
+_COMMANDS = {"grasp": _cmd_grasp, "frictional": _cmd_frictional, "bounds": _cmd_bounds,
+             "closedform": _cmd_closedform, "show": _cmd_show, "demo": _cmd_demo, "parts": _cmd_parts}
 
 
 # -------------------------------------------------------------------- main

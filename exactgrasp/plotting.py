@@ -504,8 +504,9 @@ def _draw_f_strip(ax, F, theta_deg=None, label="F"):
     if theta_deg is not None:
         ax.plot([theta_deg], [0], marker="v", markersize=8, color=_INK, linestyle="none", zorder=4,
                 clip_on=False, transform=ax.transData)
+        ha = "left" if theta_deg < 25 else ("right" if theta_deg > 335 else "center")
         ax.annotate(f"\u03b8 = {theta_deg:.4g}\u00b0", (theta_deg, 0), xytext=(0, 7), textcoords="offset points",
-                    ha="center", va="bottom", fontsize=8, color=_INK)
+                    ha=ha, va="bottom", fontsize=8, color=_INK)
     ax.set_xlim(0, 360)
     ax.set_ylim(-1, 1)
     ax.set_yticks([0])
@@ -682,6 +683,20 @@ def plot_friction_map(hull, gamma, F, maps, path, title=None, format=None, band=
         _save(fig, path, format)
 
 
+def _flush(hull, th):
+    """Does a straight side of the part rotated by th (radians) lie on a jaw?
+    (Display only: it chooses a note, not a result.)"""
+    outline, _, _, segments = part_outline(hull)
+    ys = [p[1] for p in _rotate(outline, th)]
+    top, bottom = max(ys), min(ys)
+    tol = 1e-9 * max(1.0, top - bottom)
+    for a, b in segments:
+        (_, ya), (_, yb) = _rotate([a, b], th)
+        if any(abs(ya - level) <= tol and abs(yb - level) <= tol for level in (top, bottom)):
+            return True
+    return False
+
+
 def _event_at(events, theta):
     from .numbers import ccw_between
 
@@ -754,9 +769,12 @@ def plot_friction_cones(hull, theta, mu, path, title=None, format=None, F=None):
         ax.plot([px, qx], [py, qy], linestyle="none", marker="o", markersize=7, color=seg_color,
                 markeredgecolor="white", markeredgewidth=1.0, zorder=8)
         phi = math.degrees(math.atan2(abs(px - qx), py - qy))
-        ax.text(0.02, 0.98, f"\u03b1 = atan(\u03bc) = {alpha:.3f}\u00b0 (cone half-angle)\n"
-                            f"segment to the jaw normal: \u03c6 = {phi:.3f}\u00b0",
-                transform=ax.transAxes, ha="left", va="top", fontsize=8.5, color=_INK)
+        note = (f"\u03b1 = atan(\u03bc) = {alpha:.3f}\u00b0 (cone half-angle)\n"
+                f"segment to the jaw normal: \u03c6 = {phi:.3f}\u00b0")
+        if _flush(hull, th):
+            note += ("\nan edge lies flush on a jaw: the contacts shown are those of the\n"
+                     "orientations just after \u03b8 (contact events are left-closed)")
+        ax.text(0.02, 0.98, note, transform=ax.transAxes, ha="left", va="top", fontsize=8.5, color=_INK)
         handles = [
             Rectangle((0, 0), 1, 1, facecolor=_CONE, alpha=0.45, edgecolor="#b7791f", label="friction cone"),
             Line2D([], [], color=seg_color, linewidth=2.4, marker="o", markersize=6,

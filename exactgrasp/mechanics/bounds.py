@@ -91,8 +91,11 @@ READINGS = ("closure", "interior")
 
 
 def critical_friction(hull: Hull, gamma: StepRampFunction | None = None, events=None, reading="closure"):
-    """(mu_crit, per_fixed_point): every fixed point is non-frictional iff
-    mu <= mu_crit (Figure 13), in the given reading (module docstring).
+    """(mu_crit, per_fixed_point): the frictional threshold of the fixed
+    points (Figure 13), in the given reading (module docstring).  In the
+    "closure" reading every fixed point is non-frictional iff mu < mu_crit (at
+    mu_crit some fixed point is on the boundary of F); in the "interior"
+    reading iff mu <= mu_crit.
     Smooth fixed points (d' = 0 inside an arc contact) give 0: they are
     frictional for every mu > 0."""
     if reading not in READINGS:

@@ -107,8 +107,6 @@ def _build(gamma: StepRampFunction, F: FrictionalSet, choose):
     """Assemble a step-ramp function; ``choose(kind)`` returns the gap rule
     and whether F is an identity ramp on that kind of segment."""
     pieces = []
-    if F.full:
-        return StepRampFunction([Piece(RAMP, Orientation(1, 0), Orientation(1, 0), None, full=True)])
     for kind, s, e, b, full in _segments(gamma):
         if kind == "ramp":
             if full:
