@@ -134,7 +134,8 @@ def _assemble(pieces):
     if len(merged) == 1:
         s, e, v = merged[0]
         if v is _ID:
-            return StepRampFunction([Piece(RAMP, s, s, None, full=True)])
+            zero = Orientation(1, 0)
+            return StepRampFunction([Piece(RAMP, zero, zero, None, full=True)])
     out = [Piece(RAMP, s, e) if v is _ID else Piece(STEP, s, e, v) for s, e, v in merged]
     return StepRampFunction(out)
 
