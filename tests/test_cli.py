@@ -228,11 +228,11 @@ def test_plot_into_missing_directory(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("model", ["deterministic", "nondeterministic"])
-def test_friction_models_not_implemented(model, capsys):
-    code, out, err = run(capsys, "grasp", "rectangle-2x1", "--model", model, "--mu", "1/4")
+def test_friction_models_need_mu(model, capsys):
+    code, out, err = run(capsys, "grasp", "rectangle-2x1", "--model", model)
     assert code == 2
     assert out == ""
-    assert err == f"exactgrasp: error: --model {model} is not implemented yet (issue 3)\n"
+    assert_one_line_error(err, "--mu")
 
 
 @pytest.mark.parametrize("argv, needle", [

@@ -16,8 +16,9 @@
   both sides frictional; threshold the larger slope).  The paper states that
   for polygons the closure threshold equals tan(alpha1); exactgrasp checks it
   instead of assuming it;
-* ``mu_disk``: the friction at and above which F is all of S^1, i.e. the
-  supremum of |d'| / d (for mu > mu_disk the part behaves like a disk).
+* ``mu_disk``: the supremum of |d'| / d; F is all of S^1 exactly when
+  mu > mu_disk (then the part behaves like a disk); at mu = mu_disk finitely
+  many orientations are not frictional.
 
 All values are exact (``Real``; rationals for rational polygons).
 """
@@ -30,7 +31,7 @@ from ..numbers import Orientation, Real, as_real, rational_between
 from ..parts import branch
 from ..parts.hull import Hull
 from .diameter import contact_events, _sorted
-from .friction import frictional_orientations, _contact_points
+from .friction import frictional_orientations, contact_points
 from .grasp import grasp_function
 from .steps import StepRampFunction
 
@@ -64,7 +65,7 @@ def step_offsets(gamma: StepRampFunction):
 
 def slope_ratio(event, theta: Orientation):
     """|d'| / d = |D| / d of the event's configuration at theta (exact)."""
-    (px, py), (qx, qy) = _contact_points(event, theta)
+    (px, py), (qx, qy) = contact_points(event, theta)
     nx, ny = theta.y, theta.x
     D = (as_real(px) - qx) * ny - (as_real(py) - qy) * nx
     d = (as_real(px) - qx) * nx + (as_real(py) - qy) * ny
@@ -182,7 +183,7 @@ def _interior_candidates(e):
 
 
 def mu_disk(hull: Hull, events=None):
-    """The friction at and above which F = S^1: sup over theta of |d'| / d.
+    """sup over theta of |d'| / d: F = S^1 exactly when mu > mu_disk.
 
     Candidates are |D|/d at every event boundary and at interior critical
     points (roots of one eliminant per arc event); the supremum is the
@@ -243,7 +244,7 @@ class Bounds:
         has_steps = self.alpha1 is not None
         return {
             "mu1": ex(self.mu1) if self.mu1 is not None else ("inf" if has_steps else None),
-            "mu1_float": fl(self.mu1) if self.mu1 is not None else (float("inf") if has_steps else None),
+            "mu1_float": fl(self.mu1),
             "mu2": ex(self.mu2) if self.mu2 is not None else "none",
             "mu2_float": fl(self.mu2),
             "mu_disk": ex(self.mu_disk), "mu_disk_float": fl(self.mu_disk),

@@ -33,7 +33,7 @@ from ..parts import branch
 from ..parts.hull import Hull
 from .diameter import contact_events, ContactEvent, _sorted
 
-__all__ = ["FrictionalSet", "frictional_orientations", "parse_mu"]
+__all__ = ["FrictionalSet", "frictional_orientations", "parse_mu", "contact_points"]
 
 
 def parse_mu(mu) -> Fraction:
@@ -46,7 +46,8 @@ def parse_mu(mu) -> Fraction:
 
 class FrictionalSet:
     """The set F of frictional orientations: finitely many disjoint open arcs
-    ``(start, end)`` in increasing order, or the whole circle."""
+    ``(start, end)`` in increasing order of start in [0, 2 pi) (the last may
+    wrap past 0), or the whole circle."""
 
     def __init__(self, intervals, full=False, mu=None, boundary_counts=()):
         self.intervals = tuple(intervals)
@@ -209,7 +210,7 @@ def _event_frictional(e: ContactEvent, mu: Fraction, alpha: Orientation, counts=
     return _intersect_lists(_runs_where(minus, lambda s: s < 0), _runs_where(plus, lambda s: s > 0), e.start)
 
 
-def _contact_points(e: ContactEvent, theta: Orientation):
+def contact_points(e: ContactEvent, theta: Orientation):
     """Exact upper and lower contact points of the event at theta."""
     def pt(piece, th):
         if not piece.is_arc:
@@ -221,7 +222,7 @@ def _contact_points(e: ContactEvent, theta: Orientation):
 
 def _strict(e: ContactEvent, theta: Orientation, mu: Fraction) -> bool:
     """Is the event's configuration at theta strictly frictional (|D| < mu d)?"""
-    (px, py), (qx, qy) = _contact_points(e, theta)
+    (px, py), (qx, qy) = contact_points(e, theta)
     a, b = mu.numerator, mu.denominator
     nx, ny = theta.y, theta.x
     D = lambda px, py, qx, qy, nx, ny: (px - qx) * ny - (py - qy) * nx  # noqa: E731
@@ -262,4 +263,12 @@ def frictional_orientations(hull: Hull, mu, events=None) -> FrictionalSet:
         out[0] = [last[0], out[0][1], last[2], out[0][3]]
     if len(out) == 1 and out[0][0] == out[0][1] and joins(out[0], out[0]):
         return FrictionalSet((), full=True, mu=mu, boundary_counts=counts)
-    return FrictionalSet([(a, b) for a, b, _, _ in out], mu=mu, boundary_counts=counts)
+    arcs = [(a, b) for a, b, _, _ in out]
+    k = 0
+    for i in range(1, len(arcs)):
+        if arcs[i][0] < arcs[k][0]:
+            k = i
+    return FrictionalSet(arcs[k:] + arcs[:k], mu=mu, boundary_counts=counts)
+
+
+_contact_points = contact_points  # backwards-compatible private name
