@@ -70,31 +70,34 @@ def contact_events(hull: Hull):
     breakpoint in [0, 2 pi), covering S^1 once (a linear merge)."""
     up = _rotate_min([(p.start, p, "u") for p in hull.pieces])
     lo = _rotate_min([(p.start.plus_pi(), p, "l") for p in hull.pieces])
-    # linear merge of two cyclically sorted lists (both now start at their minimum)
-    merged = []
-    i = j = 0
-    while i < len(up) or j < len(lo):
-        if j >= len(lo) or (i < len(up) and not lo[j][0] < up[i][0]):
-            merged.append(up[i]); i += 1
-        else:
-            merged.append(lo[j]); j += 1
-    # current pieces at the first breakpoint: the last of each list (wrap) unless replaced
+    # linear merge of two cyclically sorted lists (both now start at their
+    # minimum); one exact comparison per breakpoint
+    nu, nl = len(up), len(lo)
     cur_u, cur_l = up[-1][1], lo[-1][1]
-    events = []
-    n = len(merged)
-    k = 0
-    while k < n:
-        b = merged[k][0]
-        # apply every breakpoint equal to b
-        while k < n and merged[k][0] == b:
-            if merged[k][2] == "u":
-                cur_u = merged[k][1]
-            else:
-                cur_l = merged[k][1]
-            k += 1
-        nxt = merged[k][0] if k < n else merged[0][0]
-        events.append(ContactEvent(b, nxt, cur_u, cur_l))
-    return events
+    starts, uppers, lowers = [], [], []
+    i = j = 0
+    while i < nu or j < nl:
+        if i < nu and j < nl:
+            c = up[i][0]._cmp(lo[j][0])
+        else:
+            c = -1 if i < nu else 1
+        if c <= 0:
+            b = up[i][0]
+            cur_u = up[i][1]
+            i += 1
+            if c == 0:
+                cur_l = lo[j][1]
+                j += 1
+        else:
+            b = lo[j][0]
+            cur_l = lo[j][1]
+            j += 1
+        starts.append(b)
+        uppers.append(cur_u)
+        lowers.append(cur_l)
+    n = len(starts)
+    return [ContactEvent(starts[k], starts[k + 1] if k + 1 < n else starts[0], uppers[k], lowers[k])
+            for k in range(n)]
 
 
 def _vv_runs(e: ContactEvent):

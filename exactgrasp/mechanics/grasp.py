@@ -22,8 +22,26 @@ __all__ = ["grasp_function", "grasp_from_runs"]
 
 def grasp_function(part) -> StepRampFunction:
     """The exact zero-friction grasp function of a part (a PartSpec or Hull)."""
-    hull = part if isinstance(part, Hull) else convex_hull(part)
-    return grasp_from_runs(slope_runs(hull))
+    with _no_gc():
+        hull = part if isinstance(part, Hull) else convex_hull(part)
+        return grasp_from_runs(slope_runs(hull))
+
+
+class _no_gc:
+    """Pause the cyclic garbage collector while building many small acyclic
+    objects (it otherwise costs about a sixth of the polygon path); restores
+    the previous state."""
+
+    def __enter__(self):
+        import gc
+        self._was = gc.isenabled()
+        gc.disable()
+
+    def __exit__(self, *exc):
+        import gc
+        if self._was:
+            gc.enable()
+        return False
 
 
 def grasp_from_runs(runs) -> StepRampFunction:
