@@ -123,6 +123,8 @@ class Orientation:
         return o
 
     def _cmp(self, other: "Orientation") -> int:
+        if self is other:
+            return 0
         ax, ay, bx, by = self.x, self.y, other.x, other.y
         if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
             h1 = 0 if (ay > 0 or (ay == 0 and ax > 0)) else 1
