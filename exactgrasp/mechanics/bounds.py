@@ -264,19 +264,10 @@ def theorem3_bounds(hull: Hull, gamma: StepRampFunction | None = None) -> Bounds
     offs = step_offsets(gamma)
     if not offs:  # a disk-like part: F is everything for any mu > 0
         return Bounds(None, None, None, None, None, None, None, None, mu_disk(hull, events))
-    a1 = min((o for _, o, _ in offs), key=_Key)
-    a2 = max((m for m, _, _ in offs), key=_Key)
-    a2p = max((r for _, _, r in offs), key=_Key)
+    a1 = min(o for _, o, _ in offs)
+    a2 = max(m for m, _, _ in offs)
+    a2p = max(r for _, _, r in offs)
     mc, _ = critical_friction(hull, gamma, events, "closure")
     mi, _ = critical_friction(hull, gamma, events, "interior")
     return Bounds(a1, a2, a2p, tan_of(a1), tan_of(a2), tan_of(a2p), mc, mi, mu_disk(hull, events))
 
-
-class _Key:
-    __slots__ = ("o",)
-
-    def __init__(self, o):
-        self.o = o
-
-    def __lt__(self, other):
-        return self.o < other.o

@@ -16,13 +16,12 @@ arcs go through :mod:`exactgrasp.parts.branch`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 from ..numbers import Orientation, certified_sign
 from ..parts.hull import Hull, SupportPiece, Vertex
 from ..parts import branch
 
-__all__ = ["ContactEvent", "contact_events", "slope_runs", "diameter_float", "event_kind"]
+__all__ = ["ContactEvent", "contact_events", "slope_runs", "diameter_float", "event_kind", "arc_event_runs"]
 
 
 class ContactEvent:
@@ -53,16 +52,6 @@ def _rotate_min(pieces):
         if pieces[i][0] < pieces[i - 1][0]:
             return pieces[i:] + pieces[:i]
     return pieces
-
-
-class _K:
-    __slots__ = ("o",)
-
-    def __init__(self, o):
-        self.o = o
-
-    def __lt__(self, other):
-        return self.o < other.o
 
 
 def contact_events(hull: Hull):
@@ -130,23 +119,31 @@ def _event_runs(e: ContactEvent):
     u, l = e.upper, e.lower
     if u.feature.__class__ is Vertex and l.feature.__class__ is Vertex:
         return _vv_runs(e)
+    return arc_event_runs(e, "dprime")
+
+
+def arc_event_runs(e: ContactEvent, kind, merge_equal=True):
+    """Sign runs, over the event, of the contact polynomial ``kind`` (see
+    :mod:`exactgrasp.parts.branch`) for an event with at least one arc:
+    driven by the upper arc's parameter, else by the lower arc's."""
+    u, l = e.upper, e.lower
     if u.is_arc:
         A = u.feature
         lo, hi = _sorted(u.t_start, u.t_end)
         t_from = u.t_start if e.start == u.start else A.param_at(e.start, lo, hi)
         t_to = u.t_end if e.end == u.end else A.param_at(e.end, lo, hi)
         if l.is_arc:
-            partner = branch.ArcPartner(l.feature, l.t_start, l.t_end, same_direction=False, kind="dprime")
+            partner = branch.ArcPartner(l.feature, l.t_start, l.t_end, same_direction=False, kind=kind)
         else:
-            partner = branch.PointPartner(l.feature.point, kind="dprime")
-        return branch.sign_runs(A, t_from, t_to, e.start, e.end, partner)
+            partner = branch.PointPartner(l.feature.point, kind=kind)
+        return branch.sign_runs(A, t_from, t_to, e.start, e.end, partner, merge_equal=merge_equal)
     # upper vertex, lower arc: drive by the lower arc's parameter
     B = l.feature
     lo, hi = _sorted(l.t_start, l.t_end)
     s_from = l.t_start if e.start.plus_pi() == l.start else B.param_at(e.start.plus_pi(), lo, hi)
     s_to = l.t_end if e.end.plus_pi() == l.end else B.param_at(e.end.plus_pi(), lo, hi)
-    partner = branch.PointPartner(u.feature.point, kind="dprime")
-    return branch.sign_runs(B, s_from, s_to, e.start, e.end, partner, flip=True)
+    partner = branch.PointPartner(u.feature.point, kind=kind)
+    return branch.sign_runs(B, s_from, s_to, e.start, e.end, partner, flip=True, merge_equal=merge_equal)
 
 
 def _sorted(a, b):

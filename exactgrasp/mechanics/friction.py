@@ -31,7 +31,7 @@ from ..numbers import Orientation, Interval, certified_sign
 from ..numbers.orientation import ccw_between
 from ..parts import branch
 from ..parts.hull import Hull
-from .diameter import contact_events, ContactEvent, _sorted
+from .diameter import contact_events, ContactEvent, _sorted, arc_event_runs
 
 __all__ = ["FrictionalSet", "frictional_orientations", "parse_mu", "contact_points"]
 
@@ -138,24 +138,9 @@ def _intersect_arcs(lo, hi, s, e):
 
 
 def _arc_runs(e: ContactEvent, kind):
-    """Sign runs of a contact polynomial (kind as in branch) on an arc event."""
-    u, l = e.upper, e.lower
-    if u.is_arc:
-        A = u.feature
-        lo, hi = _sorted(u.t_start, u.t_end)
-        t_from = u.t_start if e.start == u.start else A.param_at(e.start, lo, hi)
-        t_to = u.t_end if e.end == u.end else A.param_at(e.end, lo, hi)
-        if l.is_arc:
-            partner = branch.ArcPartner(l.feature, l.t_start, l.t_end, same_direction=False, kind=kind)
-        else:
-            partner = branch.PointPartner(l.feature.point, kind=kind)
-        return branch.sign_runs(A, t_from, t_to, e.start, e.end, partner, merge_equal=False)
-    B = l.feature
-    lo, hi = _sorted(l.t_start, l.t_end)
-    s_from = l.t_start if e.start.plus_pi() == l.start else B.param_at(e.start.plus_pi(), lo, hi)
-    s_to = l.t_end if e.end.plus_pi() == l.end else B.param_at(e.end.plus_pi(), lo, hi)
-    partner = branch.PointPartner(u.feature.point, kind=kind)
-    return branch.sign_runs(B, s_from, s_to, e.start, e.end, partner, flip=True, merge_equal=False)
+    """Sign runs of a contact polynomial on an arc event, keeping touching
+    zeros as boundaries (F is open: a zero of |D| - mu d is never in F)."""
+    return arc_event_runs(e, kind, merge_equal=False)
 
 
 def _runs_where(runs, pred):

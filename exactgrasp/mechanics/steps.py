@@ -104,7 +104,7 @@ class StepRampFunction:
             for a, b in zip(pieces, pieces[1:] + pieces[:1]):
                 if a.full or not a.end == b.start:
                     raise ValueError("pieces are not contiguous")
-            k = min(range(len(pieces)), key=lambda i: _Key(pieces[i].start))
+            k = min(range(len(pieces)), key=lambda i: pieces[i].start)
             pieces = pieces[k:] + pieces[:k]
             # one turn exactly: starts strictly increasing after rotation
             for a, b in zip(pieces, pieces[1:]):
@@ -243,14 +243,3 @@ def _same_shape(a: Piece, b: Piece, delta: Orientation) -> bool:
         return False
     return a.fixed is None or b.fixed == a.fixed + delta
 
-
-class _Key:
-    """Sort key putting orientations in [0, 2 pi) order."""
-
-    __slots__ = ("o",)
-
-    def __init__(self, o):
-        self.o = o
-
-    def __lt__(self, other):
-        return self.o < other.o

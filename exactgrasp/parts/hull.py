@@ -151,15 +151,10 @@ def _cross3_int(o, a, b):
     return (v > 0) - (v < 0)
 
 
-def point_hull(points):
-    """Strict convex hull (no collinear points) of exact points,
-    counter-clockwise, by Andrew's monotone chain.  Raises
-    DegeneratePartError when the points span no area."""
-    pts = sorted(set(points))
-    if all(type(c) is int for p in pts for c in p):
-        cross = _cross3_int
-    else:
-        cross = _cross3
+def _monotone_chain(pts, cross):
+    """Andrew's monotone chain on lexicographically sorted points with the
+    exact orientation predicate ``cross``: the strict hull, counter-clockwise.
+    Raises DegeneratePartError when the points span no area."""
     if len(pts) < 3:
         raise DegeneratePartError("the part needs at least three non-collinear points")
     lower, upper = [], []
@@ -175,6 +170,15 @@ def point_hull(points):
     if len(hull) < 3:
         raise DegeneratePartError("the part has zero area (all points are collinear)")
     return hull
+
+
+def point_hull(points):
+    """Strict convex hull (no collinear points) of exact points,
+    counter-clockwise.  Raises DegeneratePartError when the points span no
+    area."""
+    pts = sorted(set(points))
+    cross = _cross3_int if all(type(c) is int for p in pts for c in p) else _cross3
+    return _monotone_chain(pts, cross)
 
 
 def _homogeneous(p):
@@ -225,21 +229,7 @@ def rational_polygon_envelope(points):
             if g != 1:
                 X, Y, Z = X // g, Y // g, Z // g
         hs.add((X, Y, Z))
-    pts = _sort_h(list(hs))
-    if len(pts) < 3:
-        raise DegeneratePartError("the part needs at least three non-collinear points")
-    lower, upper = [], []
-    for p in pts:
-        while len(lower) >= 2 and _det_sign(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    for p in reversed(pts):
-        while len(upper) >= 2 and _det_sign(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    hull = lower[:-1] + upper[:-1]
-    if len(hull) < 3:
-        raise DegeneratePartError("the part has zero area (all points are collinear)")
+    hull = _monotone_chain(_sort_h(list(hs)), _det_sign)
     n = len(hull)
     th = []
     mk = Orientation._from_ints
