@@ -180,6 +180,18 @@ def _new_figure(width, height):
     return fig
 
 
+def _gamma_axes(ax, ys):
+    """Limits, degree ticks and grid of a Gamma-against-theta panel."""
+    lo, hi = min(ys), max(ys)
+    ax.set_xlim(0, 360)
+    ax.set_ylim(min(lo, 0.0) - 12, max(hi, 360.0) + 12)
+    _degree_axis(ax.xaxis)
+    _degree_axis(ax.yaxis)
+    ax.grid(True, which="major", color=_GRID, linewidth=0.7)
+    ax.grid(True, which="minor", color=_GRID, linewidth=0.4, alpha=0.6)
+    ax.set_axisbelow(True)
+
+
 def _degree_axis(axis, major=90, minor=45):
     axis.set_major_locator(MultipleLocator(major))
     axis.set_minor_locator(MultipleLocator(minor))
@@ -281,14 +293,7 @@ def _draw_gamma(ax, gamma):
     if fx:
         ax.plot(fx, fx, linestyle="none", marker="D", markersize=6.5, markerfacecolor=_MIN,
                 markeredgecolor="white", markeredgewidth=0.9, zorder=6, clip_on=False)
-    lo, hi = min(ys), max(ys)
-    ax.set_xlim(0, 360)
-    ax.set_ylim(min(lo, 0.0) - 12, max(hi, 360.0) + 12)
-    _degree_axis(ax.xaxis)
-    _degree_axis(ax.yaxis)
-    ax.grid(True, which="major", color=_GRID, linewidth=0.7)
-    ax.grid(True, which="minor", color=_GRID, linewidth=0.4, alpha=0.6)
-    ax.set_axisbelow(True)
+    _gamma_axes(ax, ys)
     ax.set_xlabel("initial orientation \u03b8")
     ax.set_ylabel("final orientation \u0393(\u03b8)  (unwrapped)")
     kinds = {sg.kind for sg in segs}
@@ -657,14 +662,7 @@ def plot_friction_map(hull, gamma, F, maps, path, title=None, format=None, band=
             Line2D([], [], color=_INK, marker="o", markersize=5, markerfacecolor="white", linestyle="none",
                    label="open end"),
         ]
-        lo, hi = min(ys), max(ys)
-        ax.set_xlim(0, 360)
-        ax.set_ylim(min(lo, 0.0) - 12, max(hi, 360.0) + 12)
-        _degree_axis(ax.xaxis)
-        _degree_axis(ax.yaxis)
-        ax.grid(True, which="major", color=_GRID, linewidth=0.7)
-        ax.grid(True, which="minor", color=_GRID, linewidth=0.4, alpha=0.6)
-        ax.set_axisbelow(True)
+        _gamma_axes(ax, ys)
         ax.set_aspect("equal", adjustable="box")
         ax.tick_params(axis="x", labelbottom=False)
         ax.set_ylabel("final orientation  (unwrapped)")
