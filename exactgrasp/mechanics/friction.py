@@ -28,7 +28,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ..numbers import Orientation, Interval, certified_sign
-from ..numbers.orientation import ccw_between
+from ..numbers.orientation import ccw_between, ccw_precedes, arc_intersection, display_measure_degrees
 from ..parts import branch
 from ..parts.hull import Hull
 from .diameter import contact_events, ContactEvent, _sorted, arc_event_runs
@@ -86,13 +86,14 @@ class FrictionalSet:
         out = []
         for a, b in self.intervals:
             s = a.degrees()
-            out.append({"start_deg": s, "end_deg": s + (b - a).degrees(), "start": str(a), "end": str(b)})
+            out.append({"start_deg": s, "end_deg": s + display_measure_degrees(a, b), "start": str(a), "end": str(b)})
         return {"full": False, "intervals": out}
 
     def __repr__(self):
         if self.full:
             return "FrictionalSet(all of S^1)"
-        body = ", ".join(f"({a.degrees():.4f}, {a.degrees() + (b - a).degrees():.4f})" for a, b in self.intervals)
+        body = ", ".join(f"({a.degrees():.4f}, {a.degrees() + display_measure_degrees(a, b):.4f})"
+                         for a, b in self.intervals)
         return f"FrictionalSet({body})"
 
 
@@ -113,28 +114,8 @@ def _vv_frictional(e: ContactEvent, alpha: Orientation):
 
 
 def _intersect_arcs(lo, hi, s, e):
-    """Open arc (lo, hi) (measure < pi) intersected with [s, e): a list of
-    (a, b) arcs (offsets from s decide; no wrap inside one event)."""
-    E = e - s
-    off = lambda x: x - s  # noqa: E731
-    ol, oh = off(lo), off(hi)
-    if not oh < ol and not ol == oh:   # (lo, hi) does not wrap past s
-        a, b = ol, oh
-        pieces = [(a, b)]
-    else:                               # s lies inside [lo, hi): two parts
-        pieces = [(Orientation(1, 0), oh), (ol, None)]
-    out = []
-    for a, b in pieces:
-        if b is None:
-            if ol < E:
-                out.append((s + ol, e))
-            continue
-        if not a < E:
-            continue
-        bb = b if b < E else E
-        if a < bb:
-            out.append((s + a, s + bb if not bb == E else e))
-    return [(x if not x == s else s, y) for x, y in out]
+    """Open arc (lo, hi) intersected with [s, e) (see arc_intersection)."""
+    return arc_intersection(lo, hi, s, e)
 
 
 def _arc_runs(e: ContactEvent, kind):
@@ -148,39 +129,27 @@ def _runs_where(runs, pred):
 
 
 def _intersect_lists(xs, ys, s):
-    """Intersection of two sorted lists of arcs inside one event starting at s."""
+    """Intersection of two sorted lists of open arcs lying inside one event
+    that starts at s (no arc wraps past the event's end); comparisons only."""
+    def before(a, b):  # position of a < position of b, counted from s
+        return ccw_precedes(s, a, b)
     out = []
     for a1, b1 in xs:
         for a2, b2 in ys:
-            oa = max(a1 - s, a2 - s) if not (a1 == s or a2 == s) else (a2 - s if a1 == s else a1 - s)
-            if a1 == s and a2 == s:
-                oa = None
-            ob1, ob2 = _end_off(b1, s), _end_off(b2, s)
-            ob = ob1 if ob1 < ob2 else ob2
-            a = s if oa is None else s + oa
-            b = b1 if ob is ob1 else b2
-            if oa is None or oa < ob:
+            a = a2 if before(a1, a2) else a1
+            b = b1 if _end_before(s, b1, b2) else b2
+            if before(a, b) or (b == s and not a == s):
                 out.append((a, b))
     return out
 
 
-def _end_off(b, s):
-    o = b - s
-    return _FULL if o == _ZERO else o
-
-
-class _Full:
-    """An offset larger than every other (the end of an event at its start)."""
-
-    def __lt__(self, other):
-        return False
-
-    def __gt__(self, other):
+def _end_before(s, b1, b2):
+    """End b1 comes no later than end b2 (an end equal to s is a full turn)."""
+    if b1 == b2 or b2 == s:
         return True
-
-
-_FULL = _Full()
-_ZERO = Orientation(1, 0)
+    if b1 == s:
+        return False
+    return ccw_precedes(s, b1, b2)
 
 
 def _event_frictional(e: ContactEvent, mu: Fraction, alpha: Orientation, counts=None):

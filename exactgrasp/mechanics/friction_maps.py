@@ -24,7 +24,7 @@ so at an isolated boundary point the value is that of the piece holding it.
 from __future__ import annotations
 
 from ..numbers import Orientation, Interval
-from ..numbers.orientation import ccw_between
+from ..numbers.orientation import ccw_between, ccw_sort_key
 from .steps import Piece, StepRampFunction, STEP, RAMP
 from .friction import FrictionalSet, _intersect_arcs
 
@@ -44,22 +44,12 @@ def _f_arcs_in(F: FrictionalSet, s: Orientation, e: Orientation):
     out = []
     for lo, hi in F.intervals:
         out += _intersect_arcs(lo, hi, s, e)
-    out.sort(key=lambda ab: _Off(ab[0], s))
+    out.sort(key=lambda ab: _key_from(s)(ab[0]))
     return out
 
 
-class _Off:
-    __slots__ = ("o",)
-
-    def __init__(self, x, s):
-        self.o = None if x == s else x - s
-
-    def __lt__(self, other):
-        if self.o is None:
-            return other.o is not None
-        if other.o is None:
-            return False
-        return self.o < other.o
+def _key_from(base):
+    return ccw_sort_key(base)
 
 
 def _segments(gamma: StepRampFunction):
@@ -242,7 +232,8 @@ def _closed_intersection(fa, fb, lo, hi):
 
 
 def _union_sorted(arcs, base):
-    arcs = sorted(arcs, key=lambda ac: _Off(ac[0], base))
+    key = _key_from(base)
+    arcs = sorted(arcs, key=lambda ac: key(ac[0]))
     out = []
     for a, c in arcs:
         if out and (out[-1][1] == a or _inside(out[-1], a, base)):

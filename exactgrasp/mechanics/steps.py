@@ -11,7 +11,7 @@ from __future__ import annotations
 
 
 from ..numbers import Orientation, Interval, ZERO
-from ..numbers.orientation import ccw_between
+from ..numbers.orientation import ccw_between, display_measure_degrees
 
 __all__ = ["Piece", "StepRampFunction", "STEP", "RAMP"]
 
@@ -57,9 +57,10 @@ class Piece:
         return hash((self.kind, self.start, self.end))
 
     def measure_degrees(self) -> float:
+        """The measure in degrees (a float, for display)."""
         if self.full:
             return 360.0
-        return (self.end - self.start).degrees()
+        return display_measure_degrees(self.start, self.end)
 
 
 class StepRampFunction:

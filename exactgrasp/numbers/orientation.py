@@ -20,7 +20,8 @@ from math import gcd
 
 from .real import Real, certified_sign, as_real
 
-__all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI"]
+__all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
+           "arc_intersection", "display_measure_degrees"]
 
 
 def _is_rat(v) -> bool:
@@ -257,6 +258,46 @@ def ccw_between(a: Orientation, x: Orientation, b: Orientation) -> bool:
     if a < b:
         return not (x < a) and x < b
     return not (x < a) or x < b
+
+
+def ccw_precedes(base: Orientation, a: Orientation, b: Orientation) -> bool:
+    """a comes strictly before b counter-clockwise from base (base is at
+    position 0, every position in [0, 2 pi)).  Comparisons only: no new
+    numbers are constructed."""
+    return not b == base and not a == b and ccw_between(base, a, b)
+
+
+def ccw_sort_key(base: Orientation):
+    """A sort key ordering orientations counter-clockwise from base."""
+    from functools import cmp_to_key
+    return cmp_to_key(lambda a, b: -1 if ccw_precedes(base, a, b) else (1 if ccw_precedes(base, b, a) else 0))
+
+
+def arc_intersection(lo: Orientation, hi: Orientation, s: Orientation, e: Orientation):
+    """The open arc (lo, hi) intersected with the half-open arc [s, e) (both
+    proper arcs), as a list of at most two arcs (a, b) in counter-clockwise
+    order from s.  Decided by comparisons only."""
+    out = []
+
+    def first_end(a):  # the first of hi, e met going counter-clockwise from a
+        return hi if (hi == e or ccw_between(a, hi, e)) else e
+    if not s == lo and ccw_between(lo, s, hi):      # s lies inside (lo, hi)
+        b = first_end(s)
+        out.append((s, b))
+    if ccw_between(s, lo, e):                        # lo lies in [s, e)
+        b = first_end(lo)
+        if not lo == b:
+            out.append((lo, b))
+    return out
+
+
+def display_measure_degrees(a: Orientation, b: Orientation) -> float:
+    """Measure of the ccw arc [a, b) in degrees, in floats, for display only
+    (an exact difference of algebraic angles is costly and not needed here)."""
+    d = (b.degrees() - a.degrees()) % 360.0
+    if d == 0.0 and not a == b:
+        return (b - a).degrees() or 360.0
+    return d
 
 
 class Interval:

@@ -23,7 +23,7 @@ from math import gcd
 
 from ..errors import DegeneratePartError, UnsupportedError
 from ..numbers import Orientation, Real, certified_sign, rational_between
-from ..numbers.orientation import ccw_between
+from ..numbers.orientation import ccw_between, ccw_precedes
 from .arcs import ArcGeom, convex_pieces
 from .model import PartSpec
 from . import branch
@@ -424,14 +424,13 @@ def _overlap(s1, e1, s2, e2):
 
 
 def _ccw_dist_lt(base, a, b):
-    """ccw distance base->a <= base->b (a == base counts as a full turn)."""
-    da = a - base
-    db = b - base
+    """ccw distance base->a <= base->b (a == base counts as a full turn);
+    comparisons only."""
     if a == base:
         return False
     if b == base:
         return True
-    return da < db or da == db
+    return a == b or ccw_precedes(base, a, b)
 
 
 def _merge(env):
