@@ -181,23 +181,6 @@ def _check_model(args):
 _EXACT_45 = ((1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1))
 
 
-def _split_args(inner):
-    """Split ``a, b`` at top-level commas (roots in exact forms have commas)."""
-    parts, depth, cur = [], 0, []
-    for ch in inner:
-        if ch in "([":
-            depth += 1
-        elif ch in ")]":
-            depth -= 1
-        if ch == "," and depth == 0:
-            parts.append("".join(cur))
-            cur = []
-        else:
-            cur.append(ch)
-    parts.append("".join(cur))
-    return [p.strip() for p in parts]
-
-
 def _near_orientation(deg: float):
     """An exact rational direction within about 1e-10 degrees of ``deg``."""
     import math
@@ -232,22 +215,14 @@ def parse_theta(text) -> ThetaArg:
     import re
 
     from .numbers import Orientation
-    from .parts.expr import ExprError, parse_number
+    from .parts.expr import ExprError, parse_number, parse_orientation
 
     t = text.strip()
-    m = re.fullmatch(r"atan2\s*\((.*)\)", t, flags=re.S)
-    if m:
-        args = _split_args(m.group(1))
-        if len(args) != 2:
-            raise UsageError(f"--cones {text}: atan2 takes two numbers, atan2(Y, X)")
+    if re.fullmatch(r"atan2\s*\((.*)\)", t, flags=re.S):
         try:
-            y, x = (parse_number(a) for a in args)
+            return ThetaArg(parse_orientation(t), True, None, None)
         except ExprError as e:
             raise UsageError(f"--cones {text}: {getattr(e, 'reason', e)}") from None
-        try:
-            return ThetaArg(Orientation(x, y), True, None, None)
-        except ValueError:
-            raise UsageError(f"--cones {text}: atan2(0, 0) is not an orientation") from None
     try:
         deg = parse_number(t)
     except ExprError as e:

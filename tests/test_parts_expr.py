@@ -311,3 +311,30 @@ def test_rational_function_rejects_floats():
         parse_rational_function(0.5)
     with pytest.raises(ExprError):
         parse_rational_function(True)
+
+
+def test_orientation_strings_read_back_exactly():
+    """Every exact angle the library writes reads back to the same angle."""
+    from exactgrasp import convex_hull, frictional_orientations, grasp_function
+    from exactgrasp.parts.builtin import load_builtin
+    from exactgrasp.parts.expr import parse_orientation
+
+    seen = 0
+    for name, mu in (("pie-40", "1/4"), ("ellipse-3x2", "1/4"), ("hexagon", "1/5"), ("triangle", "1/3")):
+        h = convex_hull(load_builtin(name))
+        g = grasp_function(h)
+        angles = [p.start for p in g.pieces] + [p.fixed for p in g.steps()]
+        F = frictional_orientations(h, mu)
+        angles += [a for iv in F.intervals for a in iv]
+        for o in angles:
+            back = parse_orientation(str(o))
+            assert back == o
+            seen += 1
+    assert seen > 40
+
+
+@pytest.mark.parametrize("bad", ["atan2(1)", "atan2(0, 0)", "atan(1, 2)", "atan2(1, abc)", "atan2(1, 2, 3)"])
+def test_parse_orientation_rejects(bad):
+    from exactgrasp.parts.expr import ExprError, parse_orientation
+    with pytest.raises(ExprError):
+        parse_orientation(bad)

@@ -81,6 +81,7 @@ __all__ = [
     "ExprLimitError",
     "parse_number",
     "parse_rational_function",
+    "parse_orientation",
     "MAX_TEXT_LENGTH",
     "MAX_LITERAL_DIGITS",
     "MAX_DECIMAL_EXPONENT",
@@ -708,3 +709,51 @@ def parse_rational_function(text, var: str = "t"):
             raise ExprLimitError(f"{_quote(value)}: the {part} has degree {p.degree()}, "
                                  f"over the limit of {MAX_DEGREE}")
     return _coeff_list(n), _coeff_list(d)
+
+
+def _split_top_level(inner: str):
+    """Split ``a, b`` at top-level commas (exact forms like root(...) have
+    commas of their own)."""
+    parts, depth, cur = [], 0, []
+    for ch in inner:
+        if ch in "([":
+            depth += 1
+        elif ch in ")]":
+            depth -= 1
+        if ch == "," and depth == 0:
+            parts.append("".join(cur))
+            cur = []
+        else:
+            cur.append(ch)
+    parts.append("".join(cur))
+    return [p.strip() for p in parts]
+
+
+def parse_orientation(text: str):
+    """Read back an exact orientation string ``atan2(Y, X)`` as written by
+    :class:`exactgrasp.numbers.Orientation` (Y and X exact numbers, parsed by
+    the same whitelist as :func:`parse_number`).
+
+    >>> str(parse_orientation("atan2(1, sqrt(3))"))
+    'atan2(1, sqrt(3))'
+    >>> parse_orientation("atan2(2, 4)") == parse_orientation("atan2(1, 2)")
+    True
+    """
+    from ..numbers import Orientation
+    if not isinstance(text, str):
+        raise ExprError("an orientation must be a string atan2(Y, X)")
+    if len(text) > MAX_TEXT_LENGTH:
+        raise ExprLimitError(f"orientation text longer than the limit of {MAX_TEXT_LENGTH} characters")
+    t = text.strip()
+    if not (t.startswith("atan2") and t[5:].lstrip().startswith("(") and t.endswith(")")):
+        raise ExprError(f"{_quote(t)} is not an orientation atan2(Y, X)")
+    inner = t[5:].lstrip()[1:-1]
+    args = _split_top_level(inner)
+    if len(args) != 2:
+        raise ExprError(f"{_quote(t)}: atan2 takes two numbers, atan2(Y, X)")
+    y, x = (parse_number(a) for a in args)
+    try:
+        return Orientation(x, y)
+    except ValueError:
+        raise ExprError("atan2(0, 0) is not an orientation") from None
+
