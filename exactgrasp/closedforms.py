@@ -1074,7 +1074,6 @@ def _derive_sector(check=True, instances=(), samples=("3/17", "3/10")):
                 libv = getattr(lib, name)
                 _check(checked, f"sector {name} = theorem3_bounds(...).{name}", {"T": label}, libv, v,
                        _same_number(libv, v))
-    first = cases[0]
     mu1s = "; ".join(f"mu1 = {c['mu1']} for {c['region']}" for c in cases)
     regions = " and ".join(c["region"] for c in cases)
     return {

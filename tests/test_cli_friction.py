@@ -19,7 +19,7 @@ from exactgrasp import cli
 from exactgrasp.cli import main
 from exactgrasp.mechanics import DETERMINISTIC_READINGS, NONDETERMINISTIC_READINGS
 from exactgrasp.numbers import Orientation
-from exactgrasp.parts.expr import parse_number
+
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 INTERVAL_FIELDS = {"start_deg", "end_deg", "start", "end"}
@@ -49,10 +49,9 @@ def assert_one_line_error(err, *needles):
 
 def orientation(text):
     """Read back an exact "atan2(Y, X)" string (Y, X exact numbers)."""
-    m = re.fullmatch(r"atan2\((.*)\)", text)
-    assert m, text
-    y, x = cli._split_args(m.group(1))
-    return Orientation(parse_number(x), parse_number(y))
+    from exactgrasp.parts.expr import parse_orientation
+    assert re.fullmatch(r"atan2\((.*)\)", text), text
+    return parse_orientation(text)
 
 
 def check_intervals(intervals):

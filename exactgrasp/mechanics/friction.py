@@ -27,9 +27,8 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from ..numbers import Orientation, Interval, certified_sign
+from ..numbers import Orientation, certified_sign
 from ..numbers.orientation import ccw_between, ccw_precedes, arc_intersection, display_measure_degrees
-from ..parts import branch
 from ..parts.hull import Hull
 from .diameter import contact_events, ContactEvent, _sorted, arc_event_runs
 

@@ -23,7 +23,7 @@ so at an isolated boundary point the value is that of the piece holding it.
 """
 from __future__ import annotations
 
-from ..numbers import Orientation, Interval
+from ..numbers import Orientation
 from ..numbers.orientation import ccw_between, ccw_sort_key
 from .steps import Piece, StepRampFunction, STEP, RAMP
 from .friction import FrictionalSet, _intersect_arcs

@@ -11,9 +11,7 @@ local maxima.
 """
 from __future__ import annotations
 
-from ..numbers import Orientation
 from ..parts.hull import Hull, convex_hull
-from ..parts.model import PartSpec
 from .diameter import slope_runs
 from .steps import Piece, StepRampFunction, STEP, RAMP
 
