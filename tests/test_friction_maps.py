@@ -551,3 +551,33 @@ def test_deterministic_map_fast_on_algebraic_endpoints():
         assert b"ready" not in (e.stdout or b""), "F took < 10 s, but deterministic_map did not finish"
         pytest.skip("computing F itself took over 10 s on this machine")
     assert r.returncode == 0, r.stderr
+
+
+def test_outcomes_of_interval_rectangle_by_hand():
+    """rectangle-2x1 at mu = 0.24 (Figure 11).  Steps [-atan 2, atan 2) -> 0,
+    [atan 2, 180 - atan 2) -> 90, ...; F = (atan2(44, 37), atan2(56, 13)),
+    (atan2(56, -13), atan2(44, -37)) and their half-turn copies (hand
+    derivation: atan 2 -+ atan(6/25)).  Starts in [atan 2, 180 - atan 2), one
+    whole step:
+      interval reading: frictional starts end anywhere between theta and 90,
+      so the outcomes fill [atan 2, 180 - atan 2];
+      wedge reading: only the closure of F on the way, or 90."""
+    from exactgrasp.numbers import Interval, Orientation
+    h = convex_hull(load_builtin("rectangle-2x1"))
+    g = grasp_function(h)
+    F = frictional_orientations(h, "0.24")
+    step = Interval(Orientation(1, 2), Orientation(-1, 2))
+    a, b = Orientation(37, 44), Orientation(13, 56)
+    c, d = Orientation(-13, 56), Orientation(-37, 44)
+    n_int = NondeterministicMap(g, F, "interval")
+    assert n_int.outcomes_of_interval(step) == [(Orientation(1, 2), Orientation(-1, 2))]
+    n_w = NondeterministicMap(g, F, "wedge")
+    assert n_w.outcomes_of_interval(step) == [(Orientation(1, 2), b), (Orientation(0, 1), Orientation(0, 1)),
+                                              (c, Orientation(-1, 2))]
+    # [45, 135): the interval reading covers [0, 180] (down side of the 0-step
+    # from F's start a, up and down sides of the 90-step, up side of the 180-step)
+    wide = Interval(Orientation(1, 1), Orientation(-1, 1))
+    assert n_int.outcomes_of_interval(wide) == [(Orientation(1, 0), Orientation(-1, 0))]
+    got = n_w.outcomes_of_interval(wide)
+    assert (a, b) in got and (c, d) in got and (Orientation(0, 1), Orientation(0, 1)) in got
+    assert (Orientation(-1, 0), Orientation(-1, 0)) in got and (Orientation(1, 0), Orientation(1, 0)) in got

@@ -23,7 +23,7 @@ so at an isolated boundary point the value is that of the piece holding it.
 """
 from __future__ import annotations
 
-from ..numbers import Orientation
+from ..numbers import Orientation, Interval
 from ..numbers.orientation import ccw_between, ccw_sort_key
 from .steps import Piece, StepRampFunction, STEP, RAMP
 from .friction import FrictionalSet, _intersect_arcs
@@ -35,6 +35,8 @@ DETERMINISTIC_READINGS = ("path", "literal")
 NONDETERMINISTIC_READINGS = ("wedge", "interval")
 
 _ID = "id"
+ZERO_ORIENTATION = Orientation(1, 0)
+PI_ORIENTATION = Orientation(-1, 0)
 
 
 def _f_arcs_in(F: FrictionalSet, s: Orientation, e: Orientation):
@@ -209,6 +211,55 @@ class NondeterministicMap:
         out.append((b, b))
         return _union_sorted(out, lo)
 
+    def outcomes_of_interval(self, interval: Interval):
+        """Closure of the union of the outcome sets of all starts in the
+        interval ``[start, end)``: a list of closed arcs (lo, hi) (a point is
+        (x, x)), in counter-clockwise order from the interval's start.  The
+        paper's image of an interval is the smallest arc containing them."""
+        if interval.full:
+            half = PI_ORIENTATION
+            return _union_sorted(self.outcomes_of_interval(Interval(ZERO_ORIENTATION, half))
+                                 + self.outcomes_of_interval(Interval(half, ZERO_ORIENTATION)), ZERO_ORIENTATION)
+        s, e = interval.start, interval.end
+        F = self.F
+        cuts = {s}
+        for p in self.gamma.pieces:
+            for x in (p.start, p.fixed):
+                if x is not None and interval.contains(x):
+                    cuts.add(x)
+        if not F.full:
+            for fa, fb in F.intervals:
+                for x in (fa, fb):
+                    if interval.contains(x):
+                        cuts.add(x)
+        key = _key_from(s)
+        pts = sorted(cuts, key=key)
+        arcs = []
+        for i, x in enumerate(pts):
+            y = pts[i + 1] if i + 1 < len(pts) else e
+            arcs += self.outcomes(x)                 # the breakpoint itself
+            arcs += self._open_outcomes(x, y)         # the open sub-interval (x, y)
+        return _union_sorted(arcs, s)
+
+    def _open_outcomes(self, x, y):
+        """Closure of the outcomes of the starts in the open arc (x, y), on
+        which neither Gamma's structure nor membership in F changes."""
+        p = self.gamma.piece_at(x)
+        if p.kind == RAMP:
+            return [(x, y)]
+        b = p.fixed
+        in_f = self.F.full or self.F.contains(x) or any(fa == x for fa, _ in self.F.intervals)
+        up = not b == p.start and ccw_between(p.start, x, b)
+        lo, hi = (x, b) if up else (b, y)
+        if self.reading == "interval":
+            return [(lo, hi)] if in_f else [(b, b)]
+        if self.F.full:
+            return [(lo, hi)]
+        out = [(b, b)]
+        for fa, fb in self.F.intervals:
+            out += _closed_intersection(fa, fb, lo, hi)
+        return out
+
     def to_json(self):
         return {"frictional": self.F.to_json()["intervals"], "upper": self.upper.to_json(),
                 "lower": self.lower.to_json()}
@@ -232,6 +283,8 @@ def _closed_intersection(fa, fb, lo, hi):
 
 
 def _union_sorted(arcs, base):
+    """Union of closed arcs, as disjoint arcs in counter-clockwise order from
+    base (an arc reaching round to the first one is joined with it)."""
     key = _key_from(base)
     arcs = sorted(arcs, key=lambda ac: key(ac[0]))
     out = []
@@ -241,6 +294,11 @@ def _union_sorted(arcs, base):
                 out[-1] = (out[-1][0], c)
         else:
             out.append((a, c))
+    if len(out) > 1 and _inside(out[-1], out[0][0], base):
+        last = out.pop()
+        first = out.pop(0)
+        end = first[1] if not _inside(last, first[1], base) else last[1]
+        out.insert(0, (last[0], end))
     return out
 
 
