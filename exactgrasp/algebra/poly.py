@@ -87,6 +87,8 @@ def real_roots_irreducible(f: fmpz_poly):
     rational isolating intervals ``(lo, hi)``: f has exactly one real root in
     the open interval and f(lo) f(hi) < 0.  Intervals are coarsened to short
     dyadic end-points (small numbers keep later exact evaluation cheap)."""
+    if f.degree() == 2:
+        return _quadratic_roots(f)
     balls = []
     for z, _m in f.complex_roots():
         if not z.imag.is_zero():
@@ -119,6 +121,23 @@ def real_roots_irreducible(f: fmpz_poly):
             ROOT_BALLS.clear()
         ROOT_BALLS[(key, a, b)] = ball
     return res
+
+
+def _quadratic_roots(f):
+    """Isolating intervals of an irreducible quadratic a x^2 + b x + c (a > 0
+    after making it primitive): (-b -+ sqrt(D)) / 2a with sqrt(D) between
+    isqrt(D) and isqrt(D) + 1 (D is not a square, so the ends are not roots)."""
+    from math import isqrt
+    c, b, a = (int(v) for v in f.coeffs())
+    if a < 0:
+        a, b, c = -a, -b, -c
+    D = b * b - 4 * a * c
+    if D <= 0:
+        return []
+    s = isqrt(D)
+    lo_minus, hi_minus = Fraction(-b - s - 1, 2 * a), Fraction(-b - s, 2 * a)
+    lo_plus, hi_plus = Fraction(-b + s, 2 * a), Fraction(-b + s + 1, 2 * a)
+    return [(lo_minus, hi_minus), (lo_plus, hi_plus)]
 
 
 #: certified enclosures found by the root finder, keyed by (coefficients, lo, hi):
@@ -223,8 +242,9 @@ def refine_interval(f: fmpz_poly, lo: Fraction, hi: Fraction, width: Fraction):
 def _newton_guess(f, df, lo, hi, width):
     """A dyadic interval of width about width/4 around Newton's estimate of
     the root in (lo, hi), or None (floating proposal, certified by the caller)."""
-    import math
-    bits = max(64, int(-math.log2(float(width)) if width > 0 else 64) + 64)
+    # -log2(width), from the exact rational (floats underflow for tiny widths)
+    wbits = max(1, width.denominator.bit_length() - width.numerator.bit_length() + 1)
+    bits = max(64, wbits + 64)
     old = flint.ctx.prec
     flint.ctx.prec = bits
     try:
@@ -235,7 +255,7 @@ def _newton_guess(f, df, lo, hi, width):
                 return None
             step = fx / dx
             x = (x - step).mid()
-            if abs(float(step.mid())) < float(width) / 1e6 and _ok(x, lo, hi):
+            if _tiny(step, wbits + 20) and _ok(x, lo, hi):
                 break
         else:
             return None
@@ -244,11 +264,20 @@ def _newton_guess(f, df, lo, hi, width):
         return None
     finally:
         flint.ctx.prec = old
-    k = max(1, -int(math.floor(math.log2(float(width)))) + 2)
+    k = wbits + 2
     s = 1 << k
     a = Fraction(_floor(m * s) - 1, s)
     b = Fraction(_floor(m * s) + 2, s)
     return a, b
+
+
+def _tiny(step, bits):
+    """|step| < 2**-bits (from the ball's midpoint; a proposal only)."""
+    m = step.mid()
+    if m.is_zero():
+        return True
+    man, exp = m.man_exp()
+    return int(abs(int(man))).bit_length() + int(exp) < -bits
 
 
 def _ok(x, lo, hi):
@@ -317,3 +346,33 @@ def subs_x(g, q) -> fmpz_poly:
 def degree_y(g) -> int:
     terms = g.to_dict()
     return max((j for _, j in terms), default=-1)
+
+
+#: the two variables with y first: lex order eliminates y
+_YX = flint.fmpz_mpoly_ctx.get(("y", "x"), "lex")
+
+
+def groebner_eliminant(a, b):
+    """Eliminate y from {a = 0, b = 0} (a, b in BIVARIATE) with a lex
+    Groebner basis (y > x): returns ``(G, back)`` where G is the generator of
+    the elimination ideal in Z[x] (an ``fmpz_poly``, zero if the ideal has
+    none) and ``back`` is ``(h1, h0)`` when the basis is in shape position,
+    ``y h1(x) + h0(x)``: then y = -h0(x)/h1(x) at every root where h1 != 0
+    (exact back-substitution).  An independent route to ``resultant_y``."""
+    def conv(p):
+        return _YX.from_dict({(j, i): int(c) for (i, j), c in p.to_dict().items()})
+    gb = flint.fmpz_mpoly_vec([conv(a), conv(b)], _YX).buchberger_naive()
+    G, back = fmpz_poly([]), None
+    for p in gb:
+        d = p.to_dict()
+        degy = max((k[0] for k in d), default=0)
+        if degy == 0 and d:
+            deg = max(k[1] for k in d)
+            G = fmpz_poly([int(d.get((0, i), 0)) for i in range(deg + 1)])
+        elif degy == 1 and back is None:
+            d1 = {k[1]: int(c) for k, c in d.items() if k[0] == 1}
+            d0 = {k[1]: int(c) for k, c in d.items() if k[0] == 0}
+            h1 = fmpz_poly([d1.get(i, 0) for i in range(max(d1, default=0) + 1)])
+            h0 = fmpz_poly([d0.get(i, 0) for i in range(max(d0, default=0) + 1)])
+            back = (h1, h0)
+    return G, back

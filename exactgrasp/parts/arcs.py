@@ -90,12 +90,26 @@ class ArcGeom:
         return a, b, self.ta, self.tb
 
     def param_at(self, theta: Orientation, lo=None, hi=None):
-        """The parameter t in [lo, hi] (default: the piece) with theta(t) == theta."""
+        """The parameter t in [lo, hi] (default: the piece) with theta(t) == theta.
+
+        The direction at t is parallel to theta exactly at the roots of one
+        polynomial; on a piece turning at most 90 degrees a theta of its range
+        has exactly one such root in [lo, hi], so no equality of algebraic
+        angles has to be decided.  Results are cached per (theta, lo, hi)."""
         lo = self.ta if lo is None else lo
         hi = self.tb if hi is None else hi
-        for end in (lo, hi):
-            if self.theta_at(end) == theta:
-                return end
+        cache = self.__dict__.setdefault("_param_cache", {})
+        ck = (id(theta), id(lo), id(hi))
+        hit = cache.get(ck)
+        if hit is not None and hit[0] is theta and hit[1] is lo and hit[2] is hi:
+            return hit[3]
+        r = self._param_at(theta, lo, hi)
+        if len(cache) > 4096:
+            cache.clear()
+        cache[ck] = (theta, lo, hi, r)
+        return r
+
+    def _param_at(self, theta, lo, hi):
         cx, cy = self.theta_polys()
         ux, uy = theta.x, theta.y
         if _rat(ux) and _rat(uy):
@@ -106,11 +120,43 @@ class ArcGeom:
             f = _eliminate_direction(cx, cy, ux, uy)
         if f.is_zero():  # pragma: no cover - a convex piece has a turning tangent
             raise AssertionError("tangent direction constant on a convex piece")
-        for r in Real.roots(f):
-            if lo < r < hi and self.theta_at(r) == theta:
+        cands = [r for r in Real.roots(f) if lo <= r <= hi]
+        if len(cands) == 1:
+            r = cands[0]
+            return lo if r == lo else (hi if r == hi else r)
+        for end in (lo, hi):  # pragma: no cover - defensive: several candidates
+            if self.theta_at(end) == theta:
+                return end
+        for r in cands:  # pragma: no cover
+            if self.theta_at(r) == theta:
                 return r
         raise ValueError("orientation outside the arc's range")  # pragma: no cover
 
+    def theta_at_exact(self, t) -> Orientation:
+        """theta(t) with integer coordinates whenever the direction is rational.
+
+        For algebraic t with minimal polynomial f the slope cy(t)/cx(t) is
+        rational iff the remainders cy mod f and cx mod f are proportional
+        (f divides cy - k cx): a remainder test, no new algebraic numbers."""
+        if not (isinstance(t, Real) and not t.is_rational()):
+            return self.theta_at(t)
+        cx, cy = self.theta_polys()
+        f = flint.fmpq_poly([int(c) for c in t.minimal_polynomial.coeffs()])
+        rx = flint.fmpq_poly([int(c) for c in cx.coeffs()]) % f
+        ry = flint.fmpq_poly([int(c) for c in cy.coeffs()]) % f
+        if rx.is_zero():
+            return Orientation(0, poly_sign_at(cy, t))
+        k = None
+        if ry.is_zero():
+            k = Fraction(0)
+        elif rx.degree() == ry.degree():
+            q = ry.coeffs()[-1] / rx.coeffs()[-1]
+            if (ry - rx * q).is_zero():
+                k = Fraction(int(q.p), int(q.q))
+        if k is None:
+            return self.theta_at(t)
+        sx = poly_sign_at(cx, t)
+        return Orientation(sx * k.denominator, sx * k.numerator)
 
 def _eliminate_direction(cx, cy, ux, uy):
     """A non-zero rational polynomial in t vanishing where (cx, cy)(t) is

@@ -88,7 +88,7 @@ def _by(f):
     return P.to_bivariate(f, "y")
 
 
-@lru_cache(maxsize=4096)
+@lru_cache(maxsize=None)
 def _pair_system(akey, bkey):
     """For arcs A (x = t) and B (y = s): the parallel-tangent polynomial
     par (eq. (2)), its irreducible factors, the tangents, and the two contact
@@ -261,7 +261,7 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
             merged.append((a, b, s))
     # to theta
     def th(t):
-        o = A.theta_at(t).simplified()
+        o = A.theta_at_exact(t)
         return o.plus_pi() if flip else o
     runs = []
     for a, b, s in merged:
