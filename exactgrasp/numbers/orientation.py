@@ -67,7 +67,7 @@ class Orientation:
     ('atan2(0, 1)', 'atan2(1, 4)')
     """
 
-    __slots__ = ("x", "y", "_canon")
+    __slots__ = ("x", "y", "_canon", "_pi")
 
     def __init__(self, x, y):
         if _is_rat(x) and _is_rat(y):
@@ -90,6 +90,7 @@ class Orientation:
                 y = _rat(y)
         self.x, self.y = x, y
         self._canon = None
+        self._pi = None
 
     # ------------------------------------------------------------- makers
     @classmethod
@@ -120,7 +121,7 @@ class Orientation:
         g = gcd(x, y)
         if g != 1:
             x, y = x // g, y // g
-        o.x, o.y, o._canon = x, y, None
+        o.x, o.y, o._canon, o._pi = x, y, None, None
         return o
 
     def _cmp(self, other: "Orientation") -> int:
@@ -197,12 +198,20 @@ class Orientation:
         return Orientation(sx * q.denominator, sx * q.numerator)
 
     def plus_pi(self) -> "Orientation":
+        """The opposite angle; cached both ways, so that
+        ``o.plus_pi().plus_pi() is o`` (identity lets caches keyed on objects
+        survive the upper/lower jaw flip)."""
+        if self._pi is not None:
+            return self._pi
         x, y = self.x, self.y
         if type(x) is int and type(y) is int:  # already reduced
             o = Orientation.__new__(Orientation)
             o.x, o.y, o._canon = -x, -y, None
-            return o
-        return Orientation(-x, -y)
+        else:
+            o = Orientation(-x, -y)
+        o._pi = self
+        self._pi = o
+        return o
 
     def halved(self) -> "Orientation":
         """The angle phi/2 where phi is this angle's representative in [0, 2 pi)."""

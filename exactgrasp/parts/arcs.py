@@ -98,6 +98,11 @@ class ArcGeom:
         angles has to be decided.  Results are cached per (theta, lo, hi)."""
         lo = self.ta if lo is None else lo
         hi = self.tb if hi is None else hi
+        known = self.__dict__.get("_known")
+        if known is not None:
+            k = known.get(id(theta))
+            if k is not None and k[0] is theta and lo <= k[1] <= hi:
+                return k[1]
         cache = self.__dict__.setdefault("_param_cache", {})
         ck = (id(theta), id(lo), id(hi))
         hit = cache.get(ck)
@@ -131,6 +136,13 @@ class ArcGeom:
             if self.theta_at(r) == theta:
                 return r
         raise ValueError("orientation outside the arc's range")  # pragma: no cover
+
+    def remember(self, theta: Orientation, t):
+        """Record that theta(t) == theta (so param_at(theta) needs no solving)."""
+        known = self.__dict__.setdefault("_known", {})
+        if len(known) > 8192:
+            known.clear()
+        known[id(theta)] = (theta, t)
 
     def theta_at_exact(self, t) -> Orientation:
         """theta(t) with integer coordinates whenever the direction is rational.

@@ -262,6 +262,7 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
     # to theta
     def th(t):
         o = A.theta_at_exact(t)
+        A.remember(o, t)
         return o.plus_pi() if flip else o
     runs = []
     for a, b, s in merged:
