@@ -54,6 +54,7 @@ CONES_TOLERANCE_DEG = 1e-9
 
 DEMO_PARTS = ("pie-40", "rectangle-2x1")
 DEFAULT_DEMO_DIR = "exactgrasp-demo"
+DEMO_FRICTION_PART = "ellipse-3x2"
 
 
 class UsageError(ExactGraspError):
@@ -909,6 +910,24 @@ def _cmd_demo(args, out):
         files.append((f"{part}-show.png", _render(plot_part, hull, gamma=gamma, events=events)))
         files.append((f"{part}-grasp.json", _json_text(grasp_report(name, gamma))))
         files.append((f"{part}-show.json", _json_text(show_report(name, hull, gamma, events))))
+    # friction: the paper's Figure 8, the ellipse under deterministic friction
+    from fractions import Fraction
+
+    from .mechanics import deterministic_map
+    from .plotting import plot_friction_map
+
+    spec, hull, gamma = _analyse(DEMO_FRICTION_PART)
+    name = _part_name(spec, hull)
+    mu = Fraction(1, 4)
+    F = _friction(hull, mu, DEMO_FRICTION_PART)
+    gd = deterministic_map(gamma, F, "path")
+    texts.append(grasp_text(name, gd, "deterministic", "path", mu))
+    stem = f"{DEMO_FRICTION_PART}-deterministic-mu-1_4"
+    title = f"{name}: deterministic friction, \u03bc = {_plot_mu(mu)}, reading \u201cpath\u201d (Figure 8)"
+    files.append((f"{stem}.png", _render(plot_friction_map, hull, gamma, F, {"$\\Gamma_d$ (path)": gd},
+                                         title=title,
+                                         map_title="$\\Gamma_d$: grasp map under deterministic friction")))
+    files.append((f"{stem}.json", _json_text(grasp_report(name, gd, "deterministic", "path", mu))))
     os.makedirs(outdir, exist_ok=True)
     paths = []
     for fname, data in files:
@@ -921,17 +940,9 @@ def _cmd_demo(args, out):
 
 
 def _builtin_names():
-    from .parts import builtin
+    from .parts.builtin import builtin_names
 
-    for attr in ("builtin_names", "names", "list_builtin", "list_parts", "available"):
-        fn = getattr(builtin, attr, None)
-        if callable(fn):
-            return list(fn())
-    for attr in ("BUILTIN_NAMES", "NAMES", "BUILTINS", "BUILTIN_PARTS"):
-        v = getattr(builtin, attr, None)
-        if v is not None:
-            return list(v)
-    raise ExactGraspError("the list of built-in parts is not available")  # pragma: no cover
+    return builtin_names()
 
 
 def _cmd_parts(args, out):
