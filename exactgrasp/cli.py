@@ -113,6 +113,10 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--plot", metavar="FILE",
                    help="write a plot: with --cones the contact configuration and its friction cones, "
                         "otherwise F over the zero-friction grasp function")
+    f.add_argument("--check", action="store_true",
+                   help="cross-check F independently: evaluate the friction-cone test with 50-digit mpmath "
+                        "on both sides of every end-point and inside every gap, and check the Lemma 1 root "
+                        "bound of every solved system (a trust check; it never changes the exact answer)")
 
     b = sub.add_parser("bounds", help="the friction bounds of Theorem 3 (mu1, mu2, critical friction, mu_disk)",
                        description="Compute the exact friction bounds of Theorem 3 (section 3.3): mu1 = "
@@ -717,6 +721,17 @@ def _cmd_frictional(args, out):
     F = _friction(hull, mu, where)
     report = frictional_report(name, F, mu)
     text = frictional_text(name, F, mu) + "\n"
+    if getattr(args, "check", False):
+        from .mechanics.crosscheck import crosscheck_frictional
+
+        rep = crosscheck_frictional(hull, F, mu)
+        report["check"] = {"digits": rep.digits, "samples": rep.n_samples, "inconclusive": rep.n_inconclusive,
+                           "lemma1_bound_checks": rep.n_bound_checks, "ok": rep.ok,
+                           "disagreements": [str(d) for d in rep.disagreements]}
+        text += (f"\ncross-check ({rep.digits}-digit mpmath, independent of the elimination): "
+                 f"{rep.n_samples} samples, {rep.n_inconclusive} inconclusive, {rep.n_bound_checks} Lemma 1 "
+                 f"bound checks: " + ("all agree" if rep.ok else f"{len(rep.disagreements)} DISAGREEMENTS: "
+                                      + "; ".join(str(d) for d in rep.disagreements[:5])) + "\n")
     if cones is not None:
         theta, exact, note, asked_deg = cones
         if not exact:

@@ -351,3 +351,12 @@ def test_closedform_real_module(capsys):
     assert out.startswith(f"family: {family}\n")
     r = run_json(capsys, "closedform", family)
     assert r["family"] == family and not any(k.startswith("_") for k in r)
+
+
+def test_frictional_check_reports_agreement(capsys):
+    code = main(["frictional", "ellipse-3x2", "--mu", "1/4", "--check", "--json"])
+    out = capsys.readouterr().out
+    assert code == 0
+    check = json.loads(out)["check"]
+    assert check["ok"] is True and check["disagreements"] == []
+    assert check["samples"] > 10 and check["lemma1_bound_checks"] > 0 and check["digits"] == 50
