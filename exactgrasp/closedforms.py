@@ -47,6 +47,20 @@ import sympy as sp
 
 from .errors import ExactGraspError
 
+
+def _expr(x):
+    """A sympy expression from a sympy object or an exact Python number (never
+    from text: closed forms are built from the library's own data)."""
+    if isinstance(x, sp.Basic):
+        return x
+    if isinstance(x, bool):
+        raise TypeError("not a number")
+    if isinstance(x, int):
+        return sp.Integer(x)
+    if isinstance(x, Fraction):
+        return sp.Rational(x.numerator, x.denominator)
+    raise TypeError(f"closed forms take sympy expressions or exact rationals, not {type(x).__name__}")
+
 __all__ = ["FAMILIES", "derive", "ClosedFormError"]
 
 FAMILIES = ("ellipse", "rectangle", "sector")
@@ -139,7 +153,7 @@ def _proportional(e1, e2):
     """The constant c with e1 = c e2 (None if the two are not proportional)."""
     if e2 == 0:
         return None
-    q = sp.cancel(sp.sympify(e1) / e2)
+    q = sp.cancel(_expr(e1) / e2)
     return q if q.is_number and q != 0 else None
 
 
@@ -148,7 +162,7 @@ def _pretty(e, subs) -> str:
     (2*T/(1 - T**2) rather than -2*T/((T - 1)*(T + 1)))."""
     if e is None:
         return "none"
-    num, den = sp.fraction(sp.cancel(sp.sympify(e)))
+    num, den = sp.fraction(sp.cancel(_expr(e)))
     if den.subs(subs) < 0:
         num, den = -num, -den
     n, d = sp.factor_terms(sp.expand(num)), sp.factor_terms(sp.expand(den))
@@ -200,11 +214,11 @@ class _Signs:
         self.calls = 0
 
     def at(self, e):
-        return sp.sympify(e).subs(self.sample)
+        return _expr(e).subs(self.sample)
 
     def sign(self, expr, why="") -> int:
         self.calls += 1
-        e = sp.cancel(sp.together(sp.sympify(expr)))
+        e = sp.cancel(sp.together(_expr(expr)))
         if e == 0:
             return 0
         v = self.at(e)
@@ -248,7 +262,7 @@ class _Ang:
     __slots__ = ("x", "y")
 
     def __init__(self, x, y):
-        self.x, self.y = sp.cancel(sp.sympify(x)), sp.cancel(sp.sympify(y))
+        self.x, self.y = sp.cancel(_expr(x)), sp.cancel(_expr(y))
 
     def plus_pi(self):
         return _Ang(-self.x, -self.y)
@@ -616,7 +630,7 @@ def _ellipse_checks(cases, thr, a, b, checked, ex, mu):
 
 class _SVertex:
     def __init__(self, name, x, y):
-        self.name, self.x, self.y = name, sp.sympify(x), sp.sympify(y)
+        self.name, self.x, self.y = name, _expr(x), _expr(y)
         self.is_arc = False
 
 
@@ -625,7 +639,7 @@ class _SArc:
 
     def __init__(self, name, X, Y, W, var, ta, tb, S):
         self.name, self.X, self.Y, self.W, self.var = name, sp.expand(X), sp.expand(Y), sp.expand(W), var
-        self.ta, self.tb = sp.sympify(ta), sp.sympify(tb)
+        self.ta, self.tb = _expr(ta), _expr(tb)
         v = var
         self.Tx = sp.expand(sp.diff(X, v) * W - X * sp.diff(W, v))
         self.Ty = sp.expand(sp.diff(Y, v) * W - Y * sp.diff(W, v))
