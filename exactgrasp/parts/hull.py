@@ -433,26 +433,23 @@ def _ccw_dist_lt(base, a, b):
     return a == b or ccw_precedes(base, a, b)
 
 
+def _same_feature(a: SupportPiece, b: SupportPiece) -> bool:
+    """The same arc piece (by identity) or equal vertices (by value)."""
+    return a.feature is b.feature or (not a.is_arc and not b.is_arc and a.feature == b.feature)
+
+
 def _merge(env):
-    """Join consecutive pieces of the same feature; drop zero-measure pieces."""
-    env = [p for p in env if not p.start == p.end]
+    """Join consecutive pieces of the same feature (also across the end of the
+    list); drop zero-measure pieces."""
     out = []
     for p in env:
-        if out and out[-1].feature is p.feature and out[-1].end == p.start:
+        if p.start == p.end:
+            continue
+        if out and _same_feature(out[-1], p) and out[-1].end == p.start:
             q = out.pop()
             p = SupportPiece(p.feature, q.start, p.end, q.t_start, p.t_end)
         out.append(p)
-    if len(out) > 1 and out[0].feature is out[-1].feature and out[-1].end == out[0].start:
+    if len(out) > 1 and _same_feature(out[0], out[-1]) and out[-1].end == out[0].start:
         q = out.pop()
         out[0] = SupportPiece(q.feature, q.start, out[0].end, q.t_start, out[0].t_end)
-    if out and not isinstance(out[0].feature, ArcGeom):
-        pass
-    # Vertices compare by value: join equal vertices too
-    res = []
-    for p in out:
-        if res and not p.is_arc and not res[-1].is_arc and res[-1].feature == p.feature:
-            q = res.pop()
-            p = SupportPiece(p.feature, q.start, p.end)
-        res.append(p)
-    # rotate so the piece holding theta = 0 comes first (cosmetic)
-    return res
+    return out
