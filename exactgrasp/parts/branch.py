@@ -30,7 +30,7 @@ from math import lcm
 import flint
 
 from ..algebra import poly as P
-from ..numbers import Real, poly_sign_at, rational_between, Orientation
+from ..numbers import Real, poly_sign_at, rational_between, Orientation, to_ball
 
 __all__ = ["PointPartner", "ArcPartner", "sign_runs", "STATS"]
 
@@ -218,6 +218,55 @@ def eliminant(akey, bkey, kind, F):
     return flint.fmpz_poly([coeffs.get(i, 0) for i in range(deg + 1)])
 
 
+_SHAPE = {}
+
+
+def _genuine(cands, F, g, partner):
+    """Drop candidate roots of Res_s(F, g) that pair with no partner point.
+
+    A lex Groebner basis of (F, g) gives the elimination polynomial G (its
+    roots are the t of the common solutions: a root of the resultant that is
+    not a root of G is spurious, decided exactly) and, in shape position,
+    s = -h0(t)/h1(t); a candidate whose s-ball lies certainly outside the
+    partner's parameter range is dropped too.  Keeping a spurious root is
+    harmless (the sign does not change there), so every doubt keeps it."""
+    ck = (str(F), str(g))
+    shape = _SHAPE.get(ck)
+    if shape is None:
+        try:
+            shape = P.groebner_eliminant(F, g)
+        except Exception:  # pragma: no cover - never let the filter fail the answer
+            shape = (flint.fmpz_poly([]), None)
+        if len(_SHAPE) > 4096:
+            _SHAPE.clear()
+        _SHAPE[ck] = shape
+    G, back = shape
+    lo, hi = partner.s_start, partner.s_end
+    if hi < lo:
+        lo, hi = hi, lo
+    out = []
+    for r in cands:
+        if not G.is_zero() and poly_sign_at(G, r) != 0:
+            continue  # no common solution above this t
+        if back is not None:
+            h1, h0 = back
+            tb = r._ball(64) if isinstance(r, Real) else to_ball(r)
+            d = _horner_ball(h1, tb)
+            if not d.contains(0):
+                sb = -_horner_ball(h0, tb) / d
+                if sb < to_ball(lo) or sb > to_ball(hi):
+                    continue  # the paired s is off the partner arc
+        out.append(r)
+    return out
+
+
+def _horner_ball(f, b):
+    acc = flint.arb(0)
+    for c in reversed([int(c) for c in f.coeffs()]):
+        acc = acc * b + c
+    return acc
+
+
 def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner, flip=False,
               merge_equal=True):
     """Runs ``(theta_start, theta_end, sign)`` covering [th_from, th_to) in
@@ -244,6 +293,8 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
             return [(th_from, th_to, 0)]
         R = eliminant(akey, bkey, partner.kind, F)
         cands = [r for r in Real.roots(R) if lo < r < hi] if not R.is_zero() else []
+        if cands:
+            cands = _genuine(cands, F, g, partner)
 
         def signer(t):
             s = _partner_s(A, partner, t, system)
