@@ -154,20 +154,50 @@ def slope_runs(hull: Hull, events=None):
     """The sign of d'(theta) as maximal runs ``(start, end, sign)`` covering
     S^1 in increasing theta (sign in {-1, 0, 1}; 0 means d is constant)."""
     events = contact_events(hull) if events is None else events
-    runs = []
-    vv = _vv_runs if hull.is_polygon else None
-    for e in events:
-        for r in (vv(e) if vv else _event_runs(e)):
-            if r[0] == r[1]:
-                continue
-            if runs and runs[-1][2] == r[2]:
-                runs[-1] = (runs[-1][0], r[1], r[2])
-            else:
-                runs.append(r)
+    if hull.is_polygon and all(e.upper.feature.h is not None for e in events):
+        runs = _integer_polygon_runs(events)
+    else:
+        runs = []
+        for e in events:
+            for r in _event_runs(e):
+                if r[0] == r[1]:
+                    continue
+                if runs and runs[-1][2] == r[2]:
+                    runs[-1] = (runs[-1][0], r[1], r[2])
+                else:
+                    runs.append(r)
     if len(runs) > 1 and runs[0][2] == runs[-1][2]:
         last = runs.pop()
         runs[0] = (last[0], runs[0][1], last[2])
     return runs
+
+
+def _integer_polygon_runs(events):
+    """slope_runs for a polygon with rational vertices: the two integer cross
+    products of _vv_runs per event, inlined, runs merged on the fly."""
+    mk = Orientation._from_ints
+    starts, ends, signs = [], [], []
+    for e in events:
+        (X1, Y1, Z1), (X2, Y2, Z2) = e.upper.feature.h, e.lower.feature.h
+        dx, dy = X1 * Z2 - X2 * Z1, Y1 * Z2 - Y2 * Z1
+        a, b = e.start, e.end
+        va = dx * a.x - dy * a.y
+        vb = dx * b.x - dy * b.y
+        if va > 0 and vb < 0:  # an interior maximum of d where p - q is vertical
+            star = mk(dy, dx)
+            pieces = ((a, star, 1), (star, b, -1))
+        elif va <= 0:
+            pieces = ((a, b, -1),)
+        else:
+            pieces = ((a, b, 1),)
+        for s0, e0, sg in pieces:
+            if signs and signs[-1] == sg:
+                ends[-1] = e0
+            else:
+                starts.append(s0)
+                ends.append(e0)
+                signs.append(sg)
+    return list(zip(starts, ends, signs))
 
 
 # ------------------------------------------------------------ display only
