@@ -91,7 +91,7 @@ from exactgrasp.numbers.orientation import ccw_between
 if os.path.dirname(os.path.abspath(__file__)) not in sys.path:
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 # the random part generators of the Propositions 1-2 check (shared, not duplicated)
-from check_propositions import random_polygon, conic_arc, rational_rotation, rand_q, _simp  # noqa: E402
+from check_propositions import random_polygon, conic_arc, rational_rotation, rand_q, report, _simp  # noqa: E402
 
 N_RATIONAL_SAMPLES = 16
 
@@ -727,13 +727,7 @@ def main(argv=None):
     fails = []
     for seed in args.seeds:
         fails += run(seed, args.polygons, args.curved, args.mus)
-    if fails:
-        print(f"FAILED: {len(fails)} check(s)")
-        for f in fails[:50]:
-            print("  " + f)
-        return 1
-    print("all checks passed")
-    return 0
+    return report(fails)
 
 
 if __name__ == "__main__":

@@ -46,6 +46,7 @@ from fractions import Fraction as F
 import mpmath
 
 from exactgrasp import PartSpec, RationalArc, convex_hull, grasp_function, Orientation
+from exactgrasp.mechanics.crosscheck import mp_diameter
 from exactgrasp.numbers import to_ball, ccw_between
 
 mpmath.mp.dps = 50
@@ -170,72 +171,6 @@ def angle(o: Orientation):
     return mpmath.atan2(mpq(o.y), mpq(o.x))
 
 
-def _pmul(a, b):
-    out = [0] * (len(a) + len(b) - 1)
-    for i, x in enumerate(a):
-        for j, y in enumerate(b):
-            out[i + j] += x * y
-    return out
-
-
-def _pder(a):
-    return [k * a[k] for k in range(1, len(a))] or [0]
-
-
-def _psub(a, b):
-    n = max(len(a), len(b))
-    a, b = list(a) + [0] * (n - len(a)), list(b) + [0] * (n - len(b))
-    return [x - y for x, y in zip(a, b)]
-
-
-class MpDiameter:
-    """d(theta) from the hull's features, in mpmath (independent oracle)."""
-
-    def __init__(self, hull):
-        self.points = []
-        self.arcs = []
-        seen = set()
-        for item in hull.boundary():
-            if item[0] == "vertex":
-                self.points.append((mpq(item[1][0]), mpq(item[1][1])))
-            else:
-                arc = item[1].arc
-                if id(arc) in seen:
-                    continue
-                seen.add(id(arc))
-                X, Y, W = list(arc.X), list(arc.Y), list(arc.W)
-                Tx = _psub(_pmul(_pder(X), W), _pmul(X, _pder(W)))
-                Ty = _psub(_pmul(_pder(Y), W), _pmul(Y, _pder(W)))
-                self.arcs.append((X, Y, W, Tx, Ty, mpq(arc.t0), mpq(arc.t1)))
-
-    @staticmethod
-    def _h(c, t):
-        acc = mpmath.mpf(0)
-        for a in reversed(c):
-            acc = acc * t + a
-        return acc
-
-    def __call__(self, theta):
-        s, c = mpmath.sin(theta), mpmath.cos(theta)
-        ys = [x * s + y * c for x, y in self.points]
-        for X, Y, W, Tx, Ty, t0, t1 in self.arcs:
-            ts = [t0, t1]
-            n = max(len(Tx), len(Ty))
-            P = [s * (Tx[k] if k < len(Tx) else 0) + c * (Ty[k] if k < len(Ty) else 0) for k in range(n)]
-            big = max(abs(v) for v in P)
-            while len(P) > 1 and abs(P[-1]) <= big * mpmath.mpf(10) ** -45:
-                P.pop()
-            if len(P) > 1:
-                for r in mpmath.polyroots(list(reversed(P)), maxsteps=200, extraprec=120):
-                    r = mpmath.mpc(r)
-                    if abs(r.imag) < mpmath.mpf(10) ** -30 and t0 <= r.real <= t1:
-                        ts.append(r.real)
-            for t in ts:
-                w = self._h(W, t)
-                ys.append((self._h(X, t) * s + self._h(Y, t) * c) / w)
-        return max(ys) - min(ys)
-
-
 # ------------------------------------------------------------------- checks
 
 TWO_PI = 2 * mpmath.pi
@@ -324,7 +259,7 @@ def check_part(spec, hull, g, is_polygon, rng, fails, label):
             fail(f"Gamma(x + pi) != Gamma(x) + pi at x = {x!s}")
 
     # --- mpmath cross-check of d --------------------------------------------
-    d = MpDiameter(hull)
+    d = mp_diameter(hull)
     for i, p in enumerate(pieces):
         a, m = piece_angles(p)
         inner = [a + m * k / (N_INTERVAL_SAMPLES + 1) for k in range(1, N_INTERVAL_SAMPLES + 1)]
@@ -410,6 +345,17 @@ def run(seed, n_polygons=40, n_curved=15, out=print):
     return fails
 
 
+def report(fails) -> int:
+    """Print the failures (at most 50) or "all checks passed"; the exit status."""
+    if fails:
+        print(f"FAILED: {len(fails)} check(s)")
+        for f in fails[:50]:
+            print("  " + f)
+        return 1
+    print("all checks passed")
+    return 0
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("seeds", nargs="*", type=int, default=[0], help="random seeds (default: 0)")
@@ -419,13 +365,7 @@ def main(argv=None):
     fails = []
     for seed in args.seeds:
         fails += run(seed, args.polygons, args.curved)
-    if fails:
-        print(f"FAILED: {len(fails)} check(s)")
-        for f in fails[:50]:
-            print("  " + f)
-        return 1
-    print("all checks passed")
-    return 0
+    return report(fails)
 
 
 if __name__ == "__main__":

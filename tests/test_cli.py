@@ -16,18 +16,11 @@ from pathlib import Path
 import pytest
 
 from exactgrasp import cli
-from exactgrasp.cli import main
+
+from support import PIECE_FIELDS, PNG_MAGIC, assert_one_line_error, run
 
 ROOT = Path(__file__).resolve().parents[1]
-PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
-PIECE_FIELDS = {"kind", "start_deg", "end_deg", "fixed_deg", "start", "end", "fixed"}
 BUILTINS = {"rectangle-2x1", "triangle", "square", "hexagon", "ellipse-3x2", "disk", "pie-40", "stadium"}
-
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def run_subprocess(*argv):
@@ -35,15 +28,6 @@ def run_subprocess(*argv):
     env["PYTHONPATH"] = str(ROOT) + os.pathsep + env.get("PYTHONPATH", "")
     return subprocess.run([sys.executable, "-m", "exactgrasp", *argv], capture_output=True, text=True,
                           cwd=ROOT, env=env, timeout=300)
-
-
-def assert_one_line_error(err, *needles):
-    lines = err.splitlines()
-    assert len(lines) == 1, err
-    assert lines[0].startswith("exactgrasp: error: "), err
-    assert "Traceback" not in err
-    for n in needles:
-        assert n in lines[0], (n, err)
 
 
 def check_pieces(report):

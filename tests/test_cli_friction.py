@@ -17,34 +17,19 @@ import pytest
 
 from exactgrasp import cli
 from exactgrasp.cli import main
+
+from support import PIECE_FIELDS, PNG_MAGIC, assert_one_line_error, run
 from exactgrasp.mechanics import DETERMINISTIC_READINGS, NONDETERMINISTIC_READINGS
 from exactgrasp.numbers import Orientation
 
 
-PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 INTERVAL_FIELDS = {"start_deg", "end_deg", "start", "end"}
-PIECE_FIELDS = {"kind", "start_deg", "end_deg", "fixed_deg", "start", "end", "fixed"}
-
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def run_json(capsys, *argv):
     code, out, err = run(capsys, *argv, "--json")
     assert code == 0, err
     return json.loads(out)
-
-
-def assert_one_line_error(err, *needles):
-    lines = err.splitlines()
-    assert len(lines) == 1, err
-    assert lines[0].startswith("exactgrasp: error: "), err
-    assert "Traceback" not in err
-    for n in needles:
-        assert n in lines[0], (n, err)
 
 
 def orientation(text):

@@ -23,6 +23,8 @@ from __future__ import annotations
 from fractions import Fraction as Fr
 
 import pytest
+
+from support import assert_finishes
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
@@ -365,12 +367,4 @@ print(repr(Fs))
 
 
 def test_frictional_set_repr_is_fast():
-    # run in a subprocess: the slow call is in C and cannot be interrupted
-    import subprocess
-    import sys
-    try:
-        r = subprocess.run([sys.executable, "-c", _REPR_SCRIPT], timeout=10, capture_output=True)
-    except subprocess.TimeoutExpired as e:
-        assert b"ready" not in (e.stdout or b""), "F took < 10 s, but repr(F) did not finish"
-        pytest.skip("computing F itself took over 10 s on this machine")
-    assert r.returncode == 0, r.stderr
+    assert_finishes(_REPR_SCRIPT, 10, "repr(F)")

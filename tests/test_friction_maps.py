@@ -16,6 +16,8 @@ import math
 from fractions import Fraction as Fr
 
 import pytest
+
+from support import assert_finishes
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
@@ -543,14 +545,7 @@ deterministic_map(g, Fs, "path")
 
 
 def test_deterministic_map_fast_on_algebraic_endpoints():
-    import subprocess
-    import sys
-    try:
-        r = subprocess.run([sys.executable, "-c", _SLOW_SCRIPT], timeout=10, capture_output=True)
-    except subprocess.TimeoutExpired as e:
-        assert b"ready" not in (e.stdout or b""), "F took < 10 s, but deterministic_map did not finish"
-        pytest.skip("computing F itself took over 10 s on this machine")
-    assert r.returncode == 0, r.stderr
+    assert_finishes(_SLOW_SCRIPT, 10, "deterministic_map")
 
 
 def test_outcomes_of_interval_rectangle_by_hand():

@@ -38,7 +38,7 @@ from ..numbers import Real, to_ball
 from ..parts.arcs import ArcGeom
 from ..parts.hull import Hull, Vertex
 
-__all__ = ["CrosscheckReport", "Disagreement", "crosscheck_frictional", "lemma1_bound"]
+__all__ = ["mp_diameter", "CrosscheckReport", "Disagreement", "crosscheck_frictional", "lemma1_bound"]
 
 
 def lemma1_bound(kappa: int) -> int:
@@ -150,6 +150,22 @@ class _Geometry:
             for t in _real_roots(coeffs, ta, tb):
                 out.append(self._at(X, Y, W, t))
         return out
+
+
+def mp_diameter(hull: Hull, digits: int = 50):
+    """d(theta) as a function of an mpmath angle, computed from the hull's
+    features in mpmath at the current precision (``mpmath.mp``; ``digits``
+    sets the precision of the conversions): vertices, arc end-points and the
+    arc points whose tangent is horizontal after rotation.  An oracle for
+    checks (proofs, notebooks), independent of the exact contact events; it
+    never decides anything in the library."""
+    geom = _Geometry(hull, int(digits * 3.33) + 40)
+
+    def d(theta):
+        s, c = mpmath.sin(theta), mpmath.cos(theta)
+        ys = [x * s + y * c for x, y in geom.candidates(s, c)]
+        return max(ys) - min(ys)
+    return d
 
 
 def _der(c):

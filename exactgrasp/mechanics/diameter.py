@@ -107,12 +107,20 @@ def _vv_runs(e: ContactEvent):
         f = lambda dx, dy, tx, ty: dx * tx - dy * ty  # noqa: E731
         sa = certified_sign(f, dx, dy, a.x, a.y)
         sb = certified_sign(f, dx, dy, b.x, b.y)
+    return _vv_pieces(a, b, sa, sb, dx, dy)
+
+
+def _vv_pieces(a, b, sa, sb, dx, dy):
+    """Runs of d' on a vertex-vertex event [a, b) from the signs (or signed
+    values) of d' at its ends: d' is a decreasing sinusoid (d'' = -d), so it
+    changes sign at most once, at the orientation where p - q = (dx, dy) is
+    vertical (a local maximum of d)."""
     if sa > 0 and sb < 0:
         star = Orientation._from_ints(dy, dx) if type(dx) is int and type(dy) is int else Orientation(dy, dx)
-        return [(a, star, 1), (star, b, -1)]
+        return ((a, star, 1), (star, b, -1))
     if sa <= 0:
-        return [(a, b, -1)]
-    return [(a, b, 1)]
+        return ((a, b, -1),)
+    return ((a, b, 1),)
 
 
 def _event_runs(e: ContactEvent):
@@ -174,23 +182,13 @@ def slope_runs(hull: Hull, events=None):
 
 def _integer_polygon_runs(events):
     """slope_runs for a polygon with rational vertices: the two integer cross
-    products of _vv_runs per event, inlined, runs merged on the fly."""
-    mk = Orientation._from_ints
+    products per event (as in _vv_runs), runs merged on the fly."""
     starts, ends, signs = [], [], []
     for e in events:
         (X1, Y1, Z1), (X2, Y2, Z2) = e.upper.feature.h, e.lower.feature.h
         dx, dy = X1 * Z2 - X2 * Z1, Y1 * Z2 - Y2 * Z1
         a, b = e.start, e.end
-        va = dx * a.x - dy * a.y
-        vb = dx * b.x - dy * b.y
-        if va > 0 and vb < 0:  # an interior maximum of d where p - q is vertical
-            star = mk(dy, dx)
-            pieces = ((a, star, 1), (star, b, -1))
-        elif va <= 0:
-            pieces = ((a, b, -1),)
-        else:
-            pieces = ((a, b, 1),)
-        for s0, e0, sg in pieces:
+        for s0, e0, sg in _vv_pieces(a, b, dx * a.x - dy * a.y, dx * b.x - dy * b.y, dx, dy):
             if signs and signs[-1] == sg:
                 ends[-1] = e0
             else:
