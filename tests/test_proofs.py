@@ -15,7 +15,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
 
 from exactgrasp import PartSpec, Piece, StepRampFunction, Orientation, convex_hull, grasp_function
 
