@@ -1,0 +1,112 @@
+"""The ``exactgrasp`` command line (the top floor: parse, call, print, plot).
+
+Sub-commands::
+
+    exactgrasp grasp PART [--json] [--plot FILE.png] [--model MODEL] [--mu MU] [--reading READING]
+    exactgrasp frictional PART --mu MU [--json] [--plot FILE.png] [--cones THETA]
+    exactgrasp bounds PART [--json]
+    exactgrasp closedform FAMILY [--json]
+    exactgrasp show PART [--plot FILE.png] [--json]
+    exactgrasp demo [--out DIR]
+    exactgrasp parts
+
+``PART`` is a part file (JSON, docs/conventions.md "Part files") or the name
+of a built-in part (``exactgrasp parts`` lists them).
+
+Layout: one module per command group (``grasp``, ``friction``, ``closedform``,
+``show``, ``demo``, ...), each with a ``register(subparsers)`` that adds its
+sub-commands and sets ``func``; the shared option checks and output helpers
+are in :mod:`exactgrasp.cli.common`.  A new command group is a new module
+listed in :data:`COMMAND_MODULES`.
+
+Errors a user can cause (every :class:`~exactgrasp.errors.ExactGraspError`,
+unreadable or unwritable files) become one line on stderr,
+``exactgrasp: error: <message>``, and exit status 2; no traceback.  Output
+files are written only after every computation has succeeded, each through
+a temporary file in the target directory that is renamed into place, so a
+failed run never leaves a partial or stale-looking file behind.  Ctrl-C
+exits with status 130 without a message.
+
+Exit status: 0 success, 1 internal error (a bug: please report it), 2 usage or
+input error, 130 interrupted.
+"""
+from __future__ import annotations
+
+import importlib
+import os
+import sys
+
+from .. import __version__
+from ..errors import ExactGraspError
+from .common import MODELS, PROG, READINGS, UsageError, _ArgError, _Parser, parse_theta  # noqa: F401
+from .friction import bounds_report, frictional_report
+from .grasp import grasp_report, nondeterministic_report
+from .show import show_report
+
+__all__ = ["main", "build_parser", "grasp_report", "show_report", "frictional_report", "nondeterministic_report",
+           "bounds_report", "parse_theta", "MODELS", "READINGS", "COMMAND_MODULES"]
+
+#: the command-group modules, in the order their commands are listed by --help
+COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "demo")
+
+
+def build_parser():
+    p = _Parser(prog=PROG, description="Exact mechanics of parallel-jaw grasping (Rao & Goldberg 1994).",
+                epilog="PART is a part file (JSON) or a built-in part name; see 'exactgrasp parts'.")
+    p.add_argument("--version", action="version", version=f"{PROG} {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    for name in COMMAND_MODULES:
+        importlib.import_module(f"{__name__}.{name}").register(sub)
+    return p
+
+
+def _one_line(msg) -> str:
+    return " ".join(str(msg).split()) or "unknown error"
+
+
+def _os_error_text(e: OSError) -> str:
+    if e.filename is not None and e.strerror:
+        return f"{e.filename}: {e.strerror}"
+    return str(e)
+
+
+def main(argv=None) -> int:
+    """Run the command line; returns the exit status (never raises SystemExit
+    for errors it reports)."""
+    err = sys.stderr
+    parser = build_parser()
+    try:
+        try:
+            args = parser.parse_args(argv)
+        except _ArgError as e:
+            e.parser.print_usage(err)
+            err.write(f"{PROG}: error: {_one_line(e)}\n")
+            return 2
+        except SystemExit as e:  # --help, --version
+            return int(e.code or 0) if not isinstance(e.code, str) else 2
+        return args.func(args, sys.stdout)
+    except KeyboardInterrupt:
+        return 130
+    except ExactGraspError as e:
+        err.write(f"{PROG}: error: {_one_line(e)}\n")
+        return 2
+    except OSError as e:
+        if isinstance(e, BrokenPipeError):
+            try:
+                devnull = os.open(os.devnull, os.O_WRONLY)
+                os.dup2(devnull, sys.stdout.fileno())
+            except (OSError, ValueError):
+                pass
+            return 141
+        err.write(f"{PROG}: error: {_one_line(_os_error_text(e))}\n")
+        return 2
+    except RecursionError:
+        err.write(f"{PROG}: error: the input is nested too deeply\n")
+        return 2
+    except Exception as e:  # a bug: say so in one line, traceback on request
+        if os.environ.get("EXACTGRASP_DEBUG"):
+            raise
+        err.write(f"{PROG}: internal error (a bug; please report it, EXACTGRASP_DEBUG=1 shows the traceback): "
+                  f"{type(e).__name__}: {_one_line(e)}\n")
+        return 1

@@ -1,0 +1,363 @@
+"""Shared pieces of the command line: option checks, part loading, tables,
+atomic output.  Every command module imports from here; nothing here imports a
+command module."""
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import os
+import tempfile
+from fractions import Fraction
+from typing import NamedTuple
+
+from ..errors import ExactGraspError
+
+
+PROG = "exactgrasp"
+
+
+#: friction models (CONVENTIONS.md, "Friction")
+MODELS = ("zero", "deterministic", "nondeterministic")
+
+
+#: readings of each model, default first (the library's DETERMINISTIC_READINGS
+#: and NONDETERMINISTIC_READINGS; a test checks they agree)
+READINGS = {"zero": (), "deterministic": ("path", "literal"), "nondeterministic": ("wedge", "interval")}
+
+
+_MU_HELP = "an exact rational >= 0 such as 1/4 or 0.25"
+
+
+#: a degree value closer than this to a boundary of F is refused (see parse_theta)
+CONES_TOLERANCE_DEG = 1e-9
+
+
+class UsageError(ExactGraspError):
+    """A command-line option that is invalid or not available."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that raises instead of exiting, so :func:`main` returns."""
+
+    def error(self, message):
+        raise _ArgError(self, message)
+
+
+class _ArgError(Exception):
+    def __init__(self, parser, message):
+        super().__init__(message)
+        self.parser = parser
+
+
+def _parse_mu(text):
+    """mu as an exact non-negative rational ("1/4", "0.25" and "1e-3" are
+    the rationals they spell; CONVENTIONS.md, "Friction")."""
+    if text is None:
+        return None
+    from ..parts.expr import ExprError, parse_number
+
+    try:
+        mu = parse_number(text.strip())
+    except ExprError as e:
+        raise UsageError(f"--mu {text}: {getattr(e, 'reason', e)}") from None
+    if not isinstance(mu, (int, Fraction)):
+        raise UsageError(f"--mu {text}: mu must be rational (an exact number such as 1/4 or 0.25)")
+    if mu < 0:
+        raise UsageError(f"--mu {text}: mu must be >= 0")
+    return Fraction(mu)
+
+
+def _check_model(args):
+    """(model, reading, mu) from the options, validated before any work:
+    the reading must belong to the model (default: its first reading) and
+    the friction models need --mu."""
+    model = args.model
+    if args.reading is not None and args.reading not in READINGS[model]:
+        if not READINGS[model]:
+            raise UsageError(f"--reading does not apply to --model {model}")
+        raise UsageError(f"--reading {args.reading} is not a reading of --model {model} "
+                         f"(choose from {', '.join(READINGS[model])})")
+    mu = _parse_mu(args.mu)
+    if model == "zero":
+        return model, None, mu
+    if mu is None:
+        raise UsageError(f"--model {model} needs --mu MU, {_MU_HELP}")
+    return model, args.reading or READINGS[model][0], mu
+
+
+_EXACT_45 = ((1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1))
+
+
+def _near_orientation(deg: float):
+    """An exact rational direction within about 1e-10 degrees of ``deg``."""
+    import math
+
+    from ..numbers import Orientation
+
+    r = math.radians(deg)
+    c, s = Fraction(math.cos(r)).limit_denominator(10 ** 6), Fraction(math.sin(r)).limit_denominator(10 ** 6)
+    return Orientation(c, s)
+
+
+class ThetaArg(NamedTuple):
+    """An orientation given on the command line (:func:`parse_theta`)."""
+
+    theta: "object"        # the exact Orientation decided on
+    exact: bool            # is it exactly the orientation given?
+    note: str | None       # what stood in for an inexact angle
+    degrees: float | None  # the degree value given (None for atan2)
+
+
+def parse_theta(text) -> ThetaArg:
+    """An orientation from the command line: ``(theta, exact, note, degrees)``.
+
+    ``atan2(Y, X)`` (Y, X exact numbers, e.g. the strings of the JSON output)
+    is exact.  A number is an angle in degrees: exact when it is a multiple
+    of 45 (the only rational degree values with a rational tangent), otherwise
+    an exact rational direction within 1e-10 degrees stands in for it and
+    ``exact`` is False; the caller then refuses angles within
+    CONES_TOLERANCE_DEG of a boundary of F, where the stand-in could decide
+    differently from the angle meant.
+    """
+    import re
+
+    from ..numbers import Orientation
+    from ..parts.expr import ExprError, parse_number, parse_orientation
+
+    t = text.strip()
+    if re.fullmatch(r"atan2\s*\((.*)\)", t, flags=re.S):
+        try:
+            return ThetaArg(parse_orientation(t), True, None, None)
+        except ExprError as e:
+            raise UsageError(f"--cones {text}: {getattr(e, 'reason', e)}") from None
+    try:
+        deg = parse_number(t)
+    except ExprError as e:
+        raise UsageError(f"--cones {text}: {getattr(e, 'reason', e)} (give degrees, such as 30, "
+                         f"or an exact atan2(Y, X))") from None
+    if not isinstance(deg, (int, Fraction)):
+        raise UsageError(f"--cones {text}: give degrees as a rational number, or the orientation as atan2(Y, X)")
+    deg = Fraction(deg)
+    if (deg / 45).denominator == 1:
+        x, y = _EXACT_45[int(deg / 45) % 8]
+        return ThetaArg(Orientation(x, y), True, None, float(deg))
+    theta = _near_orientation(float(deg))
+    note = (f"{text} deg is not an exact orientation (its tangent is irrational); used the exact orientation "
+            f"{theta}, within 1e-10 deg of it; give --cones 'atan2(Y, X)' to decide an exact orientation")
+    return ThetaArg(theta, False, note, float(deg))
+
+
+def _check_cones_robust(text, theta_deg, F):
+    """For a degree value: its exact stand-in must be decided (exactly) like
+    the stand-ins of its neighbours CONES_TOLERANCE_DEG away."""
+    here = F.contains(_near_orientation(theta_deg))
+    for d in (-CONES_TOLERANCE_DEG, CONES_TOLERANCE_DEG):
+        if F.contains(_near_orientation(theta_deg + d)) != here:
+            raise UsageError(f"--cones {text}: within {CONES_TOLERANCE_DEG:g} deg of a boundary of F; "
+                             f"give the orientation exactly as atan2(Y, X) (the JSON of 'exactgrasp "
+                             f"frictional' lists the boundaries)")
+
+
+def _check_plot_target(path):
+    """Fail before any computation when a plot cannot be written there."""
+    from ..plotting import SUPPORTED_FORMATS
+
+    ext = os.path.splitext(path)[1].lstrip(".").lower()
+    if ext and ext not in SUPPORTED_FORMATS:
+        raise UsageError(f"{path}: unsupported plot format '.{ext}' (use one of "
+                         + ", ".join("." + f for f in SUPPORTED_FORMATS) + ")")
+    _check_writable(path)
+    return ext or "png"
+
+
+def _check_writable(path):
+    if os.path.isdir(path):
+        raise UsageError(f"{path}: is a directory")
+    parent = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(parent):
+        raise UsageError(f"{path}: directory {parent} does not exist")
+    if not os.access(parent, os.W_OK):
+        raise UsageError(f"{path}: directory {parent} is not writable")
+
+
+def _load(part_arg):
+    from ..parts.builtin import resolve_part
+
+    return resolve_part(part_arg)
+
+
+def _analyse(part_arg):
+    """(spec, hull, gamma) for a part argument."""
+    from .. import convex_hull, grasp_function
+
+    spec = _load(part_arg)
+    try:
+        hull = convex_hull(spec)
+        gamma = grasp_function(hull)
+    except ExactGraspError as e:
+        # name the part in the one-line message (the hull does not know its file)
+        where = getattr(spec, "source", None) or part_arg
+        if str(where) not in str(e):
+            raise ExactGraspError(f"{where}: {e}") from e
+        raise
+    return spec, hull, gamma
+
+
+def _part_name(spec, hull):
+    return getattr(spec, "name", None) or getattr(hull, "name", None) or "part"
+
+
+def _friction(hull, mu, where):
+    """F at mu, with the part named in a one-line error."""
+    from ..mechanics import frictional_orientations
+
+    return _named(where, frictional_orientations, hull, mu)
+
+
+def _named(where, fn, *args):
+    try:
+        return fn(*args)
+    except ExactGraspError as e:
+        if str(where) not in str(e):
+            raise ExactGraspError(f"{where}: {e}") from e
+        raise
+
+
+def _exact(v) -> str:
+    return str(v)
+
+
+def _sorted_intervals(F):
+    """F's JSON intervals in increasing start (the piece-list rule of
+    CONVENTIONS.md), ordered by the exact start orientations."""
+    items = F.to_json()["intervals"]
+    if F.full or len(items) != len(F.intervals):
+        return items
+    order = sorted(range(len(items)), key=lambda i: _OrientationKey(F.intervals[i][0]))
+    return [items[i] for i in order]
+
+
+class _OrientationKey:
+    __slots__ = ("o",)
+
+    def __init__(self, o):
+        self.o = o
+
+    def __lt__(self, other):
+        return self.o < other.o
+
+
+def _period_text(gamma):
+    per = gamma.period_degrees()
+    return "every rotation (a disk)" if per == 0.0 else f"{per:g} deg"
+
+
+def _table(rows, headers, align):
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(headers)]
+
+    def fmt(cells):
+        out = []
+        for c, w, a in zip(cells, widths, align):
+            out.append(c.rjust(w) if a == ">" else c.ljust(w))
+        return "  ".join(out).rstrip()
+
+    lines = [fmt(headers), fmt(["-" * w for w in widths])]
+    lines += [fmt(r) for r in rows]
+    return "\n".join(lines)
+
+
+def _mu_text(mu) -> str:
+    return str(mu) if mu.denominator == 1 else f"{mu} = {float(mu):g}"
+
+
+def _model_line(model, reading=None, mu=None) -> str:
+    if model == "zero":
+        return "model: zero friction"
+    return f"model: {model} friction, reading {reading}, mu = {_mu_text(mu)}"
+
+
+def _counts(gamma) -> str:
+    steps = len(gamma.steps())
+    ramps = len(gamma.ramps())
+    return (f"{steps} step{'s' if steps != 1 else ''}, {ramps} ramp{'s' if ramps != 1 else ''}, "
+            f"period {_period_text(gamma)}")
+
+
+_PIECES_NOTE = "pieces are left-closed, right-open [start, end); angles in degrees (floats, for display) and exact"
+
+
+def _pieces_table(gamma) -> str:
+    rows = []
+    for i, p in enumerate(gamma.pieces, 1):
+        s = p.start.degrees()
+        e = s + p.measure_degrees()
+        rows.append([str(i), p.kind, f"{s:.4f}", f"{e:.4f}",
+                     "-" if p.fixed is None else f"{p.fixed.degrees():.4f}",
+                     str(p.start), "-" if p.fixed is None else str(p.fixed)])
+    return _table(rows, ["#", "kind", "start deg", "end deg", "fixed deg", "start (exact)", "fixed (exact)"],
+                  [">", "<", ">", ">", ">", "<", "<"])
+
+
+def _f_summary(F) -> str:
+    if F.full:
+        return "F is the whole circle: every orientation is frictional (the part behaves like a disk)"
+    if not F.intervals:
+        return "F is empty: no orientation is frictional"
+    n = len(F.intervals)
+    total = sum(iv["end_deg"] - iv["start_deg"] for iv in F.to_json()["intervals"])
+    return f"F: {n} open interval{'s' if n != 1 else ''} (start, end), {total:.4f} deg of 360"
+
+
+def _intervals_table(F) -> str:
+    rows = []
+    for i, iv in enumerate(_sorted_intervals(F), 1):
+        rows.append([str(i), f"{iv['start_deg']:.4f}", f"{iv['end_deg']:.4f}",
+                     f"{iv['end_deg'] - iv['start_deg']:.4f}", iv["start"], iv["end"]])
+    return _table(rows, ["#", "start deg", "end deg", "measure", "start (exact)", "end (exact)"],
+                  [">", ">", ">", ">", "<", "<"])
+
+
+def _render(plot_fn, *args, format="png", **kw) -> bytes:
+    buf = io.BytesIO()
+    plot_fn(*args, buf, format=format, **kw)
+    data = buf.getvalue()
+    if not data:  # pragma: no cover - matplotlib always writes something
+        raise RuntimeError("the plot came out empty")
+    return data
+
+
+def _atomic_write(path, data):
+    """Write bytes or text to ``path`` through a temporary file in the same
+    directory and an atomic rename; the temporary file is removed on failure."""
+    if isinstance(data, str):
+        data = data.encode("utf-8")
+    path = os.fspath(path)
+    d = os.path.dirname(os.path.abspath(path))
+    try:
+        fd, tmp = tempfile.mkstemp(dir=d, prefix="." + os.path.basename(path) + ".", suffix=".tmp")
+    except OSError as e:
+        raise ExactGraspError(f"cannot write {path}: {e.strerror or e}") from None
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, path)
+    except BaseException as e:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        if isinstance(e, OSError):
+            raise ExactGraspError(f"cannot write {path}: {e.strerror or e}") from None
+        raise
+
+
+def _json_text(obj) -> str:
+    return json.dumps(obj, indent=2) + "\n"
+
+
+def _plot_mu(mu) -> str:
+    return str(mu) if mu.denominator == 1 else f"{mu} = {float(mu):g}"

@@ -1,0 +1,87 @@
+"""``exactgrasp demo`` and ``exactgrasp parts``: the built-in examples."""
+from __future__ import annotations
+
+import os
+
+from . import common
+from .grasp import grasp_report, grasp_text
+from .show import show_report
+from .common import (UsageError, _analyse, _atomic_write, _friction, _json_text, _part_name, _plot_mu)
+
+
+DEMO_PARTS = ("pie-40", "rectangle-2x1")
+
+
+DEFAULT_DEMO_DIR = "exactgrasp-demo"
+
+
+DEMO_FRICTION_PART = "ellipse-3x2"
+
+
+def _cmd_demo(args, out):
+    from ..mechanics import contact_events
+    from ..plotting import plot_grasp, plot_part
+
+    outdir = args.out
+    if os.path.exists(outdir) and not os.path.isdir(outdir):
+        raise UsageError(f"{outdir}: exists and is not a directory")
+    files = []  # (path, data), written only when everything is computed
+    texts = []
+    for part in DEMO_PARTS:
+        spec, hull, gamma = _analyse(part)
+        events = contact_events(hull)
+        name = _part_name(spec, hull)
+        texts.append(grasp_text(name, gamma))
+        files.append((f"{part}-grasp.png", common._render(plot_grasp, hull, gamma)))
+        files.append((f"{part}-show.png", common._render(plot_part, hull, gamma=gamma, events=events)))
+        files.append((f"{part}-grasp.json", _json_text(grasp_report(name, gamma))))
+        files.append((f"{part}-show.json", _json_text(show_report(name, hull, gamma, events))))
+    # friction: the paper's Figure 8, the ellipse under deterministic friction
+    from fractions import Fraction
+
+    from ..mechanics import deterministic_map
+    from ..plotting import plot_friction_map
+
+    spec, hull, gamma = _analyse(DEMO_FRICTION_PART)
+    name = _part_name(spec, hull)
+    mu = Fraction(1, 4)
+    F = _friction(hull, mu, DEMO_FRICTION_PART)
+    gd = deterministic_map(gamma, F, "path")
+    texts.append(grasp_text(name, gd, "deterministic", "path", mu))
+    stem = f"{DEMO_FRICTION_PART}-deterministic-mu-1_4"
+    title = f"{name}: deterministic friction, \u03bc = {_plot_mu(mu)}, reading \u201cpath\u201d (Figure 8)"
+    files.append((f"{stem}.png", common._render(plot_friction_map, hull, gamma, F, {"$\\Gamma_d$ (path)": gd},
+                                         title=title,
+                                         map_title="$\\Gamma_d$: grasp map under deterministic friction")))
+    files.append((f"{stem}.json", _json_text(grasp_report(name, gd, "deterministic", "path", mu))))
+    os.makedirs(outdir, exist_ok=True)
+    paths = []
+    for fname, data in files:
+        path = os.path.join(outdir, fname)
+        _atomic_write(path, data)
+        paths.append(path)
+    sep = "\n\n" + "=" * 72 + "\n\n"
+    out.write(sep.join(texts) + "\n\nwrote:\n" + "".join(f"  {p}\n" for p in paths))
+    return 0
+
+
+def _builtin_names():
+    from ..parts.builtin import builtin_names
+
+    return builtin_names()
+
+
+def _cmd_parts(args, out):
+    out.write("".join(f"{n}\n" for n in sorted(_builtin_names())))
+    return 0
+
+
+def register(sub):
+    d = sub.add_parser("demo", help="analyse built-in example parts and write plots and JSON",
+                       description="Analyse the built-in parts " + " and ".join(DEMO_PARTS) +
+                                   ": print their grasp functions and write plots and JSON into a directory.")
+    d.add_argument("--out", metavar="DIR", default=DEFAULT_DEMO_DIR,
+                   help=f"output directory (default: ./{DEFAULT_DEMO_DIR}; created if missing)")
+    d.set_defaults(func=_cmd_demo)
+    p = sub.add_parser("parts", help="list the built-in part names", description="List the built-in part names.")
+    p.set_defaults(func=_cmd_parts)

@@ -1,0 +1,136 @@
+"""``exactgrasp show``: the exact hull, contact events and diameter function of a part."""
+from __future__ import annotations
+
+from . import common
+from .common import (_analyse, _atomic_write, _check_plot_target, _exact, _json_text, _part_name, _table)
+
+
+def _poly_expr(coeffs) -> str:
+    """An integer polynomial (constant term first) in part-file syntax."""
+    terms = []
+    for k in range(len(coeffs) - 1, -1, -1):
+        c = int(coeffs[k])
+        if c == 0:
+            continue
+        mono = "" if k == 0 else ("t" if k == 1 else f"t**{k}")
+        a = abs(c)
+        body = str(a) if not mono else (mono if a == 1 else f"{a}*{mono}")
+        if not terms:
+            terms.append(("-" if c < 0 else "") + body)
+        else:
+            terms.append(("- " if c < 0 else "+ ") + body)
+    return " ".join(terms) if terms else "0"
+
+
+def _ratio_expr(num, den) -> str:
+    n, d = _poly_expr(num), _poly_expr(den)
+    if d == "1":
+        return n
+    return f"({n})/({d})"
+
+
+def _measure_deg(start, end) -> float:
+    if start == end:
+        return 360.0
+    return (end - start).degrees()
+
+
+def show_report(name, hull, gamma, events) -> dict:
+    """The JSON object of ``exactgrasp show --json``.
+
+    Fields: "part"; "vertices" (counter-clockwise, each with exact "x", "y"
+    strings and "x_float", "y_float"); "arcs" (counter-clockwise pieces of
+    rational curves: "x", "y" as part-file expressions in t, exact
+    "t_from"/"t_to" and their float end points "from"/"to"); "contact_events"
+    (increasing theta: "kind" upper-lower such as "vertex-arc", then
+    "start_deg", "end_deg", "start", "end" as for pieces); "stable_deg" and
+    "stable" (the fixed points of the zero-friction steps, the local minima
+    of d); "period_deg".
+    """
+    vertices, arcs = [], []
+    for item in hull.boundary():
+        if item[0] == "vertex":
+            x, y = item[1]
+            vertices.append({"x": _exact(x), "y": _exact(y), "x_float": float(x), "y_float": float(y)})
+        else:
+            _, geom, t_from, t_to = item
+            a = geom.arc
+            arcs.append({
+                "x": _ratio_expr(a.X, a.W), "y": _ratio_expr(a.Y, a.W),
+                "t_from": _exact(t_from), "t_to": _exact(t_to),
+                "from": list(a.point_float(float(t_from))), "to": list(a.point_float(float(t_to))),
+            })
+    evs = []
+    for e in events:
+        s = e.start.degrees()
+        evs.append({"kind": e.kind, "start_deg": s, "end_deg": s + _measure_deg(e.start, e.end),
+                    "start": str(e.start), "end": str(e.end)})
+    fixed = sorted({p.fixed for p in gamma.pieces if p.kind == "step"}, key=lambda o: o.degrees())
+    return {
+        "part": name,
+        "vertices": vertices,
+        "arcs": arcs,
+        "contact_events": evs,
+        "stable_deg": [f.degrees() for f in fixed],
+        "stable": [str(f) for f in fixed],
+        "period_deg": gamma.period_degrees(),
+    }
+
+
+def show_text(report) -> str:
+    lines = [f"part: {report['part']}"]
+    v = report["vertices"]
+    na = len(report["arcs"])
+    lines.append(f"hull: {len(v)} vertices, {na} arc piece{'s' if na != 1 else ''} (counter-clockwise)")
+    if v:
+        lines.append("")
+        lines.append(_table([[str(i), f"{p['x_float']:.6g}", f"{p['y_float']:.6g}", p["x"], p["y"]]
+                             for i, p in enumerate(v, 1)],
+                            ["vertex", "x", "y", "x (exact)", "y (exact)"], [">", ">", ">", "<", "<"]))
+    if report["arcs"]:
+        lines.append("")
+        rows = []
+        for i, a in enumerate(report["arcs"], 1):
+            rows.append([str(i), f"({a['from'][0]:.4g}, {a['from'][1]:.4g})", f"({a['to'][0]:.4g}, {a['to'][1]:.4g})",
+                         f"[{a['t_from']}, {a['t_to']}]", f"x = {a['x']},  y = {a['y']}"])
+        lines.append(_table(rows, ["arc", "from", "to", "t range", "curve"], [">", "<", "<", "<", "<"]))
+    ev = report["contact_events"]
+    lines.append("")
+    lines.append(f"contact events: {len(ev)} (upper jaw feature - lower jaw feature)")
+    lines.append(_table([[str(i), e["kind"], f"{e['start_deg']:.4f}", f"{e['end_deg']:.4f}", e["start"]]
+                         for i, e in enumerate(ev, 1)],
+                        ["#", "kind", "start deg", "end deg", "start (exact)"], [">", "<", ">", ">", "<"]))
+    lines.append("")
+    st = ", ".join(f"{d:.4f}" for d in report["stable_deg"]) or "none (d is constant)"
+    lines.append(f"stable orientations (local minima of d): {st} deg")
+    return "\n".join(lines)
+
+
+def _cmd_show(args, out):
+    from ..mechanics import contact_events
+
+    fmt = _check_plot_target(args.plot) if args.plot else None
+    spec, hull, gamma = _analyse(args.part)
+    events = contact_events(hull)
+    name = _part_name(spec, hull)
+    report = show_report(name, hull, gamma, events)
+    text = _json_text(report) if args.json else show_text(report) + "\n"
+    if args.plot:
+        from ..plotting import plot_part
+
+        data = common._render(plot_part, hull, format=fmt, gamma=gamma, events=events)
+        _atomic_write(args.plot, data)
+        if not args.json:
+            text += f"\nplot written to {args.plot}\n"
+    out.write(text)
+    return 0
+
+
+def register(sub):
+    s = sub.add_parser("show", help="hull summary and diameter function d(theta) of a part",
+                       description="Summarise a part's exact convex hull (vertices, arcs, contact events) and "
+                                   "optionally plot it with its diameter function.")
+    s.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
+    s.add_argument("--plot", metavar="FILE", help="write the part and d(theta) plot")
+    s.add_argument("--json", action="store_true", help="print the summary as JSON")
+    s.set_defaults(func=_cmd_show)
