@@ -51,7 +51,7 @@ def show_report(name, hull, gamma, events) -> dict:
     for item in hull.boundary():
         if item[0] == "vertex":
             x, y = item[1]
-            vertices.append({"x": _exact(x), "y": _exact(y), "x_float": float(x), "y_float": float(y)})
+            vertices.append({"x": _exact(x), "y": _exact(y), "x_float": _float_or_none(x), "y_float": _float_or_none(y)})
         else:
             _, geom, t_from, t_to = item
             a = geom.arc
@@ -84,7 +84,7 @@ def show_text(report) -> str:
     lines.append(f"hull: {len(v)} vertices, {na} arc piece{'s' if na != 1 else ''} (counter-clockwise)")
     if v:
         lines.append("")
-        lines.append(_table([[str(i), f"{p['x_float']:.6g}", f"{p['y_float']:.6g}", p["x"], p["y"]]
+        lines.append(_table([[str(i), _g(p['x_float']), _g(p['y_float']), p["x"], p["y"]]
                              for i, p in enumerate(v, 1)],
                             ["vertex", "x", "y", "x (exact)", "y (exact)"], [">", ">", ">", "<", "<"]))
     if report["arcs"]:
@@ -134,3 +134,16 @@ def register(sub):
     s.add_argument("--plot", metavar="FILE", help="write the part and d(theta) plot")
     s.add_argument("--json", action="store_true", help="print the summary as JSON")
     s.set_defaults(func=_cmd_show)
+
+
+def _float_or_none(v):
+    """The correctly rounded float of an exact coordinate; None beyond the
+    float range (the exact string is always there)."""
+    try:
+        return float(v)
+    except OverflowError:
+        return None
+
+
+def _g(v):
+    return "(huge)" if v is None else f"{v:.6g}"

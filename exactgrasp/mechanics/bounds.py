@@ -27,7 +27,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
+from ..algebra import poly as P
 from ..numbers import Orientation, Real, as_real, rational_between
+from ..numbers.orientation import measure, measure_cmp
 from ..parts import branch
 from ..parts.hull import Hull
 from .diameter import contact_events, _sorted
@@ -49,28 +51,132 @@ def tan_of(a: Orientation):
     return as_real(a.y) / as_real(a.x) if not (isinstance(a.x, int) and isinstance(a.y, int)) else Fraction(a.y, a.x)
 
 
-def step_offsets(gamma: StepRampFunction):
-    """Per step: (measure c - a, offset min(b - a, c - b), c - b)."""
+def _representative_steps(gamma: StepRampFunction):
+    """The steps of Gamma, one per pair {step, step + pi} when Gamma is known
+    to commute with the half turn (the pairs have equal offsets and measures,
+    so comparing both would only meet exact ties)."""
+    ps = gamma.pieces
+    n = len(ps)
+    if getattr(gamma, "_pi_periodic", False) and n % 2 == 0 and gamma._shift_plausible(n // 2):
+        ps = ps[: n // 2]
+    return [p for p in ps if p.kind == "step"]
+
+
+def _step_triples(gamma: StepRampFunction):
+    """Per representative step: ((a, c) measure, (x, y) offset, (b, c) right
+    part) as pairs of orientations whose ccw measure is the value; the offset
+    min(b - a, c - b) is chosen by comparison (no difference is built)."""
     out = []
-    for p in gamma.steps():
-        meas = p.end - p.start
-        left = p.fixed - p.start
-        right = p.end - p.fixed
-        off = left if left < right else right
-        if p.fixed == p.start or p.fixed == p.end:
-            off = Orientation(1, 0)
-        out.append((meas, off, right))
+    for p in _representative_steps(gamma):
+        a, b, c = p.start, p.fixed, p.end
+        if b == a or b == c:
+            off = (a, a)
+        else:
+            off = (a, b) if measure_cmp(a, b, b, c) < 0 else (b, c)
+        out.append(((a, c), off, (b, c)))
     return out
 
 
+def _extreme(pairs, largest):
+    best = pairs[0]
+    for q in pairs[1:]:
+        c = measure_cmp(q[0], q[1], best[0], best[1])
+        if (c > 0) if largest else (c < 0):
+            best = q
+    return best
+
+
+def _as_angle(pair):
+    a, b = pair
+    return Orientation(1, 0) if a is b else measure(a, b)
+
+
+def step_offsets(gamma: StepRampFunction):
+    """Per step: (measure c - a, offset min(b - a, c - b), c - b), exact
+    Orientations (constructed; :func:`theorem3_bounds` compares first and
+    builds only the extremes)."""
+    return [(_as_angle(m), _as_angle(o), _as_angle(r)) for m, o, r in _step_triples(gamma)]
+
+
 def slope_ratio(event, theta: Orientation):
-    """|d'| / d = |D| / d of the event's configuration at theta (exact)."""
-    (px, py), (qx, qy) = contact_points(event, theta)
-    nx, ny = theta.y, theta.x
-    D = (as_real(px) - qx) * ny - (as_real(py) - qy) * nx
-    d = (as_real(px) - qx) * nx + (as_real(py) - qy) * ny
-    r = abs(D) / d
+    """|d'| / d = |D| / d of the event's configuration at theta (exact).
+
+    On an arc the configuration is a function of the contact parameter, so
+    the ratio is built in one elimination from the contact polynomials of
+    :mod:`exactgrasp.parts.branch` (D and d in the arc parameter, or in the
+    pair of parameters for two arcs), not by arithmetic on the contact
+    coordinates (whose minimal polynomials would multiply)."""
+    u, l = event.upper, event.lower
+    if u.is_arc or l.is_arc:
+        r = _arc_slope_ratio(event, theta)
+    else:
+        (px, py), (qx, qy) = contact_points(event, theta)
+        nx, ny = theta.y, theta.x
+        args = (px, py, qx, qy, nx, ny)
+        D = lambda px, py, qx, qy, nx, ny: (px - qx) * ny - (py - qy) * nx  # noqa: E731
+        d = lambda px, py, qx, qy, nx, ny: (px - qx) * nx + (py - qy) * ny  # noqa: E731
+        if all(isinstance(v, (int, Fraction)) for v in args):
+            r = abs(Fraction(D(*args)) / Fraction(d(*args)))
+            return r
+        r = Real.from_expression(D, args, den=d)
+    r = abs(r)
     return r.to_fraction() if r.is_rational() else r
+
+
+def _param(piece, th):
+    lo, hi = _sorted(piece.t_start, piece.t_end)
+    return piece.feature.param_at(th, lo, hi)
+
+
+def _arc_slope_ratio(event, theta):
+    u, l = event.upper, event.lower
+    if u.is_arc and l.is_arc:
+        A, B = u.feature, l.feature
+        t, s_ = _param(u, theta), _param(l, theta.plus_pi())
+        _, _, _, d, D = branch._pair_system(branch._key(A), branch._key(B))
+        Dd = [(int(i), int(j), int(c)) for (i, j), c in D.to_dict().items()]
+        dd = [(int(i), int(j), int(c)) for (i, j), c in d.to_dict().items()]
+
+        def ev(terms):
+            return lambda t, s: sum(c * t ** i * s ** j for i, j, c in terms)
+        return Real.from_expression(ev(Dd), (t, s_), den=ev(dd))
+    if u.is_arc:
+        A, pt, t = u.feature, l.feature.point, _param(u, theta)
+    else:
+        A, pt, t = l.feature, u.feature.point, _param(l, theta.plus_pi())
+    D = branch.point_poly(A, pt, "dprime")
+    d = branch.point_poly(A, pt, "support")
+    Dc, dc = [int(c) for c in D.coeffs()], [int(c) for c in d.coeffs()]
+    if not isinstance(t, Real) or t.is_rational():
+        tq = t.to_fraction() if isinstance(t, Real) else Fraction(t)
+        return Real(Fraction(P.value_at(D, tq)) / P.value_at(d, tq))
+    return Real.eval_rational_function(Dc, dc, t)
+
+
+_RATIOS = {}
+
+
+def _ratio(e, theta):
+    """slope_ratio, cached per (event, theta) object pair."""
+    k = (id(e), id(theta))
+    hit = _RATIOS.get(k)
+    if hit is not None and hit[0] is e and hit[1] is theta:
+        return hit[2]
+    if len(_RATIOS) > 20000:
+        _RATIOS.clear()
+    v = slope_ratio(e, theta)
+    _RATIOS[k] = (e, theta, v)
+    return v
+
+
+def _pi_partner_key(gamma, p):
+    """The index of the step in its half-turn pair (same key for p and p + pi)."""
+    ps = gamma.pieces
+    n = len(ps)
+    i = ps.index(p)
+    if getattr(gamma, "_pi_periodic", False) and n % 2 == 0 and gamma._shift_plausible(n // 2):
+        return i % (n // 2)
+    return i
 
 
 def _events_at(events, theta):
@@ -105,9 +211,17 @@ def critical_friction(hull: Hull, gamma: StepRampFunction | None = None, events=
     gamma = grasp_function(hull) if gamma is None else gamma
     events = contact_events(hull) if events is None else events
     per = []
-    for b in gamma.fixed_points():
+    # the ratio at b + pi is the ratio at b (the jaws swap): solve one of each pair
+    seen = {}
+    for p in gamma.steps():
+        b = p.fixed
+        key = _pi_partner_key(gamma, p)
+        if key in seen:
+            per.append((b, seen[key]))
+            continue
         l, r = _events_at(events, b)
-        v = pick(slope_ratio(l, b), slope_ratio(r, b)) if l is not r else slope_ratio(l, b)
+        v = pick(_ratio(l, b), _ratio(r, b)) if l is not r else _ratio(l, b)
+        seen[key] = v
         per.append((b, v))
     if not per:
         return None, per
@@ -191,10 +305,13 @@ def mu_disk(hull: Hull, events=None):
     rational mu between candidates: F_mu = S^1 exactly when mu > sup)."""
     events = contact_events(hull) if events is None else events
     cands = set()
-    for e in events:
-        cands.add(as_real(slope_ratio(e, e.start)))
+    # the configuration at theta + pi is the one at theta with the jaws
+    # swapped (same |D| / d): events starting in [0, pi) give every candidate
+    half = [e for e in events if e.start.half() == 0] or events
+    for e in half:
+        cands.add(as_real(_ratio(e, e.start)))
         # the limit at the event's end, with this event's contacts
-        cands.add(as_real(slope_ratio(e, e.end)))
+        cands.add(as_real(_ratio(e, e.end)))
         if e.upper.is_arc or e.lower.is_arc:
             cands.update(as_real(c) for c in _interior_candidates(e))
     cs = sorted(cands)
@@ -239,8 +356,13 @@ class Bounds:
         def ex(v):
             return None if v is None else str(v)
 
-        def fl(v):
-            return None if v is None else float(v)
+        def fl(v):  # display float; None beyond the float range (the exact string stays)
+            if v is None:
+                return None
+            try:
+                return float(v)
+            except OverflowError:
+                return None
         has_steps = self.alpha1 is not None
         return {
             "mu1": ex(self.mu1) if self.mu1 is not None else ("inf" if has_steps else None),
@@ -258,16 +380,19 @@ class Bounds:
 
 
 def theorem3_bounds(hull: Hull, gamma: StepRampFunction | None = None) -> Bounds:
-    """alpha1, alpha2, mu1, mu2, the critical friction and mu_disk, exactly."""
+    """alpha1, alpha2, mu1, mu2, the critical friction and mu_disk, exactly.
+
+    The extremes are chosen by comparing measures (angle balls, exact only
+    on ties) over one step of each half-turn pair; only the three winning
+    angles are built exactly."""
     gamma = grasp_function(hull) if gamma is None else gamma
     events = contact_events(hull)
-    offs = step_offsets(gamma)
+    offs = _step_triples(gamma)
     if not offs:  # a disk-like part: F is everything for any mu > 0
         return Bounds(None, None, None, None, None, None, None, None, mu_disk(hull, events))
-    a1 = min(o for _, o, _ in offs)
-    a2 = max(m for m, _, _ in offs)
-    a2p = max(r for _, _, r in offs)
+    a1 = _as_angle(_extreme([o for _, o, _ in offs], largest=False))
+    a2 = _as_angle(_extreme([m for m, _, _ in offs], largest=True))
+    a2p = _as_angle(_extreme([r for _, _, r in offs], largest=True))
     mc, _ = critical_friction(hull, gamma, events, "closure")
     mi, _ = critical_friction(hull, gamma, events, "interior")
     return Bounds(a1, a2, a2p, tan_of(a1), tan_of(a2), tan_of(a2p), mc, mi, mu_disk(hull, events))
-

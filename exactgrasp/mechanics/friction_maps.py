@@ -129,7 +129,8 @@ def _assemble(pieces):
             zero = Orientation(1, 0)
             return StepRampFunction([Piece(RAMP, zero, zero, None, full=True)])
     out = [Piece(RAMP, s, e) if v is _ID else Piece(STEP, s, e, v) for s, e, v in merged]
-    return StepRampFunction(out)
+    # F and Gamma commute with the half turn (the jaws swap), so does the map
+    return StepRampFunction(out, pi_periodic=True)
 
 
 def _same(u, v):

@@ -65,4 +65,4 @@ def grasp_from_runs(runs) -> StepRampFunction:
         pieces[0] = mk(STEP, last.start, pieces[0].end, last.fixed)
     if len(pieces) == 1:  # a single step all around cannot happen (period pi)
         raise AssertionError("single step covering the circle")  # pragma: no cover
-    return StepRampFunction._trusted(pieces)
+    return StepRampFunction._trusted(pieces, pi_periodic=True)  # d(theta + pi) = d(theta)

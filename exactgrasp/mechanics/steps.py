@@ -10,8 +10,8 @@ piece.
 from __future__ import annotations
 
 
-from ..numbers import Orientation, Interval, ZERO
-from ..numbers.orientation import ccw_between, display_measure_degrees
+from ..numbers import Orientation, Interval, ZERO, PI
+from ..numbers.orientation import ccw_between, display_measure_degrees, maybe_multiple_of_2pi
 
 __all__ = ["Piece", "StepRampFunction", "STEP", "RAMP"]
 
@@ -71,6 +71,12 @@ class StepRampFunction:
     pieces : sequence of Piece
         Contiguous counter-clockwise pieces covering one full turn.  They are
         re-ordered so that the first piece has the smallest start in [0, 2 pi).
+    pi_periodic : bool
+        The caller knows that the function commutes with the half turn
+        (Gamma(theta + pi) = Gamma(theta) + pi, as every grasp map of a part
+        does: swapping the jaws changes nothing).  The period is then sought
+        among the divisors of pi only, and pi itself needs no exact proof
+        (a ball check still guards against misuse).
 
     Raises
     ------
@@ -78,12 +84,13 @@ class StepRampFunction:
         If the pieces are not contiguous or do not cover the circle once.
     """
 
-    __slots__ = ("pieces", "_period")
+    __slots__ = ("pieces", "_period", "_pi_periodic")
 
     @classmethod
-    def _trusted(cls, pieces):
+    def _trusted(cls, pieces, pi_periodic=False):
         """Internal constructor for pieces already known to be contiguous and
-        to cover the circle once; only rotates them to the canonical start."""
+        to cover the circle once; only rotates them to the canonical start.
+        ``pi_periodic``: as in the constructor."""
         pieces = list(pieces)
         k = 0
         for i in range(1, len(pieces)):
@@ -92,9 +99,10 @@ class StepRampFunction:
         self = cls.__new__(cls)
         self.pieces = tuple(pieces[k:] + pieces[:k])
         self._period = None
+        self._pi_periodic = pi_periodic
         return self
 
-    def __init__(self, pieces):
+    def __init__(self, pieces, pi_periodic=False):
         pieces = list(pieces)
         if not pieces:
             raise ValueError("a step-ramp function needs at least one piece")
@@ -113,6 +121,7 @@ class StepRampFunction:
                     raise ValueError("pieces do not cover the circle exactly once")
         self.pieces = tuple(pieces)
         self._period = None
+        self._pi_periodic = pi_periodic
 
     # ------------------------------------------------------------ queries
     def piece_at(self, theta: Orientation) -> Piece:
@@ -183,19 +192,69 @@ class StepRampFunction:
         return self._period
 
     def _compute_period(self):
+        """The smallest symmetry shift, decided by comparisons only.
+
+        A shift by s pieces is a symmetry when every piece moved by
+        ``delta = start[s] - start[0]`` is the piece s further on.  Each
+        condition ``start[i+s] - start[i] == start[s] - start[0]`` is first
+        tested on angle balls (a certified filter: a ball that excludes every
+        multiple of 2 pi refutes it); only a shift that survives the filter
+        is confirmed exactly, as an equality of angle *sums*
+        (``start[i+s] + start[0] == start[s] + start[i]``), so differences
+        of algebraic angles are never built for rejected candidates.  A
+        function built with ``pi_periodic=True`` (every grasp map: d(theta +
+        pi) = d(theta), paper section 1.1) has a period dividing pi: only
+        divisors of n/2 are tried, and the half-turn itself needs no proof."""
         ps = self.pieces
         n = len(ps)
         if n == 1:
             return None, 0.0
+        half = None
+        if self._pi_periodic and n % 2 == 0 and self._shift_plausible(n // 2):
+            half = n // 2
         for s in range(1, n + 1):
             if n % s:
                 continue
             if s == n:
                 return ZERO, 360.0
-            delta = ps[s].start - ps[0].start
-            if all(_same_shape(ps[i], ps[(i + s) % n], delta) for i in range(n)):
-                return delta, 360.0 * s / n
+            if half is not None and half % s:
+                continue
+            if s == half:
+                return PI, 180.0
+            if self._shift_plausible(s) and self._shift_exact(s):
+                return ps[s].start - ps[0].start, 360.0 * s / n
         raise AssertionError("unreachable")  # pragma: no cover
+
+    def _points(self, i):
+        p = self.pieces[i]
+        return (p.start, p.end) if p.fixed is None else (p.start, p.end, p.fixed)
+
+    def _shift_plausible(self, s) -> bool:
+        """The shift by s pieces survives the ball filter (64 bits)."""
+        ps = self.pieces
+        n = len(ps)
+        if any(ps[i].kind != ps[(i + s) % n].kind for i in range(n)):
+            return False
+        base = ps[s].start.angle_ball() - ps[0].start.angle_ball()
+        for i in range(n):
+            for a, b in zip(self._points(i), self._points((i + s) % n)):
+                if not maybe_multiple_of_2pi(b.angle_ball() - a.angle_ball() - base):
+                    return False
+        return True
+
+    def _shift_exact(self, s) -> bool:
+        """Exact confirmation of a plausible shift: b - a == c - d as the
+        equality of the angle sums b + d and c + a."""
+        ps = self.pieces
+        n = len(ps)
+        c, d = ps[s].start, ps[0].start
+        for i in range(n):
+            for a, b in zip(self._points(i), self._points((i + s) % n)):
+                if (a is d and b is c):
+                    continue
+                if not (b + d) == (c + a):
+                    return False
+        return True
 
     def period_degrees(self) -> float:
         return self.period()[1]
@@ -235,12 +294,3 @@ class StepRampFunction:
                 "fixed": None if p.fixed is None else str(p.fixed),
             })
         return {"period_deg": self.period_degrees(), "pieces": out}
-
-
-def _same_shape(a: Piece, b: Piece, delta: Orientation) -> bool:
-    if a.kind != b.kind:
-        return False
-    if not (b.start == a.start + delta and b.end == a.end + delta):
-        return False
-    return a.fixed is None or b.fixed == a.fixed + delta
-

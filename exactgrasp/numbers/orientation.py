@@ -18,10 +18,11 @@ from fractions import Fraction
 from functools import total_ordering
 from math import gcd
 
-from .real import Real, certified_sign, as_real
+from .real import Real, certified_sign, as_real, ball_to_float
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
-           "arc_intersection", "display_measure_degrees"]
+           "arc_intersection", "display_measure_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
+           "sums_equal"]
 
 
 def _is_rat(v) -> bool:
@@ -234,24 +235,114 @@ class Orientation:
             acc = acc + self
         return acc
 
+    def angle_ball(self, prec: int = 64):
+        """An arb ball containing a real number congruent to this angle
+        modulo 2 pi (a certified enclosure for filters; not reduced to
+        [0, 2 pi): use :func:`maybe_multiple_of_2pi` on differences).  Built
+        from the coordinate balls by the well-conditioned one of atan(y/x)
+        and atan(x/y), so it works for any exponent (no Python floats)."""
+        import flint
+        from .real import to_ball
+        cache = self._angle_cache()
+        b = cache.get(prec)
+        if b is not None:
+            return b
+        p = prec
+        while True:
+            old = flint.ctx.prec
+            flint.ctx.prec = p + 16
+            try:
+                X, Y = to_ball(self.x, p), to_ball(self.y, p)
+                pi = flint.arb.pi()
+                if abs(X) > abs(Y) and (X > 0 or X < 0):
+                    b = (Y / X).atan() + (0 if X > 0 else pi)
+                elif Y > 0 or Y < 0:
+                    b = (pi / 2 if Y > 0 else -pi / 2) - (X / Y).atan()
+                elif X > 0 or X < 0:
+                    b = (Y / X).atan() + (0 if X > 0 else pi)
+                else:
+                    b = None
+            finally:
+                flint.ctx.prec = old
+            if b is not None and b.is_finite():
+                cache[prec] = b
+                return b
+            p *= 2
+
+    def _angle_cache(self):
+        c = _ANGLE_BALLS.get(id(self))
+        if c is None or c[0] is not self:
+            if len(_ANGLE_BALLS) > 50000:
+                _ANGLE_BALLS.clear()
+            c = (self, {})
+            _ANGLE_BALLS[id(self)] = c
+        return c[1]
+
     # ----------------------------------------------------------- display
+    def _turn_ball(self, prec: int, scale=None):
+        """An arb ball of the representative in [0, 2 pi) (times ``scale``)."""
+        import flint
+        b = self.angle_ball(prec)
+        old = flint.ctx.prec
+        flint.ctx.prec = prec + 16
+        try:
+            pi = flint.arb.pi()
+            h = self.half()
+            if h == 0 and b.mid() < -1:
+                b = b + 2 * pi
+            elif h == 1 and b.mid() < 1.5:
+                b = b + 2 * pi
+            if scale is not None:
+                b = b * scale(pi)
+        finally:
+            flint.ctx.prec = old
+        return b
+
     def radians(self) -> float:
-        v = math.atan2(float(self.y), float(self.x))
-        return v + 2 * math.pi if v < 0 else v
+        """Float radians in [0, 2 pi), correctly rounded (display only)."""
+        if _sgn(self.y) == 0 and _sgn(self.x) > 0:
+            return 0.0
+        return _clamp_turn(ball_to_float(lambda p: self._turn_ball(p)), 2 * math.pi)
 
     def degrees(self) -> float:
-        """Float degrees in [0, 360), for display only."""
-        d = math.degrees(self.radians())
-        if d >= 360.0 or (d == 0.0 and not self.half() == 0):
-            # a float cannot show an angle a hair below 360: keep the order
-            return 0.0 if self == ZERO else math.nextafter(360.0, 0.0)
-        return d
+        """Float degrees in [0, 360), correctly rounded from the exact angle
+        (display only; a value a hair below 360 shows as the largest float
+        below 360, so the order is kept)."""
+        if _sgn(self.y) == 0 and _sgn(self.x) > 0:
+            return 0.0
+        return _clamp_turn(ball_to_float(lambda p: self._turn_ball(p, lambda pi: 180 / pi)), 360.0)
 
     def __str__(self):
         return f"atan2({self.y}, {self.x})"
 
     def __repr__(self):
         return f"Orientation({self.y!s} / {self.x!s}: {self.degrees():.6f} deg)"
+
+
+#: angle enclosures per orientation object (id -> (object, {prec: ball}));
+#: Orientation has fixed __slots__, so the cache lives beside the class
+_ANGLE_BALLS = {}
+
+
+def maybe_multiple_of_2pi(ball) -> bool:
+    """False only when the arb ball certainly contains no integer multiple
+    of 2 pi (so an angle difference enclosed by it is certainly not 0 mod
+    2 pi); True when it might.  A certified filter: True proves nothing."""
+    import flint
+    if not ball.is_finite():
+        return True
+    q = ball / (2 * flint.arb.pi())
+    lo, hi = _frac_bounds(q)
+    # is there an integer k with lo <= k <= hi?
+    return -((-lo.numerator) // lo.denominator) <= hi.numerator // hi.denominator
+
+
+def _frac_bounds(b):
+    from ..algebra.poly import _man_exp_to_pq
+    m, r = b.mid(), b.rad()
+    mq = Fraction(*_man_exp_to_pq(m))
+    rq = Fraction(*_man_exp_to_pq(r))
+    return mq - rq, mq + rq
 
 
 ZERO = Orientation(1, 0)
@@ -300,13 +391,167 @@ def arc_intersection(lo: Orientation, hi: Orientation, s: Orientation, e: Orient
     return out
 
 
+def _clamp_turn(v: float, full: float) -> float:
+    return math.nextafter(full, 0.0) if v >= full else v
+
+
 def display_measure_degrees(a: Orientation, b: Orientation) -> float:
-    """Measure of the ccw arc [a, b) in degrees, in floats, for display only
-    (an exact difference of algebraic angles is costly and not needed here)."""
-    d = (b.degrees() - a.degrees()) % 360.0
-    if d == 0.0 and not a == b:
-        return (b - a).degrees() or 360.0
-    return d
+    """Measure of the ccw arc [a, b) in degrees (360 when a == b), a float
+    for display only: correctly rounded from angle balls (no exact
+    difference of algebraic angles is built)."""
+    if a is b:
+        return 360.0
+    import flint
+
+    def ball(prec):
+        old = flint.ctx.prec
+        flint.ctx.prec = prec + 16
+        try:
+            pi = flint.arb.pi()
+            d = b.angle_ball(prec) - a.angle_ball(prec)
+            lo, hi = _frac_bounds(d / (2 * pi))
+            k = lo.numerator // lo.denominator
+            if k == hi.numerator // hi.denominator:   # d - 2 pi k in [0, 2 pi)
+                return (d - 2 * pi * k) * (180 / pi)
+            return flint.arb(0).union(flint.arb(360))  # straddles: refine
+        finally:
+            flint.ctx.prec = old
+    for prec in (64, 256, 1024):
+        if not maybe_multiple_of_2pi(b.angle_ball(prec) - a.angle_ball(prec)):
+            return _clamp_turn(ball_to_float(ball), 360.0)
+    if a == b:
+        return 360.0
+    return _clamp_turn(ball_to_float(ball), 360.0)
+
+
+# ------------------------------------------------- measures by comparison
+
+def _measure_ball(a: Orientation, b: Orientation, prec: int):
+    """An arb ball of the ccw measure of [a, b) in [0, 2 pi), or None when
+    the ball of b - a straddles a multiple of 2 pi at this precision."""
+    import flint
+    old = flint.ctx.prec
+    flint.ctx.prec = prec + 16
+    try:
+        pi2 = 2 * flint.arb.pi()
+        d = b.angle_ball(prec) - a.angle_ball(prec)
+        lo, hi = _frac_bounds(d / pi2)
+        k = lo.numerator // lo.denominator
+        if k != hi.numerator // hi.denominator:
+            return None
+        return d - pi2 * k
+    finally:
+        flint.ctx.prec = old
+
+
+def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> bool:
+    """a + b == c + d as angles, exactly: the direction vectors' complex
+    products are parallel and point the same way.  Balls first; the exact
+    test evaluates cross and dot of the products as single expressions
+    (one elimination each, :meth:`Real.from_expression`) instead of building
+    the sums' coordinates."""
+    if (a is c and b is d) or (a is d and b is c):
+        return True
+    for prec in (64, 256):
+        if not maybe_multiple_of_2pi(a.angle_ball(prec) + b.angle_ball(prec) - c.angle_ball(prec) - d.angle_ball(prec)):
+            return False
+    args = (a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y)
+
+    def prod(ax, ay, bx, by):
+        return ax * bx - ay * by, ax * by + ay * bx
+
+    def cross(ax, ay, bx, by, cx, cy, dx, dy):
+        ux, uy = prod(ax, ay, bx, by)
+        vx, vy = prod(cx, cy, dx, dy)
+        return ux * vy - uy * vx
+
+    def dot(ax, ay, bx, by, cx, cy, dx, dy):
+        ux, uy = prod(ax, ay, bx, by)
+        vx, vy = prod(cx, cy, dx, dy)
+        return ux * vx + uy * vy
+    if all(_is_rat(v) for v in args):
+        qs = [_rat(v) for v in args]
+        return cross(*qs) == 0 and dot(*qs) > 0
+    return Real.from_expression(cross, args).sign() == 0 and certified_sign(dot, *args) > 0
+
+
+def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> int:
+    """Compare the ccw measures of [a, b) and [c, d) (each in [0, 2 pi),
+    an arc with a == b measuring 0): -1, 0 or 1.  Decided on angle balls;
+    a tie the balls cannot split is settled by :func:`sums_equal`
+    (b - a == d - c iff b + c == d + a), never by building a difference."""
+    m1 = m2 = None
+    for prec in (64, 256, 1024):
+        m1 = _measure_ball(a, b, prec) if not a == b else _zero_ball()
+        m2 = _measure_ball(c, d, prec) if not c == d else _zero_ball()
+        if m1 is None or m2 is None:
+            continue
+        if m1 < m2:
+            return -1
+        if m1 > m2:
+            return 1
+    if _measure_equal(a, b, c, d):
+        return 0
+    prec = 2048
+    while True:
+        m1 = _measure_ball(a, b, prec) if not a == b else _zero_ball()
+        m2 = _measure_ball(c, d, prec) if not c == d else _zero_ball()
+        if m1 is not None and m2 is not None:
+            if m1 < m2:
+                return -1
+            if m1 > m2:
+                return 1
+        prec *= 2
+
+
+_MEASURES = {}
+
+
+def _measure_equal(a, b, c, d) -> bool:
+    """Exact tie test of two measures: both are built once (cached) as
+    (sign of dot, tangent) and the tangents compared as Reals (equal Reals
+    share a minimal polynomial, so no new number is built)."""
+    u, v = _cached_measure(a, b), _cached_measure(c, d)
+    return u == v
+
+
+def _cached_measure(a, b):
+    k = (id(a), id(b))
+    hit = _MEASURES.get(k)
+    if hit is not None and hit[0] is a and hit[1] is b:
+        return hit[2]
+    if len(_MEASURES) > 20000:
+        _MEASURES.clear()
+    m = measure(a, b) if not a == b else ZERO
+    key = (_sgn(m.x), _sgn(m.y), (as_real(m.y) / as_real(m.x)) if _sgn(m.x) else 0)
+    _MEASURES[k] = (a, b, key)
+    return key
+
+
+def _zero_ball():
+    import flint
+    return flint.arb(0)
+
+
+def measure(a: Orientation, b: Orientation) -> Orientation:
+    """The ccw measure of [a, b) as an exact Orientation (a construction,
+    for values that are output).  Integer directions subtract exactly;
+    otherwise the angle is rebuilt from its tangent cross(a, b) / dot(a, b),
+    one elimination (:meth:`Real.from_expression`), with the signs of cross
+    and dot from the certified filter."""
+    if a.is_rational() and b.is_rational():
+        return b - a
+    args = (a.x, a.y, b.x, b.y)
+    cross = lambda ax, ay, bx, by: ax * by - ay * bx  # noqa: E731
+    dot = lambda ax, ay, bx, by: ax * bx + ay * by  # noqa: E731
+    sc, sd = certified_sign(cross, *args), certified_sign(dot, *args)
+    if sd == 0:
+        return Orientation(0, sc)
+    if sc == 0:
+        return Orientation(sd, 0)
+    t = Real.from_expression(cross, args, den=dot)
+    t = t.to_fraction() if t.is_rational() else t
+    return Orientation(sd, t * sd)
 
 
 class Interval:

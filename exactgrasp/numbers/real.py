@@ -25,7 +25,8 @@ import flint
 
 from ..algebra import poly as P
 
-__all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "certified_sign", "to_ball", "poly_sign_at", "rational_between"]
+__all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "certified_sign", "to_ball", "poly_sign_at",
+           "rational_between", "ball_to_float"]
 
 #: Counts of decisions taken by the ball filter and by exact fallback.
 FILTER_STATS = {"filter": 0, "exact": 0}
@@ -169,7 +170,7 @@ class Real:
         if b is not None:
             return b
         rb = self._balls.get("root")
-        if rb is not None and rb.rad() < flint.arb(2) ** (-prec) * max(1, abs(float(rb.mid()))):
+        if rb is not None and rb.rad() < _pow2(-prec) * max(flint.arb(1), abs(rb.mid())):
             self._balls[prec] = rb
             return rb
         old = flint.ctx.prec
@@ -188,9 +189,11 @@ class Real:
         return b
 
     def __float__(self) -> float:
+        """The nearest float (correctly rounded; OverflowError beyond the
+        float range, like ``float(Fraction)``)."""
         if self._q is not None:
             return float(self._q)
-        return float(self._ball(60).mid())
+        return ball_to_float(lambda prec: self._ball(prec))
 
     def sign(self) -> int:
         if self._q is not None:
@@ -298,8 +301,27 @@ class Real:
     @classmethod
     def _from_candidates(cls, R, ball_of_value) -> "Real":
         """The root of the non-zero integer polynomial R that the enclosures
-        ``ball_of_value(prec)`` single out."""
-        cands = cls.roots(R)
+        ``ball_of_value(prec)`` single out.  Irreducible factors that are
+        certainly non-zero on the value's ball are dropped before any root
+        isolation (a certified filter), so only the right factor's roots are
+        isolated."""
+        factors = []
+        for g in P.irreducible_factors(R):
+            factors.append(g)
+        prec = 64
+        while len(factors) > 1 and prec <= 4096:
+            target = ball_of_value(prec)
+            keep = [g for g in factors if _horner_arb([int(c) for c in g.coeffs()], target).contains(0)]
+            if keep:
+                factors = keep
+            prec *= 4
+        cands = []
+        for g in factors:
+            if g.degree() == 1:
+                c = g.coeffs()
+                cands.append(Real(Fraction(-int(c[0]), int(c[1]))))
+            else:
+                cands += [cls._algebraic(g, lo, hi) for lo, hi in P.real_roots_irreducible(g)]
         prec = 64
         while True:
             target = ball_of_value(prec)
@@ -310,6 +332,65 @@ class Real:
                 raise ArithmeticError("no root of the eliminant matches the value")
             cands = hits
             prec *= 2
+
+    @classmethod
+    def from_expression(cls, num, args, den=None) -> "Real":
+        """The exact value of ``num(*args) / den(*args)`` for polynomial
+        expressions ``num``, ``den`` (functions written with + - * and
+        rational constants) of exact numbers, built in *one* elimination:
+        ``den(x) z - num(x)`` with every distinct algebraic argument a
+        variable x_i, eliminated by resultants with its minimal polynomial,
+        leaves a polynomial in z; balls pick its root.  Chains of pairwise
+        Real operations would instead multiply minimal polynomial degrees at
+        every step (the cost the period and bounds code used to pay).
+
+        >>> r2, r3 = Real.sqrt(2), Real.sqrt(3)
+        >>> v = Real.from_expression(lambda a, b: a * b - 1, (r2, r3), den=lambda a, b: a + b)
+        >>> v == (r2 * r3 - 1) / (r2 + r3)
+        True
+        """
+        args = [as_real(a) for a in args]
+        if den is None:
+            den = lambda *v: 1  # noqa: E731
+        alg, slots = [], []
+        for a in args:
+            if a._q is not None:
+                slots.append(("q", a._q))
+                continue
+            for j, b in enumerate(alg):
+                if b is a or (b._f == a._f and b._cmp(a) == 0):
+                    slots.append(("x", j))
+                    break
+            else:
+                alg.append(a)
+                slots.append(("x", len(alg) - 1))
+        if not alg:
+            q = [v for _, v in slots]
+            return Real(Fraction(num(*q)) / Fraction(den(*q)))
+        names = tuple(f"x{i}" for i in range(len(alg))) + ("z",)
+        ctx = flint.fmpq_mpoly_ctx.get(names, "lex")
+        gens = ctx.gens()
+        z = gens[-1]
+        vals = [gens[v] if k == "x" else P.fq(v) for k, v in slots]
+        expr = den(*vals) * z - num(*vals)
+        if not isinstance(expr, flint.fmpq_mpoly):  # pragma: no cover - constants only
+            expr = ctx.from_dict({}) + expr
+        zctx = flint.fmpz_mpoly_ctx.get(names, "lex")
+        E = _mpoly_to_z(expr, zctx)
+        for i, a in enumerate(alg):
+            fi = zctx.from_dict({tuple(k if j == i else 0 for j in range(len(names))): int(c)
+                                 for k, c in enumerate(a._f.coeffs()) if c != 0})
+            E = E.resultant(fi, names[i])
+        d = E.to_dict()
+        deg = max((k[-1] for k in d), default=-1)
+        R = flint.fmpz_poly([int(d.get(tuple([0] * (len(names) - 1) + [i]), 0)) for i in range(deg + 1)])
+        if R.is_zero() or R.degree() < 1:  # pragma: no cover - den vanishing identically
+            raise ArithmeticError("from_expression: the elimination degenerated")
+
+        def ball(prec):
+            bs = [to_ball(a, prec) for a in args]
+            return num(*bs) / den(*bs)
+        return cls._from_candidates(R, ball)
 
     def _shift(self, q: Fraction) -> "Real":
         """self + q, exactly: the minimal polynomial of x + q is f(x - q)."""
@@ -522,6 +603,16 @@ def _horner_arb(coeffs, b):
     return acc
 
 
+def _mpoly_to_z(e, zctx):
+    """An fmpq_mpoly as an fmpz_mpoly (times the positive common denominator)."""
+    from math import lcm
+    d = e.to_dict()
+    L = 1
+    for c in d.values():
+        L = lcm(L, int(c.q))
+    return zctx.from_dict({k: int(c.p) * (L // int(c.q)) for k, c in d.items()})
+
+
 def _fmpq_to_fmpz(f: "flint.fmpq_poly") -> "flint.fmpz_poly":
     coeffs = [Fraction(int(c.p), int(c.q)) for c in f.coeffs()]
     return P.primitive(P.poly_from_fractions(coeffs))
@@ -630,7 +721,7 @@ def certified_sign(fn, *args) -> int:
     if all(isinstance(a, _RATIONAL_TYPES) or (isinstance(a, Real) and a._q is not None) for a in args):
         v = fn(*[a._q if isinstance(a, Real) else a for a in args])
         return (v > 0) - (v < 0)
-    for prec in (64, 160):
+    for prec in (64, 160, 640):
         v = fn(*[to_ball(a, prec) for a in args])
         if v > 0:
             FILTER_STATS["filter"] += 1
@@ -699,13 +790,51 @@ def _lower(x: Real, prec) -> Fraction:
 
 
 def _simplest_between(a: Fraction, b: Fraction) -> Fraction:
-    """A rational with small denominator strictly inside (a, b), a < b."""
+    """A dyadic rational with small denominator strictly inside (a, b), a < b
+    (the smallest power-of-two denominator that fits, found from the bit
+    length of the gap instead of by doubling one step at a time)."""
     assert a < b
-    d = 1
-    while True:
-        # smallest multiple of 1/d strictly greater than a
-        n = (a * d).numerator // (a * d).denominator + 1
-        q = Fraction(n, d)
+    w = b - a
+    # 2**-k <= w/2 for k = bits(den) - bits(num) + 1: an odd multiple of 2**-k fits
+    k = max(0, w.denominator.bit_length() - w.numerator.bit_length() + 1)
+    # try smaller denominators first (down to 1), then 2**k
+    for j in (0, 1, 2, 4, 8, 16, 32) if k > 32 else range(0, k + 1):
+        q = _first_above(a, 1 << j)
         if q < b:
             return q
-        d *= 2
+    while True:
+        q = _first_above(a, 1 << k)
+        if q < b:
+            return q
+        k += 1
+
+
+def _first_above(a: Fraction, d: int) -> Fraction:
+    """The smallest multiple of 1/d strictly greater than a."""
+    n = (a.numerator * d) // a.denominator + 1
+    return Fraction(n, d)
+
+
+def _pow2(e: int):
+    """2**e as an arb (exact, any exponent)."""
+    return flint.arb(1).mul_2exp(e) if hasattr(flint.arb, "mul_2exp") else flint.arb(2) ** e
+
+
+def ball_to_float(ball_at, max_prec: int = 1 << 16) -> float:
+    """The float nearest to the real number enclosed by ``ball_at(prec)``
+    (a function of the precision), for display: the precision grows until
+    both ends of the ball round to the same float (float(Fraction) rounds
+    correctly), so the result is the correctly rounded value.  Raises
+    OverflowError beyond the float range; returns the midpoint's float if
+    max_prec does not settle it (the value would be a float tie)."""
+    from ..algebra.poly import _man_exp_to_pq
+    prec = 64
+    while True:
+        b = ball_at(prec)
+        if b.is_finite():
+            m = Fraction(*_man_exp_to_pq(b.mid()))
+            r = Fraction(*_man_exp_to_pq(b.rad()))
+            lo, hi = float(m - r), float(m + r)
+            if lo == hi or prec >= max_prec:
+                return lo if lo == hi else float(m)
+        prec *= 2

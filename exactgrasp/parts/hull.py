@@ -210,7 +210,10 @@ def _sort_h(hpts):
     """Exact lexicographic sort of homogeneous points by (x, y): sort by
     floats, then certify each adjacent pair exactly (a certified filter); fall
     back to an exact sort when a pair is out of order."""
-    keyed = sorted(hpts, key=lambda h: (h[0] / h[2], h[1] / h[2]))
+    try:
+        keyed = sorted(hpts, key=lambda h: (h[0] / h[2], h[1] / h[2]))
+    except OverflowError:  # coordinates beyond the float range: exact sort
+        return sorted(hpts, key=lambda h: (Fraction(h[0], h[2]), Fraction(h[1], h[2])))
     for a, b in zip(keyed, keyed[1:]):
         cx = a[0] * b[2] - b[0] * a[2]
         if cx > 0 or (cx == 0 and a[1] * b[2] - b[1] * a[2] > 0):
