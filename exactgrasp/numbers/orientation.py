@@ -505,6 +505,29 @@ def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) 
 
 
 _MEASURES = {}
+_NORMALISED = {}
+
+
+def _normalised(o: Orientation):
+    """(1, y/x) or (x/y, 1): a vector parallel to o (up to a real factor)
+    with one coordinate 1, built in one elimination and cached."""
+    k = id(o)
+    hit = _NORMALISED.get(k)
+    if hit is not None and hit[0] is o:
+        return hit[1]
+    if len(_NORMALISED) > 20000:
+        _NORMALISED.clear()
+    x, y = o.x, o.y
+    if _is_rat(x) and _is_rat(y):
+        v = (x, y)
+    elif _sgn(x) != 0 and (_is_rat(x) or not _is_rat(y)) and _sgn(y) != 0 or (_sgn(x) != 0 and _sgn(y) == 0):
+        r = Real.from_expression(lambda x, y: y, (x, y), den=lambda x, y: x) if _sgn(y) else Real(0)
+        v = (1, r.to_fraction() if r.is_rational() else r)
+    else:
+        r = Real.from_expression(lambda x, y: x, (x, y), den=lambda x, y: y)
+        v = (r.to_fraction() if r.is_rational() else r, 1)
+    _NORMALISED[k] = (o, v)
+    return v
 
 
 def _measure_equal(a, b, c, d) -> bool:
@@ -549,7 +572,9 @@ def measure(a: Orientation, b: Orientation) -> Orientation:
         return Orientation(0, sc)
     if sc == 0:
         return Orientation(sd, 0)
-    t = Real.from_expression(cross, args, den=dot)
+    # the tangent does not change when a vector is scaled: bring each to
+    # (1, y/x) or (x/y, 1) first, so the elimination has two variables, not four
+    t = Real.from_expression(cross, _normalised(a) + _normalised(b), den=dot)
     t = t.to_fraction() if t.is_rational() else t
     return Orientation(sd, t * sd)
 

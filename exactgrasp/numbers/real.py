@@ -384,8 +384,10 @@ class Real:
         d = E.to_dict()
         deg = max((k[-1] for k in d), default=-1)
         R = flint.fmpz_poly([int(d.get(tuple([0] * (len(names) - 1) + [i]), 0)) for i in range(deg + 1)])
-        if R.is_zero() or R.degree() < 1:  # pragma: no cover - den vanishing identically
-            raise ArithmeticError("from_expression: the elimination degenerated")
+        if R.is_zero() or R.degree() < 1:
+            # degenerate elimination (the denominator's leading part cancels):
+            # pairwise exact arithmetic, slower but always defined
+            return as_real(num(*args)) / as_real(den(*args))
 
         def ball(prec):
             bs = [to_ball(a, prec) for a in args]
