@@ -997,8 +997,10 @@ def _derive_rectangle(check=True, instances=(), samples=((2, 1), (1, 2))):
         "derivation": der,
         "threshold": f"mu1 = {first['mu1']}, mu_disk = {first['mu_disk']} ({first['region']}); in general "
                      f"mu1 = {mu1}, mu_disk = {mdisk}",
-        "condition": f"{first['region']}: no fixed point is frictional iff mu <= {first['mu_critical']} (= mu1, "
-                     f"Figure 13); F = S^1 iff mu > {first['mu_disk']}",
+        "condition": f"{first['region']}: no fixed point is in the closure of F iff mu < {first['mu_critical']} "
+                     f"(= mu1, Figure 13; at mu = {first['mu_critical']} the fixed points lie on the boundary of F), "
+                     f"none is in F itself iff mu <= {first['mu_critical_interior']}; F = S^1 iff mu > "
+                     f"{first['mu_disk']}",
         "results": {"mu1": str(mu1), "mu_disk": str(mdisk), "mu2": "none (alpha2 >= pi/2)",
                     "alpha1": str(first["alpha1"]), "alpha2": str(first["alpha2"])},
         "cases": [{k: v for k, v in c.items() if not k.startswith("_") and k != "conditions"} for c in cases],

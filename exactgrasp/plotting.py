@@ -30,16 +30,18 @@ import os
 import textwrap
 from typing import NamedTuple
 
+import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import LineCollection, PolyCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon, Rectangle, Wedge
 from matplotlib.ticker import MultipleLocator
 
-from .numbers import PI
+from .numbers import ccw_between
 
 __all__ = ["plot_grasp", "plot_part", "plot_friction_cones", "plot_friction_map", "part_outline",
-           "gamma_segments", "frictional_spans", "SUPPORTED_FORMATS"]
+           "gamma_segments", "frictional_spans", "diameter_samples", "SUPPORTED_FORMATS"]
 
 DPI = 150
 
@@ -136,12 +138,18 @@ def gamma_segments(gamma):
         s = p.start.degrees()
         e = s + p.measure_degrees()
         if p.kind == "step":
-            # offset of the fixed point from the step's start, signed and
-            # decided exactly: more than half a turn forward is backward
-            o = p.fixed - p.start
-            off = 0.0 if p.fixed == p.start else o.degrees()
-            if PI < o:
-                off -= 360.0
+            # offset of the fixed point from the step's start, signed: more
+            # than half a turn forward is backward.  The side is decided
+            # exactly by a comparison (no difference of angles is built),
+            # the size is a float difference (display only).
+            if p.fixed == p.start:
+                off = 0.0
+            else:
+                off = (p.fixed.degrees() - s) % 360.0
+                if ccw_between(p.start.plus_pi(), p.fixed, p.start) and not p.fixed == p.start.plus_pi():
+                    off = off - 360.0 if off > 0.0 else 0.0
+                elif off == 0.0:  # forward by less than a float can show near a full turn
+                    off = 360.0
             f = s + off
         else:
             f = None
@@ -209,12 +217,11 @@ def _draw_part(ax, hull, title="part at \u03b8 = 0\u00b0 between the jaws", jaws
     size = max(xmax - xmin, ymax - ymin)
     ax.add_patch(Polygon(outline, closed=True, facecolor=_PART_FILL, edgecolor=_PART_EDGE,
                          linewidth=1.4, joinstyle="round", zorder=2))
-    for a in arcs:
-        ax.plot([p[0] for p in a], [p[1] for p in a], color=_ARC, linewidth=2.2,
-                solid_capstyle="round", zorder=3)
+    if arcs:
+        ax.add_collection(LineCollection(arcs, colors=_ARC, linewidths=2.2, capstyle="round", zorder=3))
     if vertices:
         ax.plot([p[0] for p in vertices], [p[1] for p in vertices], linestyle="none",
-                marker="o", markersize=4.2, color=_INK, zorder=4)
+                marker="o", markersize=4.2 if len(vertices) <= 200 else 1.2, color=_INK, zorder=4)
     # the part frame origin (the centre of rotation of theta)
     ax.plot([0], [0], marker="+", markersize=8, color=_INK, alpha=0.55, zorder=4)
     pad = 0.18 * size
@@ -264,35 +271,56 @@ def _draw_part(ax, hull, title="part at \u03b8 = 0\u00b0 between the jaws", jaws
               handlelength=1.6, columnspacing=1.2)
 
 
+def _draw_segments(ax, segs, step_color, ramp_color, linewidth=2.2, alpha=1.0, zorder=3, markers=True,
+                   markersize=5.5, connectors=True):
+    """Draw :func:`gamma_segments` output with one line collection per kind
+    and one marker artist per marker kind (linear in the number of pieces);
+    returns the y values drawn."""
+    ys = []
+    for kind, color in (("step", step_color), ("ramp", ramp_color)):
+        lines = [((sg.x0, sg.y0), (sg.x1, sg.y1)) for sg in segs if sg.kind == kind]
+        if lines:
+            ax.add_collection(LineCollection(lines, colors=color, linewidths=linewidth, alpha=alpha,
+                                             capstyle="butt", zorder=zorder))
+    for sg in segs:
+        ys += (sg.y0, sg.y1)
+    if markers:
+        # left-closed, right-open: filled dot at the left end, open at the right
+        small = len(segs) > 200
+        ms = markersize * (0.55 if small else 1.0)
+        for kind, color in (("step", step_color), ("ramp", ramp_color)):
+            opened = [(sg.x1, sg.y1) for sg in segs if sg.kind == kind and sg.open_end]
+            closed = [(sg.x0, sg.y0) for sg in segs if sg.kind == kind and sg.closed_start]
+            if opened:
+                ax.plot([q[0] for q in opened], [q[1] for q in opened], marker="o", markersize=ms,
+                        markerfacecolor="white", markeredgecolor=color, markeredgewidth=1.4 if not small else 0.7,
+                        linestyle="none", zorder=zorder + 0.6, clip_on=False)
+            if closed:
+                ax.plot([q[0] for q in closed], [q[1] for q in closed], marker="o", markersize=ms, color=color,
+                        linestyle="none", zorder=zorder + 0.7, clip_on=False)
+    if connectors:
+        # faint jump connectors make the monotone staircase easy to read
+        jumps = [((a.x1, a.y1), (a.x1, b.y0)) for a, b in zip(segs, segs[1:])
+                 if abs(a.x1 - b.x0) < 1e-9 and abs(a.y1 - b.y0) > 1e-9]
+        if jumps:
+            ax.add_collection(LineCollection(jumps, colors="#c7ccd4", linewidths=0.9, linestyles="--", zorder=0.5))
+    return ys
+
+
 def _draw_gamma(ax, gamma):
     segs = gamma_segments(gamma)
     ax.plot([0, 360], [0, 360], linestyle=(0, (1.2, 2.2)), color=_INK, linewidth=1.0, zorder=1,
             label="45\u00b0 line (\u0393(\u03b8) = \u03b8)")
-    ys = [0.0, 360.0]
+    ys = [0.0, 360.0] + _draw_segments(ax, segs, _STEP, _RAMP)
     fixed = set()
     for sg in segs:
-        color = _STEP if sg.kind == "step" else _RAMP
-        ax.plot([sg.x0, sg.x1], [sg.y0, sg.y1], color=color, linewidth=2.2, solid_capstyle="butt", zorder=3)
-        ys += [sg.y0, sg.y1]
         if sg.fixed is not None and sg.x0 - 1e-9 <= sg.fixed <= sg.x1 + 1e-9:
             fixed.add(round(sg.fixed, 9))
-    # left-closed, right-open: filled dot at the left end, open at the right
-    for sg in segs:
-        color = _STEP if sg.kind == "step" else _RAMP
-        if sg.open_end:
-            ax.plot([sg.x1], [sg.y1], marker="o", markersize=5.5, markerfacecolor="white", markeredgecolor=color,
-                    markeredgewidth=1.4, linestyle="none", zorder=4, clip_on=False)
-        if sg.closed_start:
-            ax.plot([sg.x0], [sg.y0], marker="o", markersize=5.5, color=color, linestyle="none", zorder=5,
-                    clip_on=False)
-    # faint jump connectors make the monotone staircase easy to read
-    for a, b in zip(segs, segs[1:]):
-        if abs(a.x1 - b.x0) < 1e-9 and abs(a.y1 - b.y0) > 1e-9:
-            ax.plot([a.x1, a.x1], [a.y1, b.y0], color="#c7ccd4", linewidth=0.9, linestyle="--", zorder=0.5)
     fx = sorted(fixed)
     if fx:
-        ax.plot(fx, fx, linestyle="none", marker="D", markersize=6.5, markerfacecolor=_MIN,
-                markeredgecolor="white", markeredgewidth=0.9, zorder=6, clip_on=False)
+        ax.plot(fx, fx, linestyle="none", marker="D", markersize=6.5 if len(fx) <= 200 else 3.0,
+                markerfacecolor=_MIN, markeredgecolor="white", markeredgewidth=0.9 if len(fx) <= 200 else 0.3,
+                zorder=6, clip_on=False)
     _gamma_axes(ax, ys)
     ax.set_xlabel("initial orientation \u03b8")
     ax.set_ylabel("final orientation \u0393(\u03b8)  (unwrapped)")
@@ -322,7 +350,14 @@ def _save(fig, path, format=None):
     fig.savefig(path, dpi=DPI, format=format, facecolor="white")
 
 
+def _clean(text):
+    """Text that every font back end can take: characters that cannot be
+    encoded (a lone surrogate in a part name, say) become backslash escapes."""
+    return str(text).encode("utf-8", "backslashreplace").decode("utf-8")
+
+
 def _title(name, rest):
+    name = _clean(name)
     text = f"{name}: {rest}"
     if len(text) <= 72:
         return text
@@ -366,40 +401,106 @@ def plot_grasp(hull, gamma, path, title=None, format=None):
         ax.set_aspect("equal", adjustable="box")
         _draw_part(axp, hull)
         name = getattr(hull, "name", "part")
-        fig.suptitle(title if title is not None else _title(name, _summary(gamma)),
+        fig.suptitle(_clean(title) if title is not None else _title(name, _summary(gamma)),
                      fontsize=12.5, fontweight="bold", color=_INK)
         _save(fig, path, format)
 
 
-def plot_part(hull, path, gamma=None, events=None, title=None, format=None):
+def _float_or_huge(v) -> float:
+    try:
+        return float(v)
+    except OverflowError:
+        return math.copysign(math.inf, v)
+
+
+def _piece_points(piece, samples):
+    """Float points of one support piece (display): the vertex, or
+    ``samples + 1`` points of the arc over the piece's parameter range."""
+    if not piece.is_arc:
+        x, y = piece.feature.point
+        return np.array([[_float_or_huge(x), _float_or_huge(y)]])
+    a, b = float(piece.t_start), float(piece.t_end)
+    arc = piece.feature.arc
+    return np.array([arc.point_float(a + (b - a) * k / samples) for k in range(samples + 1)])
+
+
+def diameter_samples(hull, degrees, events=None, samples_per_arc: int = 64):
+    """d(theta) in floats at the given angles (degrees in [0, 360]), for
+    plots only, by one sweep over the contact events.
+
+    The angles are sorted, then each is matched to the contact event holding
+    it by a single pass over the events (in increasing theta); on the event
+    d = max y of the upper feature - min y of the lower feature of the part
+    rotated by theta (one point for a vertex, ``samples_per_arc + 1`` points
+    for an arc).  The cost is O(n + m log m) for n events and m angles, not
+    the O(n m) of evaluating the whole part at every angle.
+    """
+    if events is None:
+        from .mechanics import contact_events
+
+        events = contact_events(hull)
+    q = np.asarray(degrees, dtype=float)
+    out = np.empty(len(q))
+    if not len(q):
+        return out
+    order = np.argsort(q, kind="stable")
+    qs = q[order]
+    starts = np.array([e.start.degrees() for e in events])
+    # event k holds [starts[k], starts[k + 1]); before starts[0] (and from
+    # the last start on) the last event, which wraps past 360
+    idx = np.searchsorted(starts, qs, side="right") - 1
+    idx[idx < 0] = len(events) - 1
+    cache = {}
+
+    def pts(piece):
+        key = id(piece)
+        got = cache.get(key)
+        if got is None:
+            got = cache[key] = _piece_points(piece, samples_per_arc)
+        return got
+
+    vals = np.empty(len(qs))
+    bounds = np.flatnonzero(np.diff(idx)) + 1
+    for lo, hi in zip(np.r_[0, bounds], np.r_[bounds, len(qs)]):
+        e = events[idx[lo]]
+        th = np.radians(qs[lo:hi])
+        sc = np.vstack((np.sin(th), np.cos(th)))  # y of a rotated point = x sin + y cos
+        up = (pts(e.upper) @ sc).max(axis=0)
+        down = (pts(e.lower) @ sc).min(axis=0)
+        vals[lo:hi] = up - down
+    out[order] = vals
+    return out
+
+
+def plot_part(hull, path, gamma=None, events=None, title=None, format=None, progress=None):
     """Draw a part and its diameter function d(theta) over [0, 360) degrees.
 
     The contact-event boundaries (where the feature touching a jaw changes)
-    are faint vertical lines; local minima of d (the fixed points of the grasp
-    function's steps) and local maxima (boundaries between pieces) are
-    marked; ramps (d constant) are shaded.  ``gamma`` and ``events`` are
-    computed from the hull when not given.
+    are faint vertical lines (ticks along the axis when there are many);
+    local minima of d (the fixed points of the grasp function's steps) and
+    local maxima (boundaries between pieces) are marked; ramps (d constant)
+    are shaded.  ``gamma`` and ``events`` are computed from the hull when not
+    given.  Linear in the size of the part: d is sampled on a fixed grid by
+    :func:`diameter_samples`, and every family of marks is one artist.
+    ``progress``, when given, is called with a short text before each stage.
     """
     import matplotlib
 
-    from .mechanics import contact_events, diameter_float, grasp_function
+    from .mechanics import contact_events, grasp_function
 
+    say = progress or (lambda _text: None)
     if gamma is None:
+        say("grasp function")
         gamma = grasp_function(hull)
     if events is None:
+        say("contact events")
         events = contact_events(hull)
-    n = 1441
-    thetas = [2 * math.pi * k / (n - 1) for k in range(n)]
-    d = diameter_float(hull, thetas)
-    deg = [math.degrees(t) for t in thetas]
-
-    def d_at(deg_value):
-        return diameter_float(hull, [math.radians(deg_value)])[0]
-
+    say("drawing")
     with matplotlib.rc_context(_STYLE):
         fig = _new_figure(11.5, 4.9)
         axp, ax = fig.subplots(1, 2, width_ratios=[0.8, 1.35])
         _draw_part(axp, hull, title="part as its file draws it (\u03b8 = 0\u00b0)", jaws=False)
+        ramps = []
         for p in gamma.pieces:
             if p.kind == "ramp":
                 s = p.start.degrees()
@@ -407,29 +508,48 @@ def plot_part(hull, path, gamma=None, events=None, title=None, format=None):
                 for shift in (0.0, -360.0):
                     lo, hi = max(s + shift, 0.0), min(e + shift, 360.0)
                     if hi > lo:
-                        ax.axvspan(lo, hi, color=_RAMP, alpha=0.08, linewidth=0, zorder=0)
-        for i, e in enumerate(events):
-            ax.axvline(e.start.degrees(), color=_EVENT, linewidth=0.7, alpha=0.55, zorder=0.5,
-                       linestyle="-")
-        ax.plot(deg, d, color=_STEP, linewidth=2.0, zorder=3)
+                        ramps.append((lo, hi))
+        _vspans(ax, ramps, color=_RAMP, alpha=0.08, zorder=0)
+        ev_deg = [e.start.degrees() for e in events]
+        many = len(ev_deg) > 360
+        ax.add_collection(LineCollection([((x, 0.0), (x, 0.035 if many else 1.0)) for x in ev_deg],
+                                         colors=_EVENT, linewidths=0.3 if many else 0.7, alpha=0.55,
+                                         zorder=0.5, transform=ax.get_xaxis_transform()), autolim=False)
         fixed = [p.fixed for p in gamma.pieces if p.kind == "step"]
         mins = sorted({round(f.degrees(), 9) for f in fixed})
         maxs = []
-        if len(gamma.pieces) > 1:
-            for p in gamma.pieces:
-                if any(p.start == f for f in fixed):
+        pcs = gamma.pieces
+        if len(pcs) > 1:
+            # a piece start is a local maximum unless it is a fixed point; a
+            # fixed point lies in the closure of its own step, so only the
+            # piece itself and the one before it can have it (exact tests)
+            for k, p in enumerate(pcs):
+                prev = pcs[k - 1]
+                if (p.kind == "step" and p.fixed == p.start) or (prev.kind == "step" and prev.fixed == p.start):
                     continue
                 maxs.append(p.start.degrees())
         maxs = sorted(set(round(m, 9) for m in maxs))
         # both ends of the axis show the same orientation
         mins = mins + [360.0] if mins and mins[0] == 0.0 else mins
         maxs = maxs + [360.0] if maxs and maxs[0] == 0.0 else maxs
+        # d on a fixed grid and at every extremum (so that the curve passes
+        # through the marks), all in one sweep over the events
+        say("sampling d(theta)")
+        grid = 2881
+        deg = sorted({360.0 * k / (grid - 1) for k in range(grid)} | set(mins) | set(maxs))
+        d = diameter_samples(hull, deg, events)
+        at = dict(zip(deg, d))
+        ax.plot(deg, d, color=_STEP, linewidth=2.0 if len(events) <= 2000 else 1.2, zorder=3)
+        ms = 7 if len(mins) + len(maxs) <= 400 else 2.5
         if mins:
-            ax.plot(mins, [d_at(m) for m in mins], linestyle="none", marker="v", markersize=7,
-                    color=_MIN, markeredgecolor="white", markeredgewidth=0.8, zorder=5, clip_on=False)
+            ax.plot(mins, [at[m] for m in mins], linestyle="none", marker="v", markersize=ms,
+                    color=_MIN, markeredgecolor="white", markeredgewidth=0.8 if ms > 3 else 0.2, zorder=5,
+                    clip_on=False)
         if maxs:
-            ax.plot(maxs, [d_at(m) for m in maxs], linestyle="none", marker="^", markersize=7,
-                    color=_MAX, markeredgecolor="white", markeredgewidth=0.8, zorder=5, clip_on=False)
+            ax.plot(maxs, [at[m] for m in maxs], linestyle="none", marker="^", markersize=ms,
+                    color=_MAX, markeredgecolor="white", markeredgewidth=0.8 if ms > 3 else 0.2, zorder=5,
+                    clip_on=False)
+        d = list(d)
         lo, hi = min(d), max(d)
         span = max(hi - lo, 1e-6 * max(1.0, hi))
         ax.set_ylim(lo - 0.12 * span, hi + 0.18 * span)
@@ -446,13 +566,14 @@ def plot_part(hull, path, gamma=None, events=None, title=None, format=None):
             Line2D([], [], color=_MIN, marker="v", markersize=7, linestyle="none", label="local min (stable)"),
             Line2D([], [], color=_MAX, marker="^", markersize=7, linestyle="none", label="local max"),
         ]
-        if any(p.kind == "ramp" for p in gamma.pieces):
+        if ramps:
             handles.append(Rectangle((0, 0), 1, 1, color=_RAMP, alpha=0.15, label="ramp (d constant)"))
         ax.legend(handles=handles, loc="upper center", ncol=len(handles), bbox_to_anchor=(0.5, -0.13),
                   handlelength=1.5, columnspacing=1.0, fontsize=8)
         name = getattr(hull, "name", "part")
-        fig.suptitle(title if title is not None else _title(name, f"{len(events)} contact events, {_summary(gamma)}"),
+        fig.suptitle(_clean(title) if title is not None else _title(name, f"{len(events)} contact events, {_summary(gamma)}"),
                      fontsize=12.5, fontweight="bold", color=_INK)
+        say("writing the image")
         _save(fig, path, format)
 
 
@@ -486,6 +607,35 @@ def frictional_spans(F):
     return sorted(out)
 
 
+def _vspans(ax, spans, color, alpha, zorder):
+    """Vertical bands over x-ranges, as one collection (x in data, y over the
+    whole axes)."""
+    if spans:
+        ax.add_collection(PolyCollection([[(lo, 0), (hi, 0), (hi, 1), (lo, 1)] for lo, hi in spans],
+                                         facecolors=color, alpha=alpha, linewidths=0, zorder=zorder,
+                                         transform=ax.get_xaxis_transform()), autolim=False)
+
+
+def _closure_flags(F, points):
+    """``(b, F.closure_contains(b))`` for every b, decided exactly; floats
+    only choose which few intervals of F to test (the neighbours of b in the
+    order of their float starts), so the cost is O((n + m) log m), not the
+    O(n m) of asking ``closure_contains`` point by point.  Display only."""
+    import bisect
+
+    if F.full or not F.intervals:
+        return [(b, bool(F.full)) for b in points]
+    ivs = sorted(F.intervals, key=lambda ab: ab[0].degrees())
+    starts = [a.degrees() for a, _ in ivs]
+    m = len(ivs)
+    out = []
+    for b in points:
+        i = bisect.bisect_right(starts, b.degrees())
+        cands = {(i + d) % m for d in (-2, -1, 0, 1)} if m > 4 else range(m)
+        out.append((b, any(ccw_between(ivs[k][0], b, ivs[k][1]) or b == ivs[k][1] for k in cands)))
+    return out
+
+
 def _mu_text(mu) -> str:
     from fractions import Fraction
 
@@ -497,14 +647,15 @@ def _draw_f_strip(ax, F, theta_deg=None, label="F"):
     """The frictional orientations as thick lines on a strip below a theta
     axis (the paper's Figure 11(b)); open ends are hollow circles."""
     spans = frictional_spans(F)
-    for lo, hi in spans:
-        ax.plot([lo, hi], [0, 0], color=_FRIC, linewidth=6, solid_capstyle="butt", zorder=2)
+    if spans:
+        ax.add_collection(LineCollection([((lo, 0), (hi, 0)) for lo, hi in spans], colors=_FRIC, linewidths=6,
+                                         capstyle="butt", zorder=2))
     if not F.full:
-        for lo, hi in spans:
-            for x in (lo, hi):
-                if 0.0 < x < 360.0:
-                    ax.plot([x], [0], marker="o", markersize=5.5, markerfacecolor="white",
-                            markeredgecolor=_FRIC, markeredgewidth=1.4, linestyle="none", zorder=3)
+        ends = [x for lo, hi in spans for x in (lo, hi) if 0.0 < x < 360.0]
+        if ends:
+            small = len(ends) > 200
+            ax.plot(ends, [0] * len(ends), marker="o", markersize=2.5 if small else 5.5, markerfacecolor="white",
+                    markeredgecolor=_FRIC, markeredgewidth=0.6 if small else 1.4, linestyle="none", zorder=3)
     ax.axhline(0, color=_GRID, linewidth=1.0, zorder=1)
     if theta_deg is not None:
         ax.plot([theta_deg], [0], marker="v", markersize=8, color=_INK, linestyle="none", zorder=4,
@@ -524,34 +675,26 @@ def _draw_f_strip(ax, F, theta_deg=None, label="F"):
 
 def _draw_map(ax, fn, step_color, ramp_color, linewidth=2.2, alpha=1.0, zorder=3, markers=True):
     """Draw one step-ramp function (unwrapped); returns its y values."""
-    segs = gamma_segments(fn)
-    ys = []
-    for sg in segs:
-        color = step_color if sg.kind == "step" else ramp_color
-        ax.plot([sg.x0, sg.x1], [sg.y0, sg.y1], color=color, linewidth=linewidth, alpha=alpha,
-                solid_capstyle="butt", zorder=zorder)
-        ys += [sg.y0, sg.y1]
-    if markers:
-        for sg in segs:
-            color = step_color if sg.kind == "step" else ramp_color
-            if sg.open_end:
-                ax.plot([sg.x1], [sg.y1], marker="o", markersize=5, markerfacecolor="white", markeredgecolor=color,
-                        markeredgewidth=1.3, linestyle="none", zorder=zorder + 0.6, clip_on=False)
-            if sg.closed_start:
-                ax.plot([sg.x0], [sg.y0], marker="o", markersize=5, color=color, linestyle="none",
-                        zorder=zorder + 0.7, clip_on=False)
-    for a, b in zip(segs, segs[1:]):
-        if abs(a.x1 - b.x0) < 1e-9 and abs(a.y1 - b.y0) > 1e-9:
-            ax.plot([a.x1, a.x1], [a.y1, b.y0], color="#c7ccd4", linewidth=0.9, linestyle="--", zorder=0.5)
-    return ys
+    return _draw_segments(ax, gamma_segments(fn), step_color, ramp_color, linewidth=linewidth, alpha=alpha,
+                          zorder=zorder, markers=markers, markersize=5)
 
 
-def _value_at(segs, x):
-    """The unwrapped value of :func:`gamma_segments` output at x (display)."""
-    for sg in segs:
-        if sg.x0 <= x < sg.x1 or (x == sg.x1 == 360.0):
-            return sg.y0 if sg.kind == "step" else x
-    return None
+def _values_at(segs, xs):
+    """The unwrapped values of :func:`gamma_segments` output at the sorted
+    abscissae ``xs`` (display), by one sweep; None where no segment holds x."""
+    out, k, n = [], 0, len(segs)
+    for x in xs:
+        while k < n and not (x < segs[k].x1 or (x == segs[k].x1 == 360.0)):
+            k += 1
+        j = k
+        # segments are sorted by x0 and do not overlap: the first one not
+        # ending before x holds x when it starts at or before x
+        if j < n and segs[j].x0 <= x:
+            sg = segs[j]
+            out.append(sg.y0 if sg.kind == "step" else x)
+        else:
+            out.append(None)
+    return out
 
 
 def plot_friction_map(hull, gamma, F, maps, path, title=None, format=None, band=None, map_title=None):
@@ -596,24 +739,25 @@ def plot_friction_map(hull, gamma, F, maps, path, title=None, format=None, band=
         fig = _new_figure(11.5, 5.9)
         ax, axp = fig.subplots(1, 2, width_ratios=[1.35, 0.75])
         spans = frictional_spans(F)
-        for lo, hi in spans:
-            ax.axvspan(lo, hi, color=_FRIC, alpha=0.10, linewidth=0, zorder=0)
+        _vspans(ax, spans, color=_FRIC, alpha=0.10, zorder=0)
         ax.plot([0, 360], [0, 360], linestyle=(0, (1.2, 2.2)), color=_INK, linewidth=1.0, zorder=1)
         ys = [0.0, 360.0]
         handles = []
         if items:
             g_segs = gamma_segments(gamma)
+            if g_segs:
+                ax.add_collection(LineCollection([((sg.x0, sg.y0), (sg.x1, sg.y1)) for sg in g_segs],
+                                                 colors=_GAMMA0, linewidths=1.8, linestyles=(0, (1.0, 1.8)),
+                                                 zorder=1.5))
             for sg in g_segs:
-                ax.plot([sg.x0, sg.x1], [sg.y0, sg.y1], color=_GAMMA0, linewidth=1.8,
-                        linestyle=(0, (1.0, 1.8)), dash_capstyle="round", zorder=1.5)
-                ys += [sg.y0, sg.y1]
+                ys += (sg.y0, sg.y1)
             handles.append(Line2D([], [], color=_GAMMA0, linewidth=1.8, linestyle=(0, (1.0, 1.8)),
                                   label="\u0393 (zero friction)"))
         if band and len(items) == 2:
             sa, sb = gamma_segments(items[0][1]), gamma_segments(items[1][1])
             xs = sorted({k * 0.05 for k in range(7201)} | {x for sg in sa + sb for x in (sg.x0, sg.x1)})
-            hi_v = [_value_at(sa, x) for x in xs]
-            lo_v = [_value_at(sb, x) for x in xs]
+            hi_v = _values_at(sa, xs)
+            lo_v = _values_at(sb, xs)
             ok = [(x, a, b) for x, a, b in zip(xs, hi_v, lo_v) if a is not None and b is not None]
             ax.fill_between([o[0] for o in ok], [min(o[1], o[2]) for o in ok], [max(o[1], o[2]) for o in ok],
                             color=_BAND, alpha=0.45, linewidth=0, zorder=1.2)
@@ -639,15 +783,16 @@ def plot_friction_map(hull, gamma, F, maps, path, title=None, format=None, band=
                 handles.append(Line2D([], [], color=_RAMP, linewidth=2.2, label="\u0393 (zero friction): ramp"))
         # fixed points of Gamma: disturbed by friction or not (exact test)
         calm, shaken = [], []
-        for b in gamma.fixed_points():
-            (shaken if F.closure_contains(b) else calm).append(b.degrees())
+        for b, disturbed in _closure_flags(F, gamma.fixed_points()):
+            (shaken if disturbed else calm).append(b.degrees())
         for xs_, style in ((calm, dict(markerfacecolor=_MIN, markeredgecolor="white")),
                            (shaken, dict(markerfacecolor="white", markeredgecolor=_SEG_NO))):
             pts = sorted(set(round(v, 9) for v in xs_))
             pts = pts + [360.0] if pts and pts[0] == 0.0 else pts
             if pts:
-                ax.plot(pts, pts, linestyle="none", marker="D", markersize=6.5, markeredgewidth=1.2,
-                        zorder=6, clip_on=False, **style)
+                big = len(pts) > 200
+                ax.plot(pts, pts, linestyle="none", marker="D", markersize=3.0 if big else 6.5,
+                        markeredgewidth=0.4 if big else 1.2, zorder=6, clip_on=False, **style)
         handles.append(Line2D([], [], color=_INK, linestyle=(0, (1.2, 2.2)), linewidth=1.0, label="45\u00b0 line"))
         handles.append(Rectangle((0, 0), 1, 1, color=_FRIC, alpha=0.25, label="frictional orientations F"))
         if calm:
@@ -676,7 +821,7 @@ def plot_friction_map(hull, gamma, F, maps, path, title=None, format=None, band=
         name = getattr(hull, "name", "part")
         mu = getattr(F, "mu", None)
         rest = f"\u03bc = {_mu_text(mu)}" if mu is not None else "friction"
-        fig.suptitle(title if title is not None else _title(name, rest), fontsize=12.5, fontweight="bold",
+        fig.suptitle(_clean(title) if title is not None else _title(name, rest), fontsize=12.5, fontweight="bold",
                      color=_INK)
         _save(fig, path, format)
 
@@ -798,5 +943,5 @@ def plot_friction_cones(hull, theta, mu, path, title=None, format=None, F=None):
             title, color = head + "\n" + verdict, (_SEG_OK if frictional else _SEG_NO)
         else:
             color = _INK
-        fig.suptitle(title, fontsize=12, fontweight="bold", color=color)
+        fig.suptitle(_clean(title), fontsize=12, fontweight="bold", color=color)
         _save(fig, path, format)

@@ -222,9 +222,9 @@ def test_friction_models_need_mu(model, capsys):
 @pytest.mark.parametrize("argv, needle", [
     (["--model", "deterministic", "--reading", "wedge"], "--reading wedge"),
     (["--reading", "path"], "--reading"),
-    (["--mu", "abc"], "--mu abc"),
-    (["--mu=-1/4"], "--mu -1/4"),
-    (["--mu", "sqrt(2)"], "rational"),
+    (["--model", "deterministic", "--mu", "abc"], "--mu abc"),
+    (["--model", "nondeterministic", "--mu=-1/4"], "--mu -1/4"),
+    (["--model", "deterministic", "--mu", "sqrt(2)"], "rational"),
 ])
 def test_bad_friction_options(argv, needle, capsys):
     code, out, err = run(capsys, "grasp", "rectangle-2x1", *argv)
@@ -232,10 +232,20 @@ def test_bad_friction_options(argv, needle, capsys):
     assert_one_line_error(err, needle)
 
 
-def test_zero_model_accepts_mu(capsys):
-    code, out, err = run(capsys, "grasp", "rectangle-2x1", "--model", "zero", "--mu", "0.25", "--json")
-    assert code == 0, err
-    assert json.loads(out)["model"] == "zero"
+@pytest.mark.parametrize("argv, needle", [
+    (["--mu", "0.25"], "--mu does not apply to --model zero"),
+    (["--model", "zero", "--mu", "0"], "--mu does not apply to --model zero"),
+    (["--reading", "path"], "--reading does not apply to --model zero"),
+    (["--model", "zero", "--mu", "1", "--reading", "wedge"], "--mu and --reading do not apply to --model zero"),
+])
+def test_zero_model_refuses_mu_and_reading(argv, needle, capsys, tmp_path):
+    # one rule for both options: the zero model has no friction coefficient
+    # and no readings (docs/conventions.md, "Friction models and readings")
+    plot = tmp_path / "g.png"
+    code, out, err = run(capsys, "grasp", "rectangle-2x1", *argv, "--json", "--plot", str(plot))
+    assert code == 2
+    assert_one_line_error(err, needle)
+    assert out == "" and not plot.exists()
 
 
 def test_usage_error_exit_2(capsys):

@@ -38,7 +38,7 @@ import sys
 
 from .. import __version__
 from ..errors import ExactGraspError
-from .common import MODELS, PROG, READINGS, UsageError, _ArgError, _Parser, parse_theta  # noqa: F401
+from .common import MODELS, PROG, READINGS, Progress, UsageError, _ArgError, _Parser, parse_theta  # noqa: F401
 from .friction import bounds_report, frictional_report
 from .grasp import grasp_report, nondeterministic_report
 from .show import show_report
@@ -71,10 +71,29 @@ def _os_error_text(e: OSError) -> str:
     return str(e)
 
 
+class _SafeText:
+    """A text stream whose ``write`` never fails on characters the stream's
+    encoding cannot take (a part named with a lone surrogate, say): they are
+    written as backslash escapes instead."""
+
+    def __init__(self, stream):
+        self.stream = stream
+
+    def write(self, text):
+        try:
+            return self.stream.write(text)
+        except UnicodeEncodeError:
+            enc = getattr(self.stream, "encoding", None) or "utf-8"
+            return self.stream.write(text.encode(enc, "backslashreplace").decode(enc))
+
+    def __getattr__(self, name):
+        return getattr(self.stream, name)
+
+
 def main(argv=None) -> int:
     """Run the command line; returns the exit status (never raises SystemExit
     for errors it reports)."""
-    err = sys.stderr
+    err = _SafeText(sys.stderr)
     parser = build_parser()
     try:
         try:
@@ -85,7 +104,13 @@ def main(argv=None) -> int:
             return 2
         except SystemExit as e:  # --help, --version
             return int(e.code or 0) if not isinstance(e.code, str) else 2
-        return args.func(args, sys.stdout)
+        from . import common
+
+        with Progress(err) as common.PROGRESS:
+            try:
+                return args.func(args, _SafeText(sys.stdout))
+            finally:
+                common.PROGRESS = None
     except KeyboardInterrupt:
         return 130
     except ExactGraspError as e:

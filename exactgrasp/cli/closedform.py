@@ -3,7 +3,17 @@ from __future__ import annotations
 
 import json
 
-from .common import UsageError
+from .common import UsageError, progress
+
+#: the families of :mod:`exactgrasp.closedforms` with a line each for ``-h``
+#: (listed here so that building the parser does not import sympy; a test
+#: checks the names against ``closedforms.FAMILIES``)
+FAMILY_HELP = {
+    "ellipse": "x^2/a^2 + y^2/b^2 = 1, a > b > 0: mu_disk and the Figure 8 condition |2 mu a b/(a^2 - b^2)| < 1",
+    "rectangle": "a w x h rectangle: its grasp function and the Theorem 3 bounds in w and h",
+    "sector": "a circular sector of angle 4 atan(T), 0 < T <= 1: grasp function and bounds in T "
+              "(about 10 s: symbolic work, then exact checks)",
+}
 
 
 def _cmd_closedform(args, out):
@@ -24,6 +34,8 @@ def _cmd_closedform(args, out):
     names = [str(f) for f in families]
     if args.family not in names:
         raise UsageError(f"unknown family {args.family!r} (choose from {', '.join(names)})")
+    progress(f"deriving the closed forms of the {args.family} family (symbolic elimination, then exact checks "
+             f"against the library at rational instances)")
     result = derive(args.family)
     report = {"family": args.family}
     if isinstance(result, dict):  # "_" fields (sympy objects) are internal
@@ -122,8 +134,18 @@ def closedform_text(report) -> str:
 
 
 def register(sub):
-    c = sub.add_parser("closedform", help="derive the closed-form friction condition of a family of parts",
-                       description="Derive closed-form conditions (exactgrasp.closedforms) for a family of parts.")
-    c.add_argument("family", metavar="FAMILY", help="the family's name")
+    import argparse
+    import textwrap
+
+    families = "\n".join(textwrap.fill(text, 78, initial_indent=f"  {name:10s} ", subsequent_indent=" " * 13)
+                         for name, text in FAMILY_HELP.items())
+    c = sub.add_parser("closedform", help="derive the closed-form friction condition of a family of parts "
+                                          f"({', '.join(FAMILY_HELP)})",
+                       description=textwrap.fill(
+                           "Derive closed-form conditions (exactgrasp.closedforms) for a family of parts, with "
+                           "symbolic parameters, and check them exactly against the library at rational "
+                           "instances.", 78) + "\n\nfamilies:\n" + families,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    c.add_argument("family", metavar="FAMILY", help=f"the family's name: {', '.join(FAMILY_HELP)}")
     c.add_argument("--json", action="store_true", help="print JSON instead of text")
     c.set_defaults(func=_cmd_closedform)

@@ -71,16 +71,22 @@ def _parse_mu(text):
 def _check_model(args):
     """(model, reading, mu) from the options, validated before any work:
     the reading must belong to the model (default: its first reading) and
-    the friction models need --mu."""
+    the friction models need --mu.  The zero model has neither a friction
+    coefficient nor readings, so it refuses both --mu and --reading (one
+    rule for both options; a --mu given with the default model is most
+    likely a forgotten --model)."""
     model = args.model
+    if model == "zero":
+        given = [f"--{o}" for o in ("mu", "reading") if getattr(args, o, None) is not None]
+        if given:
+            raise UsageError(f"{' and '.join(given)} {'does' if len(given) == 1 else 'do'} not apply to --model "
+                             f"zero (zero friction has no friction coefficient and no readings); choose "
+                             f"--model deterministic or nondeterministic")
+        return model, None, None
     if args.reading is not None and args.reading not in READINGS[model]:
-        if not READINGS[model]:
-            raise UsageError(f"--reading does not apply to --model {model}")
         raise UsageError(f"--reading {args.reading} is not a reading of --model {model} "
                          f"(choose from {', '.join(READINGS[model])})")
     mu = _parse_mu(args.mu)
-    if model == "zero":
-        return model, None, mu
     if mu is None:
         raise UsageError(f"--model {model} needs --mu MU, {_MU_HELP}")
     return model, args.reading or READINGS[model][0], mu
@@ -181,6 +187,104 @@ def _check_writable(path):
         raise UsageError(f"{path}: directory {parent} is not writable")
 
 
+class Progress:
+    """Progress of long work, on stderr, only when it is long.
+
+    ``stage(text)`` names what is being done next.  A watcher thread prints
+    ``exactgrasp: <text> ...`` once a stage has run for ``delay`` seconds
+    and ``exactgrasp: <text>: still working (N s)`` every ``every`` seconds
+    after that, so fast runs stay silent and slow ones are never mute (even
+    while the main thread is inside one long call).  ``EXACTGRASP_PROGRESS``
+    overrides ``delay`` (``0`` reports every stage at once, ``off`` turns
+    progress off).  Use as a context manager; ``close()`` stops the thread.
+    """
+
+    def __init__(self, stream=None, delay=1.0, every=5.0):
+        import sys
+        import threading
+
+        env = os.environ.get("EXACTGRASP_PROGRESS")
+        self.enabled = env != "off"
+        if env not in (None, "", "off"):
+            try:
+                delay = float(env)
+            except ValueError:
+                pass
+        self.stream = stream if stream is not None else sys.stderr
+        self.delay, self.every = delay, every
+        self._lock = threading.Lock()
+        self._stage, self._since, self._said = None, 0.0, None
+        self._stop = threading.Event()
+        self._thread = None
+        if self.enabled:
+            self._thread = threading.Thread(target=self._watch, name="exactgrasp-progress", daemon=True)
+            self._thread.start()
+
+    def stage(self, text):
+        import time
+
+        now = time.monotonic()
+        at_once = self.enabled and self.delay <= 0
+        with self._lock:
+            self._stage, self._since, self._said = text, now, (now if at_once else None)
+        if at_once:
+            self._say(f"{text} ...")
+
+    __call__ = stage
+
+    def _say(self, line):
+        try:
+            self.stream.write(f"{PROG}: {line}\n")
+            self.stream.flush()
+        except (OSError, ValueError):
+            pass
+
+    def _watch(self):
+        import time
+
+        while not self._stop.wait(0.2):
+            with self._lock:
+                stage, since, said = self._stage, self._since, self._said
+            if stage is None:
+                continue
+            now = time.monotonic()
+            if said is None and now - since >= self.delay:
+                line = f"{stage} ..."
+            elif said is not None and now - said >= self.every:
+                line = f"{stage}: still working ({now - since:.0f} s)"
+            else:
+                continue
+            with self._lock:
+                if self._stage != stage or self._since != since:
+                    continue
+                self._said = now
+            self._say(line)
+
+    def close(self):
+        self._stop.set()
+        with self._lock:
+            self._stage = None
+        if self._thread is not None:
+            self._thread.join(1.0)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+#: the progress reporter of the running command (set by :func:`exactgrasp.cli.main`)
+PROGRESS = None
+
+
+def progress(text):
+    """Name the next stage of the running command (see :class:`Progress`)."""
+    if PROGRESS is not None:
+        PROGRESS.stage(text)
+
+
 def _load(part_arg):
     from ..parts.builtin import resolve_part
 
@@ -191,9 +295,12 @@ def _analyse(part_arg):
     """(spec, hull, gamma) for a part argument."""
     from .. import convex_hull, grasp_function
 
+    progress(f"reading {part_arg}")
     spec = _load(part_arg)
     try:
+        progress("convex hull")
         hull = convex_hull(spec)
+        progress("grasp function")
         gamma = grasp_function(hull)
     except ExactGraspError as e:
         # name the part in the one-line message (the hull does not know its file)
@@ -212,6 +319,7 @@ def _friction(hull, mu, where):
     """F at mu, with the part named in a one-line error."""
     from ..mechanics import frictional_orientations
 
+    progress(f"frictional orientations at mu = {mu}")
     return _named(where, frictional_orientations, hull, mu)
 
 
@@ -319,7 +427,10 @@ def _intervals_table(F) -> str:
 
 
 def _render(plot_fn, *args, format="png", **kw) -> bytes:
+    progress("plotting")
     buf = io.BytesIO()
+    if plot_fn.__name__ == "plot_part":
+        kw.setdefault("progress", lambda text: progress(f"plotting: {text}"))
     plot_fn(*args, buf, format=format, **kw)
     data = buf.getvalue()
     if not data:  # pragma: no cover - matplotlib always writes something

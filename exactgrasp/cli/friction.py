@@ -59,7 +59,11 @@ def bounds_text(report) -> str:
             f"step measure: no plan is guaranteed for mu >= mu2"
             + (" (none: alpha2 >= 90 deg)" if r["mu2"] == "none" else ""),
             f"  critical friction (Figure 13): {_bound_value(r, 'mu_critical')}: no fixed point is in the closure "
-            f"of F exactly when mu <= it; {_bound_value(r, 'mu_critical_interior')} for fixed points in F itself",
+            f"of F when mu is strictly below it, some fixed point is when mu is above it"
+            + (" (for a polygon also at mu equal to it: the fixed point is then on the boundary of F)"
+               if r["mu_critical"] not in (None, "0") else ""),
+            f"  critical friction, interior reading: {_bound_value(r, 'mu_critical_interior')}: no fixed point is in "
+            f"F itself exactly when mu <= it",
         ]
     lines.append(f"  mu_disk = {_bound_value(r, 'mu_disk')}: for mu above it every orientation is frictional "
                  f"and the part behaves like a disk")

@@ -101,8 +101,9 @@ def register(sub):
                                                   "format from the extension, e.g. .png")
     g.add_argument("--model", choices=MODELS, default="zero",
                    help="friction model (default: zero); deterministic and nondeterministic need --mu")
-    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {_MU_HELP} (ignored by the zero model)")
+    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {_MU_HELP}; needed by the deterministic and nondeterministic "
+                        f"models, refused by the zero model (which has no friction)")
     g.add_argument("--reading", choices=sorted({r for rs in READINGS.values() for r in rs}),
                    help="reading of the friction model: deterministic: path (default) or literal; "
-                        "nondeterministic: wedge (default) or interval")
+                        "nondeterministic: wedge (default) or interval; the zero model has none")
     g.set_defaults(func=_cmd_grasp)

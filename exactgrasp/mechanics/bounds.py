@@ -3,13 +3,25 @@
 * ``alpha1``: the minimum fixed-point offset over all steps, the offset of a
   step [a, c) with fixed point b being min(b - a, c - b);
 * ``alpha2``: the maximum step measure.  The paper writes "the measure of this
-  step is simply |c - b|"; the measure of [a, c) is |c - a|, and only that
-  reading makes statement 2's proof work (alpha >= |c - a| / 2 on every step
-  is what makes the frictional arcs around a and c cover the step), so
-  exactgrasp implements |c - a| and keeps |c - b| available for comparison;
+  step is simply |c - b|"; the measure of [a, c) is |c - a|, and exactgrasp
+  implements |c - a| and keeps |c - b| available for comparison.  Statement
+  2's proof needs F = S^1 at alpha >= alpha2.  What is true, for polygons:
+  on a step [a, c) with fixed point b, the angle phi between p - q and the
+  jaw normal (tan phi = |d'| / d) is at most the distance from theta to the
+  end of the step on its side of b (going away from a step end phi grows at
+  rate 1 on vertex-vertex events and only drops at kinks), so F = S^1 once
+  alpha > max over the steps of max(b - a, c - b), the larger side of a step,
+  the two equal when no step has a kink.  That side is
+  below the measure |c - a|, so alpha >= alpha2 gives F = S^1 with room to
+  spare; half the measure is *not* enough when b is off-centre (the triangle
+  (0,0), (4,0), (1,3): half its largest step is 35.78 deg, its larger side
+  45 deg, and F = S^1 exactly for alpha > 45 deg, i.e. mu > mu_disk = 1).
+  |c - b| alone is not enough either (b - a may be the larger side).  For
+  curved parts exactgrasp does not rely on this: F = S^1 exactly when mu >
+  mu_disk, computed directly;
 * ``mu1 = tan(alpha1)``, ``mu2 = tan(alpha2)`` (None when alpha2 >= pi/2);
-* the critical friction of Figure 13: the largest mu for which no fixed point
-  is frictional.  "A fixed point is frictional" has two readings, both
+* the critical friction of Figure 13: the threshold of mu below which no
+  fixed point is frictional.  "A fixed point is frictional" has two readings, both
   implemented: ``"closure"`` (the paper's Figure 13: frictional as soon as the
   configurations on *either* side are, i.e. b in the closure of F; threshold
   min of the two side slopes |d'|/d) and ``"interior"`` (b in the open set F:
@@ -94,9 +106,11 @@ READINGS = ("closure", "interior")
 def critical_friction(hull: Hull, gamma: StepRampFunction | None = None, events=None, reading="closure"):
     """(mu_crit, per_fixed_point): the frictional threshold of the fixed
     points (Figure 13), in the given reading (module docstring).  In the
-    "closure" reading every fixed point is non-frictional iff mu < mu_crit (at
-    mu_crit some fixed point is on the boundary of F); in the "interior"
-    reading iff mu <= mu_crit.
+    "closure" reading no fixed point is in the closure of F for mu < mu_crit
+    and some is for mu > mu_crit; at mu = mu_crit > 0 on a polygon the fixed
+    point that attains it is in the closure of F (on its boundary: the slope
+    ratio of a vertex pair is below its limit next to the fixed point).  In
+    the "interior" reading no fixed point is in F iff mu <= mu_crit.
     Smooth fixed points (d' = 0 inside an arc contact) give 0: they are
     frictional for every mu > 0."""
     if reading not in READINGS:
