@@ -1,6 +1,8 @@
 """Exact-algebra back ends on exactgrasp's own workload.
 
 Run:  python3 benchmarks/bench_backends.py          (about 1-2 minutes)
+      python3 benchmarks/bench_backends.py --quick  (2 runs per cell, short budgets: about 20-40 s)
+      python3 benchmarks/bench_backends.py -h
 
 Three back ends, one table (milliseconds, median of 7 runs per cell):
 
@@ -57,6 +59,19 @@ RUNS = 7
 RUN_TIMEOUT = 20.0     # seconds per sympy run
 CELL_BUDGET = 6.0      # stop repeating a cell once its runs used this much time
 WORKER_TIMEOUT = 75.0  # seconds per sympy subprocess (partial results are kept)
+
+#: --quick (passed to the sympy workers through this environment variable)
+QUICK_ENV = "EXACTGRASP_BENCH_QUICK"
+
+
+def _set_quick():
+    """Fewer runs and short budgets: a smoke run of every cell."""
+    global RUNS, RUN_TIMEOUT, CELL_BUDGET, WORKER_TIMEOUT
+    RUNS, RUN_TIMEOUT, CELL_BUDGET, WORKER_TIMEOUT = 2, 4.0, 1.0, 40.0
+
+
+if os.environ.get(QUICK_ENV) == "1":
+    _set_quick()
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -336,6 +351,8 @@ def sympy_worker(spec_path):
 
 def run_worker(ground, spec_path):
     env = dict(os.environ, SYMPY_GROUND_TYPES=ground)
+    if RUNS == 2 and CELL_BUDGET == 1.0:
+        env[QUICK_ENV] = "1"
     cmd = [sys.executable, os.path.abspath(__file__), "--sympy-worker", spec_path]
     note = None
     try:
@@ -459,8 +476,26 @@ def main():
     print(f"\n(total wall time {time.time() - t_start:.0f} s)")
 
 
+def _parse_args(argv):
+    import argparse
+
+    p = argparse.ArgumentParser(
+        prog="bench_backends.py",
+        description="Time exactgrasp's own exact-algebra workload (the Lemma 1 systems of arc pairs, "
+                    "comparisons and arithmetic of real algebraic numbers) with python-flint as the library "
+                    "uses it and with sympy (python and flint ground types, in subprocesses). Prints a "
+                    "Markdown table of medians in milliseconds, the cross-checked results and a "
+                    "recommendation. The measurements the README quotes are in docs/backends.md.")
+    p.add_argument("--quick", action="store_true",
+                   help=f"2 runs per cell, {4:.0f} s per sympy run, 1 s per cell: a smoke run of every cell "
+                        f"(about 20-40 s; the numbers are rougher)")
+    return p.parse_args(argv)
+
+
 if __name__ == "__main__":
     if len(sys.argv) >= 3 and sys.argv[1] == "--sympy-worker":
         sympy_worker(sys.argv[2])
     else:
+        if _parse_args(sys.argv[1:]).quick:
+            _set_quick()
         main()

@@ -361,7 +361,36 @@ def _period_text(gamma):
     return "every rotation (a disk)" if per == 0.0 else f"{per:g} deg"
 
 
-def _table(rows, headers, align):
+#: exact values longer than this are abbreviated in tables (never in JSON)
+TABLE_EXACT_WIDTH = 40
+
+
+def _abbrev(text, width=None) -> str:
+    """An exact value for a table column: whole when short, otherwise its
+    first characters and "..." (``--json`` prints every value whole)."""
+    width = TABLE_EXACT_WIDTH if width is None else width
+    text = str(text)
+    if len(text) <= width:
+        return text
+    return text[: width - 3] + "..."
+
+
+def _abbrev_note(rows, columns) -> str:
+    """The note under a table when some exact value was abbreviated."""
+    if any(len(str(r[c])) > TABLE_EXACT_WIDTH for r in rows for c in columns):
+        return (f"\n(exact values longer than {TABLE_EXACT_WIDTH} characters are abbreviated with '...'; "
+                f"--json prints them whole)")
+    return ""
+
+
+def _table(rows, headers, align, exact_columns=()):
+    note = _abbrev_note(rows, exact_columns)
+    if note:
+        rows = [[_abbrev(c) if i in exact_columns else c for i, c in enumerate(r)] for r in rows]
+    return _table_body(rows, headers, align) + note
+
+
+def _table_body(rows, headers, align):
     widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(headers)]
 
     def fmt(cells):
@@ -404,7 +433,7 @@ def _pieces_table(gamma) -> str:
                      "-" if p.fixed is None else f"{p.fixed.degrees():.4f}",
                      str(p.start), "-" if p.fixed is None else str(p.fixed)])
     return _table(rows, ["#", "kind", "start deg", "end deg", "fixed deg", "start (exact)", "fixed (exact)"],
-                  [">", "<", ">", ">", ">", "<", "<"])
+                  [">", "<", ">", ">", ">", "<", "<"], exact_columns=(5, 6))
 
 
 def _f_summary(F) -> str:
@@ -423,7 +452,7 @@ def _intervals_table(F) -> str:
         rows.append([str(i), f"{iv['start_deg']:.4f}", f"{iv['end_deg']:.4f}",
                      f"{iv['end_deg'] - iv['start_deg']:.4f}", iv["start"], iv["end"]])
     return _table(rows, ["#", "start deg", "end deg", "measure", "start (exact)", "end (exact)"],
-                  [">", ">", ">", ">", "<", "<"])
+                  [">", ">", ">", ">", "<", "<"], exact_columns=(4, 5))
 
 
 def _render(plot_fn, *args, format="png", **kw) -> bytes:

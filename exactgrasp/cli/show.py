@@ -86,20 +86,23 @@ def show_text(report) -> str:
         lines.append("")
         lines.append(_table([[str(i), f"{p['x_float']:.6g}", f"{p['y_float']:.6g}", p["x"], p["y"]]
                              for i, p in enumerate(v, 1)],
-                            ["vertex", "x", "y", "x (exact)", "y (exact)"], [">", ">", ">", "<", "<"]))
+                            ["vertex", "x", "y", "x (exact)", "y (exact)"], [">", ">", ">", "<", "<"],
+                            exact_columns=(3, 4)))
     if report["arcs"]:
         lines.append("")
         rows = []
         for i, a in enumerate(report["arcs"], 1):
             rows.append([str(i), f"({a['from'][0]:.4g}, {a['from'][1]:.4g})", f"({a['to'][0]:.4g}, {a['to'][1]:.4g})",
                          f"[{a['t_from']}, {a['t_to']}]", f"x = {a['x']},  y = {a['y']}"])
-        lines.append(_table(rows, ["arc", "from", "to", "t range", "curve"], [">", "<", "<", "<", "<"]))
+        lines.append(_table(rows, ["arc", "from", "to", "t range", "curve"], [">", "<", "<", "<", "<"],
+                            exact_columns=(3,)))
     ev = report["contact_events"]
     lines.append("")
     lines.append(f"contact events: {len(ev)} (upper jaw feature - lower jaw feature)")
     lines.append(_table([[str(i), e["kind"], f"{e['start_deg']:.4f}", f"{e['end_deg']:.4f}", e["start"]]
                          for i, e in enumerate(ev, 1)],
-                        ["#", "kind", "start deg", "end deg", "start (exact)"], [">", "<", ">", ">", "<"]))
+                        ["#", "kind", "start deg", "end deg", "start (exact)"], [">", "<", ">", ">", "<"],
+                        exact_columns=(4,)))
     lines.append("")
     st = ", ".join(f"{d:.4f}" for d in report["stable_deg"]) or "none (d is constant)"
     lines.append(f"stable orientations (local minima of d): {st} deg")

@@ -236,22 +236,71 @@ class Orientation:
 
     # ----------------------------------------------------------- display
     def radians(self) -> float:
-        v = math.atan2(float(self.y), float(self.x))
-        return v + 2 * math.pi if v < 0 else v
+        """Float radians in [0, 2 pi), for display only (correctly rounded,
+        like :meth:`degrees`)."""
+        return _display_angle(self, False)
 
     def degrees(self) -> float:
-        """Float degrees in [0, 360), for display only."""
-        d = math.degrees(self.radians())
-        if d >= 360.0 or (d == 0.0 and not self.half() == 0):
-            # a float cannot show an angle a hair below 360: keep the order
-            return 0.0 if self == ZERO else math.nextafter(360.0, 0.0)
-        return d
+        """Float degrees in [0, 360), for display only: the exact angle
+        rounded to the nearest double (so atan2(sqrt(3), 1) is 60.0, not
+        59.99999999999999), for coordinates of any size.  An angle a hair
+        below 360 that would round to 360.0 is shown as the largest double
+        below 360, so that the order of angles is kept."""
+        return _display_angle(self, True)
 
     def __str__(self):
         return f"atan2({self.y}, {self.x})"
 
     def __repr__(self):
         return f"Orientation({self.y!s} / {self.x!s}: {self.degrees():.6f} deg)"
+
+
+def _arb_of(v, prec):
+    import flint
+
+    if isinstance(v, int):
+        return flint.arb(v)
+    if isinstance(v, Fraction):
+        return flint.arb(flint.fmpq(v.numerator, v.denominator))
+    return v._ball(prec)
+
+
+_AXES = {(1, 0): 0, (0, 1): 90, (-1, 0): 180, (0, -1): 270, (1, 1): 45, (-1, 1): 135, (-1, -1): 225, (1, -1): 315}
+
+
+def _display_angle(o, degrees: bool) -> float:
+    """atan2(y, x) in [0, 360) degrees (or [0, 2 pi) radians) rounded to the
+    nearest double, from arb balls of the exact coordinates: the precision
+    doubles until both ends of the ball round to the same double.  Display
+    only; nothing is decided with it."""
+    import flint
+
+    sx, sy = _sgn(o.x), _sgn(o.y)
+    if sx == 0 or sy == 0 or (_is_rat(o.x) and _is_rat(o.y) and abs(_rat(o.x)) == abs(_rat(o.y))):
+        k = _AXES[(sx, sy)]
+        return float(k) if degrees else math.radians(k)
+    upper = 360.0 if degrees else 2 * math.pi
+    lower_half = sy > 0
+    old = flint.ctx.prec
+    prec = 64
+    try:
+        while True:
+            flint.ctx.prec = prec + 24
+            a = flint.arb.atan2(_arb_of(o.y, prec), _arb_of(o.x, prec))
+            if not lower_half:
+                a = a + 2 * flint.arb.pi()
+            if degrees:
+                a = a * 180 / flint.arb.pi()
+            lo, hi = float(a.lower()), float(a.upper())
+            if lo == hi or prec >= 4096:
+                v = lo if lo == hi else float(a.mid())
+                break
+            prec *= 2
+    finally:
+        flint.ctx.prec = old
+    if v >= upper:
+        return math.nextafter(upper, 0.0)
+    return max(v, 0.0)
 
 
 ZERO = Orientation(1, 0)
