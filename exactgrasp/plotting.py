@@ -20,7 +20,7 @@ scripts, tests and servers.
   frictional orientations F shaded and drawn as thick lines below the theta
   axis; the part on the right.
 
-Angles follow CONVENTIONS.md: theta is the counter-clockwise rotation of the
+Angles follow docs/conventions.md: theta is the counter-clockwise rotation of the
 part relative to the gripper, whose jaws are parallel to the x-axis.
 """
 from __future__ import annotations

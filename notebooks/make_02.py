@@ -40,7 +40,7 @@ This notebook follows Rao & Goldberg, *Friction and Part Curvature in Parallel-J
 * **(d)** the claim of **Figure 13**: for polygons, the friction below which no fixed point is
   frictional equals $\tan\alpha_1$.
 
-**Friction, as the library implements it** (`CONVENTIONS.md`, "Friction"). A contact
+**Friction, as the library implements it** (`docs/conventions.md`, "Friction"). A contact
 configuration is *frictional* when the open segment joining the two contacts lies strictly inside
 both friction cones of half-angle $\alpha = \arctan\mu$ (equations (3), (4)). With parallel jaws
 both cones are about the jaw normal, so with $d$ the jaw distance and $D = d'$ the horizontal

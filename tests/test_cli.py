@@ -1,4 +1,4 @@
-"""The command line: output fields (CONVENTIONS.md), plots, errors, demo.
+"""The command line: output fields (docs/conventions.md), plots, errors, demo.
 
 Most tests call :func:`exactgrasp.cli.main` in process; a few run
 ``python -m exactgrasp`` as a subprocess to check the real entry point.
@@ -31,7 +31,7 @@ def run_subprocess(*argv):
 
 
 def check_pieces(report):
-    """The piece-list rules of CONVENTIONS.md, on floats."""
+    """The piece-list rules of docs/conventions.md, on floats."""
     pieces = report["pieces"]
     assert pieces
     assert 0 <= pieces[0]["start_deg"] < 360
@@ -240,7 +240,7 @@ def test_bad_friction_options(argv, needle, capsys):
 ])
 def test_zero_model_refuses_mu_and_reading(argv, needle, capsys, tmp_path):
     # one rule for both options: the zero model has no friction coefficient
-    # and no readings (docs/conventions.md, "Friction models and readings")
+    # and no readings (docs/conventions.md, "Friction")
     plot = tmp_path / "g.png"
     code, out, err = run(capsys, "grasp", "rectangle-2x1", *argv, "--json", "--plot", str(plot))
     assert code == 2

@@ -1,4 +1,4 @@
-"""The friction commands of the CLI (issue 3): ``frictional``, ``grasp
+"""The friction commands of the CLI: ``frictional``, ``grasp
 --model deterministic|nondeterministic``, ``bounds``, ``closedform``.
 
 Exact strings are read back and compared exactly (as Orientations) with

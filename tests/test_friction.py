@@ -1,6 +1,6 @@
-"""The frictional set F (paper sections 1.2 and 2; CONVENTIONS.md "Friction").
+"""The frictional set F (paper sections 1.2 and 2; docs/conventions.md "Friction").
 
-Model (CONVENTIONS.md frame): at orientation theta the upper jaw normal in the
+Model (docs/conventions.md frame): at orientation theta the upper jaw normal in the
 part frame is n = (sin theta, cos theta); the upper contact p maximises
 x sin + y cos, the lower contact q minimises it, and the configuration is
 frictional iff |cross(p - q, n)| < mu dot(p - q, n), i.e. the angle between

@@ -1,4 +1,4 @@
-"""Grasp maps under friction (paper sections 1.3, 2 (Theorem 1), 3.3; CONVENTIONS.md).
+"""Grasp maps under friction (paper sections 1.3, 2 (Theorem 1), 3.3; docs/conventions.md).
 
 Deterministic: "path" (the part wedges where its rotation toward Gamma(theta)
 first meets F) and "literal" (the paper's proof of Theorem 1: Gamma_d = id on

@@ -1,7 +1,7 @@
 """The zero-friction grasp function of hand-analysed parts.
 
 Every expected orientation is derived by hand in the comments, in the frame
-of CONVENTIONS.md: the part is rotated counter-clockwise by theta, the height
+of docs/conventions.md: the part is rotated counter-clockwise by theta, the height
 of its point (x, y) is then x sin(theta) + y cos(theta), d(theta) is the
 spread of heights, fixed points are the local minima of d and step
 boundaries the local maxima; steps are left-closed, right-open.

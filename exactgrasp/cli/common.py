@@ -17,7 +17,7 @@ from ..errors import ExactGraspError
 PROG = "exactgrasp"
 
 
-#: friction models (CONVENTIONS.md, "Friction")
+#: friction models (docs/conventions.md, "Friction")
 MODELS = ("zero", "deterministic", "nondeterministic")
 
 
@@ -52,7 +52,7 @@ class _ArgError(Exception):
 
 def _parse_mu(text):
     """mu as an exact non-negative rational ("1/4", "0.25" and "1e-3" are
-    the rationals they spell; CONVENTIONS.md, "Friction")."""
+    the rationals they spell; docs/conventions.md, "Friction")."""
     if text is None:
         return None
     from ..parts.expr import ExprError, parse_number
@@ -338,7 +338,7 @@ def _exact(v) -> str:
 
 def _sorted_intervals(F):
     """F's JSON intervals in increasing start (the piece-list rule of
-    CONVENTIONS.md), ordered by the exact start orientations."""
+    docs/conventions.md), ordered by the exact start orientations."""
     items = F.to_json()["intervals"]
     if F.full or len(items) != len(F.intervals):
         return items

@@ -139,7 +139,7 @@ def register(sub):
                                    "union of open intervals.")
     f.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
     f.add_argument("--mu", metavar="MU", required=True, help=f"friction coefficient, {_MU_HELP}")
-    f.add_argument("--json", action="store_true", help="print JSON (CONVENTIONS.md fields) instead of a table")
+    f.add_argument("--json", action="store_true", help="print JSON (docs/conventions.md fields) instead of a table")
     f.add_argument("--cones", metavar="THETA",
                    help="also decide one orientation: exactly as atan2(Y, X), or in degrees (a number; exact "
                         "for multiples of 45, otherwise a nearby exact orientation is used and reported); "

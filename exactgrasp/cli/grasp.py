@@ -8,7 +8,7 @@ from .common import (MODELS, READINGS, _MU_HELP, _PIECES_NOTE, _analyse, _atomic
 
 
 def grasp_report(name, gamma, model="zero", reading=None, mu=None) -> dict:
-    """The JSON object of ``exactgrasp grasp --json``: CONVENTIONS.md's
+    """The JSON object of ``exactgrasp grasp --json``: docs/conventions.md's
     "period_deg" and "pieces", plus "part" and "model"; the deterministic
     model adds "reading" and "mu" (exact, e.g. "1/4")."""
     out = {"part": name, "model": model}
@@ -95,7 +95,7 @@ def register(sub):
                        description="Compute the exact grasp function of a part: its steps and ramps over one "
                                    "full turn, with every angle exact and in degrees.")
     g.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
-    g.add_argument("--json", action="store_true", help="print JSON (CONVENTIONS.md fields) instead of a table")
+    g.add_argument("--json", action="store_true", help="print JSON (docs/conventions.md fields) instead of a table")
     g.add_argument("--plot", metavar="FILE", help="write a plot: Figure 2 style for zero friction, Figures 8 and 11 "
                                                   "style (the map over Gamma, F shaded) for the friction models; "
                                                   "format from the extension, e.g. .png")

@@ -1,7 +1,7 @@
 """Frictional orientations F (paper section 2, Lemmas 1 and 2; eqs. (3)-(6)).
 
 A contact configuration is frictional when the open segment joining the two
-contacts lies strictly inside both friction cones (CONVENTIONS.md).  With
+contacts lies strictly inside both friction cones (docs/conventions.md).  With
 parallel jaws both cones are about the jaw normal n, so the two conditions
 (3) and (4) coincide: with upper contact p, lower contact q,
 

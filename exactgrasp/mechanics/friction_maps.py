@@ -1,6 +1,6 @@
 """Grasp maps under Coulomb friction (paper sections 1.3, 2 (Theorem 1), 3.3).
 
-Every reading of CONVENTIONS.md is built from the zero-friction grasp
+Every reading of docs/conventions.md is built from the zero-friction grasp
 function Gamma and the frictional set F by walking each step of Gamma along
 the path the part actually rotates on: on the *up* part ``[a, b)`` of a step
 with fixed point b the orientation increases towards b, on the *down* part

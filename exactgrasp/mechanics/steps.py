@@ -4,7 +4,7 @@ A :class:`StepRampFunction` partitions S^1 into finitely many left-closed,
 right-open pieces: *steps* ``[a, c)`` on which Gamma is the constant fixed
 point ``b``, and *ramps* ``[u, v)`` on which Gamma is the identity.  Pieces are
 kept in counter-clockwise order, contiguous, covering one full turn
-(CONVENTIONS.md, "Frames and orientations").  Equality is exact, piece by
+(docs/conventions.md, "Frames and angles").  Equality is exact, piece by
 piece.
 """
 from __future__ import annotations
@@ -221,7 +221,7 @@ class StepRampFunction:
 
     # ------------------------------------------------------------- output
     def to_json(self) -> dict:
-        """The fields of CONVENTIONS.md: "period_deg" and "pieces"."""
+        """The fields of docs/conventions.md: "period_deg" and "pieces"."""
         out = []
         for p in self.pieces:
             s = p.start.degrees()

@@ -9,7 +9,7 @@ Gaussian integers and every operation stays in integer arithmetic.
 
 Angles are compared in the cyclic order of [0, 2 pi) (``angle_key`` order);
 intervals of S^1 are counter-clockwise from ``start`` to ``end``.  Angles
-follow CONVENTIONS.md: the counter-clockwise rotation of the part.
+follow docs/conventions.md: the counter-clockwise rotation of the part.
 """
 from __future__ import annotations
 

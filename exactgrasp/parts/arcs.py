@@ -9,7 +9,7 @@ degrees (so no two of its points have parallel tangents, paper section 2).
 (the curve turns left), ``-1`` otherwise; the outward normal is
 ``sigma (Ty, -Tx)``.
 
-Orientation convention (CONVENTIONS.md): the part rotated by theta touches the
+Orientation convention (docs/conventions.md): the part rotated by theta touches the
 upper jaw with outward normal ``n = (sin theta, cos theta)``, so the
 orientation at which a normal ``(nx, ny)`` points up is ``atan2(nx, ny)``: for
 an arc, ``theta(t) = atan2(sigma Ty, -sigma Tx)``.

@@ -3,7 +3,7 @@
 The hull of points and convex arc pieces is represented by its *support
 envelope*: the circle of orientations theta cut into pieces, each naming the
 feature (a vertex or a convex arc piece) that touches the upper jaw at that
-orientation (CONVENTIONS.md frame; paper section 1.1: only the convex hull
+orientation (docs/conventions.md frame; paper section 1.1: only the convex hull
 matters).  Between consecutive pieces the hull boundary has a segment when the
 two support points differ (a bitangent, or a tangent from a point to an arc);
 its end-points on arcs are real algebraic (tangency parameters).

@@ -1,6 +1,6 @@
 """Loading and validating part files (floor 3).
 
-A part file is a JSON object (CONVENTIONS.md, "Part files (JSON)").  The part
+A part file is a JSON object (docs/conventions.md, "Part files").  The part
 is the convex hull of everything the file lists; several geometry keys may be
 combined.  Top-level keys:
 

@@ -1,7 +1,7 @@
 """The part model (floor 3): exact points and rational arcs.
 
 A part file lists points and rational curves; the *part* is the exact convex
-hull of all of them (CONVENTIONS.md, "Part files").  This module holds the
+hull of all of them (docs/conventions.md, "Part files").  This module holds the
 input value types; :mod:`exactgrasp.parts.hull` builds the hull.
 
 A rational arc is stored homogeneously: ``x(t) = X(t)/W(t)``, ``y(t) =
