@@ -16,6 +16,8 @@ arcs go through :mod:`exactgrasp.parts.branch`.
 from __future__ import annotations
 
 import math
+from math import gcd
+from collections import namedtuple
 
 from ..numbers import Orientation, certified_sign
 from ..parts.hull import Hull, SupportPiece, Vertex
@@ -24,13 +26,14 @@ from ..parts import branch
 __all__ = ["ContactEvent", "contact_events", "slope_runs", "diameter_float", "event_kind", "arc_event_runs"]
 
 
-class ContactEvent:
-    """Upper and lower contact features on theta in [start, end)."""
+class ContactEvent(namedtuple("_ContactEvent", "start end upper lower")):
+    """Upper and lower contact features on theta in [start, end).  Immutable
+    (a tuple underneath: a polygon has O(n) of them); equality is identity."""
 
-    __slots__ = ("start", "end", "upper", "lower")
-
-    def __init__(self, start: Orientation, end: Orientation, upper: SupportPiece, lower: SupportPiece):
-        self.start, self.end, self.upper, self.lower = start, end, upper, lower
+    __slots__ = ()
+    __eq__ = object.__eq__
+    __ne__ = object.__ne__
+    __hash__ = object.__hash__
 
     def __repr__(self):
         return f"ContactEvent({self.kind}, [{self.start.degrees():.4f}, {self.end.degrees():.4f}))"
@@ -57,6 +60,8 @@ def _rotate_min(pieces):
 def contact_events(hull: Hull):
     """The contact events of a hull, in increasing theta from the smallest
     breakpoint in [0, 2 pi), covering S^1 once (a linear merge)."""
+    if hull.is_polygon and _integer_directions(hull.pieces):
+        return _integer_contact_events(hull.pieces)
     up = _rotate_min([(p.start, p, "u") for p in hull.pieces])
     lo = _rotate_min([(p.start.plus_pi(), p, "l") for p in hull.pieces])
     # linear merge of two cyclically sorted lists (both now start at their
@@ -87,6 +92,78 @@ def contact_events(hull: Hull):
     n = len(starts)
     return [ContactEvent(starts[k], starts[k + 1] if k + 1 < n else starts[0], uppers[k], lowers[k])
             for k in range(n)]
+
+
+def _integer_directions(pieces) -> bool:
+    for p in pieces:
+        o = p.start
+        if type(o.x) is not int or type(o.y) is not int:
+            return False
+    return True
+
+
+def _integer_contact_events(pieces):
+    """contact_events when every breakpoint has integer coordinates (rational
+    polygons): the same merge with the cyclic comparison inlined.  An angle
+    and the same angle plus pi lie in opposite halves [0, pi), [pi, 2 pi);
+    within a half, a < b exactly when cross(a, b) > 0."""
+    n = len(pieces)
+    ups = [p.start for p in pieces]
+    hu = [0 if (o.y > 0 or (o.y == 0 and o.x > 0)) else 1 for o in ups]
+    lows = [o.plus_pi() for o in ups]
+    # the smallest angle: the first piece of half 0 after one of half 1
+    # (pieces are cyclically increasing); for the shifted list, half 1 after 0
+    iu = il = 0
+    for k in range(n):
+        if hu[k - 1] == 1 and hu[k] == 0:
+            iu = k
+        elif hu[k - 1] == 0 and hu[k] == 1:
+            il = k
+    U, HU, PU = ups[iu:] + ups[:iu], hu[iu:] + hu[:iu], pieces[iu:] + pieces[:iu]
+    L, PL = lows[il:] + lows[:il], pieces[il:] + pieces[:il]
+    HL = [1 - h for h in hu[il:] + hu[:il]]
+    cur_u, cur_l = PU[-1], PL[-1]
+    starts, uppers, lowers = [], [], []
+    ps, pu, pl = starts.append, uppers.append, lowers.append
+    i = j = 0
+    while i < n and j < n:
+        h1 = HU[i]
+        if h1 != HL[j]:
+            c = -1 if h1 == 0 else 1
+        else:
+            a, b = U[i], L[j]
+            v = a.x * b.y - a.y * b.x
+            c = (v < 0) - (v > 0)
+        if c <= 0:
+            ps(U[i])
+            cur_u = PU[i]
+            i += 1
+            if c == 0:
+                cur_l = PL[j]
+                j += 1
+        else:
+            ps(L[j])
+            cur_l = PL[j]
+            j += 1
+        pu(cur_u)
+        pl(cur_l)
+    while i < n:
+        ps(U[i])
+        cur_u = PU[i]
+        i += 1
+        pu(cur_u)
+        pl(cur_l)
+    while j < n:
+        ps(L[j])
+        cur_l = PL[j]
+        j += 1
+        pu(cur_u)
+        pl(cur_l)
+    m = len(starts)
+    new, CE = tuple.__new__, ContactEvent
+    ends = starts[1:]
+    ends.append(starts[0])
+    return [new(CE, t) for t in zip(starts, ends, uppers, lowers)] if m else []
 
 
 def _vv_runs(e: ContactEvent):
@@ -162,7 +239,7 @@ def slope_runs(hull: Hull, events=None):
     """The sign of d'(theta) as maximal runs ``(start, end, sign)`` covering
     S^1 in increasing theta (sign in {-1, 0, 1}; 0 means d is constant)."""
     events = contact_events(hull) if events is None else events
-    if hull.is_polygon and all(e.upper.feature.h is not None for e in events):
+    if hull.is_polygon and all(p.feature.h is not None for p in hull.pieces):
         runs = _integer_polygon_runs(events)
     else:
         runs = []
@@ -182,19 +259,46 @@ def slope_runs(hull: Hull, events=None):
 
 def _integer_polygon_runs(events):
     """slope_runs for a polygon with rational vertices: the two integer cross
-    products per event (as in _vv_runs), runs merged on the fly."""
-    starts, ends, signs = [], [], []
+    products per event (as in _vv_runs, _vv_pieces inlined), runs merged on
+    the fly."""
+    starts, signs = [], []
+    ps, pg = starts.append, signs.append
+    last = 2  # sign of the run in progress (2: none yet)
+    onew, O = Orientation.__new__, Orientation
     for e in events:
-        (X1, Y1, Z1), (X2, Y2, Z2) = e.upper.feature.h, e.lower.feature.h
+        a, b, u, l = e
+        X1, Y1, Z1 = u.feature.h
+        X2, Y2, Z2 = l.feature.h
         dx, dy = X1 * Z2 - X2 * Z1, Y1 * Z2 - Y2 * Z1
-        a, b = e.start, e.end
-        for s0, e0, sg in _vv_pieces(a, b, dx * a.x - dy * a.y, dx * b.x - dy * b.y, dx, dy):
-            if signs and signs[-1] == sg:
-                ends[-1] = e0
-            else:
-                starts.append(s0)
-                ends.append(e0)
-                signs.append(sg)
+        # d' = cross(p - q, n) at both ends, up to the factor 1/(Z1 Z2) > 0
+        if dx * a.x - dy * a.y > 0:
+            if dx * b.x - dy * b.y < 0:
+                # one sign change, where p - q is vertical: a local maximum of d
+                g = gcd(dx, dy)
+                star = onew(O)
+                if g == 1:
+                    star.x, star.y = dy, dx
+                else:
+                    star.x, star.y = dy // g, dx // g
+                star._canon = star._pi = None
+                if last != 1:
+                    ps(a)
+                    pg(1)
+                ps(star)
+                pg(-1)
+                last = -1
+            elif last != 1:
+                ps(a)
+                pg(1)
+                last = 1
+        elif last != -1:
+            ps(a)
+            pg(-1)
+            last = -1
+    if not starts:
+        return []
+    ends = starts[1:]
+    ends.append(events[-1].end)
     return list(zip(starts, ends, signs))
 
 

@@ -51,15 +51,26 @@ def grasp_from_runs(runs) -> StepRampFunction:
         return StepRampFunction([Piece(RAMP, s, s, None, full=True)])
     mk = Piece._fast
     pieces = []
+    push = pieces.append
+    new = Piece.__new__
+    last = None  # the step in progress, if the previous piece is a step
     for s, e, sign in runs:
         if sign == 0:
-            pieces.append(mk(RAMP, s, e))
+            push(mk(RAMP, s, e))
+            last = None
             continue
         target = e if sign < 0 else s
-        if pieces and pieces[-1].kind == STEP and pieces[-1].fixed == target:
-            pieces[-1].end = e
-        else:
-            pieces.append(mk(STEP, s, e, target))
+        if last is not None:
+            f = last.fixed
+            # consecutive runs share their boundary objects, so identity
+            # settles the common case before the exact comparison
+            if f is target or f == target:
+                last.end = e
+                continue
+        p = new(Piece)
+        p.kind, p.start, p.end, p.fixed, p.full = STEP, s, e, target, False
+        push(p)
+        last = p
     if len(pieces) > 1 and pieces[0].kind == STEP and pieces[-1].kind == STEP and pieces[0].fixed == pieces[-1].fixed:
         last = pieces.pop()
         pieces[0] = mk(STEP, last.start, pieces[0].end, last.fixed)

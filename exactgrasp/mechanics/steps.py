@@ -85,10 +85,18 @@ class StepRampFunction:
         """Internal constructor for pieces already known to be contiguous and
         to cover the circle once; only rotates them to the canonical start."""
         pieces = list(pieces)
-        k = 0
-        for i in range(1, len(pieces)):
-            if pieces[i].start < pieces[k].start:
-                k = i
+        # the starts increase cyclically, with one descent: at the smallest
+        # start.  Look at the two usual places first.
+        n = len(pieces)
+        if n < 2 or pieces[0].start < pieces[-1].start:
+            k = 0
+        elif pieces[1].start < pieces[0].start:
+            k = 1
+        else:
+            k = 0
+            for i in range(1, n):
+                if pieces[i].start < pieces[k].start:
+                    k = i
         self = cls.__new__(cls)
         self.pieces = tuple(pieces[k:] + pieces[:k])
         self._period = None

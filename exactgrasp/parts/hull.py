@@ -17,7 +17,7 @@ rational parameters in between.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections import namedtuple
 from fractions import Fraction
 from math import gcd
 
@@ -80,22 +80,22 @@ class Vertex:
         return f"Vertex({self.x}, {self.y})"
 
 
-@dataclass(frozen=True, eq=False)
-class SupportPiece:
+class SupportPiece(namedtuple("_SupportPiece", "feature start end t_start t_end", defaults=(None, None))):
     """Feature touching the upper jaw for theta in [start, end).
 
     For an arc piece, ``t_start``/``t_end`` are its parameters at ``start``
-    and ``end``."""
+    and ``end``.  Immutable (a tuple underneath, so that the n pieces of a
+    polygon are cheap to make); equality and hashing are by identity, as
+    pieces of different hulls are different pieces."""
 
-    feature: object  # Vertex | ArcGeom
-    start: Orientation
-    end: Orientation
-    t_start: object = None
-    t_end: object = None
+    __slots__ = ()
+    __eq__ = object.__eq__
+    __ne__ = object.__ne__
+    __hash__ = object.__hash__
 
     @property
     def is_arc(self):
-        return isinstance(self.feature, ArcGeom)
+        return isinstance(self[0], ArcGeom)
 
     def support_point_start(self):
         return self.feature.point if not self.is_arc else self.feature.point(self.t_start)
@@ -181,65 +181,165 @@ def point_hull(points):
     return _monotone_chain(pts, cross)
 
 
-def _homogeneous(p):
-    """Reduced integer (X, Y, Z), Z > 0, for a rational point."""
-    if type(p[0]) is int and type(p[1]) is int:
-        return (p[0], p[1], 1)
-    x, y = p[0], p[1]
-    if not isinstance(x, Fraction):
-        x = Fraction(_q(x))
-    if not isinstance(y, Fraction):
-        y = Fraction(_q(y))
-    Z = x.denominator * y.denominator // gcd(x.denominator, y.denominator)
-    X, Y = x.numerator * (Z // x.denominator), y.numerator * (Z // y.denominator)
-    return (X, Y, Z)
-
-
-def _q(c):
-    return c.to_fraction() if isinstance(c, Real) else c
-
-
-def _det_sign(a, b, c):
-    """Orientation of three homogeneous points (all Z > 0)."""
-    (X1, Y1, Z1), (X2, Y2, Z2), (X3, Y3, Z3) = a, b, c
-    v = X1 * (Y2 * Z3 - Y3 * Z2) - Y1 * (X2 * Z3 - X3 * Z2) + Z1 * (X2 * Y3 - X3 * Y2)
-    return (v > 0) - (v < 0)
-
-
 def _sort_h(hpts):
     """Exact lexicographic sort of homogeneous points by (x, y): sort by
     floats, then certify each adjacent pair exactly (a certified filter); fall
-    back to an exact sort when a pair is out of order."""
-    keyed = sorted(hpts, key=lambda h: (h[0] / h[2], h[1] / h[2]))
-    for a, b in zip(keyed, keyed[1:]):
-        cx = a[0] * b[2] - b[0] * a[2]
-        if cx > 0 or (cx == 0 and a[1] * b[2] - b[1] * a[2] > 0):
-            return sorted(hpts, key=lambda h: (Fraction(h[0], h[2]), Fraction(h[1], h[2])))
-    return keyed
+    back to an exact sort when a pair is out of order or a coordinate does
+    not fit a float."""
+    try:
+        keyed = sorted(hpts, key=lambda h: (h[0] / h[2], h[1] / h[2]))
+    except OverflowError:
+        keyed = None
+    if keyed:
+        X1, Y1, Z1 = keyed[0]
+        for X2, Y2, Z2 in keyed:
+            cx = X1 * Z2 - X2 * Z1
+            if cx > 0 or (cx == 0 and Y1 * Z2 - Y2 * Z1 > 0):
+                break
+            X1, Y1, Z1 = X2, Y2, Z2
+        else:
+            return keyed
+    return sorted(hpts, key=lambda h: (Fraction(h[0], h[2]), Fraction(h[1], h[2])))
+
+
+def _homogeneous_set(points):
+    """The distinct rational points as reduced integer triples (X, Y, Z),
+    Z > 0, or None when a coordinate is not rational.  For reduced fractions
+    x = a/b, y = c/d the triple (a (d/g), c (b/g), b d/g), g = gcd(b, d), is
+    already reduced: a prime dividing Z misses one of X, Y."""
+    hs = set()
+    add = hs.add
+    for p in points:
+        x, y = p
+        tx, ty = type(x), type(y)
+        if tx is int and ty is int:
+            add((x, y, 1))
+            continue
+        if tx is not Fraction:
+            x = _rational_or_none(x)
+            if x is None:
+                return None
+        if ty is not Fraction:
+            y = _rational_or_none(y)
+            if y is None:
+                return None
+        a, b = x.numerator, x.denominator
+        c, d = y.numerator, y.denominator
+        if b == d:
+            add((a, c, b))
+        else:
+            g = gcd(b, d)
+            if g == 1:
+                add((a * d, c * b, b * d))
+            else:
+                add((a * (d // g), c * (b // g), b // g * d))
+    return hs
+
+
+def _rational_or_none(c):
+    if type(c) is int:
+        return Fraction(c)
+    if isinstance(c, Fraction):
+        return c
+    if isinstance(c, Real) and c.is_rational():
+        return c.to_fraction()
+    if isinstance(c, int):  # bool and other int subclasses
+        return Fraction(int(c))
+    return None
+
+
+def _homogeneous_chain(pts):
+    """Andrew's monotone chain on sorted homogeneous points (all Z > 0): the
+    strict hull, counter-clockwise.
+
+    Each orientation test is the sign of the integer determinant
+    ``|X Y Z|`` of three points, decided first by a certified float filter:
+    with coordinates rounded to floats (|error| <= u M, u = 2^-53, M the
+    largest coordinate) the float cross product is within 48 u M^2 < 1e-14
+    M^2 of the exact one, so a float value beyond that bound has the exact
+    sign; within it the determinant decides.  The filter is used only when
+    1e-100 <= M <= 1e100 (no overflow; underflow errors negligible)."""
+    n = len(pts)
+    if n < 3:
+        raise DegeneratePartError("the part needs at least three non-collinear points")
+    try:
+        fx = [X / Z for X, Y, Z in pts]
+        fy = [Y / Z for X, Y, Z in pts]
+        M = max(max(fx), -min(fx), max(fy), -min(fy))
+    except OverflowError:
+        M = 0.0
+    if not 1e-100 <= M <= 1e100:
+        fx = [0.0] * n
+        fy = fx
+        eps = float("inf")  # every test goes to the determinant
+    else:
+        eps = 1e-14 * M * M
+    chains = []
+    for seq in (range(n), range(n - 1, -1, -1)):
+        out = []
+        pop, push = out.pop, out.append
+        for k in seq:
+            x3, y3 = fx[k], fy[k]
+            while len(out) >= 2:
+                i, j = out[-2], out[-1]
+                x1, y1 = fx[i], fy[i]
+                v = (fx[j] - x1) * (y3 - y1) - (fy[j] - y1) * (x3 - x1)
+                if v > eps:
+                    break
+                if v >= -eps:
+                    (X1, Y1, Z1), (X2, Y2, Z2), (X3, Y3, Z3) = pts[i], pts[j], pts[k]
+                    if X1 * (Y2 * Z3 - Y3 * Z2) - Y1 * (X2 * Z3 - X3 * Z2) + Z1 * (X2 * Y3 - X3 * Y2) > 0:
+                        break
+                pop()
+            push(k)
+        chains.append(out)
+    hull = [pts[i] for i in chains[0][:-1] + chains[1][:-1]]
+    if len(hull) < 3:
+        raise DegeneratePartError("the part has zero area (all points are collinear)")
+    return hull
 
 
 def rational_polygon_envelope(points):
     """Support envelope of the hull of rational points, entirely in integer
     arithmetic (the fast path for polygonal parts)."""
-    hs = set()
-    for p in points:
-        X, Y, Z = _homogeneous(p)
-        if Z != 1:
-            g = gcd(gcd(X, Y), Z)
-            if g != 1:
-                X, Y, Z = X // g, Y // g, Z // g
-        hs.add((X, Y, Z))
-    hull = _monotone_chain(_sort_h(list(hs)), _det_sign)
-    n = len(hull)
+    hs = _homogeneous_set(points)
+    if hs is None:
+        raise ValueError("rational_polygon_envelope needs rational coordinates")
+    return _envelope_from_h(hs)
+
+
+def _envelope_from_h(hs):
+    hull = _homogeneous_chain(_sort_h(list(hs)))
+    # th[i]: normal of the edge hull[i-1] -> hull[i], atan2(e_y, -e_x) with e
+    # up to the positive factor 1/(Z1 Z2)
+    # (reduced integer directions, as Orientation._from_ints makes them)
     th = []
-    mk = Orientation._from_ints
-    for i in range(n):
-        X1, Y1, Z1 = hull[i]
-        X2, Y2, Z2 = hull[(i + 1) % n]
-        # edge direction (x2 - x1, y2 - y1) up to the positive factor 1/(Z1 Z2)
-        ex, ey = X2 * Z1 - X1 * Z2, Y2 * Z1 - Y1 * Z2
-        th.append(mk(-ex, ey))
-    return [SupportPiece(Vertex.from_h(hull[i]), th[i], th[i - 1]) for i in range(n - 1, -1, -1)]
+    push = th.append
+    onew, O = Orientation.__new__, Orientation
+    X1, Y1, Z1 = hull[-1]
+    for X2, Y2, Z2 in hull:
+        x, y = X1 * Z2 - X2 * Z1, Y2 * Z1 - Y1 * Z2
+        g = gcd(x, y)
+        o = onew(O)
+        if g == 1:
+            o.x, o.y = x, y
+        else:
+            o.x, o.y = x // g, y // g
+        o._canon = o._pi = None
+        push(o)
+        X1, Y1, Z1 = X2, Y2, Z2
+    th.append(th[0])
+    new, SP, V, vnew = tuple.__new__, SupportPiece, Vertex, Vertex.__new__
+    out = []
+    push = out.append
+    for i in range(len(hull) - 1, -1, -1):
+        v = vnew(V)
+        v._x = v._y = None
+        v.h = hull[i]
+        # vertex i touches the upper jaw from its outgoing edge's normal to
+        # its incoming edge's
+        push(new(SP, (v, th[i + 1], th[i], None, None)))
+    return out
 
 
 def polygon_envelope(verts):
@@ -269,9 +369,11 @@ def convex_hull(spec: PartSpec) -> Hull:
         pts += [tuple(p) for p in extra]
     if geoms and any(isinstance(c, Real) and not c.is_rational() for p in pts for c in p):
         raise UnsupportedError("points with irrational coordinates together with curves are not supported yet")
-    if not geoms and all(not isinstance(c, Real) or c.is_rational() for p in pts for c in p):
-        # a strict hull: consecutive vertices differ, no merging needed
-        return Hull(rational_polygon_envelope(pts), name=spec.name, spec=spec, is_polygon=True)
+    if not geoms:
+        hs = _homogeneous_set(pts)
+        if hs is not None:
+            # a strict hull: consecutive vertices differ, no merging needed
+            return Hull(_envelope_from_h(hs), name=spec.name, spec=spec, is_polygon=True)
     pts = [tuple(_simplify(c) for c in p) for p in pts]
     if geoms and not _spans_area(pts):
         # points on the arcs are in the hull: a sample per piece gives a start
