@@ -19,7 +19,7 @@ import flint
 
 __all__ = [
     "fmpz_poly", "poly_from_fractions", "primitive", "sign_at", "value_at",
-    "real_roots_irreducible", "real_roots", "refine_interval", "irreducible_factors",
+    "real_roots_irreducible", "real_roots", "real_roots_between", "refine_interval", "irreducible_factors",
     "BIVARIATE", "to_bivariate", "from_bivariate_x", "resultant_y",
     "fq", "to_fraction", "arb_interval", "ROOT_BALLS", "subs_x", "degree_y",
 ]
@@ -176,6 +176,71 @@ def real_roots(f: fmpz_poly):
     return [it[2] for it in items]
 
 
+def real_roots_between(f: fmpz_poly, lo, hi):
+    """The distinct real roots of a non-zero f in the open interval (lo, hi)
+    (rationals, lo < hi), sorted, in the form of :func:`real_roots`.
+
+    Only the interval is searched (Descartes' rule of signs with bisection,
+    exact integer arithmetic), so a high-degree f with few roots there costs
+    a few polynomial compositions instead of all its complex roots."""
+    lo, hi = Fraction(lo), Fraction(hi)
+    rats, algs = [], []
+    for g in irreducible_factors(f):
+        if g.degree() == 1:
+            c = g.coeffs()
+            r = Fraction(-int(c[0]), int(c[1]))
+            if lo < r < hi:
+                rats.append(r)
+        else:
+            for a, b in _isolate_between(g, lo, hi):
+                algs.append((g, a, b))
+    items = [(r, r, r) for r in rats] + [(a, b, (g, a, b)) for g, a, b in algs]
+    items = _separate(items)
+    items.sort(key=lambda it: it[0])
+    return [it[2] for it in items]
+
+
+_SHIFT1 = fmpz_poly([1, 1])
+
+
+def _descartes(g: fmpz_poly, n: int, a: Fraction, b: Fraction) -> int:
+    """Sign variations of (1 + x)^n g(a + (b - a)/(1 + x)): an upper bound on
+    the number of roots of g in (a, b), exact when it is 0 or 1."""
+    q = flint.fmpq_poly([int(c) for c in g.coeffs()])(flint.fmpq_poly([fq(a), fq(b - a)])).numer()
+    c = [int(v) for v in q.coeffs()]
+    c += [0] * (n + 1 - len(c))
+    h = fmpz_poly(c[::-1])(_SHIFT1)  # x^n q(1/x), then x -> x + 1
+    var, last = 0, 0
+    for v in h.coeffs():
+        if v:
+            sv = 1 if v > 0 else -1
+            if last and sv != last:
+                var += 1
+            last = sv
+    return var
+
+
+def _isolate_between(g: fmpz_poly, lo: Fraction, hi: Fraction):
+    """Isolating intervals (a, b), lo <= a < b <= hi, of the roots of the
+    irreducible g (degree >= 2, so no rational root: g is non-zero at every
+    end-point) in (lo, hi), sorted (Vincent-Collins-Akritas bisection)."""
+    n = g.degree()
+    out, todo = [], [(lo, hi)]
+    while todo:
+        a, b = todo.pop()
+        v = _descartes(g, n, a, b)
+        if v == 0:
+            continue
+        if v == 1:
+            out.append((a, b))
+            continue
+        m = (a + b) / 2
+        todo.append((m, b))
+        todo.append((a, m))
+    out.sort()
+    return out
+
+
 def _separate(items):
     changed = True
     items = list(items)
@@ -240,22 +305,44 @@ def refine_interval(f: fmpz_poly, lo: Fraction, hi: Fraction, width: Fraction):
 
 
 def _newton_guess(f, df, lo, hi, width):
-    """A dyadic interval of width about width/4 around Newton's estimate of
-    the root in (lo, hi), or None (floating proposal, certified by the caller)."""
+    """A dyadic interval of width about width/4 around an estimate of the
+    root in (lo, hi), or None (a floating proposal, certified by the caller).
+
+    Safeguarded Newton in arb midpoints: a bracket [a, b] is kept from the
+    signs of f at the iterates, and a Newton step that leaves it is replaced
+    by bisection, so a poor start (a wide isolating interval of a
+    high-degree f) costs a few bisections, not a wandering iteration."""
     # -log2(width), from the exact rational (floats underflow for tiny widths)
     wbits = max(1, width.denominator.bit_length() - width.numerator.bit_length() + 1)
     bits = max(64, wbits + 64)
     old = flint.ctx.prec
     flint.ctx.prec = bits
     try:
-        x = flint.arb(fq((lo + hi) / 2))
-        for _ in range(200):
-            fx, dx = f(x), df(x)
-            if dx.is_zero() or not dx.is_finite():
-                return None
-            step = fx / dx
-            x = (x - step).mid()
-            if _tiny(step, wbits + 20) and _ok(x, lo, hi):
+        a, b = flint.arb(fq(lo)).mid(), flint.arb(fq(hi)).mid()
+        sa = f(a).mid()
+        sa = 1 if sa > 0 else (-1 if sa < 0 else 0)
+        x = ((a + b) / 2).mid()
+        tol = flint.arb(2) ** (-(wbits + 20))
+        for _ in range(4 * bits):
+            fx = f(x).mid()
+            sx = 1 if fx > 0 else (-1 if fx < 0 else 0)
+            if sx == 0:
+                break
+            if sx == sa:
+                a = x
+            else:
+                b = x
+            dx = df(x).mid()
+            xn = None
+            if not dx.is_zero():
+                xn = (x - fx / dx).mid()
+                if not (a < xn < b):
+                    xn = None
+            if xn is None:
+                xn = ((a + b) / 2).mid()
+            step = abs(xn - x)
+            x = xn
+            if step < tol or (b - a) < tol:
                 break
         else:
             return None
@@ -264,6 +351,8 @@ def _newton_guess(f, df, lo, hi, width):
         return None
     finally:
         flint.ctx.prec = old
+    if not lo <= m <= hi:
+        return None
     k = wbits + 2
     s = 1 << k
     a = Fraction(_floor(m * s) - 1, s)
@@ -278,14 +367,6 @@ def _tiny(step, bits):
         return True
     man, exp = m.man_exp()
     return int(abs(int(man))).bit_length() + int(exp) < -bits
-
-
-def _ok(x, lo, hi):
-    try:
-        v = Fraction(*_man_exp_to_pq(x))
-    except Exception:
-        return False
-    return lo <= v <= hi
 
 
 def arb_interval(lo: Fraction, hi: Fraction) -> flint.arb:

@@ -267,6 +267,30 @@ def _horner_ball(f, b):
     return acc
 
 
+def _rational_below(x) -> Fraction:
+    if isinstance(x, Real):
+        return x.isolating_interval()[0]
+    return Fraction(x)
+
+
+def _rational_above(x) -> Fraction:
+    if isinstance(x, Real):
+        return x.isolating_interval()[1]
+    return Fraction(x)
+
+
+def _roots_between(f, lo, hi):
+    """The real roots of the non-zero f strictly between the exact lo < hi,
+    increasing: isolated in a rational interval around (lo, hi) only (not
+    all complex roots of f), then compared with lo and hi exactly."""
+    out = []
+    for it in P.real_roots_between(f, _rational_below(lo), _rational_above(hi)):
+        r = Real(it) if isinstance(it, Fraction) else Real._algebraic(*it)
+        if lo < r < hi:
+            out.append(r)
+    return out
+
+
 def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner, flip=False,
               merge_equal=True):
     """Runs ``(theta_start, theta_end, sign)`` covering [th_from, th_to) in
@@ -282,7 +306,7 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
         f = point_poly(A, partner.point, partner.kind)
         if f.is_zero():
             return [(th_from, th_to, 0)]
-        cands = [r for r in Real.roots(f) if lo < r < hi]
+        cands = _roots_between(f, lo, hi)
         signer = lambda t: poly_sign_at(f, t)  # noqa: E731
     else:
         akey, bkey = _key(A), _key(partner.geom)
@@ -292,7 +316,7 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
         if (g % F).is_zero():
             return [(th_from, th_to, 0)]
         R = eliminant(akey, bkey, partner.kind, F)
-        cands = [r for r in Real.roots(R) if lo < r < hi] if not R.is_zero() else []
+        cands = _roots_between(R, lo, hi) if not R.is_zero() else []
         if cands:
             cands = _genuine(cands, F, g, partner)
 
