@@ -75,6 +75,7 @@ import os
 import platform
 import pstats
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -323,20 +324,23 @@ def run_msolve(binary, polys, workdir, tag):
     out = os.path.join(workdir, f"{tag}.out")
     with open(inp, "w") as f:
         f.write("t,s\n0\n" + ",\n".join(polys) + "\n")
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     p = subprocess.run([binary, "-f", inp, "-o", out, "-t", "1"], capture_output=True, text=True, timeout=120)
     dt = time.perf_counter() - t
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime + r1.ru_stime) - (r0.ru_utime + r0.ru_stime)
     if p.returncode != 0:
         raise RuntimeError(f"msolve exited with {p.returncode}: {p.stderr.strip()[:200]}")
     with open(out) as f:
-        return parse_msolve(f.read()), dt
+        return parse_msolve(f.read()), dt, cpu
 
 
 def msolve_floor(binary, runs):
     """Wall time of one msolve process on a trivial system (process start-up and I/O)."""
     workdir = tempfile.mkdtemp(prefix="bench_friction_")
     try:
-        return median([run_msolve(binary, ["t-1", "s-2"], workdir, f"floor{r}")[1] for r in range(runs)])
+        return median([run_msolve(binary, ["t-1", "s-2"], workdir, f"floor{r}")[2] for r in range(runs)])
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
 
@@ -347,11 +351,12 @@ def msolve_pair(binary, spec, runs):
     try:
         Fp = msolve_poly(spec["F"])
         systems = [[Fp, msolve_poly(spec["gm"])], [Fp, msolve_poly(spec["gp"])]]
-        times, sols = [], None
+        times, cpus, sols = [], [], None
         for r in range(runs):
             out = [run_msolve(binary, polys, workdir, f"{spec['name']}-{i}-{r}") for i, polys in enumerate(systems)]
-            times.append(sum(dt for _, dt in out))
-            sols = [s for s, _ in out]
+            times.append(sum(dt for _, dt, _ in out))
+            cpus.append(sum(c for _, _, c in out))
+            sols = [s for s, _, _ in out]
         counts = []
         for sl in sols:
             if isinstance(sl, str):
@@ -360,7 +365,7 @@ def msolve_pair(binary, spec, runs):
             in_t = [x for x in sl if x[0][0] > spec["lo"] and x[0][1] < spec["hi"]]
             in_ts = [x for x in in_t if x[1][0] >= spec["slo"] - 1e-12 and x[1][1] <= spec["shi"] + 1e-12]
             counts.append((len(sl), len(in_t), len(in_ts)))
-        return dict(t=median(times), counts=counts, n=len(times))
+        return dict(t=median(times), cpu=median(cpus), cpus=cpus, counts=counts, n=len(times))
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
 
@@ -390,10 +395,13 @@ def sympy_worker(spec_path, runs):
         a, b = d["mu"]
         lo, hi = d["lo"], d["hi"]
         Fbranch = from_lib(d["F"])
-        times = {"system": [], "resultant": [], "isolate": [], "total": []}
+        times = {"system": [], "resultant": [], "isolate": [], "total": [], "cpu": []}
         counts = degs = None
-        for _ in range(runs):
+        for rep in range(runs + 1):  # the first run warms sympy up and is not timed
+            if rep == 1:
+                times = {k: [] for k in times}
             clear_cache()
+            c_start = time.process_time()
             t_start = time.perf_counter()
             XA, YA, WA = (biv(A[n], t) for n in "XYW")
             XB, YB, WB = (biv(B[n], s) for n in "XYW")
@@ -429,6 +437,7 @@ def sympy_worker(spec_path, runs):
                 if f == Fbranch or f == -Fbranch or len(facs) == 1:
                     found[sign] = n
             t_iso = time.perf_counter()
+            times["cpu"].append(time.process_time() - c_start)
             times["system"].append(t_sys - t_start)
             times["resultant"].append(t_res - t_sys)
             times["isolate"].append(t_iso - t_res)
@@ -465,23 +474,23 @@ def worker_pair(idx, runs):
     st = {k: [] for k in ("param", "system", "branch", "elim_mu", "subst", "roots")}
     for _ in range(runs):
         clear_caches()
-        t = time.perf_counter()
+        t = time.process_time()
         tf = u.t_start if ev.start == u.start else A.param_at(ev.start, lo_t, hi_t)
         tt = u.t_end if ev.end == u.end else A.param_at(ev.end, lo_t, hi_t)
         lo, hi = _sorted(tf, tt)
-        t1 = time.perf_counter()
+        t1 = time.process_time()
         akey, bkey = branch._key(A), branch._key(B)
         par, facs, _tan, sup, dpr = branch._pair_system(akey, bkey)
-        t2 = time.perf_counter()
+        t2 = time.process_time()
         part = branch.ArcPartner(B, l.t_start, l.t_end, same_direction=False, kind=km)
         Fb = branch.branch_factor(A, part, lo, hi)
-        t3 = time.perf_counter()
+        t3 = time.process_time()
         Rm = branch.eliminant(akey, bkey, km, Fb)
-        t4 = time.perf_counter()
+        t4 = time.process_time()
         Rp = branch.eliminant(akey, bkey, kp, Fb)
-        t5 = time.perf_counter()
-        nroots = [len([r for r in Real.roots(R) if lo < r < hi]) if not R.is_zero() else 0 for R in (Rm, Rp)]
-        t6 = time.perf_counter()
+        t5 = time.process_time()
+        nroots = [len(branch._roots_between(R, lo, hi)) if not R.is_zero() else 0 for R in (Rm, Rp)]
+        t6 = time.process_time()
         for k_, v in zip(st, (t1 - t, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5)):
             st[k_].append(v)
     emit("stages", **{k_: median(v) for k_, v in st.items()}, lib_deg=(Rm.degree(), Rp.degree()),
@@ -497,21 +506,21 @@ def worker_pair(idx, runs):
 
     # ---- where a cold event's time goes: one cold run of each piece of _event_frictional
     clear_caches()
-    minus, t_m, _ = timed(friction._arc_runs, ev, km)
+    minus, _, t_m = timed(friction._arc_runs, ev, km)
     emit("event_parts", minus=t_m)
-    plus, t_p, _ = timed(friction._arc_runs, ev, kp)
+    plus, _, t_p = timed(friction._arc_runs, ev, kp)
     emit("event_parts", minus=t_m, plus=t_p)
     # ---- the whole event, cold (what frictional_orientations pays per arc-arc event)
     cold, cpu, total = [], [], 0.0
-    while len(cold) < runs and total < 3.0:
+    while len(cold) < max(runs, 5) and total < 3.0:
         clear_caches()
         cnt = []
         _, dt, dc = timed(friction._event_frictional, ev, MU, alpha, cnt)
         cold.append(dt)
         cpu.append(dc)
         total += dt
-        emit("event_cold", t=median(cold), cpu=median(cpu), n=len(cold), counts=cnt[0][2:])
-    _, t_i, _ = timed(friction._intersect_lists, friction._runs_where(minus, lambda s: s < 0),
+        emit("event_cold", t=median(cold), cpu=median(cpu), n=len(cold), counts=cnt[0][2:], cpus=cpu, ts=cold)
+    _, _, t_i = timed(friction._intersect_lists, friction._runs_where(minus, lambda s: s < 0),
                       friction._runs_where(plus, lambda s: s > 0), ev.start)
     emit("event_parts", minus=t_m, plus=t_p, intersect=t_i)
     # ---- second mu, caches kept (the symbolic-mu eliminant is reused)
@@ -668,43 +677,60 @@ def section_pairs(args, budget_end, runs):
     return results, sym, sym_note, binary
 
 
+def spread(xs):
+    """'median [min to max]' in ms of a list of seconds."""
+    xs = [x for x in (xs or []) if x is not None]
+    if not xs:
+        return "-"
+    if len(xs) == 1:
+        return f"{ms(xs[0])} (1 run)"
+    return f"{ms(median(xs))} [{ms(min(xs))}-{ms(max(xs))}]"
+
+
 def print_pairs(results, sym, sym_note, binary, runs):
     floor = results[-1]
     results = results[:-1]
     meta = sym.get("meta", {})
     print(f"## 1. One arc-arc pair (one contact event), mu = {MU}\n")
-    print(f"sympy {meta.get('sympy', '?')} (ground types {meta.get('ground_types', '?')}), median of "
-          f"{runs} run(s); msolve: {binary or 'not available'}, median of {runs} run(s); library: see 'runs'.\n")
-    print("| pair | event (deg) | eliminant deg (bD-ad, bD+ad) | roots in event: library / sympy / msolve "
-          "| of those on the partner arc (msolve) | library cold (ms) | runs | library, 2nd mu, cached (ms) "
-          "| sympy python (ms) | msolve, 2 systems (ms) | library / msolve | sympy / library |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print(f"CPU time (process_time; for msolve, the child processes' user + system time), median [min-max] "
+          f"over the runs. sympy {meta.get('sympy', '?')} (ground types {meta.get('ground_types', '?')}); "
+          f"msolve: {binary or 'not available'}.\n")
+    print("Two counts, each comparing the same quantity: **eliminant roots** = real roots of Res_s(F, b D -+ a d) "
+          "with t in the event (library before its filter, and sympy: the same resultant); **boundary points** = "
+          "common real solutions (t, s) with t in the event and s on the partner arc (library after dropping "
+          "spurious roots exactly, and msolve: certified solutions of {F = 0, b D -+ a d = 0}).\n")
+    print("| pair | event (deg) | eliminant deg | eliminant roots: library / sympy | boundary points: library / msolve "
+          "| library cold, CPU ms | library 2nd mu, cached | sympy, CPU ms | msolve 2 systems, CPU ms "
+          "| sympy / library | msolve / library |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     verdict = {}
     for r in results:
         res = r["res"]
         info, stg = res.get("info", {}), res.get("stages", {})
         evc, evm = res.get("event_cold"), res.get("event_mu2")
         sy = sym.get("pair-" + r["name"])
-        sy_t = median(sy["times"]["total"]) if sy else None
+        sy_t = median(sy["times"]["cpu"]) if sy else None
         sy_c = tuple(sy["counts"]) if sy else None
-        ms_t = r["ms"]["t"] if r["ms"] else None
-        ms_c = tuple(c[1] if isinstance(c, (list, tuple)) else c for c in r["ms"]["counts"]) if r["ms"] else None
+        ms_t = r["ms"]["cpu"] if r["ms"] else None
         ms_true = tuple(c[2] if isinstance(c, (list, tuple)) else c for c in r["ms"]["counts"]) if r["ms"] else None
-        lib_c = tuple(evc["counts"]) if evc else (tuple(stg["nroots"]) if stg else None)
-        lib_t = evc["t"] if evc else None
+        lib_raw = tuple(stg["nroots"]) if stg else None
+        lib_true = tuple(evc["counts"]) if evc else None
+        lib_t = evc["cpu"] if evc else None
         capped = lib_t is None
-        lib_s = ms(lib_t) if not capped else f"> {r['cap'] * 1e3:.0f} (capped)"
+        lib_s = spread(evc.get("cpus")) if not capped else f"> {r['cap'] * 1e3:.0f} wall (capped)"
         th = info.get("theta")
         ths = f"{th[0]:.2f} to {th[1]:.2f}" if th else "-"
         lo_bound = lib_t if lib_t is not None else r["cap"]
-        rat_ms = (f"{lo_bound / ms_t:.0f}x" + (" (at least)" if capped else "")) if ms_t else "-"
-        rat_sy = (f"{sy_t / lo_bound:.3g}x" + (" (at most)" if capped else "")) if sy_t else "-"
+        rat_ms = (f"{ms_t / lo_bound:.1f}x" + (" (at most)" if capped else "")) if ms_t else "-"
+        rat_sy = (f"{sy_t / lo_bound:.1f}x" + (" (at most)" if capped else "")) if sy_t else "-"
         print(f"| {r['name']} | {ths} | {tuple(stg['lib_deg']) if stg else '-'} | "
-              f"{lib_c} / {sy_c if sy_c else '-'} / {ms_c if ms_c else '-'} | {ms_true if ms_true else '-'} | {lib_s} | "
-              f"{evc['n'] if evc else 0} | {ms(evm['t']) if evm else '-'} | {ms(sy_t)} | {ms(ms_t)} | "
-              f"{rat_ms} | {rat_sy} |")
-        agree = all(c is None or tuple(c) == tuple(lib_c) for c in (sy_c, ms_c)) if lib_c else None
-        verdict[r["name"]] = dict(lib=lo_bound, capped=capped, msolve=ms_t, sympy=sy_t, agree=agree,
+              f"{lib_raw} / {sy_c if sy_c else '-'} | {lib_true} / {ms_true if ms_true else '-'} | {lib_s} | "
+              f"{ms(evm['cpu']) if evm else '-'} | {spread(sy['times']['cpu']) if sy else '-'} | "
+              f"{spread(r['ms']['cpus']) if r['ms'] else '-'} | {rat_sy} | {rat_ms} |")
+        raw_agree = None if (lib_raw is None or sy_c is None) else tuple(lib_raw) == tuple(sy_c)
+        true_agree = None if (lib_true is None or ms_true is None) else tuple(lib_true) == tuple(ms_true)
+        verdict[r["name"]] = dict(lib=lo_bound, capped=capped, msolve=ms_t, sympy=sy_t, raw_agree=raw_agree,
+                                  true_agree=true_agree,
                                   elim=(sum(stg[k] for k in ("system", "branch", "elim_mu", "subst", "roots"))
                                         if stg else None))
     print()
@@ -724,7 +750,7 @@ def print_pairs(results, sym, sym_note, binary, runs):
         if r["ms_note"]:
             print(f"  - msolve: {r['ms_note']}")
     if floor is not None:
-        print(f"- msolve process floor (a trivial linear system, start-up and file I/O): {ms(floor)} ms per "
+        print(f"- msolve process floor (a trivial linear system, start-up and file I/O): {ms(floor)} ms CPU per "
               "process; the msolve column is two processes")
     if sym_note:
         print(f"- sympy worker: {sym_note}")
@@ -736,11 +762,11 @@ def print_pairs(results, sym, sym_note, binary, runs):
                   f"{2 * sy['n_factors']} resultant(s) {ms(median(tt['resultant']))} ms, Poly.intervals "
                   f"{ms(median(tt['isolate']))} ms; eliminant degrees {sy['res_degrees']}")
     print()
-    print("Library stage breakdown, cold caches (ms). Elimination stages: medians; 'arc runs' = "
+    print("Library stage breakdown, cold caches (CPU ms). Elimination stages: medians; 'arc runs' = "
           "friction._arc_runs per sign (its own elimination + root isolation + pairing s with t at the "
           "samples + theta of every root), one cold run:\n")
     print("| pair | param_at (event ends) | pair system + factor par | branch factor | Res_s, mu symbolic "
-          "| substitute 2nd sign | Real.roots x2 | elimination total | arc runs bD-ad | arc runs bD+ad "
+          "| substitute 2nd sign | roots in the event x2 | elimination total | arc runs bD-ad | arc runs bD+ad "
           "| _intersect_lists | event total |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
@@ -755,7 +781,7 @@ def print_pairs(results, sym, sym_note, binary, runs):
               f"{ms(pt.get('minus')) if 'minus' in pt else 'not reached'} | "
               f"{ms(pt.get('plus')) if 'plus' in pt else 'not reached'} | "
               f"{ms(pt.get('intersect')) if 'intersect' in pt else 'not reached'} | "
-              f"{ms(evc['t']) if evc else 'capped'} |")
+              f"{ms(evc['cpu']) if evc else 'capped'} |")
     print()
     return verdict
 
@@ -869,7 +895,7 @@ def main():
         return
     import flint
     budget = args.budget if args.budget is not None else (55.0 if args.quick else 570.0)
-    runs = 1 if args.quick else 5
+    runs = 3 if args.quick else 7
     ks = KS_QUICK if args.quick else KS_FULL
     print(f"# bench_friction ({'quick' if args.quick else 'full'})\n")
     print(f"python {platform.python_version()}, python-flint {flint.__version__}, {os.cpu_count()} cpu(s), "
@@ -891,30 +917,24 @@ def main():
         if v["msolve"] is not None:
             ok = not v["capped"] and v["lib"] <= v["msolve"]
             missed |= not ok
-            print(f"| {name}: per pair no slower than msolve's certified solve (measured here, both systems) | "
+            print(f"| {name}: per pair no slower than msolve's certified solve (CPU, both systems) | "
                   f"library {lib} vs msolve {ms(v['msolve'])} ms | {'met' if ok else 'MISSED'} |")
         ok = not v["capped"] and v["lib"] <= 0.020
         missed |= not ok
-        print(f"| {name}: per pair within the issue's 10 to 20 ms | {lib} (elimination alone "
+        print(f"| {name}: per pair within the issue's 10 to 20 ms (CPU) | {lib} (elimination stages alone "
               f"{ms(v['elim'])} ms) | {'met' if ok else 'MISSED'} |")
         if v["sympy"] is not None:
             ok = not v["capped"] and v["sympy"] >= 10 * v["lib"]
             missed |= not ok
-            print(f"| {name}: at least 10x faster than plain sympy | sympy {ms(v['sympy'])} ms / library {lib} = "
+            print(f"| {name}: at least 10x faster than plain sympy (CPU) | sympy {ms(v['sympy'])} ms / library {lib} = "
                   f"{v['sympy'] / v['lib']:.3g}x{' (at most)' if v['capped'] else ''} | {'met' if ok else 'MISSED'} |")
         else:
             missed = True
             print(f"| {name}: at least 10x faster than plain sympy | sympy not measured | - |")
-        if v["elim"] is not None:
-            parts = []
-            if v["msolve"] is not None:
-                parts.append(f"{v['msolve'] / v['elim']:.1f}x faster than msolve")
-            if v["sympy"] is not None:
-                parts.append(f"{v['sympy'] / v['elim']:.1f}x faster than sympy")
-            print(f"| {name}: (diagnostic, not a target) the elimination stages alone | {ms(v['elim'])} ms: "
-                  f"{', '.join(parts)} | - |")
-        agree = {True: "yes", False: "NO", None: "not compared"}[v["agree"]]
-        print(f"| {name}: root counts agree (library / sympy / msolve) | | {agree} |")
+        yn = {True: "yes", False: "NO", None: "not compared"}
+        missed |= v["raw_agree"] is False or v["true_agree"] is False
+        print(f"| {name}: eliminant roots in the event agree (library / sympy) | | {yn[v['raw_agree']]} |")
+        print(f"| {name}: boundary points agree (library / msolve) | | {yn[v['true_agree']]} |")
     if slope is not None:
         ok = slope <= 1.15
         missed |= not ok

@@ -172,7 +172,8 @@ def branch_factor(A, partner: ArcPartner, lo, hi):
     return F
 
 
-#: three variables: x = t (arc A), y = s (arc B), z = mu (kept symbolic)
+#: three variables: x = t (arc A), y = s (arc B), z = mu (kept symbolic; used by
+#: mechanics.bounds for the critical friction)
 TRIVARIATE = flint.fmpz_mpoly_ctx.get(("x", "y", "z"), "lex")
 _ELIM = {}
 
@@ -182,40 +183,23 @@ def _lift3(g):
 
 
 def eliminant(akey, bkey, kind, F):
-    """Res_s(F, g) for the contact polynomial g of ``kind``, in t.
+    """Res_s(F, g) for the contact polynomial g of ``kind``, in t, cached
+    per (pair, kind, branch).
 
-    For friction kinds ("comb", b, -+a) the elimination is done once with mu
-    symbolic, R(t, mu) = Res_s(F, D - mu d), and every rational mu = a/b is a
-    substitution (a mu sweep never eliminates again)."""
-    if not (isinstance(kind, tuple) and kind[0] == "comb"):
-        ck = (akey, bkey, kind, str(F))
-        R = _ELIM.get(ck)
-        if R is None:
-            R = P.resultant_y(F, _arc_system(akey, bkey, kind)[1])
-            _ELIM[ck] = R
-        else:
-            STATS["cache_hits"] += 1
-        return R
-    _, kD, kd = kind
-    ck = (akey, bkey, "mu", str(F))
-    Rz = _ELIM.get(ck)
-    if Rz is None:
-        _, _, _, sup, dpr = _pair_system(akey, bkey)
-        D, d = _lift3(dpr), _lift3(sup)
-        z = TRIVARIATE.gens()[2]
-        Rz = _lift3(F).resultant(D - z * d, "y")  # in x, z
-        _ELIM[ck] = Rz
+    For a friction kind ("comb", b, -+a) this is Res_s(F, b D -+ a d) for
+    the given mu = a/b: a bivariate resultant is several times cheaper than
+    one with mu symbolic followed by a substitution (measured: 0.03 against
+    0.18 ms per sign on a cubic-conic pair), so a new mu costs one small
+    resultant; the pair system and the branch factor are shared by all mu."""
+    ck = (akey, bkey, kind, str(F))
+    R = _ELIM.get(ck)
+    if R is None:
+        R = P.resultant_y(F, _arc_system(akey, bkey, kind)[1])
+        _ELIM[ck] = R
         STATS["eliminations"] += 1
     else:
         STATS["cache_hits"] += 1
-    # kD D + kd d = kD (D - mu d) with mu = -kd / kD, kD > 0
-    num, den = -kd, kD
-    k = max((e[2] for e in Rz.to_dict()), default=0)
-    coeffs = {}
-    for (i, _j, e), c in Rz.to_dict().items():
-        coeffs[i] = coeffs.get(i, 0) + int(c) * num ** e * den ** (k - e)
-    deg = max(coeffs, default=-1)
-    return flint.fmpz_poly([coeffs.get(i, 0) for i in range(deg + 1)])
+    return R
 
 
 _SHAPE = {}
