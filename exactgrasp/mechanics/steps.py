@@ -4,7 +4,7 @@ A :class:`StepRampFunction` partitions S^1 into finitely many left-closed,
 right-open pieces: *steps* ``[a, c)`` on which Gamma is the constant fixed
 point ``b``, and *ramps* ``[u, v)`` on which Gamma is the identity.  Pieces are
 kept in counter-clockwise order, contiguous, covering one full turn
-(CONVENTIONS.md, "Frames and orientations").  Equality is exact, piece by
+(docs/conventions.md, "Frames and angles").  Equality is exact, piece by
 piece.
 """
 from __future__ import annotations
@@ -92,10 +92,18 @@ class StepRampFunction:
         to cover the circle once; only rotates them to the canonical start.
         ``pi_periodic``: as in the constructor."""
         pieces = list(pieces)
-        k = 0
-        for i in range(1, len(pieces)):
-            if pieces[i].start < pieces[k].start:
-                k = i
+        # the starts increase cyclically, with one descent: at the smallest
+        # start.  Look at the two usual places first.
+        n = len(pieces)
+        if n < 2 or pieces[0].start < pieces[-1].start:
+            k = 0
+        elif pieces[1].start < pieces[0].start:
+            k = 1
+        else:
+            k = 0
+            for i in range(1, n):
+                if pieces[i].start < pieces[k].start:
+                    k = i
         self = cls.__new__(cls)
         self.pieces = tuple(pieces[k:] + pieces[:k])
         self._period = None
@@ -280,7 +288,7 @@ class StepRampFunction:
 
     # ------------------------------------------------------------- output
     def to_json(self) -> dict:
-        """The fields of CONVENTIONS.md: "period_deg" and "pieces"."""
+        """The fields of docs/conventions.md: "period_deg" and "pieces"."""
         out = []
         for p in self.pieces:
             s = p.start.degrees()
