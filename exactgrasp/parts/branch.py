@@ -202,46 +202,79 @@ def eliminant(akey, bkey, kind, F):
     return R
 
 
-_SHAPE = {}
+def _coeffs_in_y(g):
+    """g(x, y) as the list, by power of y, of its coefficients (integer
+    coefficient lists in x, constant term first)."""
+    d = g.to_dict()
+    degy = max((j for _, j in d), default=-1)
+    out = [dict() for _ in range(degy + 1)]
+    for (i, j), c in d.items():
+        out[j][i] = int(c)
+    return [[row.get(i, 0) for i in range(max(row, default=-1) + 1)] for row in out]
+
+
+def _horner_list(coeffs, b):
+    acc = 0 * b
+    for c in reversed(coeffs):
+        acc = acc * b + c
+    return acc
 
 
 def _genuine(cands, F, g, partner):
-    """Drop candidate roots of Res_s(F, g) that pair with no partner point.
+    """Drop candidate roots t = r of Res_s(F, g) above which F(r, s) and
+    g(r, s) have no common real root s on the partner arc.
 
-    A lex Groebner basis of (F, g) gives the elimination polynomial G (its
-    roots are the t of the common solutions: a root of the resultant that is
-    not a root of G is spurious, decided exactly) and, in shape position,
-    s = -h0(t)/h1(t); a candidate whose s-ball lies certainly outside the
-    partner's parameter range is dropped too.  Keeping a spurious root is
-    harmless (the sign does not change there), so every doubt keeps it."""
-    ck = (str(F), str(g))
-    shape = _SHAPE.get(ck)
-    if shape is None:
-        try:
-            shape = P.groebner_eliminant(F, g)
-        except Exception:  # pragma: no cover - never let the filter fail the answer
-            shape = (flint.fmpz_poly([]), None)
-        if len(_SHAPE) > 4096:
-            _SHAPE.clear()
-        _SHAPE[ck] = shape
-    G, back = shape
+    Pairing by ball arithmetic: the roots s of F(r, s) (balls, from the
+    t-ball of r) that are certainly non-real, certainly off the partner's
+    parameter range, or at which g(r, s) certainly does not vanish are
+    excluded; a candidate with every root excluded is spurious, exactly.  A
+    genuine root is never excluded (there g(r, s) = 0, so its ball holds 0),
+    and every doubt keeps the candidate, which is harmless: the sign does not
+    change there.  No Groebner basis: a few small ball evaluations per
+    candidate, whatever the degrees."""
     lo, hi = partner.s_start, partner.s_end
     if hi < lo:
         lo, hi = hi, lo
-    out = []
-    for r in cands:
-        if not G.is_zero() and poly_sign_at(G, r) != 0:
-            continue  # no common solution above this t
-        if back is not None:
-            h1, h0 = back
-            tb = r._ball(64) if isinstance(r, Real) else to_ball(r)
-            d = _horner_ball(h1, tb)
-            if not d.contains(0):
-                sb = -_horner_ball(h0, tb) / d
-                if sb < to_ball(lo) or sb > to_ball(hi):
-                    continue  # the paired s is off the partner arc
-        out.append(r)
-    return out
+    Fc, gc = _coeffs_in_y(F), _coeffs_in_y(g)
+    if len(Fc) < 2:
+        return list(cands)
+    return [r for r in cands if _may_pair(r, Fc, gc, lo, hi)]
+
+
+def _may_pair(r, Fc, gc, lo, hi):
+    old = flint.ctx.prec
+    try:
+        for prec in (64, 128, 256):
+            flint.ctx.prec = prec + 16
+            tb = r._ball(prec) if isinstance(r, Real) else to_ball(r)
+            slo, shi = to_ball(lo), to_ball(hi)
+            fs = [_horner_list(c, tb) for c in Fc]
+            if fs[-1].contains(0):
+                continue  # the degree in s may drop at r: try a tighter ball
+            try:
+                roots = flint.arb_poly(fs).complex_roots()
+            except (ValueError, ArithmeticError):
+                continue
+            gs = [flint.acb(_horner_list(c, tb)) for c in gc]
+            keep = False
+            for z in roots:
+                if not z.imag.contains(0):
+                    continue  # not real
+                x = z.real
+                if x < slo or x > shi:
+                    continue  # off the partner arc
+                acc = flint.acb(0)
+                for c in reversed(gs):
+                    acc = acc * z + c
+                if acc.contains(0):
+                    keep = True
+                    break
+            if not keep:
+                return False
+            return True
+        return True
+    finally:
+        flint.ctx.prec = old
 
 
 def _horner_ball(f, b):
