@@ -44,8 +44,7 @@ class ArcGeom:
 
     def __post_init__(self):
         X, Y, W = _fz(self.arc.X), _fz(self.arc.Y), _fz(self.arc.W)
-        Tx = X.derivative() * W - X * W.derivative()
-        Ty = Y.derivative() * W - Y * W.derivative()
+        Tx, Ty = reduced_tangent(X, Y, W, self.ta, self.tb)
         object.__setattr__(self, "_p", (X, Y, W, Tx, Ty))
 
     # polynomial views
@@ -170,6 +169,40 @@ class ArcGeom:
         sx = poly_sign_at(cx, t)
         return Orientation(sx * k.denominator, sx * k.numerator)
 
+def tangent(X, Y, W):
+    """``(X'W - XW', Y'W - YW')``: the velocity of ``(X, Y)/W`` times ``W^2``."""
+    return X.derivative() * W - X * W.derivative(), Y.derivative() * W - Y * W.derivative()
+
+
+def singular_factor(Tx, Ty):
+    """The primitive gcd of the tangent's components: its real roots are the
+    singular points (``T = 0``: cusps and stationary points) of the curve."""
+    g = Tx.gcd(Ty)
+    return g if g.degree() <= 0 else g / g.content()
+
+
+def reduced_tangent(X, Y, W, ta, tb):
+    """The tangent ``T`` divided by its singular factor ``g``, with the sign
+    of ``g`` on the open range (ta, tb) (which holds no root of g): a
+    polynomial direction field that points along increasing t on (ta, tb)
+    and has no zero anywhere, so it extends continuously to the ends.
+
+    At a singular end (a cusp, where ``T(t*) = 0``) its value is the limit
+    of the unit tangent from inside the range: the cusp's one-sided tangent
+    direction.  Dividing by ``g`` changes no sign inside the range (the
+    factor is ``sign(g) g > 0`` there), and the curvature's sign is that of
+    ``g^2`` times the reduced curvature.
+    """
+    Tx, Ty = tangent(X, Y, W)
+    g = singular_factor(Tx, Ty)
+    if g.degree() <= 0:
+        return Tx, Ty
+    Tx, Ty = Tx / g, Ty / g
+    if poly_sign_at(g, rational_between(ta, tb)) < 0:
+        Tx, Ty = -Tx, -Ty
+    return Tx, Ty
+
+
 def _eliminate_direction(cx, cy, ux, uy):
     """A non-zero rational polynomial in t vanishing where (cx, cy)(t) is
     parallel to the algebraic direction (ux, uy)."""
@@ -224,36 +257,41 @@ def convex_pieces(arc: RationalArc):
     straight parts.
 
     Returns ``(pieces, points)``: ``points`` are the exact points that must
-    join the point set (the end-points of the arc and of straight pieces).
-    Splits happen at inflections (roots of the curvature numerator), at
-    singular points (``T = 0``) and at rational parameters that keep each
-    piece's turning at most 90 degrees.
+    join the point set (the end-points of the arc and of straight pieces,
+    and the singular points).  Splits happen at inflections (roots of the
+    curvature numerator), at singular points (``T = 0``) and at rational
+    parameters that keep each piece's turning at most 90 degrees.  Split
+    parameters are exact: rational, or real algebraic (an inflection or a
+    cusp at an irrational parameter); every later step accepts both.
+
+    A cusp ends the pieces on either side of it; its point joins the point
+    set, so on the hull it is a vertex whose normal cone spans the gap
+    between the one-sided tangent directions (:func:`reduced_tangent`).
     """
     X, Y, W = _fz(arc.X), _fz(arc.Y), _fz(arc.W)
-    Tx = X.derivative() * W - X * W.derivative()
-    Ty = Y.derivative() * W - Y * W.derivative()
+    Tx, Ty = tangent(X, Y, W)
     t0, t1 = arc.t0, arc.t1
     points = [arc.point(t0), arc.point(t1)]
     if Tx.is_zero() and Ty.is_zero():
         return [], points[:1]
-    sing = Tx.gcd(Ty)
+    sing = singular_factor(Tx, Ty)
     kappa = Tx * Ty.derivative() - Ty * Tx.derivative()
-    if kappa.is_zero():  # a straight segment: its end-points are enough
-        return [], points
-    cuts = set()
-    for r in _roots_in(kappa, t0, t1) + _roots_in(sing, t0, t1):
-        cuts.add(r)
-    for r in _roots_in(sing, t0, t1):
-        if not r.is_rational():
-            raise UnsupportedError("a curve with a singular point at an irrational parameter is not supported yet")
-        points.append(arc.point(r))
+    if kappa.is_zero():  # a straight segment (possibly retraced): its extreme points
+        return [], points + [arc.point(r) for r in _roots_in(sing, t0, t1)]
+    sroots = _roots_in(sing, t0, t1)
+    cuts = set(_roots_in(kappa, t0, t1)) | set(sroots)
+    points += [arc.point(_simp(r)) for r in sroots]
     bounds = [Real(t0)] + sorted(cuts) + [Real(t1)]
+    if sing.degree() > 0:
+        Tx, Ty = Tx / sing, Ty / sing
     pieces = []
     for a, b in zip(bounds, bounds[1:]):
         tm = rational_between(a, b)
         s = poly_sign_at(kappa, tm)
         sigma = 1 if s > 0 else -1
-        for lo, hi in _split_turning(Tx, Ty, _simp(a), _simp(b)):
+        sg = poly_sign_at(sing, tm) if sing.degree() > 0 else 1
+        tx, ty = (Tx, Ty) if sg > 0 else (-Tx, -Ty)
+        for lo, hi in _split_turning(tx, ty, _simp(a), _simp(b)):
             pieces.append(ArcGeom(arc, lo, hi, sigma))
     return pieces, points
 
@@ -263,17 +301,23 @@ def _simp(x):
 
 
 def _split_turning(Tx, Ty, a, b, depth=0):
-    """Sub-ranges of (a, b) on each of which the tangent turns <= 90 degrees."""
-    ax, ay = _ev(Tx, a), _ev(Ty, a)
+    """Sub-ranges of [a, b] on each of which the tangent (Tx, Ty), which has
+    no zero on [a, b] and turns monotonically there, turns <= 90 degrees.
+
+    The test uses a rational reference direction, the tangent at a rational
+    end: the turning is <= 90 degrees iff the dot product with it has no
+    sign change inside and is >= 0 at the other end.  A range with two
+    irrational ends is first cut at a rational parameter."""
+    ref, other = (a, b) if _rat(a) else ((b, a) if _rat(b) else (None, None))
     ok = False
-    if _rat(ax) and _rat(ay):
-        ax, ay = Fraction(_q(ax)), Fraction(_q(ay))
-        L = ax.denominator * ay.denominator
-        dot = Tx * int(ax * L) + Ty * int(ay * L)
-        ok = not _roots_in(dot, a, b) and poly_sign_at(dot, b) >= 0
+    if ref is not None:
+        rx, ry = Fraction(_q(_ev(Tx, ref))), Fraction(_q(_ev(Ty, ref)))
+        L = rx.denominator * ry.denominator
+        dot = Tx * int(rx * L) + Ty * int(ry * L)
+        ok = not _roots_in(dot, a, b) and poly_sign_at(dot, other) >= 0
     if ok:
         return [(a, b)]
-    if depth > 60:  # pragma: no cover
+    if depth > 200:  # pragma: no cover - a non-singular tangent turns continuously
         raise UnsupportedError("could not split a curve into convex pieces")
     m = rational_between(a, b)
     return _split_turning(Tx, Ty, a, m, depth + 1) + _split_turning(Tx, Ty, m, b, depth + 1)

@@ -30,9 +30,9 @@ from math import lcm
 import flint
 
 from ..algebra import poly as P
-from ..numbers import Real, poly_sign_at, rational_between, Orientation, to_ball
+from ..numbers import Real, poly_sign_at, rational_between, Orientation, to_ball, certified_sign
 
-__all__ = ["PointPartner", "ArcPartner", "sign_runs", "STATS"]
+__all__ = ["PointPartner", "ArcPartner", "PointContact", "sign_runs", "STATS"]
 
 #: counters: eliminations actually computed and served from cache
 STATS = {"eliminations": 0, "cache_hits": 0}
@@ -59,15 +59,116 @@ def _int_scaled(px, py):
     return int(px * L), int(py * L), L
 
 
+def _is_rational(c) -> bool:
+    return not isinstance(c, Real) or c.is_rational()
+
+
+def _as_fraction(c) -> Fraction:
+    return c.to_fraction() if isinstance(c, Real) else Fraction(c)
+
+
 def point_poly(A, point, kind) -> flint.fmpz_poly:
-    """Univariate polynomial in t whose sign is the asked sign."""
-    px, py, L = _int_scaled(*point)
+    """Univariate polynomial in t whose sign is the asked sign, for a point
+    with rational coordinates (see :class:`PointContact` for any point)."""
+    if not (_is_rational(point[0]) and _is_rational(point[1])):
+        from ..errors import UnsupportedError
+        raise UnsupportedError("this computation needs rational vertex coordinates on a part with curves")
+    px, py, L = _int_scaled(_as_fraction(point[0]), _as_fraction(point[1]))
     dx = A.X * L - A.W * px   # L W (x(t) - px)
     dy = A.Y * L - A.W * py
     support = dx * A.Ty - dy * A.Tx       # (c - p) . n,  n = sigma (Ty, -Tx)
     dprime = -(dx * A.Tx + dy * A.Ty)     # cross(c - q, n) = -sigma ((c-q) . T)
     f = _combine(kind, support, dprime)
     return f if A.sigma > 0 else -f
+
+
+def point_terms(A, kind):
+    """``(f0, f1, f2)``, integer polynomials in t: for the point (px, py) the
+    asked sign is that of ``f0 + px f1 + py f2`` (the contact polynomials are
+    affine in the point's coordinates)."""
+    X, Y, W, Tx, Ty = A.X, A.Y, A.W, A.Tx, A.Ty
+    support = (X * Ty - Y * Tx, -(W * Ty), W * Tx)
+    dprime = (-(X * Tx + Y * Ty), W * Tx, W * Ty)
+    out = tuple(_combine(kind, a, b) for a, b in zip(support, dprime))
+    return out if A.sigma > 0 else tuple(-f for f in out)
+
+
+class PointContact:
+    """The contact polynomial of an arc A and a point with exact (rational or
+    real algebraic) coordinates, ``f(t) = f0 + px f1 + py f2``.
+
+    ``norm`` is a non-zero integer polynomial whose real roots include every
+    real root of f (or the zero polynomial exactly when f is identically
+    zero): f itself for a rational point, else the product of f over the
+    conjugates of the irrational coordinates, formed by resultants (for one
+    irrational coordinate u with minimal polynomial m of degree k,
+    ``sum_j m_j (-f0)^j f1^(k-j)``; for two, that polynomial in (t, v) with
+    its factors free of t removed, then Res_v with the minimal polynomial of
+    v).  Roots of the norm that are not roots of f are harmless extra
+    candidates: :meth:`sign` at rational t decides exactly (certified filter,
+    exact fallback).
+    """
+
+    def __init__(self, A, point, kind):
+        terms = point_terms(A, kind)
+        rats = [_as_fraction(c) for c in point if _is_rational(c)]
+        L = lcm(*[q.denominator for q in rats]) if rats else 1
+        f0, rest = terms[0] * L, []   # L f: the same sign
+        for fk, c in zip(terms[1:], point):
+            if _is_rational(c):
+                q = _as_fraction(c) * L
+                f0 = f0 + fk * int(q)
+            else:
+                rest.append((fk * L, c))
+        self.f0, self.rest = f0, rest
+        self.norm = _norm(f0, rest)
+
+    def sign(self, t) -> int:
+        if not self.rest:
+            return poly_sign_at(self.f0, t)
+        cs = [P.value_at(self.f0, t)] + [P.value_at(g, t) for g, _ in self.rest]
+        vs = [v for _, v in self.rest]
+        if len(vs) == 1:
+            return certified_sign(lambda c0, c1, u: c0 + c1 * u, cs[0], cs[1], vs[0])
+        return certified_sign(lambda c0, c1, c2, u, v: c0 + c1 * u + c2 * v, cs[0], cs[1], cs[2], vs[0], vs[1])
+
+
+def _hom_norm(f0, g, m):
+    """sum_j m_j (-f0)^j g^(k-j): prod over the roots u_i of m of (f0 + u_i g),
+    up to a non-zero constant (f0, g univariate or bivariate)."""
+    cs = [int(c) for c in m.coeffs()]
+    k = len(cs) - 1
+    acc = None
+    for j, mj in enumerate(cs):
+        if mj == 0:
+            continue
+        term = (-f0) ** j * g ** (k - j) * mj
+        acc = term if acc is None else acc + term
+    return acc
+
+
+def _norm(f0, rest):
+    if not rest:
+        return f0
+    if len(rest) == 1:
+        (g, u), = rest
+        return _hom_norm(f0, g, u.minimal_polynomial)
+    (g1, u), (g2, v) = rest
+    y = P.BIVARIATE.gens()[1]
+    H = _hom_norm(_bx(f0) + y * _bx(g2), _bx(g1), u.minimal_polynomial)
+    if H.is_zero():
+        return flint.fmpz_poly([])
+    # drop the factors free of t (they vanish identically at a conjugate of v)
+    byx = {}
+    for (i, j), c in H.to_dict().items():
+        byx.setdefault(i, {})[j] = int(c)
+    cont = None
+    for d in byx.values():
+        cy = flint.fmpz_poly([d.get(j, 0) for j in range(max(d) + 1)])
+        cont = cy if cont is None else cont.gcd(cy)
+    if cont is not None and cont.degree() > 0:
+        H = H / _by(cont)
+    return P.resultant_y(H, _by(v.minimal_polynomial))
 
 
 def _combine(kind, support, dprime):
@@ -279,11 +380,12 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
     """
     lo, hi = (t_from, t_to) if t_from < t_to else (t_to, t_from)
     if isinstance(partner, PointPartner):
-        f = point_poly(A, partner.point, partner.kind)
+        pc = PointContact(A, partner.point, partner.kind)
+        f = pc.norm
         if f.is_zero():
             return [(th_from, th_to, 0)]
         cands = [r for r in Real.roots(f) if lo < r < hi]
-        signer = lambda t: poly_sign_at(f, t)  # noqa: E731
+        signer = pc.sign
     else:
         akey, bkey = _key(A), _key(partner.geom)
         system = _arc_system(akey, bkey, partner.kind)

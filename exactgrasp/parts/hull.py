@@ -267,8 +267,6 @@ def convex_hull(spec: PartSpec) -> Hull:
         pieces, extra = convex_pieces(arc)
         geoms += pieces
         pts += [tuple(p) for p in extra]
-    if geoms and any(isinstance(c, Real) and not c.is_rational() for p in pts for c in p):
-        raise UnsupportedError("points with irrational coordinates together with curves are not supported yet")
     if not geoms and all(not isinstance(c, Real) or c.is_rational() for p in pts for c in p):
         # a strict hull: consecutive vertices differ, no merging needed
         return Hull(rational_polygon_envelope(pts), name=spec.name, spec=spec, is_polygon=True)
