@@ -21,7 +21,7 @@ from collections import namedtuple
 from fractions import Fraction
 from math import gcd
 
-from ..errors import DegeneratePartError, UnsupportedError
+from ..errors import DegeneratePartError
 from ..numbers import Orientation, Real, certified_sign, rational_between
 from ..numbers.orientation import ccw_between, ccw_precedes
 from .arcs import ArcGeom, convex_pieces
@@ -367,8 +367,6 @@ def convex_hull(spec: PartSpec) -> Hull:
         pieces, extra = convex_pieces(arc)
         geoms += pieces
         pts += [tuple(p) for p in extra]
-    if geoms and any(isinstance(c, Real) and not c.is_rational() for p in pts for c in p):
-        raise UnsupportedError("points with irrational coordinates together with curves are not supported yet")
     if not geoms:
         hs = _homogeneous_set(pts)
         if hs is not None:
