@@ -19,7 +19,7 @@ import flint
 
 __all__ = [
     "fmpz_poly", "poly_from_fractions", "primitive", "sign_at", "value_at",
-    "real_roots_irreducible", "real_roots", "real_roots_between", "refine_interval", "irreducible_factors",
+    "real_roots_irreducible", "real_roots", "real_roots_between", "real_roots_between_irreducible", "refine_interval", "irreducible_factors",
     "BIVARIATE", "to_bivariate", "from_bivariate_x", "resultant_y",
     "fq", "to_fraction", "arb_interval", "ROOT_BALLS", "subs_x", "degree_y",
 ]
@@ -200,6 +200,13 @@ def real_roots_between(f: fmpz_poly, lo, hi):
     return [it[2] for it in items]
 
 
+def real_roots_between_irreducible(g: fmpz_poly, lo, hi):
+    """Isolating intervals of the roots of the irreducible g (degree >= 2)
+    in the open interval (lo, hi), sorted (Descartes bisection on (lo, hi)
+    only); the end-points are never roots (g has no rational root)."""
+    return _isolate_between(g, Fraction(lo), Fraction(hi))
+
+
 _SHIFT1 = fmpz_poly([1, 1])
 
 
@@ -284,8 +291,10 @@ def refine_interval(f: fmpz_poly, lo: Fraction, hi: Fraction, width: Fraction):
             tries += 1
             cand = _newton_guess(f, df, lo, hi, width)
             if cand is not None:
-                a, b = cand
-                if lo < a < b < hi:
+                # clip to the bracket: a root next to an end-point gives a
+                # proposal that pokes out of (lo, hi); the clipped one is valid
+                a, b = max(cand[0], lo), min(cand[1], hi)
+                if lo <= a < b <= hi and (a, b) != (lo, hi):
                     sa, sb = sign_at(f, a), sign_at(f, b)
                     if sa != 0 and sb != 0 and sa != sb:
                         if sa == slo:

@@ -90,6 +90,38 @@ class _SafeText:
         return getattr(self.stream, name)
 
 
+def _guarded(work, err) -> int:
+    """``work()`` with main()'s error handling (used in the worker process of
+    :func:`exactgrasp.cli.common.run_interruptible`, where exceptions must
+    become an exit status and one line, not a traceback)."""
+    try:
+        return work()
+    except KeyboardInterrupt:
+        return 130
+    except ExactGraspError as e:
+        err.write(f"{PROG}: error: {_one_line(e)}\n")
+        return 2
+    except OSError as e:
+        if isinstance(e, BrokenPipeError):
+            try:
+                devnull = os.open(os.devnull, os.O_WRONLY)
+                os.dup2(devnull, sys.stdout.fileno())
+            except (OSError, ValueError):
+                pass
+            return 141
+        err.write(f"{PROG}: error: {_one_line(_os_error_text(e))}\n")
+        return 2
+    except RecursionError:
+        err.write(f"{PROG}: error: the input is nested too deeply\n")
+        return 2
+    except Exception as e:  # a bug: say so in one line, traceback on request
+        if os.environ.get("EXACTGRASP_DEBUG"):
+            raise
+        err.write(f"{PROG}: internal error (a bug; please report it, EXACTGRASP_DEBUG=1 shows the traceback): "
+                  f"{type(e).__name__}: {_one_line(e)}\n")
+        return 1
+
+
 def main(argv=None) -> int:
     """Run the command line; returns the exit status (never raises SystemExit
     for errors it reports)."""
@@ -106,11 +138,15 @@ def main(argv=None) -> int:
             return int(e.code or 0) if not isinstance(e.code, str) else 2
         from . import common
 
-        with Progress(err) as common.PROGRESS:
-            try:
-                return args.func(args, _SafeText(sys.stdout))
-            finally:
-                common.PROGRESS = None
+        def work():
+            with Progress(err) as common.PROGRESS:
+                try:
+                    return args.func(args, _SafeText(sys.stdout))
+                finally:
+                    common.PROGRESS = None
+        if argv is None:  # the real command line: Ctrl-C must work inside flint too
+            return common.run_interruptible(lambda: _guarded(work, err))
+        return work()
     except KeyboardInterrupt:
         return 130
     except ExactGraspError as e:

@@ -303,10 +303,18 @@ def _interior_candidates(e):
     J = D.derivative() * d - D * d.derivative()
     if J.is_zero():
         return out
-    for t in Real.roots(J):
-        if lo < t < hi:
-            out.append(abs(Real.eval_rational_function([int(c) for c in D.coeffs()],
-                                                        [int(c) for c in d.coeffs()], t)))
+    def outer(v, below):  # a rational bound of the exact end v on its outer side
+        v = as_real(v)
+        if v.is_rational():
+            return v.to_fraction()
+        a, b = v.isolating_interval()
+        return a if below else b
+    for it in P.real_roots_between(J, outer(lo, True), outer(hi, False)):  # only the event's range
+        t = Real(it) if isinstance(it, Fraction) else Real._algebraic(*it)
+        if not lo < t < hi:
+            continue
+        out.append(abs(Real.eval_rational_function([int(c) for c in D.coeffs()],
+                                                    [int(c) for c in d.coeffs()], t)))
     return out
 
 

@@ -25,7 +25,7 @@ import flint
 
 from ..algebra import poly as P
 
-__all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "certified_sign", "to_ball", "poly_sign_at",
+__all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
            "rational_between", "ball_to_float"]
 
 #: Counts of decisions taken by the ball filter and by exact fallback.
@@ -165,28 +165,72 @@ class Real:
         return self._lo, self._hi
 
     def _ball(self, prec: int = 64) -> flint.arb:
-        """An arb enclosure of radius below 2**-prec (relative to 1)."""
+        """An arb enclosure of relative radius below 2**-prec (relative to
+        |self|, so tiny and huge numbers get as many correct bits as others;
+        arb exponents are unbounded)."""
         b = self._balls.get(prec)
         if b is not None:
             return b
         rb = self._balls.get("root")
-        if rb is not None and rb.rad() < _pow2(-prec) * max(flint.arb(1), abs(rb.mid())):
+        if rb is not None and not rb.contains(0) and rb.rad() < _pow2(-prec) * abs(rb.mid()):
             self._balls[prec] = rb
             return rb
-        old = flint.ctx.prec
-        flint.ctx.prec = prec + 16
-        try:
+        with _Prec(prec + 16):
             if self._q is not None:
                 b = flint.arb(P.fq(self._q))
             else:
-                width = Fraction(1, 1 << prec) * max(1, abs(self._lo), abs(self._hi))
+                self._exclude_zero()
+                self._narrow_binades()
+                width = Fraction(1, 1 << prec) * min(abs(self._lo), abs(self._hi))
                 if self._hi - self._lo >= width:
                     self._lo, self._hi = P.refine_interval(self._f, self._lo, self._hi, width)
                 b = P.arb_interval(self._lo, self._hi)
-        finally:
-            flint.ctx.prec = old
         self._balls[prec] = b
         return b
+
+    def _exclude_zero(self):
+        """Shrink the isolating interval so that its closure misses 0: an
+        irreducible f of degree >= 2 has no root in (-r, r) for the Cauchy
+        bound r = |a0| / (|a0| + max |a_i|) of its reciprocal, so one exact
+        sign test at a power of two below r places the root (no bisection
+        towards 0, which would take as many steps as the number has leading
+        zero bits)."""
+        lo, hi = self._lo, self._hi
+        if lo > 0 or hi < 0:
+            return
+        cs = [abs(int(c)) for c in self._f.coeffs()]
+        a0, rest = cs[0], max(cs[1:])
+        r = Fraction(a0, a0 + rest)
+        k = r.denominator.bit_length() - r.numerator.bit_length() + 1
+        e = Fraction(1, 1 << k)  # 0 < e <= r: no root in [-e, e]
+        f = self._f
+        if lo < -e and P.sign_at(f, lo) != P.sign_at(f, -e):
+            self._lo, self._hi = lo, -e
+        else:
+            self._lo, self._hi = max(lo, e), hi
+
+    def _narrow_binades(self):
+        """Geometric bisection while the interval (0 excluded) spans more
+        than a factor 4: a few exact sign tests at powers of two bring it to
+        one binade, where Newton refinement is quick."""
+        f = self._f
+        while True:
+            lo, hi = self._lo, self._hi
+            neg = hi < 0
+            a, b = (-hi, -lo) if neg else (lo, hi)
+            if b <= 4 * a:
+                return
+            ea = a.numerator.bit_length() - a.denominator.bit_length()
+            eb = b.numerator.bit_length() - b.denominator.bit_length()
+            m = (ea + eb) // 2
+            c = Fraction(1 << m) if m >= 0 else Fraction(1, 1 << -m)
+            if not a < c < b:
+                return
+            cc = -c if neg else c
+            if P.sign_at(f, lo) != P.sign_at(f, cc):
+                self._hi = cc
+            else:
+                self._lo = cc
 
     def __float__(self) -> float:
         """The nearest float (correctly rounded; OverflowError beyond the
@@ -199,8 +243,7 @@ class Real:
         if self._q is not None:
             return (self._q > 0) - (self._q < 0)
         # An irreducible polynomial of degree >= 2 has no root 0.
-        while self._lo < 0 < self._hi:
-            self._lo, self._hi = P.refine_interval(self._f, self._lo, self._hi, (self._hi - self._lo) / 2)
+        self._exclude_zero()
         return 1 if self._lo >= 0 else -1
 
     # ------------------------------------------------------- rational helpers
@@ -310,8 +353,9 @@ class Real:
             factors.append(g)
         prec = 64
         while len(factors) > 1 and prec <= 4096:
-            target = ball_of_value(prec)
-            keep = [g for g in factors if _horner_arb([int(c) for c in g.coeffs()], target).contains(0)]
+            with _Prec(prec + 32):
+                target = ball_of_value(prec)
+                keep = [g for g in factors if _horner_arb([int(c) for c in g.coeffs()], target).contains(0)]
             if keep:
                 factors = keep
             prec *= 4
@@ -321,10 +365,11 @@ class Real:
                 c = g.coeffs()
                 cands.append(Real(Fraction(-int(c[0]), int(c[1]))))
             else:
-                cands += [cls._algebraic(g, lo, hi) for lo, hi in P.real_roots_irreducible(g)]
+                cands += _roots_in_window(g, ball_of_value)
         prec = 64
         while True:
-            target = ball_of_value(prec)
+            with _Prec(prec + 32):
+                target = ball_of_value(prec)
             hits = [c for c in cands if c._ball(prec).overlaps(target)]
             if len(hits) == 1:
                 return hits[0]
@@ -352,38 +397,10 @@ class Real:
         args = [as_real(a) for a in args]
         if den is None:
             den = lambda *v: 1  # noqa: E731
-        alg, slots = [], []
-        for a in args:
-            if a._q is not None:
-                slots.append(("q", a._q))
-                continue
-            for j, b in enumerate(alg):
-                if b is a or (b._f == a._f and b._cmp(a) == 0):
-                    slots.append(("x", j))
-                    break
-            else:
-                alg.append(a)
-                slots.append(("x", len(alg) - 1))
-        if not alg:
-            q = [v for _, v in slots]
+        if all(a._q is not None for a in args):
+            q = [a._q for a in args]
             return Real(Fraction(num(*q)) / Fraction(den(*q)))
-        names = tuple(f"x{i}" for i in range(len(alg))) + ("z",)
-        ctx = flint.fmpq_mpoly_ctx.get(names, "lex")
-        gens = ctx.gens()
-        z = gens[-1]
-        vals = [gens[v] if k == "x" else P.fq(v) for k, v in slots]
-        expr = den(*vals) * z - num(*vals)
-        if not isinstance(expr, flint.fmpq_mpoly):  # pragma: no cover - constants only
-            expr = ctx.from_dict({}) + expr
-        zctx = flint.fmpz_mpoly_ctx.get(names, "lex")
-        E = _mpoly_to_z(expr, zctx)
-        for i, a in enumerate(alg):
-            fi = zctx.from_dict({tuple(k if j == i else 0 for j in range(len(names))): int(c)
-                                 for k, c in enumerate(a._f.coeffs()) if c != 0})
-            E = E.resultant(fi, names[i])
-        d = E.to_dict()
-        deg = max((k[-1] for k in d), default=-1)
-        R = flint.fmpz_poly([int(d.get(tuple([0] * (len(names) - 1) + [i]), 0)) for i in range(deg + 1)])
+        R = _eliminant(num, args, den)
         if R.is_zero() or R.degree() < 1:
             # degenerate elimination (the denominator's leading part cancels):
             # pairwise exact arithmetic, slower but always defined
@@ -488,8 +505,7 @@ class Real:
                 raise ZeroDivisionError("division by zero")
             return Real(1 / self._q)
         # make 0 lie strictly outside the closed isolating interval
-        while self._lo <= 0 <= self._hi:
-            self._lo, self._hi = P.refine_interval(self._f, self._lo, self._hi, (self._hi - self._lo) / 2)
+        self._exclude_zero()
         g = P.primitive(flint.fmpz_poly(list(reversed([int(c) for c in self._f.coeffs()]))))
         return Real._algebraic(g, 1 / self._hi, 1 / self._lo)
 
@@ -575,6 +591,27 @@ class Real:
 
 # ---------------------------------------------------------------- helpers
 
+class _Prec:
+    """Run arb arithmetic at ``bits`` of working precision (python-flint's
+    arithmetic uses the global ``flint.ctx.prec``; a filter that asks for
+    more precision must raise it, or its balls stop shrinking)."""
+
+    __slots__ = ("bits", "old")
+
+    def __init__(self, bits: int):
+        self.bits = bits
+
+    def __enter__(self):
+        self.old = flint.ctx.prec
+        if self.bits > self.old:
+            flint.ctx.prec = self.bits
+        return self
+
+    def __exit__(self, *exc):
+        flint.ctx.prec = self.old
+        return False
+
+
 class _unlimited_int_str:
     """Exact output may need integers longer than Python's default 4300-digit
     str() limit; lift it while printing (input limits are enforced by the
@@ -603,6 +640,73 @@ def _horner_arb(coeffs, b):
     for c in reversed(coeffs):
         acc = acc * b + c
     return acc
+
+
+def _eliminant(num, args, den):
+    """An integer polynomial R(z) (possibly 0 when the elimination
+    degenerates) with num(*args) / den(*args) among its roots: every distinct
+    algebraic argument becomes a variable x_i, eliminated from
+    ``den(x) z - num(x)`` by a resultant with its minimal polynomial.
+    ``args`` are Reals, at least one irrational; ``den`` None means 1."""
+    if den is None:
+        den = lambda *v: 1  # noqa: E731
+    alg, slots = [], []
+    for a in args:
+        if a._q is not None:
+            slots.append(("q", a._q))
+            continue
+        for j, b in enumerate(alg):
+            if b is a or (b._f == a._f and b._cmp(a) == 0):
+                slots.append(("x", j))
+                break
+        else:
+            alg.append(a)
+            slots.append(("x", len(alg) - 1))
+    names = tuple(f"x{i}" for i in range(len(alg))) + ("z",)
+    ctx = flint.fmpq_mpoly_ctx.get(names, "lex")
+    gens = ctx.gens()
+    z = gens[-1]
+    vals = [gens[v] if k == "x" else P.fq(v) for k, v in slots]
+    expr = den(*vals) * z - num(*vals)
+    if not isinstance(expr, flint.fmpq_mpoly):  # pragma: no cover - constants only
+        expr = ctx.from_dict({}) + expr
+    zctx = flint.fmpz_mpoly_ctx.get(names, "lex")
+    E = _mpoly_to_z(expr, zctx)
+    for i, a in enumerate(alg):
+        fi = zctx.from_dict({tuple(k if j == i else 0 for j in range(len(names))): int(c)
+                             for k, c in enumerate(a._f.coeffs()) if c != 0})
+        E = E.resultant(fi, names[i])
+    d = E.to_dict()
+    deg = max((k[-1] for k in d), default=-1)
+    return flint.fmpz_poly([int(d.get(tuple([0] * (len(names) - 1) + [i]), 0)) for i in range(deg + 1)])
+
+
+def _roots_in_window(g, ball_of_value):
+    """[the root of the irreducible g (degree >= 2) that the value's balls
+    enclose, with the ball as its isolating interval], or [] when g has no
+    root there.  Descartes' rule on the window decides: 0 sign variations
+    proves there is no root, 1 proves exactly one; more and the precision
+    doubles (a few counts instead of isolating every root of g, which is
+    slow for high degrees and for clustered roots)."""
+    from ..algebra.poly import _man_exp_to_pq, _descartes
+    n = g.degree()
+    prec = 64
+    while True:
+        with _Prec(prec + 32):
+            w = ball_of_value(prec)
+        if w.is_finite():
+            m = Fraction(*_man_exp_to_pq(w.mid()))
+            r = Fraction(*_man_exp_to_pq(w.rad()))
+            r = r + r / 4 + abs(m) / (1 << (prec + 8)) + Fraction(1, 1 << (4 * prec))
+            lo, hi = m - r, m + r
+            v = _descartes(g, n, lo, hi)
+            if v == 0:
+                return []
+            if v == 1:
+                return [Real._algebraic(g, lo, hi)]
+        if prec > (1 << 16):  # pragma: no cover - balls always shrink to the value
+            return [Real._algebraic(g, a, b) for a, b in P.real_roots_irreducible(g)]
+        prec *= 2
 
 
 def _mpoly_to_z(e, zctx):
@@ -724,7 +828,8 @@ def certified_sign(fn, *args) -> int:
         v = fn(*[a._q if isinstance(a, Real) else a for a in args])
         return (v > 0) - (v < 0)
     for prec in (64, 160, 640):
-        v = fn(*[to_ball(a, prec) for a in args])
+        with _Prec(prec + 32):
+            v = fn(*[to_ball(a, prec) for a in args])
         if v > 0:
             FILTER_STATS["filter"] += 1
             return 1
@@ -732,8 +837,65 @@ def certified_sign(fn, *args) -> int:
             FILTER_STATS["filter"] += 1
             return -1
     FILTER_STATS["exact"] += 1
-    v = fn(*[as_real(a) for a in args])
-    return as_real(v).sign()
+    return expression_sign(fn, args)
+
+
+#: largest product of argument degrees for which expression_sign eliminates in one go
+_ELIMINATION_DEGREE = 64
+
+
+def expression_sign(fn, args) -> int:
+    """Exact sign of the polynomial expression ``fn(*args)`` (+ - * and
+    rational constants) of exact numbers, without constructing its value.
+
+    One elimination gives an integer polynomial R(z) with the value among
+    its roots (:func:`_eliminant`).  If R(0) != 0 the value is not 0 and
+    balls of increasing precision find its sign.  Otherwise R = z^k S with
+    S(0) != 0; every root of S has modulus above the Cauchy bound
+    r = |s0| / (|s0| + max |s_i|), so a ball of the value inside (-r, r)
+    proves the value is 0, and a ball missing 0 gives its sign.  No root of
+    R is isolated and no minimal polynomial is computed.
+
+    >>> r2 = Real.sqrt(2)
+    >>> expression_sign(lambda a, b: a * a - b, (r2, 2)), expression_sign(lambda a: a - 1, (r2,))
+    (0, 1)
+    """
+    args = [as_real(a) for a in args]
+    if all(a._q is not None for a in args):
+        v = Fraction(fn(*[a._q for a in args]))
+        return (v > 0) - (v < 0)
+    prod, seen = 1, []
+    for a in args:
+        if a._q is None and not any(a is b for b in seen):
+            seen.append(a)
+            prod *= a._f.degree()
+    if prod > _ELIMINATION_DEGREE:
+        # a one-shot eliminant of this degree costs more than pairwise
+        # arithmetic, whose minimal polynomials are factored at every step
+        return as_real(fn(*args)).sign()
+    R = _eliminant(fn, args, None)
+    cs = [int(c) for c in R.coeffs()]
+    k = 0
+    while cs[k] == 0:
+        k += 1
+    bound = None
+    if k > 0:
+        rest = cs[k:]
+        if len(rest) == 1:  # R = c z^k: the value is 0
+            return 0
+        a0, mx = abs(rest[0]), max(abs(c) for c in rest[1:])
+        bound = flint.arb(P.fq(Fraction(a0, a0 + mx)))
+    prec = 64
+    while True:
+        with _Prec(prec + 32):
+            v = fn(*[to_ball(a, prec) for a in args])
+            if v > 0:
+                return 1
+            if v < 0:
+                return -1
+            if bound is not None and abs(v) < bound:
+                return 0
+        prec *= 2
 
 
 def poly_sign_at(f, x) -> int:
@@ -748,7 +910,8 @@ def poly_sign_at(f, x) -> int:
         return P.sign_at(f, x._q)
     coeffs = [int(c) for c in f.coeffs()]
     prec = 64
-    b = _horner_arb(coeffs, x._ball(prec))
+    with _Prec(prec + 32):
+        b = _horner_arb(coeffs, x._ball(prec))
     if b > 0 or b < 0:
         FILTER_STATS["filter"] += 1
         return 1 if b > 0 else -1
@@ -757,7 +920,8 @@ def poly_sign_at(f, x) -> int:
         return 0
     while True:
         prec *= 2
-        b = _horner_arb(coeffs, x._ball(prec))
+        with _Prec(prec + 32):
+            b = _horner_arb(coeffs, x._ball(prec))
         if b > 0:
             return 1
         if b < 0:
