@@ -98,3 +98,23 @@ def test_ctrl_c_inside_flint(tmp_path):
     assert b"Traceback" not in stderr
     assert not out.exists()
     assert not [f for f in os.listdir(tmp_path) if f.startswith("out")]
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(-30, 30), st.integers(-30, 30), st.integers(2, 40), st.integers(-6, 6))
+def test_orientation_hash_equal_for_equal_orientations(x, y, m, k):
+    # the same direction written with rational and with algebraic coordinates
+    # (scaled by sqrt(m) > 0, or shifted by k sqrt(m) in both coordinates'
+    # ratio-preserving way) hashes equal, and the fast hash never needs the
+    # exact quotient
+    from exactgrasp.numbers import Orientation
+    if x == 0 and y == 0:
+        return
+    r = Real.sqrt(m)
+    a = Orientation(x, y)
+    b = Orientation(r * x, r * y)
+    assert a == b and hash(a) == hash(b)
+    c = Orientation(r + abs(k) + 1, (r + abs(k) + 1) * Fraction(y, abs(x) + 1))
+    d = Orientation(abs(x) + 1, y)
+    assert c == d and hash(c) == hash(d)
+    assert {a: 1}.get(b) == 1

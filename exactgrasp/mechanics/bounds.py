@@ -185,7 +185,7 @@ def _pi_partner_key(gamma, p):
     """The index of the step in its half-turn pair (same key for p and p + pi)."""
     ps = gamma.pieces
     n = len(ps)
-    i = ps.index(p)
+    i = next(k for k, q in enumerate(ps) if q is p)  # identity: no exact piece comparisons
     if getattr(gamma, "_pi_periodic", False) and n % 2 == 0 and gamma._shift_plausible(n // 2):
         return i % (n // 2)
     return i

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 
 from ..numbers import Orientation, Interval, ZERO, PI
-from ..numbers.orientation import ccw_between, display_measure_degrees, maybe_multiple_of_2pi
+from ..numbers.orientation import ccw_between, display_measure_degrees, maybe_multiple_of_2pi, sums_equal
 
 __all__ = ["Piece", "StepRampFunction", "STEP", "RAMP"]
 
@@ -186,7 +186,7 @@ class StepRampFunction:
     def _piece_left_of(self, theta: Orientation) -> Piece:
         p = self.piece_at(theta)
         if not p.full and p.start == theta:
-            i = self.pieces.index(p)
+            i = next(k for k, q in enumerate(self.pieces) if q is p)  # identity, not exact equality
             return self.pieces[i - 1]
         return p
 
@@ -260,7 +260,7 @@ class StepRampFunction:
             for a, b in zip(self._points(i), self._points((i + s) % n)):
                 if (a is d and b is c):
                     continue
-                if not (b + d) == (c + a):
+                if not sums_equal(b, d, c, a):  # comparisons only: no sum is built
                     return False
         return True
 

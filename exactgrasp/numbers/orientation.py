@@ -161,15 +161,19 @@ class Orientation:
         # canonical key: (sign of x, slope y/x) or (0, sign of y); a rational
         # slope is a Fraction whatever the coordinates, so equal orientations
         # hash equal (Real hashes a rational like the Fraction it equals)
+        # key: (sign of x, the slope y/x rounded to the nearest double), a
+        # function of the exact angle alone, so equal orientations hash
+        # equal; the slope is rounded from balls, never divided exactly
+        # (only a slope that is a float tie -- a dyadic rational, which balls
+        # cannot round -- is settled by the exact quotient)
         if self._canon is None:
             sx = _sgn(self.x)
             if sx == 0:
                 self._canon = (0, _sgn(self.y))
             elif self.is_rational():
-                self._canon = (sx, Fraction(self.y, self.x))
+                self._canon = (sx, _slope_float_q(Fraction(self.y, self.x)))
             else:
-                k = as_real(self.y) / as_real(self.x)
-                self._canon = (sx, k.to_fraction() if k.is_rational() else k)
+                self._canon = (sx, _slope_float(self))
         return hash(self._canon)
 
     # ---------------------------------------------------------- arithmetic
@@ -316,6 +320,36 @@ class Orientation:
 
     def __repr__(self):
         return f"Orientation({self.y!s} / {self.x!s}: {self.degrees():.6f} deg)"
+
+
+def _slope_float_q(q: Fraction):
+    try:
+        return float(q)
+    except OverflowError:
+        return math.inf if q > 0 else -math.inf
+
+
+def _slope_float(o):
+    """y/x correctly rounded to a double (inf beyond the range), from balls."""
+    import flint
+    from .real import _Prec, to_ball
+    from ..algebra.poly import _man_exp_to_pq
+    if _is_rat(o.x) and _is_rat(o.y):
+        return _slope_float_q(Fraction(_rat(o.y)) / Fraction(_rat(o.x)))
+    prec = 64
+    while prec <= 1024:
+        with _Prec(prec + 32):
+            b = to_ball(o.y, prec) / to_ball(o.x, prec)
+        if b.is_finite():
+            m = Fraction(*_man_exp_to_pq(b.mid()))
+            r = Fraction(*_man_exp_to_pq(b.rad()))
+            lo, hi = _slope_float_q(m - r), _slope_float_q(m + r)
+            if lo == hi:
+                return lo
+        prec *= 2
+    k = as_real(o.y) / as_real(o.x)  # a tie (or nearly): the exact quotient decides
+    return _slope_float_q(k.to_fraction()) if k.is_rational() else float(k) if abs(k) < 2 ** 1000 else (
+        math.inf if k > 0 else -math.inf)
 
 
 #: angle enclosures per orientation object (id -> (object, {prec: ball}));
