@@ -8,6 +8,7 @@ Sub-commands::
     exactgrasp closedform FAMILY [--json]
     exactgrasp show PART [--plot FILE.png] [--json]
     exactgrasp demo [--out DIR]
+    exactgrasp simulate PART [--mu MU] --start DEG [--plan DEG,DEG,...] [--animate F.gif] [--json]
     exactgrasp parts
 
 ``PART`` is a part file (JSON, docs/conventions.md "Part files") or the name
@@ -47,7 +48,7 @@ __all__ = ["main", "build_parser", "grasp_report", "show_report", "frictional_re
            "bounds_report", "parse_theta", "MODELS", "READINGS", "COMMAND_MODULES"]
 
 #: the command-group modules, in the order their commands are listed by --help
-COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "demo")
+COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "demo", "simulate")
 
 
 def build_parser():
