@@ -300,9 +300,10 @@ def test_collinear_check_is_exact():
 # ------------------------------------------------------------------ limits
 
 def _fast(fn):
-    t = time.perf_counter()
+    # CPU time of this process: a loaded machine (or a paused one) must not fail the test
+    t = time.process_time()
     fn()
-    assert time.perf_counter() - t < 1.0
+    assert time.process_time() - t < 1.0
 
 
 def test_too_many_points(tmp_path):
