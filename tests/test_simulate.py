@@ -227,7 +227,7 @@ def test_cli_json(capsys):
     assert s["speed_convergence"]["converged"] and j["converged"]
     assert len(s["speed_convergence"]["runs"]) == 2
     assert j["polygon"] == {"vertices": 3, "kind": "part", "sampled": False, "facet_deg": None}
-    assert "simulate: step 1" in err                                 # progress on stderr
+    assert "simulate: step 1/1: jaw speed 0.02 R/s" in err          # progress on stderr
 
 
 @needs_pymunk

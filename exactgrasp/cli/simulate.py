@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import sys
 
+from . import common
 from .common import (UsageError, _analyse, _atomic_write, _check_writable, _json_text, _part_name, _parse_mu,
                      _table, parse_theta)
 
@@ -136,17 +137,25 @@ def _cmd_simulate(args, out):
     from ..simulation.engine import require_pymunk
 
     require_pymunk()
+    if args.quiet and common.PROGRESS is not None:
+        common.PROGRESS.close()          # no stage reports either
     spec, hull, gamma = _analyse(args.part)
     name = _part_name(spec, hull)
     from ..simulation import simulate
 
-    def progress(i, run):
-        sys.stderr.write(f"simulate: step {i + 1}: jaw speed {run.speed:g} R/s -> {run.final_deg:.4f} deg "
-                         f"({run.steps} steps)\n")
-        sys.stderr.flush()
+    n = len(actions) if actions else 1
 
+    def progress(i, run):
+        if not args.quiet:
+            sys.stderr.write(f"simulate: step {i + 1}/{n}: jaw speed {run.speed:g} R/s -> {run.final_deg:.4f} deg "
+                             f"({run.steps} steps)\n")
+            sys.stderr.flush()
+        common.progress(f"simulating step {i + 1}/{n} (the jaws close ever more slowly until the result "
+                        f"stops changing)")
+
+    common.progress("exact predictions and the first squeeze")
     result = simulate(hull, gamma, mu, start, start_deg, actions, settings, tol, record=bool(args.animate),
-                      progress=None if args.quiet else progress, name=name)
+                      progress=progress, name=name)
     if args.json:
         report = result.to_json()
         # "start" is the exact orientation predicted from; a degree value
@@ -159,6 +168,7 @@ def _cmd_simulate(args, out):
     if args.animate:
         from ..simulation.animate import animate_gif
 
+        common.progress("drawing the animation")
         _atomic_write(args.animate, animate_gif(result))
         if not args.json:
             text += f"\nanimation written to {args.animate}\n"
