@@ -222,7 +222,7 @@ def test_cli_json(capsys):
     assert j["part"] == "triangle" and j["mu"] == "1/4" and j["plan"] is None
     assert j["start_is_exact"] is False and j["start_deg"] == 40.0
     s = j["steps"][0]
-    assert s["predicted"]["path"]["exact"] == j["start"]           # a start in F stays put, exactly
+    assert s["predicted"]["path"]["value"] == j["start"]           # a start in F stays put, exactly
     assert j["agrees"] == {"zero": False, "path": True, "literal": True, "wedge": True, "interval": True}
     assert s["speed_convergence"]["converged"] and j["converged"]
     assert len(s["speed_convergence"]["runs"]) == 2

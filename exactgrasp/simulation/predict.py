@@ -6,8 +6,8 @@ the library's exact maps and no float decision:
 
 * ``zero``: Gamma(theta) (paper, section 1.1);
 * ``path`` and ``literal``: the deterministic map Gamma_d in each reading
-  (section 1.3 and the proof of Theorem 1; readings as in the README,
-  "Friction");
+  (section 1.3 and the proof of Theorem 1; readings as in docs/conventions.md,
+  section 2);
 * ``wedge`` and ``interval``: the outcome set of the non-deterministic map
   Gamma_n (section 3.3), a list of closed arcs.
 

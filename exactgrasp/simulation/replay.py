@@ -80,7 +80,7 @@ class SimulationResult:
             out = {}
             for r, kind in READINGS:
                 if kind == "point":
-                    out[r] = {"deg": pred[r].degrees(), "exact": str(pred[r])}
+                    out[r] = {"value": str(pred[r]), "value_deg": pred[r].degrees()}
                 else:
                     out[r] = {"arcs": arcs_json(pred[r])}
                 out[r]["distance_deg"] = dist[r]
