@@ -265,6 +265,7 @@ def test_cli_errors(capsys, tmp_path, args, needles):
     assert_one_line_error(err, *needles)
 
 
+@needs_pymunk          # without pymunk that error comes first (before any work)
 def test_cli_unknown_part(capsys):
     code, out, err = run(capsys, "simulate", "no-such-part", "--start", "10")
     assert code == 2
