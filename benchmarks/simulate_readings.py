@@ -10,6 +10,9 @@ an arbitrarily small error decides the outcome.
 
     python3 benchmarks/simulate_readings.py            # about 5-10 minutes
     python3 benchmarks/simulate_readings.py --quick    # polygons only, about 1 minute
+    python3 benchmarks/simulate_readings.py --plot docs/simulation-readings.png
+        # only the figure: simulated final orientations over Gamma_d (path,
+        # literal) for the 3 x 2 ellipse and random-4 at mu = 1/4, a few minutes
 """
 from __future__ import annotations
 
@@ -49,10 +52,73 @@ def near(deg: float) -> Orientation:
     return Orientation(Fraction(math.cos(r)).limit_denominator(10 ** 6), Fraction(math.sin(r)).limit_denominator(10 ** 6))
 
 
+def _unwrapped(segments, x):
+    for seg in segments:
+        if seg.x0 <= x <= seg.x1:
+            if seg.kind == "ramp":
+                return x
+            return seg.y0
+    return None
+
+
+def plot(path):
+    """Simulated final orientation against the start, over the exact maps."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from exactgrasp.plotting import gamma_segments
+
+    cases = [(load_builtin("ellipse-3x2"), Fraction(1, 4), 7.5), (random_polygon(4), Fraction(1, 4), 5.0)]
+    fig = Figure(figsize=(11, 5), dpi=110)
+    FigureCanvasAgg(fig)
+    settings = SqueezeSettings()
+    for k, (spec, mu, step) in enumerate(cases):
+        hull = convex_hull(spec)
+        gamma = grasp_function(hull)
+        pred = Predictor(hull, gamma, mu)
+        ax = fig.add_subplot(1, 2, k + 1)
+        for reading, style in (("literal", dict(color="#9ca3af", lw=5, alpha=0.6)),
+                               ("path", dict(color="#1f5fa8", lw=1.6))):
+            segs = gamma_segments(pred.maps[reading])
+            first = True
+            for seg in segs:
+                ax.plot([seg.x0, seg.x1], [seg.y0, seg.y1], label=f"$\\Gamma_d$, {reading}" if first else None,
+                        solid_capstyle="butt", **style)
+                first = False
+        segs = gamma_segments(pred.maps["path"])
+        xs, ys = [], []
+        deg = 1.25
+        while deg < 360:
+            res = simulate(hull, gamma, mu, near(deg), deg, settings=settings)
+            y = _unwrapped(segs, deg)
+            if y is not None:
+                sim = res.steps[0].simulated_deg
+                xs.append(deg)
+                ys.append(y + ((sim - y + 180.0) % 360.0 - 180.0))
+            print(f"  {spec.name} {deg:.2f} -> {res.steps[0].simulated_deg:.3f}", file=sys.stderr, flush=True)
+            deg += step
+        ax.plot(xs, ys, "o", ms=4, color="#d1495b", label="pymunk, final orientation")
+        ax.plot([0, 360], [0, 360], ":", color="#9ca3af", lw=0.8)
+        ax.set_xlim(0, 360)
+        ax.set_xticks(range(0, 361, 45))
+        ax.set_yticks(range(-90, 451, 45))
+        ax.set_xlabel("start orientation (deg)")
+        ax.set_ylabel("final orientation (deg)")
+        ax.set_title(f"{spec.name}, \u03bc = {mu}")
+        ax.grid(color="#e5e7eb", lw=0.6)
+        ax.legend(loc="upper left", fontsize=8)
+    fig.suptitle("The engine follows the path reading: it wedges where its rotation first meets F", fontsize=11)
+    fig.savefig(path)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--plot", metavar="FILE")
     args = ap.parse_args()
+    if args.plot:
+        plot(args.plot)
+        return
     parts = [load_builtin("rectangle-2x1"), load_builtin("triangle")] + [random_polygon(s) for s in (1, 3, 4, 10)]
     if not args.quick:
         parts += [load_builtin("ellipse-3x2"), load_builtin("pie-40")]
