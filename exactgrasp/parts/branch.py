@@ -273,7 +273,8 @@ def branch_factor(A, partner: ArcPartner, lo, hi):
     return F
 
 
-#: three variables: x = t (arc A), y = s (arc B), z = mu (kept symbolic)
+#: three variables: x = t (arc A), y = s (arc B), z = mu (kept symbolic; used by
+#: mechanics.bounds for the critical friction)
 TRIVARIATE = flint.fmpz_mpoly_ctx.get(("x", "y", "z"), "lex")
 _ELIM = {}
 
@@ -283,82 +284,98 @@ def _lift3(g):
 
 
 def eliminant(akey, bkey, kind, F):
-    """Res_s(F, g) for the contact polynomial g of ``kind``, in t.
+    """Res_s(F, g) for the contact polynomial g of ``kind``, in t, cached
+    per (pair, kind, branch).
 
-    For friction kinds ("comb", b, -+a) the elimination is done once with mu
-    symbolic, R(t, mu) = Res_s(F, D - mu d), and every rational mu = a/b is a
-    substitution (a mu sweep never eliminates again)."""
-    if not (isinstance(kind, tuple) and kind[0] == "comb"):
-        ck = (akey, bkey, kind, str(F))
-        R = _ELIM.get(ck)
-        if R is None:
-            R = P.resultant_y(F, _arc_system(akey, bkey, kind)[1])
-            _ELIM[ck] = R
-        else:
-            STATS["cache_hits"] += 1
-        return R
-    _, kD, kd = kind
-    ck = (akey, bkey, "mu", str(F))
-    Rz = _ELIM.get(ck)
-    if Rz is None:
-        _, _, _, sup, dpr = _pair_system(akey, bkey)
-        D, d = _lift3(dpr), _lift3(sup)
-        z = TRIVARIATE.gens()[2]
-        Rz = _lift3(F).resultant(D - z * d, "y")  # in x, z
-        _ELIM[ck] = Rz
+    For a friction kind ("comb", b, -+a) this is Res_s(F, b D -+ a d) for
+    the given mu = a/b: a bivariate resultant is several times cheaper than
+    one with mu symbolic followed by a substitution (measured: 0.03 against
+    0.18 ms per sign on a cubic-conic pair), so a new mu costs one small
+    resultant; the pair system and the branch factor are shared by all mu."""
+    ck = (akey, bkey, kind, str(F))
+    R = _ELIM.get(ck)
+    if R is None:
+        R = P.resultant_y(F, _arc_system(akey, bkey, kind)[1])
+        _ELIM[ck] = R
         STATS["eliminations"] += 1
     else:
         STATS["cache_hits"] += 1
-    # kD D + kd d = kD (D - mu d) with mu = -kd / kD, kD > 0
-    num, den = -kd, kD
-    k = max((e[2] for e in Rz.to_dict()), default=0)
-    coeffs = {}
-    for (i, _j, e), c in Rz.to_dict().items():
-        coeffs[i] = coeffs.get(i, 0) + int(c) * num ** e * den ** (k - e)
-    deg = max(coeffs, default=-1)
-    return flint.fmpz_poly([coeffs.get(i, 0) for i in range(deg + 1)])
+    return R
 
 
-_SHAPE = {}
+def _coeffs_in_y(g):
+    """g(x, y) as the list, by power of y, of its coefficients (integer
+    coefficient lists in x, constant term first)."""
+    d = g.to_dict()
+    degy = max((j for _, j in d), default=-1)
+    out = [dict() for _ in range(degy + 1)]
+    for (i, j), c in d.items():
+        out[j][i] = int(c)
+    return [[row.get(i, 0) for i in range(max(row, default=-1) + 1)] for row in out]
+
+
+def _horner_list(coeffs, b):
+    acc = 0 * b
+    for c in reversed(coeffs):
+        acc = acc * b + c
+    return acc
 
 
 def _genuine(cands, F, g, partner):
-    """Drop candidate roots of Res_s(F, g) that pair with no partner point.
+    """Drop candidate roots t = r of Res_s(F, g) above which F(r, s) and
+    g(r, s) have no common real root s on the partner arc.
 
-    A lex Groebner basis of (F, g) gives the elimination polynomial G (its
-    roots are the t of the common solutions: a root of the resultant that is
-    not a root of G is spurious, decided exactly) and, in shape position,
-    s = -h0(t)/h1(t); a candidate whose s-ball lies certainly outside the
-    partner's parameter range is dropped too.  Keeping a spurious root is
-    harmless (the sign does not change there), so every doubt keeps it."""
-    ck = (str(F), str(g))
-    shape = _SHAPE.get(ck)
-    if shape is None:
-        try:
-            shape = P.groebner_eliminant(F, g)
-        except Exception:  # pragma: no cover - never let the filter fail the answer
-            shape = (flint.fmpz_poly([]), None)
-        if len(_SHAPE) > 4096:
-            _SHAPE.clear()
-        _SHAPE[ck] = shape
-    G, back = shape
+    Pairing by ball arithmetic: the roots s of F(r, s) (balls, from the
+    t-ball of r) that are certainly non-real, certainly off the partner's
+    parameter range, or at which g(r, s) certainly does not vanish are
+    excluded; a candidate with every root excluded is spurious, exactly.  A
+    genuine root is never excluded (there g(r, s) = 0, so its ball holds 0),
+    and every doubt keeps the candidate, which is harmless: the sign does not
+    change there.  No Groebner basis: a few small ball evaluations per
+    candidate, whatever the degrees."""
     lo, hi = partner.s_start, partner.s_end
     if hi < lo:
         lo, hi = hi, lo
-    out = []
-    for r in cands:
-        if not G.is_zero() and poly_sign_at(G, r) != 0:
-            continue  # no common solution above this t
-        if back is not None:
-            h1, h0 = back
-            tb = r._ball(64) if isinstance(r, Real) else to_ball(r)
-            d = _horner_ball(h1, tb)
-            if not d.contains(0):
-                sb = -_horner_ball(h0, tb) / d
-                if sb < to_ball(lo) or sb > to_ball(hi):
-                    continue  # the paired s is off the partner arc
-        out.append(r)
-    return out
+    Fc, gc = _coeffs_in_y(F), _coeffs_in_y(g)
+    if len(Fc) < 2:
+        return list(cands)
+    return [r for r in cands if _may_pair(r, Fc, gc, lo, hi)]
+
+
+def _may_pair(r, Fc, gc, lo, hi):
+    old = flint.ctx.prec
+    try:
+        for prec in (64, 128, 256):
+            flint.ctx.prec = prec + 16
+            tb = r._ball(prec) if isinstance(r, Real) else to_ball(r)
+            slo, shi = to_ball(lo), to_ball(hi)
+            fs = [_horner_list(c, tb) for c in Fc]
+            if fs[-1].contains(0):
+                continue  # the degree in s may drop at r: try a tighter ball
+            try:
+                roots = flint.arb_poly(fs).complex_roots()
+            except (ValueError, ArithmeticError):
+                continue
+            gs = [flint.acb(_horner_list(c, tb)) for c in gc]
+            keep = False
+            for z in roots:
+                if not z.imag.contains(0):
+                    continue  # not real
+                x = z.real
+                if x < slo or x > shi:
+                    continue  # off the partner arc
+                acc = flint.acb(0)
+                for c in reversed(gs):
+                    acc = acc * z + c
+                if acc.contains(0):
+                    keep = True
+                    break
+            if not keep:
+                return False
+            return True
+        return True
+    finally:
+        flint.ctx.prec = old
 
 
 def _horner_ball(f, b):
@@ -366,6 +383,30 @@ def _horner_ball(f, b):
     for c in reversed([int(c) for c in f.coeffs()]):
         acc = acc * b + c
     return acc
+
+
+def _rational_below(x) -> Fraction:
+    if isinstance(x, Real):
+        return x.isolating_interval()[0]
+    return Fraction(x)
+
+
+def _rational_above(x) -> Fraction:
+    if isinstance(x, Real):
+        return x.isolating_interval()[1]
+    return Fraction(x)
+
+
+def _roots_between(f, lo, hi):
+    """The real roots of the non-zero f strictly between the exact lo < hi,
+    increasing: isolated in a rational interval around (lo, hi) only (not
+    all complex roots of f), then compared with lo and hi exactly."""
+    out = []
+    for it in P.real_roots_between(f, _rational_below(lo), _rational_above(hi)):
+        r = Real(it) if isinstance(it, Fraction) else Real._algebraic(*it)
+        if lo < r < hi:
+            out.append(r)
+    return out
 
 
 def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner, flip=False,
@@ -384,7 +425,7 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
         f = pc.norm
         if f.is_zero():
             return [(th_from, th_to, 0)]
-        cands = [r for r in Real.roots(f) if lo < r < hi]
+        cands = _roots_between(f, lo, hi)
         signer = pc.sign
     else:
         akey, bkey = _key(A), _key(partner.geom)
@@ -394,7 +435,7 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
         if (g % F).is_zero():
             return [(th_from, th_to, 0)]
         R = eliminant(akey, bkey, partner.kind, F)
-        cands = [r for r in Real.roots(R) if lo < r < hi] if not R.is_zero() else []
+        cands = _roots_between(R, lo, hi) if not R.is_zero() else []
         if cands:
             cands = _genuine(cands, F, g, partner)
 
