@@ -159,10 +159,10 @@ def test_bad_json_values():
 # ------------------------------------------------------------------ limits
 
 def _refused_fast(fn, arg, cls=ExprLimitError):
-    t = time.perf_counter()
+    t = time.process_time()
     with pytest.raises(cls) as info:
         fn(arg)
-    assert time.perf_counter() - t < 1.0
+    assert time.process_time() - t < 1.0
     assert "limit" in str(info.value)
     return info.value
 
