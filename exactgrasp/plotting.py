@@ -112,6 +112,22 @@ def part_outline(hull, samples_per_arc: int = 120):
     return outline, arcs, vertices, segments
 
 
+def _span(a, b, full=False):
+    """(start, end) in degrees of the ccw arc [a, b) for drawing: end =
+    start + measure, the measure taken from the two correctly rounded end
+    degrees (the slow correctly rounded measure only when they coincide:
+    the arc is then a hair long or a hair short of a full turn)."""
+    s = a.degrees()
+    if full:
+        return s, s + 360.0
+    m = (b.degrees() - s) % 360.0
+    if m == 0.0:
+        from .numbers.orientation import display_measure_degrees
+
+        m = display_measure_degrees(a, b)
+    return s, s + m
+
+
 def _rotate(points, theta):
     c, s = math.cos(theta), math.sin(theta)
     return [(c * x - s * y, s * x + c * y) for x, y in points]
@@ -135,8 +151,7 @@ def gamma_segments(gamma):
     """
     out = []
     for p in gamma.pieces:
-        s = p.start.degrees()
-        e = s + p.measure_degrees()
+        s, e = _span(p.start, p.end, p.full)
         if p.kind == "step":
             # offset of the fixed point from the step's start, signed: more
             # than half a turn forward is backward.  The side is decided
@@ -503,8 +518,7 @@ def plot_part(hull, path, gamma=None, events=None, title=None, format=None, prog
         ramps = []
         for p in gamma.pieces:
             if p.kind == "ramp":
-                s = p.start.degrees()
-                e = s + p.measure_degrees()
+                s, e = _span(p.start, p.end, p.full)
                 for shift in (0.0, -360.0):
                     lo, hi = max(s + shift, 0.0), min(e + shift, 360.0)
                     if hi > lo:
@@ -598,8 +612,7 @@ def frictional_spans(F):
         return [(0.0, 360.0)]
     out = []
     for a, b in F.intervals:
-        s = a.degrees()
-        e = s + (360.0 if a == b else (b - a).degrees())
+        s, e = _span(a, b, a == b)
         for shift in (0.0, -360.0):
             lo, hi = max(s + shift, 0.0), min(e + shift, 360.0)
             if hi > lo:

@@ -359,3 +359,56 @@ def test_alpha2_statement_of_bounds_docstring():
         assert side < b.alpha2 or side == b.alpha2
         t = tan_of(side)
         assert t is None or b.mu_disk <= t
+
+
+# ------------------------------------------------- friction maps, linear
+
+def _maps(gamma, F):
+    from exactgrasp.mechanics import NondeterministicMap, deterministic_map
+
+    out = [deterministic_map(gamma, F, r) for r in ("path", "literal")]
+    for r in ("wedge", "interval"):
+        n = NondeterministicMap(gamma, F, r)
+        out += [n.upper, n.lower]
+    return out
+
+
+def test_friction_maps_with_the_index_equal_the_maps_without(monkeypatch):
+    """The friction maps intersect each piece only with the arcs of F that
+    the correctly rounded degree index keeps; the result must be the one of
+    intersecting every arc (exact equality of the step-ramp functions)."""
+    from exactgrasp.mechanics import friction_maps
+
+    rng = random.Random(13)
+    specs = [part_from_dict(random_circle_polygon(60, seed=4)), load_builtin("pie-40"),
+             load_builtin("ellipse-3x2")]
+    specs += [part_from_dict(random_polygon(rng, k=rng.randint(5, 12), box=10 ** 4)) for _ in range(4)]
+    used = 0
+    for spec in specs:
+        hull = convex_hull(spec)
+        gamma = grasp_function(hull)
+        for mu in (Fraction(1, 500), Fraction(1, 20), Fraction(1, 4)):
+            F = frictional_orientations(hull, mu)
+            fast = _maps(gamma, F)
+            used += not F.full and len(F.intervals) >= 8
+            with monkeypatch.context() as m:
+                m.setattr(friction_maps._FIndex, "candidates", lambda self, s, e, F=F: list(F.intervals))
+                slow = _maps(gamma, F)
+            assert fast == slow, (spec.name, mu)
+    assert used >= 3  # the index was exercised
+
+
+def test_friction_map_of_a_3000_gon_is_fast():
+    from exactgrasp.mechanics import NondeterministicMap, deterministic_map
+
+    hull = convex_hull(part_from_dict(random_circle_polygon(3000, seed=1)))
+    gamma = grasp_function(hull)
+    F = frictional_orientations(hull, Fraction(1, 5000))
+    assert len(F.intervals) > 1000
+    t0 = time.process_time()
+    gd = deterministic_map(gamma, F, "path")
+    n = NondeterministicMap(gamma, F, "wedge")
+    n.upper, n.lower
+    # 2 to 3 s of CPU here (was about 4 minutes: every piece against every arc of F)
+    assert time.process_time() - t0 < 40
+    assert len(gd.pieces) > len(gamma.pieces)

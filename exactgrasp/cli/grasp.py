@@ -55,6 +55,7 @@ def _cmd_grasp(args, out):
     where = getattr(spec, "source", None) or args.part
     data = None
     if model == "zero":
+        common.progress("formatting the output")
         text = _json_text(grasp_report(name, gamma)) if args.json else grasp_text(name, gamma) + "\n"
         if args.plot:
             from ..plotting import plot_grasp
@@ -64,8 +65,10 @@ def _cmd_grasp(args, out):
         from ..mechanics import NondeterministicMap, deterministic_map
 
         F = _friction(hull, mu, where)
+        common.progress(f"the {model} grasp map (reading {reading})")
         if model == "deterministic":
             gd = _named(where, deterministic_map, gamma, F, reading)
+            common.progress("formatting the output")
             text = (_json_text(grasp_report(name, gd, model, reading, mu)) if args.json
                     else grasp_text(name, gd, model, reading, mu) + "\n")
             maps = {f"$\\Gamma_d$ ({reading})": gd}
@@ -73,6 +76,7 @@ def _cmd_grasp(args, out):
         else:
             nmap = NondeterministicMap(gamma, F, reading)
             upper, lower = _named(where, lambda: nmap.upper), _named(where, lambda: nmap.lower)
+            common.progress("formatting the output")
             text = (_json_text(nondeterministic_report(name, nmap, reading, mu)) if args.json
                     else nondeterministic_text(name, nmap, reading, mu) + "\n")
             maps = {"\u0393\u2081 = max of the outcomes": upper, "\u0393\u2082 = min of the outcomes": lower}

@@ -24,7 +24,7 @@ so at an isolated boundary point the value is that of the piece holding it.
 from __future__ import annotations
 
 from ..numbers import Orientation, Interval
-from ..numbers.orientation import ccw_between, ccw_sort_key
+from ..numbers.orientation import ccw_between, ccw_sort_key, display_measure_degrees
 from .steps import Piece, StepRampFunction, STEP, RAMP
 from .friction import FrictionalSet, _intersect_arcs
 
@@ -39,15 +39,69 @@ ZERO_ORIENTATION = Orientation(1, 0)
 PI_ORIENTATION = Orientation(-1, 0)
 
 
-def _f_arcs_in(F: FrictionalSet, s: Orientation, e: Orientation):
-    """F intersected with [s, e) as sorted open arcs (a, b) (a may equal s)."""
+def _f_arcs_in(F: FrictionalSet, s: Orientation, e: Orientation, index=None):
+    """F intersected with [s, e) as sorted open arcs (a, b) (a may equal s).
+
+    With ``index`` (an :class:`_FIndex` of F) only the arcs of F that may
+    meet [s, e) are intersected (exactly); the others are excluded by their
+    correctly rounded degree spans, which is what keeps a whole map linear
+    in the number of pieces and arcs instead of their product."""
     if F.full:
         return [(s, e)]
     out = []
-    for lo, hi in F.intervals:
+    for lo, hi in (F.intervals if index is None else index.candidates(s, e)):
         out += _intersect_arcs(lo, hi, s, e)
     out.sort(key=lambda ab: _key_from(s)(ab[0]))
     return out
+
+
+class _FIndex:
+    """The arcs of F sorted on the unwrapped degree line (each also shifted
+    by -360 and +360), for finding the arcs that may meet an interval.
+
+    A certified filter: ``Orientation.degrees`` is the exact angle rounded to
+    the nearest double (error below 1e-13 degrees), so an arc whose span
+    misses the interval's span by more than ``_SLACK`` degrees certainly
+    misses the interval; every arc kept is intersected exactly."""
+
+    _SLACK = 1e-9
+
+    def __init__(self, F: FrictionalSet):
+        import bisect
+
+        self._bisect = bisect
+        items = []
+        for lo, hi in F.intervals:
+            a = lo.degrees()
+            m = 360.0 if lo == hi else self._measure(lo, hi)
+            for shift in (-360.0, 0.0, 360.0):
+                items.append((a + shift, a + m + shift, lo, hi))
+        items.sort(key=lambda it: it[0])
+        self.starts = [it[0] for it in items]
+        # F's arcs are disjoint, so sorted by start they are sorted by end
+        self.ends = [it[1] for it in items]
+        self.arcs = [(it[2], it[3]) for it in items]
+
+    @staticmethod
+    def _measure(a, b):
+        """The measure of [a, b) in degrees from the two correctly rounded
+        ends (within 1e-12 of the exact one); when the ends round alike the
+        arc is a hair long or short of a full turn: ask the slow measure."""
+        m = (b.degrees() - a.degrees()) % 360.0
+        return m if m != 0.0 else display_measure_degrees(a, b)
+
+    def candidates(self, s: Orientation, e: Orientation):
+        a = s.degrees()
+        b = a + (360.0 if s == e else self._measure(s, e))
+        i = self._bisect.bisect_left(self.ends, a - self._SLACK)
+        j = self._bisect.bisect_right(self.starts, b + self._SLACK)
+        seen, out = set(), []
+        for k in range(i, j):
+            key = id(self.arcs[k][0])
+            if key not in seen:  # the same arc through two shifted copies
+                seen.add(key)
+                out.append(self.arcs[k])
+        return out
 
 
 def _key_from(base):
@@ -99,6 +153,7 @@ def _build(gamma: StepRampFunction, F: FrictionalSet, choose):
     """Assemble a step-ramp function; ``choose(kind)`` returns the gap rule
     and whether F is an identity ramp on that kind of segment."""
     pieces = []
+    index = None if F.full or len(F.intervals) < 8 else _FIndex(F)
     for kind, s, e, b, full in _segments(gamma):
         if kind == "ramp":
             if full:
@@ -106,7 +161,7 @@ def _build(gamma: StepRampFunction, F: FrictionalSet, choose):
             pieces.append((s, e, _ID))
             continue
         rule, f_is_id = choose(kind)
-        arcs = _f_arcs_in(F, s, e) if f_is_id else []
+        arcs = _f_arcs_in(F, s, e, index) if f_is_id else []
         pieces += _walk(kind, s, e, b, arcs, rule)
     return _assemble(pieces)
 

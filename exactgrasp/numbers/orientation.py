@@ -68,7 +68,7 @@ class Orientation:
     ('atan2(0, 1)', 'atan2(1, 4)')
     """
 
-    __slots__ = ("x", "y", "_canon", "_pi")
+    __slots__ = ("x", "y", "_canon", "_pi", "_deg")
 
     def __init__(self, x, y):
         if _is_rat(x) and _is_rat(y):
@@ -309,7 +309,10 @@ class Orientation:
         59.99999999999999), for coordinates of any size.  An angle a hair
         below 360 that would round to 360.0 is shown as the largest double
         below 360, so that the order of angles is kept."""
-        return _display_angle(self, True)
+        d = getattr(self, "_deg", None)
+        if d is None:
+            d = self._deg = _display_angle(self, True)
+        return d
 
     def __str__(self):
         return f"atan2({self.y}, {self.x})"
@@ -354,6 +357,21 @@ def _arb_of(v, prec):
     return v._ball(prec)
 
 
+_CONSTS = {}
+
+
+def _const(prec, which):
+    """2 pi or 180 / pi as an arb ball at the current precision (cached)."""
+    key = (prec, which)
+    c = _CONSTS.get(key)
+    if c is None:
+        import flint
+
+        pi = flint.arb.pi()
+        c = _CONSTS[key] = 2 * pi if which == "2pi" else 180 / pi
+    return c
+
+
 _AXES = {(1, 0): 0, (0, 1): 90, (-1, 0): 180, (0, -1): 270, (1, 1): 45, (-1, 1): 135, (-1, -1): 225, (1, -1): 315}
 
 
@@ -377,9 +395,9 @@ def _display_angle(o, degrees: bool) -> float:
             flint.ctx.prec = prec + 24
             a = flint.arb.atan2(_arb_of(o.y, prec), _arb_of(o.x, prec))
             if not lower_half:
-                a = a + 2 * flint.arb.pi()
+                a = a + _const(prec + 24, "2pi")
             if degrees:
-                a = a * 180 / flint.arb.pi()
+                a = a * _const(prec + 24, "deg")
             lo, hi = float(a.lower()), float(a.upper())
             if lo == hi or prec >= 4096:
                 v = lo if lo == hi else float(a.mid())
