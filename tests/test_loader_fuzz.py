@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import re
+from fractions import Fraction
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -126,7 +127,7 @@ def test_mutated_valid_part_files(case):
     _load(json.dumps(obj))
 
 
-@settings(max_examples=40, deadline=None, derandomize=True, database=None,
+@settings(max_examples=60, deadline=None, derandomize=True, database=None,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(case=mutated())
 def test_mutated_files_through_the_command_line(case, tmp_path_factory, capsys):
@@ -137,7 +138,8 @@ def test_mutated_files_through_the_command_line(case, tmp_path_factory, capsys):
         spec = loads_part(json.dumps(obj), source=str(f))
     except ExactGraspError:
         spec = None
-    if spec is not None and (spec.curves or any(not isinstance(c, int) for p in spec.points for c in p)):
+    if spec is not None and (spec.curves or any(not isinstance(c, (int, Fraction)) for p in spec.points
+                                                for c in p)):
         return  # valid curved or irrational parts: their run time is not the reader's business
     code, out, err = run(capsys, "grasp", str(f))
     assert code in (0, 2), err

@@ -412,3 +412,21 @@ def test_friction_map_of_a_3000_gon_is_fast():
     # 2 to 3 s of CPU here (was about 4 minutes: every piece against every arc of F)
     assert time.process_time() - t0 < 40
     assert len(gd.pieces) > len(gamma.pieces)
+
+
+def test_fast_measure_equals_the_general_one(monkeypatch):
+    """display_measure_degrees' arb fast path gives the same correctly
+    rounded float as its general path (and gives up rather than guess)."""
+    import exactgrasp.numbers.orientation as O
+
+    rng = random.Random(17)
+    os_ = [Orientation(rng.randint(-10 ** 9, 10 ** 9), rng.randint(-10 ** 9, 10 ** 9)) for _ in range(400)]
+    os_ += [Orientation(Real.sqrt(rng.randint(2, 50)), rng.randint(-9, 9) or 1) for _ in range(40)]
+    near = Orientation(10 ** 30, -1)  # a hair below a full turn from 0
+    pairs = [(rng.choice(os_), rng.choice(os_)) for _ in range(800)]
+    pairs += [(Orientation(1, 0), near), (near, Orientation(1, 0)), (os_[0], os_[0])]
+    fast = [O.display_measure_degrees(a, b) for a, b in pairs]
+    monkeypatch.setattr(O, "_measure_degrees_fast", lambda a, b: None)
+    slow = [O.display_measure_degrees(a, b) for a, b in pairs]
+    assert fast == slow
+    assert all(0.0 <= v <= 360.0 for v in fast)

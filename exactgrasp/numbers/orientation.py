@@ -460,12 +460,39 @@ def _clamp_turn(v: float, full: float) -> float:
     return math.nextafter(full, 0.0) if v >= full else v
 
 
+def _measure_degrees_fast(a: Orientation, b: Orientation):
+    """The correctly rounded measure from the cached 64-bit angle balls, in
+    plain arb arithmetic, when those balls settle it (nearly always); None
+    otherwise (then the general path below refines)."""
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = 96
+    try:
+        d = b.angle_ball(64) - a.angle_ball(64)
+        two_pi = _const(96, "2pi")
+        k = math.floor(float((d / two_pi).mid()))
+        r = d - k * two_pi
+        if not (r > 0 and r < two_pi):
+            return None
+        deg = r * _const(96, "deg")
+        lo, hi = float(deg.lower()), float(deg.upper())
+    finally:
+        flint.ctx.prec = old
+    if lo != hi:
+        return None
+    return _clamp_turn(lo, 360.0)
+
+
 def display_measure_degrees(a: Orientation, b: Orientation) -> float:
     """Measure of the ccw arc [a, b) in degrees (360 when a == b), a float
     for display only: correctly rounded from angle balls (no exact
     difference of algebraic angles is built)."""
     if a is b:
         return 360.0
+    fast = _measure_degrees_fast(a, b)
+    if fast is not None:
+        return fast
     import flint
 
     def ball(prec):
