@@ -11,19 +11,27 @@
    Python floats) gets the same points as floats.
 2. Sanity check per polygon: the same number of steps/pieces and every
    breakpoint and fixed point within 1e-9 degrees (float vs exact).
-3. Best of 3 (time.perf_counter) for both, side by side, with the log-log
-   growth exponent between consecutive n; cProfile of the exact pipeline at
-   the largest n (top 15 by cumulative time, plus top 15 by own time).
-4. Curved parts made of k rational arcs: an ellipse split into k arcs, a disk
+3. CPU time (time.process_time) of both, in the same process, alternating
+   exact and float runs (7 runs each, 5 with --quick; a run repeats the call
+   until it lasts 50 ms and divides): median and spread [min-max] of each and
+   of the per-run ratio exact/float, with the log-log growth exponent of the
+   medians between consecutive n.  The exact pipeline pauses the cyclic
+   garbage collector while it builds its objects; the float twin is run with
+   the same pause (the stricter comparison) and, for reference, without it.
+   cProfile of the exact pipeline at the largest n (top 15 by cumulative
+   time, plus top 15 by own time).
+4. Curved parts made of k rational arcs (CPU median [min-max] of 3 runs): an ellipse split into k arcs, a disk
    made of k overlapping circle arcs placed by rational (Pythagorean)
    rotations, and a mixed part (a regular-ish 2k-gon whose even corners are
    rounded by circle arcs and whose odd corners are sharp points).  Seconds
    per arc and growth.  Crashes are reported with the full traceback.
-5. --quick: n <= 1000 and k <= 16 only (CI smoke, well under 60 s).
+5. Degree scan: two polynomial arcs of degree d = 2..9 (--quick: d <= 5),
+   grasp_function and frictional_orientations at mu = 1/4.
+6. --quick: n <= 1000, k <= 16, d <= 5 only (CI smoke, well under 60 s).
 
 Caches: ``exactgrasp.parts.branch`` keeps an lru_cache of arc-pair
-eliminations; it is cleared before every timed repetition so that "best of 3"
-does not measure cache hits.
+eliminations; it is cleared before every timed run so that the runs do not
+measure cache hits.
 """
 from __future__ import annotations
 
@@ -37,6 +45,7 @@ import os
 import platform
 import pstats
 import random
+import statistics
 import sys
 import time
 import traceback
@@ -194,40 +203,6 @@ def clear_caches():
         clear()
 
 
-def best_of(fn, reps=3, min_sample=0.05, setup=clear_caches, max_single=None):
-    """Best of ``reps`` samples of wall time (time.perf_counter, seconds per
-    call); the CPU time (time.process_time) of each sample is kept as well,
-    since on a loaded machine it is the steadier of the two.  Calls faster
-    than ``min_sample`` are repeated inside a sample (same number each
-    sample) and the sample divided by that count (an untimed warm-up call
-    picks the count).  ``max_single``: stop after the first sample when it
-    alone exceeds this many seconds.  Returns (best wall, result, wall
-    samples, inner, best cpu)."""
-    setup()
-    t = time.perf_counter()
-    result = fn()
-    first = time.perf_counter() - t
-    inner = 1
-    if first < min_sample:
-        inner = max(1, int(min_sample / max(first, 1e-7)))
-    samples, cpus = [], []
-    for _ in range(reps):
-        t_acc = c_acc = 0.0
-        gc.collect()  # start every sample from a clean heap (outside the timed window)
-        for _ in range(inner):
-            setup()
-            c = time.process_time()
-            t = time.perf_counter()
-            result = fn()
-            t_acc += time.perf_counter() - t
-            c_acc += time.process_time() - c
-        samples.append(t_acc / inner)
-        cpus.append(c_acc / inner)
-        if max_single is not None and samples[-1] > max_single:
-            break
-    return min(samples), result, samples, inner, min(cpus)
-
-
 def growth(xs, ts):
     """log-log slopes between consecutive sizes (None for the first)."""
     out = [None]
@@ -278,22 +253,90 @@ def exact_polygon(name, pts):
     return grasp_function(PartSpec(name, points=tuple(pts)))
 
 
+def _cpu_sample(fn, inner, setup):
+    """CPU and wall seconds per call over ``inner`` calls (setup untimed)."""
+    c_acc = t_acc = 0.0
+    result = None
+    for _ in range(inner):
+        setup()
+        c = time.process_time()
+        t = time.perf_counter()
+        result = fn()
+        t_acc += time.perf_counter() - t
+        c_acc += time.process_time() - c
+    return c_acc / inner, t_acc / inner, result
+
+
+def _inner_for(fn, setup, min_sample=0.05):
+    setup()
+    c = time.process_time()
+    fn()
+    first = time.process_time() - c
+    return max(1, int(min_sample / max(first, 1e-6))) if first < min_sample else 1
+
+
+def paired_runs(fns, reps, setups=None):
+    """Alternate the callables ``fns`` (name -> fn) ``reps`` times, one CPU
+    sample each per round (gc.collect() before every sample, outside the
+    timed window).  Returns name -> {"cpu": [...], "wall": [...], "result"}."""
+    setups = setups or {}
+    inner = {k: _inner_for(f, setups.get(k, lambda: None)) for k, f in fns.items()}
+    out = {k: {"cpu": [], "wall": [], "inner": inner[k], "result": None} for k in fns}
+    for _ in range(reps):
+        for k, f in fns.items():
+            gc.collect()
+            c, w, res = _cpu_sample(f, inner[k], setups.get(k, lambda: None))
+            out[k]["cpu"].append(c)
+            out[k]["wall"].append(w)
+            out[k]["result"] = res
+    return out
+
+
+def med(xs):
+    return statistics.median(xs) if xs else None
+
+
+def spread_str(xs, fmt="{:.4g}"):
+    return f"{fmt.format(med(xs))} [{fmt.format(min(xs))}-{fmt.format(max(xs))}]"
+
+
+def _ms3(v):
+    """Seconds as milliseconds with three significant digits."""
+    v *= 1e3
+    return f"{v:.3g}" if v < 1000 else f"{v:.0f}"
+
+
+def spread_ms(xs):
+    return f"{_ms3(med(xs))} [{_ms3(min(xs))}-{_ms3(max(xs))}]"
+
+
 def bench_polygons(ns, seed, max_den, reps, allow_antipodal=False):
+    from exactgrasp.mechanics.grasp import _no_gc
     rng = random.Random(seed)
     rows = []
     for n in ns:
         pts = circle_polygon(n, rng, max_den, allow_antipodal)
         fpts = [(float(x), float(y)) for x, y in pts]
         name = f"circle-{n}"
-        te, g, se, ie, ce = best_of(lambda: exact_polygon(name, pts), reps)
-        tf, fp, sf, i_f, cf = best_of(lambda: float_grasp.grasp_float(fpts), reps, setup=lambda: None)
+
+        def float_paused():
+            with _no_gc():
+                return float_grasp.grasp_float(fpts)
+        res = paired_runs({"exact": lambda: exact_polygon(name, pts), "float": float_paused,
+                           "float_gc": lambda: float_grasp.grasp_float(fpts)}, reps,
+                          setups={"exact": clear_caches})
+        g, fp = res["exact"]["result"], res["float"]["result"]
         chk = compare(g, fp)
-        rows.append({"n": n, "exact_s": te, "float_s": tf, "ratio": te / tf,
-                     "exact_cpu_s": ce, "float_cpu_s": cf, "cpu_ratio": ce / cf if cf > 0 else None,
-                     "exact_samples": se, "float_samples": sf, "exact_inner": ie, "float_inner": i_f,
-                     "check": chk})
-        print(f"  n={n:>6}: exact {te:.4g} s, float {tf:.4g} s, steps {chk['exact_steps']}/{chk['float_steps']}, "
-              f"max err {chk['max_err_deg']!s} deg, {'OK' if chk['ok'] else 'MISMATCH'}", flush=True)
+        ec, fc, fgc = res["exact"]["cpu"], res["float"]["cpu"], res["float_gc"]["cpu"]
+        ratios = [a / b for a, b in zip(ec, fc)]
+        ratios_gc = [a / b for a, b in zip(ec, fgc)]
+        rows.append({"n": n, "exact_cpu": ec, "float_cpu": fc, "float_gc_cpu": fgc, "ratios": ratios,
+                     "ratios_gc": ratios_gc, "exact_wall": res["exact"]["wall"], "float_wall": res["float"]["wall"],
+                     "exact_s": med(ec), "float_s": med(fc), "ratio": med(ratios), "ratio_gc": med(ratios_gc),
+                     "inner": {k: v["inner"] for k, v in res.items()}, "check": chk})
+        print(f"  n={n:>6}: exact {med(ec):.4g} s, float {med(fc):.4g} s (CPU medians), ratio {med(ratios):.2f}, "
+              f"steps {chk['exact_steps']}/{chk['float_steps']}, max err {chk['max_err_deg']!s} deg, "
+              f"{'OK' if chk['ok'] else 'MISMATCH'}", flush=True)
     ge = growth([r["n"] for r in rows], [r["exact_s"] for r in rows])
     gf = growth([r["n"] for r in rows], [r["float_s"] for r in rows])
     for r, a, b in zip(rows, ge, gf):
@@ -301,21 +344,22 @@ def bench_polygons(ns, seed, max_den, reps, allow_antipodal=False):
     return rows
 
 
-def print_polygon_table(rows):
+def print_polygon_table(rows, reps):
     print()
-    print("Polygons (random rational points on the unit circle; best of 3 wall-clock seconds per call)")
-    print(f"{'n':>6} {'exact s':>10} {'float s':>10} {'exact/float':>11} {'exp exact':>9} {'exp float':>9} "
-          f"{'cpu ratio':>9} {'steps':>6} {'max err deg':>11} {'check':>6}")
+    print(f"Polygons (random rational points on the unit circle): CPU milliseconds per call, median [min-max] of {reps} "
+          "alternating runs; ratio = per-run exact/float, median [min-max]")
+    print("| n | exact CPU ms | float CPU ms (gc paused) | exact / float | float CPU ms (gc on) | exact / float (gc on) "
+          "| exp exact | exp float | steps | max err deg | check |")
+    print("|---:|---|---|---|---|---|---:|---:|---:|---:|---|")
     for r in rows:
         c = r["check"]
         err = "-" if c["max_err_deg"] is None else f"{c['max_err_deg']:.1e}"
-        cr = "-" if r.get("cpu_ratio") is None else f"{r['cpu_ratio']:.1f}"
         steps = f"{c['exact_steps']}" if c["exact_steps"] == c["float_steps"] else f"{c['exact_steps']}/{c['float_steps']}"
-        print(f"{r['n']:>6} {r['exact_s']:>10.4g} {r['float_s']:>10.4g} {r['ratio']:>11.1f} "
-              f"{_fmt_e(r['exact_growth']):>9} {_fmt_e(r['float_growth']):>9} {cr:>9} "
-              f"{steps:>6} {err:>11} {'OK' if c['ok'] else 'FAIL':>6}")
-    print("(exp = log-log slope against the previous row; O(n log n) shows as ~1.0-1.1;")
-    print(" cpu ratio = best process_time ratio, steadier than wall time on a loaded machine;")
+        print(f"| {r['n']:,} | {spread_ms(r['exact_cpu'])} | {spread_ms(r['float_cpu'])} | "
+              f"{spread_str(r['ratios'], '{:.2f}')} | {spread_ms(r['float_gc_cpu'])} | "
+              f"{spread_str(r['ratios_gc'], '{:.2f}')} | {_fmt_e(r['exact_growth'])} | {_fmt_e(r['float_growth'])} | "
+              f"{steps} | {err} | {'OK' if c['ok'] else 'FAIL'} |")
+    print("(exp = log-log slope of the CPU medians against the previous row; O(n log n) shows as ~1.0-1.1;")
     print(" steps 'a/b' = exact/float when they differ; max err = worst breakpoint/fixed point gap, float vs exact)")
 
 
@@ -331,9 +375,9 @@ def stage_breakdown(n, seed, max_den, allow_antipodal=False):
     out = {}
 
     def t(f):
-        s = time.perf_counter()
+        s = time.process_time()
         v = f()
-        return v, time.perf_counter() - s
+        return v, time.process_time() - s
 
     spec, out["exact: PartSpec"] = t(lambda: PartSpec("s", points=tuple(pts)))
     hull, out["exact: convex_hull"] = t(lambda: convex_hull(spec))
@@ -349,7 +393,7 @@ def stage_breakdown(n, seed, max_den, allow_antipodal=False):
     fr, out["float: slope_runs"] = t(lambda: float_grasp.slope_runs(fv))
     _, out["float: grasp_from_runs"] = t(lambda: float_grasp.grasp_from_runs(fr))
     print()
-    print(f"Stage breakdown at n={n} (single run each, seconds)")
+    print(f"Stage breakdown at n={n} (single run each, CPU seconds)")
     for k, v in out.items():
         print(f"  {k:<45} {v:9.4f}")
     return out
@@ -406,6 +450,21 @@ def _curve_sanity(fam, k, g):
     return steps == 2 * k and len(g.pieces) == steps, f"{len(g.pieces)} pieces, {steps} steps (expect {2 * k} steps)"
 
 
+def cpu_runs(fn, reps, max_single=None, setup=clear_caches):
+    """CPU seconds per call of ``reps`` runs (caches cleared before each,
+    calls under 50 ms repeated and divided); stops early after a run longer
+    than ``max_single``.  Returns (samples, last result)."""
+    inner = _inner_for(fn, setup)
+    out, res = [], None
+    for _ in range(reps):
+        gc.collect()
+        c, _w, res = _cpu_sample(fn, inner, setup)
+        out.append(c)
+        if max_single is not None and c > max_single:
+            break
+    return out, res
+
+
 def bench_curves(ks, reps, max_single):
     results = {}
     for fam, (maker, desc) in CURVE_FAMILIES.items():
@@ -415,11 +474,12 @@ def bench_curves(ks, reps, max_single):
             row = {"k": k}
             try:
                 # building the RationalArcs (from_fractions) is part of the timed pipeline
-                tb, g, samples, inner, tcpu = best_of(lambda: grasp_function(maker(k)), reps, max_single=max_single)
+                samples, g = cpu_runs(lambda: grasp_function(maker(k)), reps, max_single=max_single)
                 ok, note = _curve_sanity(fam, k, g)
-                row.update({"seconds": tb, "cpu_seconds": tcpu, "per_arc": tb / k, "samples": samples, "sanity_ok": ok,
+                tb = med(samples)
+                row.update({"seconds": tb, "cpu_samples": samples, "per_arc": tb / k, "sanity_ok": ok,
                             "note": note, "pieces": len(g.pieces)})
-                print(f"    k={k:>4}: {tb:.4g} s ({tb / k * 1e3:.2f} ms/arc, {len(samples)} sample(s)) "
+                print(f"    k={k:>4}: {tb:.4g} s CPU ({tb / k * 1e3:.2f} ms/arc, {len(samples)} run(s)) "
                       f"{'OK' if ok else 'SANITY FAIL'}: {note}", flush=True)
             except Exception as exc:  # report, do not fix
                 tb_text = traceback.format_exc()
@@ -436,15 +496,63 @@ def bench_curves(ks, reps, max_single):
 
 def print_curve_table(results):
     print()
-    print("Curved parts (exact only; best of up to 3, caches cleared per run)")
-    print(f"{'family':<8} {'k arcs':>6} {'seconds':>9} {'cpu s':>9} {'ms/arc':>8} {'exp':>6} {'pieces':>6}  sanity")
+    print("Curved parts (exact only): CPU milliseconds per grasp_function call (building the arcs included), "
+          "median [min-max], caches cleared per run")
+    print("| family | k arcs | CPU ms | ms per arc | exp | pieces | sanity |")
+    print("|---|---:|---|---:|---:|---:|---|")
     for fam, rows in results.items():
         for r in rows:
             if r.get("seconds") is None:
-                print(f"{fam:<8} {r['k']:>6} {'CRASH':>9} {'':>9} {'':>8} {'':>6} {'':>6}  {r.get('error')}")
+                print(f"| {fam} | {r['k']} | CRASH | | | | {r.get('error')} |")
                 continue
-            print(f"{fam:<8} {r['k']:>6} {r['seconds']:>9.4g} {r['cpu_seconds']:>9.4g} {r['per_arc'] * 1e3:>8.2f} "
-                  f"{_fmt_e(r.get('growth')):>6} {r['pieces']:>6}  {'OK' if r['sanity_ok'] else 'FAIL'}: {r['note']}")
+            print(f"| {fam} | {r['k']} | {spread_ms(r['cpu_samples'])} | {r['per_arc'] * 1e3:.2f} | "
+                  f"{_fmt_e(r.get('growth'))} | {r['pieces']} | {'OK' if r['sanity_ok'] else 'FAIL'}: {r['note']} |")
+
+
+def degree_part(d):
+    """Two polynomial arcs of degree d, no symmetry: y = 1 - t^2 - t^d/d^2
+    over y = -(1 - t^2)/2 + t^d/(3 d^2), t in [-1, 1] (both convex)."""
+    up = [Fraction(1), 0, Fraction(-1)] + [0] * (d - 2)
+    lo = [Fraction(-1, 2), 0, Fraction(1, 2)] + [0] * (d - 2)
+    up[d] -= Fraction(1, d * d)
+    lo[d] += Fraction(1, 3 * d * d)
+    return PartSpec(f"degree-{d}", curves=(RationalArc.from_fractions([0, 1], [1], up, [1], -1, 1),
+                                           RationalArc.from_fractions([0, 1], [1], lo, [1], -1, 1)))
+
+
+def bench_degree(ds, reps, max_single):
+    """grasp_function and frictional_orientations(mu = 1/4) of degree_part(d)."""
+    from exactgrasp.mechanics.friction import frictional_orientations
+    rows = []
+    print("\n  degree: two polynomial arcs of degree d", flush=True)
+    for d in ds:
+        row = {"d": d}
+        try:
+            sg, g = cpu_runs(lambda: grasp_function(degree_part(d)), reps, max_single=max_single)
+            sf, Fs = cpu_runs(lambda: frictional_orientations(convex_hull(degree_part(d)), Fraction(1, 4)), reps,
+                              max_single=max_single)
+            row.update(grasp=sg, F=sf, pieces=len(g.pieces), nint=("full" if Fs.full else len(Fs.intervals)))
+            print(f"    d={d}: grasp {med(sg):.4g} s, F {med(sf):.4g} s CPU", flush=True)
+        except Exception as exc:  # report, do not fix
+            row["error"] = repr(exc)
+            print(f"    d={d}: CRASH {exc!r}", flush=True)
+        rows.append(row)
+        if row.get("F") and med(row["F"]) > 4 * max_single:
+            print(f"    (stopping the degree scan: d={d} took {med(row['F']):.1f} s)", flush=True)
+            break
+    return rows
+
+
+def print_degree_table(rows):
+    print()
+    print("Degree scan (two polynomial arcs of degree d): CPU milliseconds, median [min-max], caches cleared per run")
+    print("| d | grasp_function CPU ms | frictional_orientations(mu = 1/4) CPU ms | pieces | F intervals |")
+    print("|---:|---|---|---:|---:|")
+    for r in rows:
+        if "error" in r:
+            print(f"| {r['d']} | CRASH {r['error']} | | | |")
+            continue
+        print(f"| {r['d']} | {spread_ms(r['grasp'])} | {spread_ms(r['F'])} | {r['pieces']} | {r['nint']} |")
 
 
 # ================================================================ main
@@ -495,8 +603,9 @@ def main(argv=None):
     print("caches cleared before every timed call: " + (", ".join(caches) if caches else "none found"))
     out["caches_cleared"] = caches
     print("\nPolygons:", flush=True)
-    rows = bench_polygons(ns, args.seed, args.max_den, reps=3, allow_antipodal=args.allow_antipodal)
-    print_polygon_table(rows)
+    reps = 5 if args.quick else 7
+    rows = bench_polygons(ns, args.seed, args.max_den, reps=reps, allow_antipodal=args.allow_antipodal)
+    print_polygon_table(rows, reps)
     out["polygons"] = rows
     out["polygon_checks_ok"] = all(r["check"]["ok"] for r in rows)
 
@@ -509,15 +618,22 @@ def main(argv=None):
         curves = bench_curves(ks, reps=3, max_single=5.0 if args.quick else 20.0)
         print_curve_table(curves)
         out["curves"] = curves
+        ds = [2, 3, 4, 5] if args.quick else [2, 3, 4, 5, 6, 7, 8, 9]
+        deg = bench_degree(ds, reps=3, max_single=2.0 if args.quick else 10.0)
+        print_degree_table(deg)
+        out["degree"] = deg
 
     out["filter_stats"] = dict(FILTER_STATS)
     out["total_seconds"] = time.perf_counter() - t_start
+    for r in rows:
+        if r["n"] in (1000, 10000):
+            print(f"Target 'exact within 2x of float at n={r['n']:,}' (CPU, per-run ratio): median {r['ratio']:.2f}, "
+                  f"spread {min(r['ratios']):.2f}-{max(r['ratios']):.2f} "
+                  f"-> {'MET' if r['ratio'] <= 2 else 'NOT MET'} (against the float twin with gc on: "
+                  f"{r['ratio_gc']:.2f})")
     big = [r for r in rows if r["n"] == 10000]
-    if big:
-        r = big[0]
-        print(f"\nTarget 'exact within 3x of float at n=10000': wall ratio {r['ratio']:.1f}, "
-              f"cpu ratio {r['cpu_ratio']:.1f} -> {'MET' if max(r['ratio'], r['cpu_ratio']) <= 3 else 'NOT MET'}")
-        gr = r["exact_growth"]
+    if big and big[0]["exact_growth"] is not None:
+        gr = big[0]["exact_growth"]
         print(f"Target 'O(n log n)': exact growth exponent 3000 -> 10000 is {gr:.2f} "
               f"(n log n would give {math.log(10000 * math.log(10000) / (3000 * math.log(3000))) / math.log(10000 / 3000):.2f})")
     print(f"Polygon sanity checks: {'all OK' if out['polygon_checks_ok'] else 'MISMATCH (see table)'}")
