@@ -67,6 +67,7 @@ of 5 runs (1 with --quick).
 from __future__ import annotations
 
 import argparse
+import ast
 import cProfile
 import io
 import json
@@ -326,10 +327,11 @@ def parse_msolve(text):
         return "no solution"
     if body.startswith("[1,"):
         return "positive dimensional"
-    py = _MS_NUM.sub(lambda m: f"({m.group(1)}/2**{m.group(2)})", body)
-    data = eval(py, {"__builtins__": {}}, {})  # noqa: S307 - msolve's own output: numbers and brackets only
+    data = ast.literal_eval(_MS_NUM.sub(lambda m: f"({m.group(1)}, {m.group(2)})", body))
     sols = data[1][1] if len(data[1]) > 1 else []   # [0, [1, [sol, ...]]], sol = [[lo, hi], [lo, hi]]
-    return [[(float(iv[0]), float(iv[1])) for iv in sol] for sol in sols]
+    def q(v):
+        return v[0] / 2 ** v[1] if isinstance(v, tuple) else float(v)
+    return [[(q(iv[0]), q(iv[1])) for iv in sol] for sol in sols]
 
 
 def run_msolve(binary, polys, workdir, tag):
@@ -579,21 +581,28 @@ def float_check(hull, F, mu, step_deg=0.1):
     return bad
 
 
-def worker_k(k, second_mu):
+def worker_k(k, second_mu, reps=1):
+    """reps cold runs (fresh part, hull and caches each time): CPU lists."""
     from exactgrasp.parts.hull import convex_hull
     from exactgrasp.mechanics.friction import frictional_orientations
-    spec = egg_spec(k)
-    clear_caches()
-    s0 = stats_snapshot()
-    hull, th, thc = timed(convex_hull, spec)
-    s1 = stats_snapshot()
-    emit("hull", t=th, cpu=thc, pieces=len(hull.pieces), stats=stats_delta(s0, s1))
-    F, tf, tfc = timed(frictional_orientations, hull, MU)
-    s2 = stats_snapshot()
-    bc = F.boundary_counts
-    emit("F", t=tf, cpu=tfc, events=len(bc), roots=sum(c[2] + c[3] for c in bc),
-         ev_roots=sum(1 for c in bc if c[2] + c[3]), nint=("full" if F.full else len(F.intervals)),
-         stats=stats_delta(s1, s2))
+    hcpu, fcpu, hwall, fwall = [], [], [], []
+    for r in range(reps):
+        spec = egg_spec(k)
+        clear_caches()
+        s0 = stats_snapshot()
+        hull, th, thc = timed(convex_hull, spec)
+        s1 = stats_snapshot()
+        hcpu.append(thc)
+        hwall.append(th)
+        emit("hull", t=median(hwall), cpu=median(hcpu), cpus=hcpu, pieces=len(hull.pieces), stats=stats_delta(s0, s1))
+        F, tf, tfc = timed(frictional_orientations, hull, MU)
+        s2 = stats_snapshot()
+        fcpu.append(tfc)
+        fwall.append(tf)
+        bc = F.boundary_counts
+        emit("F", t=median(fwall), cpu=median(fcpu), cpus=fcpu, events=len(bc), roots=sum(c[2] + c[3] for c in bc),
+             ev_roots=sum(1 for c in bc if c[2] + c[3]), nint=("full" if F.full else len(F.intervals)),
+             stats=stats_delta(s1, s2))
     if second_mu:
         F2, tf2, tfc2 = timed(frictional_orientations, hull, MU2)
         s3 = stats_snapshot()
@@ -778,8 +787,8 @@ def print_pairs(results, sym, sym_note, binary, runs):
     print("Library stage breakdown, cold caches (CPU ms). Elimination stages: medians; 'arc runs' = "
           "friction._arc_runs per sign (its own elimination + root isolation + pairing s with t at the "
           "samples + theta of every root), one cold run:\n")
-    print("| pair | param_at (event ends) | pair system + factor par | branch factor | Res_s, mu symbolic "
-          "| substitute 2nd sign | roots in the event x2 | elimination total | arc runs bD-ad | arc runs bD+ad "
+    print("| pair | param_at (event ends) | pair system + factor par | branch factor | Res_s(F, bD - ad) "
+          "| Res_s(F, bD + ad) | roots in the event x2 | elimination total | arc runs bD-ad | arc runs bD+ad "
           "| _intersect_lists | event total |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
@@ -799,7 +808,7 @@ def print_pairs(results, sym, sym_note, binary, runs):
     return verdict
 
 
-def section_k(ks, budget_end, second_mu_all, reserve):
+def section_k(ks, budget_end, second_mu_all, reserve, reps=1):
     rows, skipped = [], []
     for k in ks:
         remaining = budget_end - elapsed() - reserve
@@ -814,22 +823,24 @@ def section_k(ks, budget_end, second_mu_all, reserve):
                 continue
         second = second_mu_all or not rows
         if rows:
-            proj = (last["hull"] + last["F"] + ((last.get("F2") or last["F"]) if second else 0)) \
+            nrep = reps if k <= 300 else 1
+            proj = (nrep * (last["hull"] + last["F"]) + ((last.get("F2") or last["F"]) if second else 0)) \
                 * (k / last["k"]) ** expo
             if proj > remaining:
                 skipped.append((k, proj))
                 continue
-        res, note = run_worker(["--worker", "k", k, int(second)], remaining)
+        res, note = run_worker(["--worker", "k", k, int(second), reps if k <= 300 else 1], remaining)
         row = dict(k=k, note=note)
         if "hull" in res:
-            row.update(hull=res["hull"]["t"], hull_cpu=res["hull"]["cpu"], pieces=res["hull"]["pieces"],
+            row.update(hull=res["hull"]["t"], hull_cpu=res["hull"]["cpu"], hull_cpus=res["hull"]["cpus"],
+                       pieces=res["hull"]["pieces"],
                        d_hull=res["hull"]["stats"])
         if "F" in res:
             f = res["F"]
-            row.update(F=f["t"], F_cpu=f["cpu"], events=f["events"], roots=f["roots"], ev_roots=f["ev_roots"],
+            row.update(F=f["t"], F_cpu=f["cpu"], F_cpus=f["cpus"], events=f["events"], roots=f["roots"], ev_roots=f["ev_roots"],
                        nint=f["nint"], d_F=f["stats"])
         if "F2" in res:
-            row.update(F2=res["F2"]["t"], nint2=res["F2"]["nint"], d_F2=res["F2"]["stats"])
+            row.update(F2=res["F2"]["t"], F2_cpu=res["F2"]["cpu"], nint2=res["F2"]["nint"], d_F2=res["F2"]["stats"])
         if "check" in res:
             row["bad"] = res["check"]["bad"]
         rows.append(row)
@@ -843,25 +854,34 @@ def section_k(ks, budget_end, second_mu_all, reserve):
 def print_k(rows, skipped):
     print(f"## 2. Parts of k conic arcs (egg), frictional_orientations(convex_hull(part), mu): mu = {MU}, "
           f"then mu = {MU2} on the same hull\n")
-    print("| k arcs | hull pieces | events | events with F-boundary roots / roots | hull s (cpu) "
-          f"| F, mu={MU}, s (cpu) | per arc ms | per event ms | local exponent | F, mu={MU2}, cached, s "
+    print("CPU seconds; median [min-max] over cold runs (fresh part, hull and caches; 3 runs for k <= 300 in the "
+          "full run, else 1); wall seconds of the median run in parentheses. Per-arc, per-event and exponents from "
+          "the CPU medians.\n")
+    print("| k arcs | hull pieces | events | events with F-boundary roots / roots | hull CPU s "
+          f"| F, mu={MU}, CPU s (wall) | per arc ms | per event ms | local exponent | F, mu={MU2}, cached, CPU s "
           "| eliminations / cache hits: hull ; F ; F(mu2) | intervals (mu ; mu2) | float check |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     prev = None
 
     def sd(d):
         return f"{d['eliminations']}/{d['cache_hits']}" if d else "-"
+
+    def sp(xs):
+        xs = [x for x in (xs or []) if x is not None]
+        if len(xs) < 2:
+            return secs(xs[0]) if xs else "-"
+        return f"{secs(median(xs))} [{secs(min(xs))}-{secs(max(xs))}]"
     for r in rows:
         if r.get("F") is None:
-            print(f"| {r['k']} | {r.get('pieces', '-')} | - | - | {secs(r.get('hull'))} | "
+            print(f"| {r['k']} | {r.get('pieces', '-')} | - | - | {secs(r.get('hull_cpu'))} | "
                   f"{r['note'] or 'not run'} | | | | | | | |")
             continue
-        loc = f"{math.log(r['F'] / prev['F']) / math.log(r['k'] / prev['k']):.2f}" if prev else "-"
+        loc = f"{math.log(r['F_cpu'] / prev['F_cpu']) / math.log(r['k'] / prev['k']):.2f}" if prev else "-"
         chk = "-" if "bad" not in r else ("ok" if r["bad"] == 0 else f"{r['bad']} samples disagree")
-        f2 = secs(r.get("F2")) if r.get("F2") is not None else ("capped" if r["note"] else "not run")
+        f2 = secs(r.get("F2_cpu")) if r.get("F2_cpu") is not None else ("capped" if r["note"] else "not run")
         print(f"| {r['k']} | {r['pieces']} | {r['events']} | {r['ev_roots']} / {r['roots']} | "
-              f"{secs(r['hull'])} ({secs(r['hull_cpu'])}) | {secs(r['F'])} ({secs(r['F_cpu'])}) | "
-              f"{ms(r['F'] / r['k'])} | {ms(r['F'] / r['events'])} | {loc} | {f2} | "
+              f"{sp(r.get('hull_cpus'))} | {sp(r.get('F_cpus'))} ({secs(r['F'])}) | "
+              f"{ms(r['F_cpu'] / r['k'])} | {ms(r['F_cpu'] / r['events'])} | {loc} | {f2} | "
               f"{sd(r.get('d_hull'))} ; {sd(r.get('d_F'))} ; {sd(r.get('d_F2'))} | "
               f"{r['nint']} ; {r.get('nint2', '-')} | {chk} |")
         prev = r
@@ -870,18 +890,18 @@ def print_k(rows, skipped):
         print(f"| {k} | skipped: {why} | | | | | | | | | | | |")
     done = [r for r in rows if r.get("F") is not None]
     ks = [r["k"] for r in done]
-    sF = fit_slope(ks, [r["F"] for r in done])
+    sF = fit_slope(ks, [r["F_cpu"] for r in done])
     print()
     if sF is not None:
-        sFc = fit_slope(ks, [r["F_cpu"] for r in done])
-        sH = fit_slope(ks, [r["hull"] for r in done])
-        print(f"Log-log growth exponent (least squares over k = {ks}): F {sF:.2f} (cpu {sFc:.2f}), hull {sH:.2f}.")
+        sFw = fit_slope(ks, [r["F"] for r in done])
+        sH = fit_slope(ks, [r["hull_cpu"] for r in done])
+        print(f"Log-log growth exponent (least squares over k = {ks}): F {sF:.2f} (wall {sFw:.2f}), hull {sH:.2f}.")
         tail = [r for r in done if r["k"] >= 100]
         if len(tail) >= 2:
-            print(f"Over k >= 100 only: F {fit_slope([r['k'] for r in tail], [r['F'] for r in tail]):.2f}.")
-        marg = [(b["F"] - a["F"]) / (b["events"] - a["events"]) for a, b in zip(done, done[1:])]
+            print(f"Over k >= 100 only: F {fit_slope([r['k'] for r in tail], [r['F_cpu'] for r in tail]):.2f}.")
+        marg = [(b["F_cpu"] - a["F_cpu"]) / (b["events"] - a["events"]) for a, b in zip(done, done[1:])]
         if marg:
-            print("Marginal cost per added event, (F(k2) - F(k1)) / (events(k2) - events(k1)): "
+            print("Marginal CPU cost per added event, (F(k2) - F(k1)) / (events(k2) - events(k1)): "
                   + ", ".join(f"{a['k']}->{b['k']}: {ms(m)} ms" for (a, b), m in zip(zip(done, done[1:]), marg))
                   + ". Whatever does not grow with k (the events near the axes, where F has its boundaries, "
                   "and the joins) is a constant, which an exponent below 1 reflects.")
@@ -918,7 +938,8 @@ def main():
     verdict = print_pairs(results, sym, sym_note, binary, runs)
 
     reserve = 0.0 if (args.quick or args.no_profile) else 60.0
-    krows, skipped = section_k(ks, budget, second_mu_all=not args.quick, reserve=reserve)
+    krows, skipped = section_k(ks, budget, second_mu_all=not args.quick, reserve=reserve,
+                               reps=1 if args.quick else 3)
     slope, done = print_k(krows, skipped)
 
     print("## 3. Targets\n")
@@ -953,7 +974,7 @@ def main():
         missed |= not ok
         print(f"| F linear (or better) in the number of arcs: log-log exponent <= 1.15 | {slope:.2f} over "
               f"k = {[r['k'] for r in done]} | {'met' if ok else 'MISSED'} |")
-        per_arc = [r["F"] / r["k"] for r in done]
+        per_arc = [r["F_cpu"] / r["k"] for r in done]
         ok = max(per_arc) <= 0.020
         missed |= not ok
         print(f"| (derived) per-arc cost at the per-pair target, <= 20 ms per arc | {ms(min(per_arc))} to "
