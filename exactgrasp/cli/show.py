@@ -51,7 +51,7 @@ def show_report(name, hull, gamma, events) -> dict:
     for item in hull.boundary():
         if item[0] == "vertex":
             x, y = item[1]
-            vertices.append({"x": _exact(x), "y": _exact(y), "x_float": float(x), "y_float": float(y)})
+            vertices.append({"x": _exact(x), "y": _exact(y), "x_float": _float_or_none(x), "y_float": _float_or_none(y)})
         else:
             _, geom, t_from, t_to = item
             a = geom.arc
@@ -84,22 +84,25 @@ def show_text(report) -> str:
     lines.append(f"hull: {len(v)} vertices, {na} arc piece{'s' if na != 1 else ''} (counter-clockwise)")
     if v:
         lines.append("")
-        lines.append(_table([[str(i), f"{p['x_float']:.6g}", f"{p['y_float']:.6g}", p["x"], p["y"]]
+        lines.append(_table([[str(i), _g(p['x_float']), _g(p['y_float']), p["x"], p["y"]]
                              for i, p in enumerate(v, 1)],
-                            ["vertex", "x", "y", "x (exact)", "y (exact)"], [">", ">", ">", "<", "<"]))
+                            ["vertex", "x", "y", "x (exact)", "y (exact)"], [">", ">", ">", "<", "<"],
+                            exact_columns=(3, 4)))
     if report["arcs"]:
         lines.append("")
         rows = []
         for i, a in enumerate(report["arcs"], 1):
             rows.append([str(i), f"({a['from'][0]:.4g}, {a['from'][1]:.4g})", f"({a['to'][0]:.4g}, {a['to'][1]:.4g})",
                          f"[{a['t_from']}, {a['t_to']}]", f"x = {a['x']},  y = {a['y']}"])
-        lines.append(_table(rows, ["arc", "from", "to", "t range", "curve"], [">", "<", "<", "<", "<"]))
+        lines.append(_table(rows, ["arc", "from", "to", "t range", "curve"], [">", "<", "<", "<", "<"],
+                            exact_columns=(3,)))
     ev = report["contact_events"]
     lines.append("")
     lines.append(f"contact events: {len(ev)} (upper jaw feature - lower jaw feature)")
     lines.append(_table([[str(i), e["kind"], f"{e['start_deg']:.4f}", f"{e['end_deg']:.4f}", e["start"]]
                          for i, e in enumerate(ev, 1)],
-                        ["#", "kind", "start deg", "end deg", "start (exact)"], [">", "<", ">", ">", "<"]))
+                        ["#", "kind", "start deg", "end deg", "start (exact)"], [">", "<", ">", ">", "<"],
+                        exact_columns=(4,)))
     lines.append("")
     st = ", ".join(f"{d:.4f}" for d in report["stable_deg"]) or "none (d is constant)"
     lines.append(f"stable orientations (local minima of d): {st} deg")
@@ -134,3 +137,16 @@ def register(sub):
     s.add_argument("--plot", metavar="FILE", help="write the part and d(theta) plot")
     s.add_argument("--json", action="store_true", help="print the summary as JSON")
     s.set_defaults(func=_cmd_show)
+
+
+def _float_or_none(v):
+    """The correctly rounded float of an exact coordinate; None beyond the
+    float range (the exact string is always there)."""
+    try:
+        return float(v)
+    except OverflowError:
+        return None
+
+
+def _g(v):
+    return "(huge)" if v is None else f"{v:.6g}"
