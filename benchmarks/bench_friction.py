@@ -50,7 +50,7 @@
    log-log growth exponent.  A float64 brute-force check (contacts by
    sampling, every 0.1 degree away from the exact interval ends) guards F.
 
-3. The targets of the issue (met / MISSED) and, when one is missed (unless
+3. The speed targets (met / MISSED) and, when one is missed (unless
    --no-profile or out of budget), cProfile of frictional_orientations at the
    largest k that ran, cold caches: top functions by cumulative and own time.
 
@@ -955,7 +955,7 @@ def main():
                   f"library {lib} vs msolve {ms(v['msolve'])} ms | {'met' if ok else 'MISSED'} |")
         ok = not v["capped"] and v["lib"] <= 0.020
         missed |= not ok
-        print(f"| {name}: per pair within the issue's 10 to 20 ms (CPU) | {lib} (elimination stages alone "
+        print(f"| {name}: per pair within 10 to 20 ms (CPU) | {lib} (elimination stages alone "
               f"{ms(v['elim'])} ms) | {'met' if ok else 'MISSED'} |")
         if v["sympy"] is not None:
             ok = not v["capped"] and v["sympy"] >= 10 * v["lib"]
