@@ -1,0 +1,416 @@
+"""Shortest sensorless plans by breadth-first search over exact states
+(paper, section 3.2: Algorithms A and A'; docs/planning.md).
+
+Nodes of the plan-search graph are states (sets of orientations the part may
+be in, :class:`~exactgrasp.planning.state.State`, up to rotation); an edge is
+a *class* of gripper angles that act alike on a node.  For a state with
+features f (point masses, arc ends) and a map with piece starts t, the result
+of an action phi changes combinatorially only where some f - phi crosses
+some t, i.e. at phi = f - t: the class boundaries are exact differences of
+breakpoints.  Each boundary is a class of its own (an end landing exactly on
+a left-closed piece start), and so is each open arc between consecutive
+boundaries, represented by its simplest rational direction
+(:func:`~exactgrasp.planning.nice.nice_direction`).
+
+Two searches:
+
+* :func:`search_states` -- every class of every node, exact states.  For a
+  step function (no ramps) the image of a state is the same, up to rotation,
+  for every action of a class, so the search is complete and its first goal
+  is a shortest plan (Algorithm A's setting; monotonicity is not used, so it
+  also decides non-monotone maps).
+* :func:`search_hulls` -- for a *monotone* map the smallest arc holding one
+  period's copy of the state (its hull, with the kind of each end: a point
+  mass or an open end) decides everything that matters: the hull of an image
+  is the image of the hull's ends, and a state whose hull fits in a rotation
+  of another's is at least as good.  Each level keeps only the
+  non-dominated hulls (Algorithm A / A'): O(n) classes per hull, O(log n) per
+  image, at most about 2n levels for polygons.
+
+A ramp moves nothing, so inside one class of a step-ramp map the image still
+slides with phi; the finite class representatives then give a verified plan
+whose optimality is proven by :func:`hull_lower_bound` (the infimum of the
+hull measure over *all* actions, level by level) when the lengths agree.
+"""
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import networkx as nx
+
+from ..mechanics.steps import RAMP
+from ..numbers import Orientation
+from .nice import nice_direction
+from .state import FULL, State
+
+__all__ = ["Hull", "action_classes", "search_states", "search_hulls", "hull_lower_bound", "SearchOutcome"]
+
+_ZERO = Orientation(1, 0)
+
+
+@dataclass
+class SearchOutcome:
+    """What a search found: the world-frame actions of a shortest plan found
+    (None if none), whether the search proves there is none, the graph."""
+
+    actions: list | None
+    complete: bool           # every class was searched: the answer is exact
+    graph: nx.DiGraph
+    exhausted: bool = False  # the reachable graph was searched to the end without a goal
+    levels: int = 0
+
+
+# ----------------------------------------------------------------- classes
+
+def reduce_mod(phi: Orientation, T: Orientation, copies: int) -> Orientation:
+    """phi modulo the period T, in [0, T)."""
+    if copies <= 1:
+        return phi
+    for _ in range(copies + 1):
+        if phi < T:
+            return phi
+        phi = phi - T
+    return phi  # pragma: no cover
+
+
+def _sorted_unique(xs):
+    xs = sorted(xs)
+    out = []
+    for x in xs:
+        if not out or not out[-1] == x:
+            out.append(x)
+    return out
+
+
+def action_classes(feature_angles, starts, T: Orientation, copies: int):
+    """The classes of actions phi in [0, T) for a state with these feature
+    angles, as ``(kind, lo, hi, phi)``: kind "at" (the single action phi =
+    lo = hi, a boundary f - t) or "open" (the open arc (lo, hi), phi its
+    simplest rational direction)."""
+    feats = _sorted_unique(reduce_mod(f, T, copies) for f in feature_angles)
+    bnd = _sorted_unique(reduce_mod(f - t, T, copies) for f in feats for t in starts)
+    if not bnd:
+        return [("open", _ZERO, _ZERO, _ZERO)]
+    out = []
+    m = len(bnd)
+    for i, b in enumerate(bnd):
+        out.append(("at", b, b, b))
+        nxt = bnd[i + 1] if i + 1 < m else (bnd[0] + T if copies > 1 else bnd[0])
+        if m == 1 and copies <= 1:
+            out.append(("open", b, b, nice_direction(b, b)))
+        else:
+            out.append(("open", b, nxt, nice_direction(b, nxt)))
+    return out
+
+
+def _is_goal(state: State, copies: int) -> bool:
+    return state.is_points() and len(state.points) == max(copies, 1)
+
+
+# ------------------------------------------------------------ exact states
+
+def search_states(amap, max_nodes: int = 20000, progress=None) -> SearchOutcome:
+    """Breadth-first search over exact states, every class of every node.
+
+    ``amap`` is a :class:`~exactgrasp.planning.maps.DeterministicAction` or
+    :class:`~exactgrasp.planning.maps.NondeterministicAction`.  The result's
+    ``complete`` is True when the map is a step function (deterministic, no
+    ramps) and the search ran to a goal or to exhaustion within ``max_nodes``."""
+    G = nx.DiGraph()
+    T, k = amap.period, amap.copies
+    if T is None:
+        G.add_node(0, label="S^1", depth=0, goal=False)
+        return SearchOutcome(None, True, G, exhausted=True)
+    exact_classes = amap.deterministic and not amap.has_ramps
+    ids = {FULL.key(): 0}
+    G.add_node(0, label=FULL.label(), depth=0, goal=False, points=0, arcs=0)
+    first = amap.image_full()
+    parent = {0: None}
+    world = {0: FULL}
+    queue = deque()
+
+    def add(state, depth, src, cls, phi):
+        key = state.key()
+        if key in ids:
+            nid = ids[key]
+            G.add_edge(src, nid, **_edge_attrs(cls, phi))
+            return nid, False
+        nid = len(ids)
+        ids[key] = nid
+        goal = _is_goal(state, k)
+        G.add_node(nid, label=state.label(), depth=depth, goal=goal, points=len(state.points), arcs=len(state.arcs))
+        G.add_edge(src, nid, **_edge_attrs(cls, phi))
+        parent[nid] = (src, phi)
+        world[nid] = state
+        queue.append((nid, depth))
+        return nid, goal
+
+    nid, goal = add(first, 1, 0, ("any", _ZERO, _ZERO, _ZERO), _ZERO)
+    if goal:
+        return SearchOutcome(_path(parent, nid), True, G, levels=1)
+    if first.full:
+        return SearchOutcome(None, exact_classes, G, exhausted=True, levels=1)
+    while queue:
+        src, depth = queue.popleft()
+        if progress is not None:
+            progress(depth, len(ids))
+        s = world[src]
+        for cls in action_classes(s.feature_angles(), amap.starts, T, k):
+            phi = cls[3]
+            t = amap.image(s, phi)
+            nid, goal = add(t, depth + 1, src, cls, phi)
+            if goal:
+                return SearchOutcome(_path(parent, nid), exact_classes, G, levels=depth + 1)
+        if len(ids) > max_nodes:
+            return SearchOutcome(None, False, G, levels=depth)
+    return SearchOutcome(None, exact_classes, G, exhausted=True)
+
+
+def _edge_attrs(cls, phi):
+    kind, lo, hi, _ = cls
+    return {"action": str(phi), "action_deg": phi.degrees(), "class": kind,
+            "class_lo": str(lo), "class_hi": str(hi)}
+
+
+def _path(parent, nid):
+    acts = []
+    while parent[nid] is not None:
+        src, phi = parent[nid]
+        acts.append(phi)
+        nid = src
+    return acts[::-1]
+
+
+# ------------------------------------------------------------------ hulls
+
+class Hull:
+    """One period's copy of a state reduced to its smallest arc: from ``lo``
+    counter-clockwise to ``hi``, ``lc``/``hc`` whether the end is a point mass
+    (closed) or an open end.  ``lo == hi`` with both closed is a single point."""
+
+    __slots__ = ("lo", "hi", "lc", "hc", "_len")
+
+    def __init__(self, lo, hi, lc, hc):
+        self.lo, self.hi, self.lc, self.hc = lo, hi, lc, hc
+        self._len = None
+
+    @property
+    def length(self) -> Orientation:
+        if self._len is None:
+            self._len = _ZERO if self.lo == self.hi else self.hi - self.lo
+        return self._len
+
+    def is_point(self):
+        return self.lo == self.hi
+
+    def at_least_as_good(self, other: "Hull") -> bool:
+        """self fits inside a rotation of other."""
+        a, b = self.length, other.length
+        if a == b:
+            return (not self.lc or other.lc) and (not self.hc or other.hc)
+        return a < b
+
+    def to_state(self, T, copies) -> State:
+        pts, arcs = [], []
+        for j in range(max(copies, 1)):
+            sh = T.times(j) if copies > 1 else _ZERO
+            lo, hi = self.lo + sh, self.hi + sh
+            if self.is_point():
+                pts.append(lo)
+                continue
+            arcs.append((lo, hi))
+            if self.lc:
+                pts.append(lo)
+            if self.hc:
+                pts.append(hi)
+        return State.make(pts, arcs)
+
+    def label(self):
+        if self.is_point():
+            return f"{{{self.lo}}}"
+        return f"{'[' if self.lc else '('}{self.lo}, {self.hi}{']' if self.hc else ')'}"
+
+    def __repr__(self):
+        return (f"Hull({'[' if self.lc else '('}{self.lo.degrees():.4f}, "
+                f"{self.lo.degrees() + self.length.degrees():.4f}{']' if self.hc else ')'})")
+
+
+def hulls_of(state: State, T, copies):
+    """The non-dominated hulls of a T-invariant state: complements of its
+    largest gaps between consecutive features."""
+    f = state.features()
+    m = len(f)
+    per = m // max(copies, 1)
+    if per == 0:
+        return []
+    starts = [t[1] for t in f]
+    ends = [t[1] if t[0] == "p" else t[2] for t in f]
+    closed_s = [t[0] == "p" for t in f]
+    if per == 1:
+        i = 0
+        if f[0][0] == "p":
+            return [Hull(starts[0], starts[0], True, True)]
+        return [Hull(starts[0], ends[0], False, False)]
+    gaps = []
+    for i in range(m):
+        j = (i + 1) % m
+        gaps.append(_ZERO if ends[i] == starts[j] else starts[j] - ends[i])
+    best = max(range(m), key=lambda i: _Key(gaps[i]))
+    top = gaps[best]
+    out = []
+    for i in range(m):
+        if gaps[i] == top:
+            j = (i + 1) % m
+            last = (i + per) % m
+            out.append(Hull(starts[j], ends[last], closed_s[j], closed_s[last]))
+    return _non_dominated(out)
+
+
+class _Key:
+    __slots__ = ("o",)
+
+    def __init__(self, o):
+        self.o = o
+
+    def __lt__(self, other):
+        return self.o < other.o
+
+
+def _non_dominated(hulls):
+    out = []
+    for h in hulls:
+        if any(o.at_least_as_good(h) for o in out):
+            continue
+        out = [o for o in out if not h.at_least_as_good(o)]
+        out.append(h)
+    return out
+
+
+def hull_image(g, h: Hull, phi: Orientation) -> Hull:
+    """The hull of the image of a hull state under a monotone map g."""
+    rlo = h.lo - phi
+    p = g.piece_at(rlo)
+    if h.is_point():
+        v = rlo if p.kind == RAMP else p.fixed
+        return Hull(v + phi, v + phi, True, True)
+    if p.kind == RAMP:
+        lo, lc = rlo, h.lc
+    else:
+        lo, lc = p.fixed, True
+    rhi = h.hi - phi
+    q = g.piece_at(rhi) if h.hc else g._piece_left_of(rhi)
+    if q.kind == RAMP:
+        hi, hc = rhi, h.hc
+    else:
+        hi, hc = q.fixed, True
+    if lo == hi:
+        return Hull(lo + phi, lo + phi, True, True)
+    return Hull(lo + phi, hi + phi, lc, hc)
+
+
+def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOutcome:
+    """Level-by-level search over non-dominated hulls (monotone maps only).
+
+    Returns the actions of the shortest plan among the classes' actions; for
+    a step function the classes are exact and the plan is optimal."""
+    if not amap.monotone:
+        raise ValueError("search_hulls needs a monotone map")
+    g, T, k = amap.g, amap.period, amap.copies
+    G = nx.DiGraph()
+    G.add_node(0, label="S^1", depth=0, goal=False)
+    if T is None:
+        return SearchOutcome(None, True, G, exhausted=True)
+    exact_classes = not amap.has_ramps
+    first = amap.image_full()
+    if first.full:
+        return SearchOutcome(None, True, G, exhausted=True, levels=1)
+    n = len(g.pieces)
+    max_levels = max_levels or (4 * n + 8)
+    frontier = []
+    for h in hulls_of(first, T, k):
+        nid = G.number_of_nodes()
+        G.add_node(nid, label=h.label(), depth=1, goal=h.is_point(), measure_deg=h.length.degrees())
+        G.add_edge(0, nid, **_edge_attrs(("any", _ZERO, _ZERO, _ZERO), _ZERO))
+        frontier.append((h, nid, [_ZERO]))
+    seen = [h for h, _, _ in frontier]
+    for level in range(1, max_levels + 1):
+        for h, nid, acts in frontier:
+            if h.is_point():
+                return SearchOutcome(acts, exact_classes, G, levels=level)
+        if progress is not None:
+            progress(level, G.number_of_nodes())
+        cands = []
+        for h, nid, acts in frontier:
+            feats = [h.lo] if h.is_point() else [h.lo, h.hi]
+            for cls in action_classes(feats, amap.starts, T, k):
+                phi = cls[3]
+                h2 = hull_image(g, h, phi)
+                if any(o.at_least_as_good(h2) for o in seen):
+                    continue
+                cands.append((h2, nid, acts + [phi], cls))
+        keep = _non_dominated([c[0] for c in cands])
+        if not keep:
+            return SearchOutcome(None, exact_classes, G, exhausted=True, levels=level)
+        nxt = []
+        for h2 in keep:
+            for c in cands:
+                if c[0] is h2:
+                    nid2 = G.number_of_nodes()
+                    G.add_node(nid2, label=h2.label(), depth=level + 1, goal=h2.is_point(),
+                               measure_deg=h2.length.degrees())
+                    G.add_edge(c[1], nid2, **_edge_attrs(c[3], c[3][3]))
+                    nxt.append((h2, nid2, c[2]))
+                    break
+        seen = _non_dominated(seen + keep)
+        frontier = nxt
+    return SearchOutcome(None, False, G, levels=max_levels)
+
+
+# ------------------------------------------------------------ lower bound
+
+def _left(g, y):
+    q = g._piece_left_of(y)
+    return y if q.kind == RAMP else q.fixed
+
+
+def _diff(u, v):
+    return _ZERO if u == v else u - v
+
+
+def hull_lower_bound(amap, max_levels: int | None = None):
+    """(N, lengths): no plan for a monotone map is shorter than N (None: no
+    plan exists at all, proven; the bound recursion reached a fixed point
+    above 0).  lengths[j] is the infimum, over all plans and all actions, of
+    the measure of the hull after j + 1 squeezes (exact Orientations)."""
+    if not amap.monotone:
+        raise ValueError("hull_lower_bound needs a monotone map")
+    g, T, k = amap.g, amap.period, amap.copies
+    if T is None:
+        return None, []
+    first = amap.image_full()
+    if first.full:
+        return None, []
+    L = min((h.length for h in hulls_of(first, T, k)), key=_Key)
+    lengths = [L]
+    if L == _ZERO:
+        return 1, lengths
+    starts = amap.starts
+    max_levels = max_levels or (4 * len(g.pieces) + 8)
+    for level in range(2, max_levels + 2):
+        best = L
+        xs = list(starts) + [t - L for t in starts]
+        for x in xs:
+            y = x + L
+            gx, gy = g(x), g(y)
+            lx, ly = _left(g, x), _left(g, y)
+            for v in (_diff(ly, gx), _diff(gy, gx), _diff(ly, lx)):
+                if v < best:
+                    best = v
+        lengths.append(best)
+        if best == _ZERO:
+            return level, lengths
+        if best == L:
+            return None, lengths
+        L = best
+    return 0, lengths  # undecided within max_levels (never seen in practice)
