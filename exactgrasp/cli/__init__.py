@@ -7,6 +7,7 @@ Sub-commands::
     exactgrasp bounds PART [--json]
     exactgrasp closedform FAMILY [--json]
     exactgrasp show PART [--plot FILE.png] [--json]
+    exactgrasp plan PART [--model MODEL] [--mu MU] [--reading R] [--json] [--plot F.png] [--graph FILE]
     exactgrasp demo [--out DIR]
     exactgrasp parts
 
@@ -47,7 +48,7 @@ __all__ = ["main", "build_parser", "grasp_report", "show_report", "frictional_re
            "bounds_report", "parse_theta", "MODELS", "READINGS", "COMMAND_MODULES"]
 
 #: the command-group modules, in the order their commands are listed by --help
-COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "demo")
+COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "demo")
 
 
 def build_parser():

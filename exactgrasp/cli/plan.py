@@ -1,0 +1,162 @@
+"""``exactgrasp plan``: a shortest sensorless plan, verified exactly (sections 3.2, 3.3).
+
+Gripper angles are world-frame rotations of the jaws; squeezing at phi takes
+world orientation psi to phi + Gamma(psi - phi) (docs/planning.md).
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+from . import common
+from .common import (MODELS, READINGS, UsageError, _MU_HELP, _analyse, _atomic_write, _check_model,
+                     _check_plot_target, _check_writable, _friction, _json_text, _model_line, _named, _part_name)
+
+
+class _Progress:
+    """A progress line on stderr for searches that take a while (> 0.5 s)."""
+
+    def __init__(self, stream=None):
+        self.stream = stream or sys.stderr
+        self.t0 = time.monotonic()
+        self.shown = False
+
+    def __call__(self, level, nodes):
+        if time.monotonic() - self.t0 < 0.5:
+            return
+        bar = "#" * min(level, 40)
+        self.stream.write(f"\rplanning: [{bar:<40}] level {level}, {nodes} states")
+        self.stream.flush()
+        self.shown = True
+
+    def done(self):
+        if self.shown:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def build_map(hull, gamma, model, reading, mu, where):
+    """The map planned on: Gamma, Gamma_d or Gamma_n."""
+    if model == "zero":
+        return gamma
+    from ..mechanics import NondeterministicMap, deterministic_map
+
+    F = _friction(hull, mu, where)
+    if model == "deterministic":
+        return _named(where, deterministic_map, gamma, F, reading)
+    return NondeterministicMap(gamma, F, reading)
+
+
+def plan_report(name, result, model, reading, mu) -> dict:
+    """The JSON of ``plan --json`` (fields of docs/planning.md)."""
+    out = {"part": name, "model": model, "reading": reading, "mu": None if mu is None else str(mu),
+           "feasible": result.feasible, "length": result.length,
+           "actions_deg": result.actions_deg, "actions": [str(a) for a in result.actions],
+           "final_deg": None if result.final is None else result.final.degrees(),
+           "final": None if result.final is None else str(result.final),
+           "period_deg": result.period_deg, "optimal": result.optimal, "verified": result.verified,
+           "algorithm": result.algorithm, "optimality": result.optimality, "lower_bound": result.lower_bound}
+    if not result.feasible:
+        out["reason"] = result.reason
+        out["proven"] = result.proven
+    return out
+
+
+def plan_text(name, result, model, reading, mu) -> str:
+    lines = [f"part: {name}", _model_line(model, reading, mu), f"search: {result.algorithm}"]
+    if not result.feasible:
+        lines.append(f"no plan: {result.reason}")
+        return "\n".join(lines)
+    lines.append(f"plan: {result.length} squeeze{'s' if result.length != 1 else ''}, "
+                 f"{'optimal (' + result.optimality + ')' if result.optimal else result.optimality}")
+    lines.append("verified: every start (up to measure zero) ends at "
+                 f"{result.final.degrees():.4f} deg = {result.final} modulo {result.period_deg:g} deg")
+    lines.append("")
+    lines.append("gripper angles (world frame; the first may be any angle):")
+    for i, a in enumerate(result.actions, 1):
+        lines.append(f"  {i:>3}  {a.degrees():10.4f} deg   {a}")
+    return "\n".join(lines)
+
+
+def _cmd_plan(args, out):
+    model, reading, mu = _check_model(args)
+    fmt = _check_plot_target(args.plot) if args.plot else None
+    if args.graph:
+        _check_writable(args.graph)
+    spec, hull, gamma = _analyse(args.part)
+    name = _part_name(spec, hull)
+    where = getattr(spec, "source", None) or args.part
+    from ..planning import plan
+
+    prog = _Progress()
+    if args.via_dual:
+        result, m = _via_dual(hull, gamma, model, reading, mu, where, prog)
+    else:
+        m = build_map(hull, gamma, model, reading, mu, where)
+        result = plan(m, progress=prog)
+    prog.done()
+    if not result.feasible and model != "zero" and gamma.steps() and result.reason.startswith("the map is a single"):
+        result.reason = ("friction too high: every orientation is frictional, so the map has no step (a single "
+                         "ramp: the part wedges wherever it starts, like a disk) and no squeeze reduces the "
+                         "uncertainty")
+    text = (_json_text(plan_report(name, result, model, reading, mu)) if args.json
+            else plan_text(name, result, model, reading, mu) + "\n")
+    files = []
+    if args.plot and result.feasible:
+        from ..planning.plot import plot_plan
+
+        title = f"{name}: {result.length}-squeeze plan, {model} friction" + ("" if model == "zero" else
+                                                                            f", \u03bc = {mu}, reading {reading}")
+        files.append((args.plot, common._render(plot_plan, hull, result, format=fmt, title=title)))
+    if args.graph:
+        import io
+
+        import networkx as nx
+        buf = io.BytesIO()
+        nx.write_graphml(result.graph, buf)
+        files.append((args.graph, buf.getvalue()))
+    for path, data in files:
+        _atomic_write(path, data)
+        if not args.json:
+            text += f"written: {path}\n"
+    if args.plot and not result.feasible and not args.json:
+        text += "no plot: there is no plan to draw\n"
+    out.write(text)
+    return 0
+
+
+def _via_dual(hull, gamma, model, reading, mu, where, prog):
+    try:
+        from .. import duality  # noqa: F401
+    except ImportError:
+        raise UsageError("--via-dual needs the exactgrasp.duality module, which this installation does not have")
+    if model != "deterministic":
+        raise UsageError("--via-dual applies to --model deterministic (the dual part has the same map at zero friction)")
+    from ..mechanics import deterministic_map
+    from ..planning import plan
+    from .. import convex_hull, grasp_function
+
+    build = getattr(duality, "dual_part", None)
+    if build is None:
+        raise UsageError("--via-dual: exactgrasp.duality has no dual_part(hull, mu, reading)")
+    dual = build(hull, mu, reading)
+    g_dual = grasp_function(convex_hull(dual))
+    r = plan(g_dual, progress=prog)
+    return r, deterministic_map(gamma, _friction(hull, mu, where), reading)
+
+
+def register(sub):
+    g = sub.add_parser("plan", help="a shortest sensorless plan (squeeze angles) that orients the part, verified",
+                       description="Find a shortest list of gripper angles that orients the part from any unknown "
+                                   "start (up to its symmetry), and verify it exactly.")
+    g.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
+    g.add_argument("--model", choices=MODELS, default="zero", help="friction model (default: zero)")
+    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {_MU_HELP}")
+    g.add_argument("--reading", choices=sorted({r for rs in READINGS.values() for r in rs}),
+                   help="deterministic: path (default) or literal; nondeterministic: wedge (default) or interval")
+    g.add_argument("--via-dual", action="store_true",
+                   help="plan on the dual part under zero friction (deterministic model; needs exactgrasp.duality)")
+    g.add_argument("--json", action="store_true", help="print JSON instead of text")
+    g.add_argument("--plot", metavar="FILE", help="write the plan's traces and shrinking states (e.g. plan.png)")
+    g.add_argument("--graph", metavar="FILE", help="write the plan-search graph as GraphML (exact labels)")
+    g.set_defaults(func=_cmd_plan)
