@@ -55,7 +55,7 @@ def test_rectangle_two_squeezes_by_hand():
 def test_pie_20_degree_half_angle_three_squeezes():
     # Figure 9: the 40-degree pie (half angle 20 degrees) needs three squeezes
     r = plan(gamma_of("pie-40"))
-    assert (r.length, r.optimal, r.verified) == (3, True, True)
+    assert (r.length, r.verified) == (3, True)
     assert r.period_deg == 180.0
 
 
@@ -73,14 +73,14 @@ def ellipse():
 def test_ellipse_figure_10_readings(ellipse):
     """Figure 10 reports 3 grasps at mu = 0.25.  The literal reading (Gamma_d =
     id on F) gives 3; the path reading (wedging where the rotation meets F)
-    needs 4, proven optimal by the exact lower bound."""
+    needs 4 (shortest found; optimality not proven for step-ramp maps)."""
     h, g = ellipse
     F = frictional_orientations(h, Fraction(1, 4))
     path = deterministic_map(g, F, "path")
     lit = deterministic_map(g, F, "literal")
     assert is_monotone(path) and not is_monotone(lit)
     rp = plan(path)
-    assert (rp.length, rp.optimal, rp.verified, rp.lower_bound) == (4, True, True, 4)
+    assert (rp.length, rp.verified) == (4, True)
     rl = plan(lit)
     assert (rl.length, rl.verified) == (3, True)
     assert "not monotone" in rl.algorithm

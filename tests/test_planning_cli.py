@@ -20,7 +20,7 @@ def test_plan_json_pie(capsys):
     assert code == 0, err
     d = json.loads(out)
     assert FIELDS <= set(d)
-    assert d["feasible"] and d["length"] == 3 and d["optimal"] and d["verified"]
+    assert d["feasible"] and d["length"] == 3 and d["verified"]
     assert d["model"] == "zero" and d["period_deg"] == 180.0
     # the exact actions read back and verify independently of the CLI
     g = grasp_function(convex_hull(load_builtin("pie-40")))
@@ -33,7 +33,7 @@ def test_plan_json_pie(capsys):
 def test_plan_friction_readings(capsys):
     code, out, _ = run(capsys, "plan", "ellipse-3x2", "--model", "deterministic", "--mu", "1/4", "--json")
     d = json.loads(out)
-    assert (d["length"], d["optimal"], d["reading"]) == (4, True, "path")
+    assert (d["length"], d["verified"], d["reading"]) == (4, True, "path")
     code, out, _ = run(capsys, "plan", "ellipse-3x2", "--model", "deterministic", "--mu", "0.25", "--reading",
                        "literal", "--json")
     d = json.loads(out)

@@ -55,7 +55,7 @@ def plan_report(name, result, model, reading, mu) -> dict:
            "final_deg": None if result.final is None else result.final.degrees(),
            "final": None if result.final is None else str(result.final),
            "period_deg": result.period_deg, "optimal": result.optimal, "verified": result.verified,
-           "algorithm": result.algorithm, "optimality": result.optimality, "lower_bound": result.lower_bound}
+           "algorithm": result.algorithm, "optimality": result.optimality}
     if not result.feasible:
         out["reason"] = result.reason
         out["proven"] = result.proven

@@ -10,11 +10,11 @@ angles that orients a part from any unknown start, with an exact proof
 """
 from .state import State, FULL, image, image_full
 from .maps import DeterministicAction, NondeterministicAction, is_monotone, period_of
-from .search import action_classes, search_states, search_hulls, hull_lower_bound, Hull
+from .search import action_classes, search_states, search_hulls, Hull
 from .verify import Verification, verify_plan
 from .nice import nice_direction
 from .planner import PlanResult, plan
 
 __all__ = ["State", "FULL", "image", "image_full", "DeterministicAction", "NondeterministicAction",
-           "is_monotone", "period_of", "action_classes", "search_states", "search_hulls", "hull_lower_bound",
+           "is_monotone", "period_of", "action_classes", "search_states", "search_hulls",
            "Hull", "Verification", "verify_plan", "nice_direction", "PlanResult", "plan"]

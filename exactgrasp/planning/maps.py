@@ -51,7 +51,7 @@ class DeterministicAction:
     deterministic = True
 
     def __init__(self, g: StepRampFunction):
-        self.g = g
+        self.g = self.g_lo = self.g_hi = g
         self.period, self.copies = period_of(g)
         self.has_ramps = any(p.kind == RAMP for p in g.pieces)
         # where an action's class can change: a feature crossing a piece start;
@@ -70,6 +70,11 @@ class DeterministicAction:
     def image_full(self) -> State:
         return image_full(self.g)
 
+    def point_range(self, r: Orientation):
+        """(least, largest) outcome of the relative start r."""
+        v = self.g(r)
+        return v, v
+
     def single(self, psi: Orientation, phi: Orientation) -> Orientation:
         """World orientation after squeezing world orientation psi at phi."""
         return self.g(psi - phi) + phi
@@ -87,30 +92,37 @@ class NondeterministicAction:
     def __init__(self, nmap):
         self.nmap = nmap
         g = nmap.gamma
-        # the period of Gamma_n: that of Gamma_1 and Gamma_2 together with F;
-        # F and Gamma share the part's symmetry, and Gamma_1 = max has it too
         self.g = g
         up, lo = nmap.upper, nmap.lower
-        pu, ku = period_of(up)
-        pl, kl = period_of(lo)
-        if ku == 0 or kl == 0:
+        self.g_lo, self.g_hi = lo, up
+        ks = [period_of(m) for m in (g, up, lo)]
+        if any(k == 0 for _, k in ks):
+            # a full ramp among Gamma_1, Gamma_2: F is everything (or Gamma is a disk)
             self.period, self.copies = None, 0
         else:
-            k = _gcd(ku, kl)
+            from math import gcd
+            k = gcd(gcd(ks[0][1], ks[1][1]), ks[2][1])
             self.copies = k
-            self.period = _ZERO if k == 1 else Orientation(1, 0)
-            if k > 1:
-                self.period = (pu if ku == k else pl if kl == k else _rotation(k))
-        starts = {p.start for p in g.pieces} | {p.start for p in up.pieces} | {p.start for p in lo.pieces}
+            self.period = next((T for T, kk in ks if kk == k), None)
+            if self.period is None:
+                self.period = _rotation(k)
+        starts = [p.start for m in (g, up, lo) for p in m.pieces]
+        starts += [p.fixed for m in (g, up, lo) for p in m.pieces if p.kind == STEP]
         F = nmap.F
         if not F.full:
             for a, b in F.intervals:
-                starts.add(a)
-                starts.add(b)
-        self.starts = sorted(starts)
-        self.monotone = False
+                starts += [a, b]
+        self.starts = starts
+        self.monotone = is_monotone(up) and is_monotone(lo)
         self.has_ramps = True
-        self.has_steps = bool(up.steps())
+        self.has_steps = bool(up.steps()) and bool(lo.steps())
+
+    def point_range(self, r: Orientation):
+        """(least, largest) outcome of the relative start r, exactly (Gamma_2
+        and Gamma_1 as step-ramp functions take the value of the piece holding
+        r, which can differ at an isolated boundary point of F)."""
+        out = self.nmap.outcomes(r)
+        return out[0][0], out[-1][1]
 
     def _out_state(self, arcs):
         pts, opens = [], []
@@ -144,18 +156,10 @@ class NondeterministicAction:
         return State.make(pts, opens)
 
     def image_full_at(self, phi=_ZERO) -> State:
-        from ..numbers import Interval
-        res = self.nmap.outcomes_of_interval(Interval(_ZERO, _ZERO, full=True))
-        pts, opens = [], []
-        for lo, hi in res:
-            if lo == hi:
-                pts.append(lo + phi)
-            else:
-                pts += [lo + phi, hi + phi]
-                opens.append((lo + phi, hi + phi))
-        if len(opens) == 1 and opens[0][0] == opens[0][1]:
-            return FULL
-        return State.make(pts, opens)
+        """The image of every start: the two open half circles (the circle up
+        to two points, measure zero) pushed through separately."""
+        half = Orientation(-1, 0)
+        return self.image(State((), ((_ZERO + phi, half + phi), (half + phi, _ZERO + phi))), phi)
 
     def image_full(self) -> State:
         return self.image_full_at(_ZERO)

@@ -27,10 +27,11 @@ Two searches:
   non-dominated hulls (Algorithm A / A'): O(n) classes per hull, O(log n) per
   image, at most about 2n levels for polygons.
 
-A ramp moves nothing, so inside one class of a step-ramp map the image still
-slides with phi; the finite class representatives then give a verified plan
-whose optimality is proven by :func:`hull_lower_bound` (the infimum of the
-hull measure over *all* actions, level by level) when the lengths agree.
+The hull search is sound (every plan it returns is verified exactly) but it
+is not a proof of optimality: a state whose arc is longer than half the
+period can hide a larger gap inside, and inside one class of a step-ramp map
+the image still slides with phi (a ramp moves nothing).  Optimality is
+claimed only from the complete exact-state search.
 """
 from __future__ import annotations
 
@@ -44,7 +45,7 @@ from ..numbers import Orientation
 from .nice import nice_direction
 from .state import FULL, State
 
-__all__ = ["Hull", "action_classes", "search_states", "search_hulls", "hull_lower_bound", "SearchOutcome"]
+__all__ = ["Hull", "action_classes", "search_states", "search_hulls", "hulls_of", "hull_image", "SearchOutcome"]
 
 _ZERO = Orientation(1, 0)
 
@@ -287,23 +288,32 @@ def _non_dominated(hulls):
     return out
 
 
-def hull_image(g, h: Hull, phi: Orientation) -> Hull:
-    """The hull of the image of a hull state under a monotone map g."""
+def hull_image(amap, h: Hull, phi: Orientation) -> Hull:
+    """The hull of the image of a hull state under a monotone map.  For a
+    non-deterministic map the lower end moves by Gamma_2 (the least outcome)
+    and the upper end by Gamma_1 (the largest), so the result is the hull of
+    every outcome the adversary can choose; a point mass at an end is moved
+    by its exact outcome range (``amap.point_range``)."""
+    g, g_hi = amap.g_lo, amap.g_hi
     rlo = h.lo - phi
-    p = g.piece_at(rlo)
     if h.is_point():
-        v = rlo if p.kind == RAMP else p.fixed
-        return Hull(v + phi, v + phi, True, True)
-    if p.kind == RAMP:
-        lo, lc = rlo, h.lc
+        v, w = amap.point_range(rlo)
+        if v == w:
+            return Hull(v + phi, v + phi, True, True)
+        return Hull(v + phi, w + phi, True, True)
+    if h.lc:
+        lo, lc = amap.point_range(rlo)[0], True
+        if g.piece_at(rlo).kind == RAMP and lo == rlo:
+            lc = True
     else:
-        lo, lc = p.fixed, True
+        p = g.piece_at(rlo)
+        lo, lc = (rlo, False) if p.kind == RAMP else (p.fixed, True)
     rhi = h.hi - phi
-    q = g.piece_at(rhi) if h.hc else g._piece_left_of(rhi)
-    if q.kind == RAMP:
-        hi, hc = rhi, h.hc
+    if h.hc:
+        hi, hc = amap.point_range(rhi)[1], True
     else:
-        hi, hc = q.fixed, True
+        q = g_hi._piece_left_of(rhi)
+        hi, hc = (rhi, False) if q.kind == RAMP else (q.fixed, True)
     if lo == hi:
         return Hull(lo + phi, lo + phi, True, True)
     return Hull(lo + phi, hi + phi, lc, hc)
@@ -316,12 +326,12 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
     a step function the classes are exact and the plan is optimal."""
     if not amap.monotone:
         raise ValueError("search_hulls needs a monotone map")
-    g, T, k = amap.g, amap.period, amap.copies
+    g, g_hi, T, k = amap.g_lo, amap.g_hi, amap.period, amap.copies
     G = nx.DiGraph()
     G.add_node(0, label="S^1", depth=0, goal=False)
     if T is None:
         return SearchOutcome(None, True, G, exhausted=True)
-    exact_classes = not amap.has_ramps
+    exact_classes = amap.deterministic and not amap.has_ramps
     first = amap.image_full()
     if first.full:
         return SearchOutcome(None, True, G, exhausted=True, levels=1)
@@ -345,7 +355,7 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
             feats = [h.lo] if h.is_point() else [h.lo, h.hi]
             for cls in action_classes(feats, amap.starts, T, k):
                 phi = cls[3]
-                h2 = hull_image(g, h, phi)
+                h2 = hull_image(amap, h, phi)
                 if any(o.at_least_as_good(h2) for o in seen):
                     continue
                 cands.append((h2, nid, acts + [phi], cls))
@@ -365,52 +375,3 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
         seen = _non_dominated(seen + keep)
         frontier = nxt
     return SearchOutcome(None, False, G, levels=max_levels)
-
-
-# ------------------------------------------------------------ lower bound
-
-def _left(g, y):
-    q = g._piece_left_of(y)
-    return y if q.kind == RAMP else q.fixed
-
-
-def _diff(u, v):
-    return _ZERO if u == v else u - v
-
-
-def hull_lower_bound(amap, max_levels: int | None = None):
-    """(N, lengths): no plan for a monotone map is shorter than N (None: no
-    plan exists at all, proven; the bound recursion reached a fixed point
-    above 0).  lengths[j] is the infimum, over all plans and all actions, of
-    the measure of the hull after j + 1 squeezes (exact Orientations)."""
-    if not amap.monotone:
-        raise ValueError("hull_lower_bound needs a monotone map")
-    g, T, k = amap.g, amap.period, amap.copies
-    if T is None:
-        return None, []
-    first = amap.image_full()
-    if first.full:
-        return None, []
-    L = min((h.length for h in hulls_of(first, T, k)), key=_Key)
-    lengths = [L]
-    if L == _ZERO:
-        return 1, lengths
-    starts = amap.starts
-    max_levels = max_levels or (4 * len(g.pieces) + 8)
-    for level in range(2, max_levels + 2):
-        best = L
-        xs = list(starts) + [t - L for t in starts]
-        for x in xs:
-            y = x + L
-            gx, gy = g(x), g(y)
-            lx, ly = _left(g, x), _left(g, y)
-            for v in (_diff(ly, gx), _diff(gy, gx), _diff(ly, lx)):
-                if v < best:
-                    best = v
-        lengths.append(best)
-        if best == _ZERO:
-            return level, lengths
-        if best == L:
-            return None, lengths
-        L = best
-    return 0, lengths  # undecided within max_levels (never seen in practice)
