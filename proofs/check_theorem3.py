@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""Executable check of Theorem 3 (Rao & Goldberg 1994, section 3.3) under both
+non-deterministic readings, with the critical friction mu* against mu1, mu2.
+
+On seeded random rational polygons, for each reading ("wedge", "interval"):
+
+* Statement 1 -- if no fixed point of Gamma is frictional and mu < mu1, a
+  guaranteed plan exists.  Tried at mu = mu1 / 2 and mu = 9 mu1 / 10 (exact
+  rationals).  Outcome per case: "holds" (a plan was found and verified
+  exactly against every outcome of the adversary), "fails" (no plan, with a
+  proof: every squeeze leaves every orientation possible), or "undecided"
+  (none found, no proof).
+* Statement 2 -- if mu >= mu2, no guaranteed plan exists.  Tried at mu = mu2
+  when mu2 is finite: "holds" with a proof (F is the whole circle, or the
+  image of everything is everything), "fails" (a verified plan), "undecided".
+* mu*: a certified bracket [lo, hi] (a verified plan at lo; no plan above hi,
+  proven), against mu1 and mu2.
+
+Must hold (exit 1 otherwise): every plan verifies; no case is both proven
+infeasible and given a plan.  The summary says which statements hold.
+
+Usage: python proofs/check_theorem3.py [--seed S] [--count N]
+"""
+from __future__ import annotations
+
+import argparse
+import random
+import sys
+import time
+from fractions import Fraction
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from exactgrasp import (NondeterministicMap, PartSpec, convex_hull, frictional_orientations,  # noqa: E402
+                        grasp_function, theorem3_bounds)
+from exactgrasp.mechanics.bounds import fixed_points_frictional  # noqa: E402
+from exactgrasp.planning import plan, verify_plan  # noqa: E402
+from exactgrasp.planning.critical import critical_friction_plan  # noqa: E402
+
+
+def random_polygon(rng, box=20):
+    while True:
+        pts = {(rng.randint(-box, box), rng.randint(-box, box)) for _ in range(rng.randint(3, 6))}
+        try:
+            h = convex_hull(PartSpec("r", points=tuple(pts)))
+        except Exception:
+            continue
+        if len(h.vertices()) >= 3:
+            return h
+
+
+def decide(hull, gamma, mu, reading):
+    """("plan", length) / ("none", proven: bool) at friction mu."""
+    F = frictional_orientations(hull, mu)
+    nm = NondeterministicMap(gamma, F, reading)
+    r = plan(nm, max_levels=80)
+    if r.feasible:
+        if not verify_plan(nm, r.actions).ok:
+            raise SystemExit(f"FAIL: a plan at mu = {mu} ({reading}) does not verify")
+        return "plan", r.length
+    return "none", r.proven
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--count", type=int, default=6)
+    ap.add_argument("--tol", default="1/16")
+    a = ap.parse_args(argv)
+    rng = random.Random(a.seed)
+    tally = {r: {"s1": {"holds": 0, "fails": 0, "undecided": 0}, "s2": {"holds": 0, "fails": 0, "undecided": 0}}
+             for r in ("wedge", "interval")}
+    t0 = time.time()
+    rows = []
+    for i in range(a.count):
+        h = random_polygon(rng)
+        g = grasp_function(h)
+        b = theorem3_bounds(h, g)
+        for reading in ("wedge", "interval"):
+            if b.mu1 is not None:
+                for mu in (Fraction(b.mu1) / 2, Fraction(b.mu1) * 9 / 10):
+                    if fixed_points_frictional(h, mu, g):
+                        continue
+                    kind, v = decide(h, g, mu, reading)
+                    tally[reading]["s1"]["holds" if kind == "plan" else ("fails" if v else "undecided")] += 1
+            if b.mu2 is not None:
+                kind, v = decide(h, g, Fraction(b.mu2), reading)
+                tally[reading]["s2"]["fails" if kind == "plan" else ("holds" if v else "undecided")] += 1
+            c = critical_friction_plan(h, "nondeterministic", reading, tol=Fraction(a.tol), gamma=g)
+            rows.append((i, len(h.vertices()), reading, c, b.mu1, b.mu2))
+    for i, n, reading, c, mu1, mu2 in rows:
+        print(f"polygon {i} (n = {n}), {reading:8s}: mu* in [{float(c.lo):.4f}, {float(c.hi):.4f}] "
+              f"(a verified plan at mu = {c.lo}; none for mu > {c.hi}: {c.proof_hi}); mu1 = {mu1} = "
+              f"{'inf' if mu1 is None else f'{float(mu1):.4f}'}, mu2 = {mu2}")
+    for reading in ("wedge", "interval"):
+        s1, s2 = tally[reading]["s1"], tally[reading]["s2"]
+        print(f"Theorem 3 ({reading}): statement 1 holds {s1['holds']}, fails {s1['fails']}, undecided "
+              f"{s1['undecided']}; statement 2 holds {s2['holds']}, fails {s2['fails']}, undecided "
+              f"{s2['undecided']} [seed {a.seed}, {time.time() - t0:.1f} s]")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
