@@ -80,7 +80,7 @@ class PlanResult:
 
 
 def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None, method: str = "auto",
-         certify_pieces: int = 24) -> PlanResult:
+         certify_pieces: int = 12, certify_nodes: int = 4000) -> PlanResult:
     """A shortest sensorless plan for a grasp map.
 
     Parameters
@@ -119,7 +119,7 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
                          else "A' (step-ramp function, hull search)")
         if exact_ok and (out.actions is None or len(out.actions) > 1) and len(amap.g.pieces) <= certify_pieces:
             # certify (or improve) with the complete exact-state search
-            ex = search_states(amap, max_nodes=max_nodes)
+            ex = search_states(amap, max_nodes=min(max_nodes, certify_nodes))
             if ex.complete and (ex.actions is not None or ex.exhausted):
                 out = ex
                 algorithm += "; certified by the exact-state search over every class"

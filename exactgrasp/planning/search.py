@@ -42,6 +42,7 @@ import networkx as nx
 
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
+from ..numbers.orientation import ccw_between
 from .nice import nice_direction
 from .state import FULL, State
 
@@ -84,11 +85,12 @@ def _sorted_unique(xs):
     return out
 
 
-def action_classes(feature_angles, starts, T: Orientation, copies: int):
+def action_classes(feature_angles, starts, T: Orientation, copies: int, rep=None):
     """The classes of actions phi in [0, T) for a state with these feature
     angles, as ``(kind, lo, hi, phi)``: kind "at" (the single action phi =
     lo = hi, a boundary f - t) or "open" (the open arc (lo, hi), phi its
-    simplest rational direction)."""
+    simplest rational direction, or ``rep(lo, hi)`` when given)."""
+    rep = nice_direction if rep is None else rep
     feats = _sorted_unique(reduce_mod(f, T, copies) for f in feature_angles)
     bnd = _sorted_unique(reduce_mod(f - t, T, copies) for f in feats for t in starts)
     if not bnd:
@@ -101,7 +103,7 @@ def action_classes(feature_angles, starts, T: Orientation, copies: int):
         if m == 1 and copies <= 1:
             out.append(("open", b, b, nice_direction(b, b)))
         else:
-            out.append(("open", b, nxt, nice_direction(b, nxt)))
+            out.append(("open", b, nxt, rep(b, nxt)))
     return out
 
 
@@ -184,6 +186,17 @@ def _path(parent, nid):
 
 
 # ------------------------------------------------------------------ hulls
+
+def _cheap_rep(lo: Orientation, hi: Orientation) -> Orientation:
+    """Some direction strictly inside the open ccw arc (lo, hi): the sum of the
+    two direction vectors for arcs below 180 degrees (a positive combination
+    lies inside the cone), else the simplest one."""
+    if ccw_between(lo, hi, lo.plus_pi()) and not hi == lo.plus_pi() and not hi == lo:
+        if lo.is_rational() and hi.is_rational():
+            # scale to comparable lengths so the sum is near the bisector (display only)
+            return Orientation(lo.x + hi.x, lo.y + hi.y)
+    return nice_direction(lo, hi)
+
 
 class Hull:
     """One period's copy of a state reduced to its smallest arc: from ``lo``
@@ -331,7 +344,8 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
     G.add_node(0, label="S^1", depth=0, goal=False)
     if T is None:
         return SearchOutcome(None, True, G, exhausted=True)
-    exact_classes = amap.deterministic and not amap.has_ramps
+    # the hull search is fast but not a proof of optimality (module docstring)
+    exact_classes = False
     first = amap.image_full()
     if first.full:
         return SearchOutcome(None, True, G, exhausted=True, levels=1)
@@ -345,6 +359,7 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
         frontier.append((h, nid, [_ZERO]))
     seen = [h for h, _, _ in frontier]
     for level in range(1, max_levels + 1):
+        frontier_by_id = {nid: h for h, nid, _ in frontier}
         for h, nid, acts in frontier:
             if h.is_point():
                 return SearchOutcome(acts, exact_classes, G, levels=level)
@@ -353,13 +368,23 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
         cands = []
         for h, nid, acts in frontier:
             feats = [h.lo] if h.is_point() else [h.lo, h.hi]
-            for cls in action_classes(feats, amap.starts, T, k):
+            for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep):
                 phi = cls[3]
                 h2 = hull_image(amap, h, phi)
                 if any(o.at_least_as_good(h2) for o in seen):
                     continue
                 cands.append((h2, nid, acts + [phi], cls))
         keep = _non_dominated([c[0] for c in cands])
+        # the kept ones act with the simplest rational angle of their class when
+        # that is as good (always for step functions: the image only rotates)
+        for i, c in enumerate(cands):
+            if c[3][0] != "open" or not any(c[0] is h2 for h2 in keep):
+                continue
+            phi = nice_direction(c[3][1], c[3][2])
+            h3 = hull_image(amap, frontier_by_id[c[1]], phi)
+            if h3.at_least_as_good(c[0]):
+                keep = [h3 if h2 is c[0] else h2 for h2 in keep]
+                cands[i] = (h3, c[1], c[2][:-1] + [phi], (c[3][0], c[3][1], c[3][2], phi))
         if not keep:
             return SearchOutcome(None, exact_classes, G, exhausted=True, levels=level)
         nxt = []
