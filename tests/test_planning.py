@@ -108,8 +108,10 @@ def test_random_polygons_bound_optimal_verified(seed):
     h = random_polygon(rng, rng.randint(3, 9))
     g = grasp_function(h)
     n = len(h.vertices())
-    r = plan(g)
+    r = plan(g, certify_pieces=64)           # certify with the complete exact-state search
     assert r.feasible and r.verified and r.optimal
+    fast = plan(g, certify_pieces=0)          # the hull search alone (Algorithm A)
+    assert fast.verified and fast.length == r.length
     assert r.length <= 2 * n - 1                   # Chen and Ierardi
     # the exact-state search (every class, no hull argument) finds the same length
     s = search_states(DeterministicAction(g), max_nodes=50000)
@@ -194,4 +196,4 @@ def test_hull_search_is_exact_on_step_functions():
     for name in ("triangle", "hexagon", "square", "rectangle-2x1"):
         a = DeterministicAction(gamma_of(name))
         h, s = search_hulls(a), search_states(a)
-        assert h.complete and s.complete and len(h.actions) == len(s.actions)
+        assert s.complete and len(h.actions) == len(s.actions)

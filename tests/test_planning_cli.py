@@ -70,17 +70,28 @@ def test_errors_are_one_line(capsys, tmp_path):
     assert not (tmp_path / "nodir").exists()
 
 
-def test_via_dual_clean_error_or_same_length(capsys):
+def _has_duality():
     try:
         import exactgrasp.duality  # noqa: F401
     except ImportError:
-        code, _, err = run(capsys, "plan", "ellipse-3x2", "--model", "deterministic", "--mu", "1/4", "--via-dual")
-        assert code == 2
-        assert_one_line_error(err, "duality")
-        return
+        return False
+    return True
+
+
+@pytest.mark.skipif(_has_duality(), reason="exactgrasp.duality is installed")
+def test_via_dual_without_duality_is_one_clean_line(capsys):
+    code, _, err = run(capsys, "plan", "ellipse-3x2", "--model", "deterministic", "--mu", "1/4", "--via-dual")
+    assert code == 2
+    assert_one_line_error(err, "duality")
+
+
+@pytest.mark.skipif(not _has_duality(), reason="exactgrasp.duality is not available on this branch")
+def test_via_dual_same_length_and_verified(capsys):
+    """Planning on the dual GP part at zero friction gives the same length as
+    planning on Gamma_d, and a verified plan."""
     code, out, _ = run(capsys, "plan", "ellipse-3x2", "--model", "deterministic", "--mu", "1/4", "--json")
     direct = json.loads(out)
     code, out, _ = run(capsys, "plan", "ellipse-3x2", "--model", "deterministic", "--mu", "1/4", "--json",
                        "--via-dual")
     dual = json.loads(out)
-    assert dual["length"] == direct["length"] and dual["verified"]
+    assert code == 0 and dual["length"] == direct["length"] and dual["verified"]

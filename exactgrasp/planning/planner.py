@@ -139,7 +139,9 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
     ver = verify_plan(amap, out.actions)
     if not ver.ok:  # pragma: no cover - a bug in a search: never print an unverified plan
         raise ExactGraspError(f"internal error: the plan found does not verify ({ver.reason})")
-    if out.complete:
+    if len(out.actions) == 1:
+        optimal, why = True, "proven: one squeeze (no squeeze at all leaves every orientation possible)"
+    elif out.complete:
         optimal, why = True, "proven: breadth-first search over every exact action class (complete for step functions)"
     else:
         optimal = False
