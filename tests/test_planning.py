@@ -16,7 +16,7 @@ import pytest
 
 from exactgrasp import Orientation, PartSpec, convex_hull, deterministic_map, frictional_orientations, grasp_function
 from exactgrasp.parts.builtin import load_builtin
-from exactgrasp.planning import (FULL, DeterministicAction, State, is_monotone, nice_direction, plan, search_hulls,
+from exactgrasp.planning import (DeterministicAction, State, is_monotone, nice_direction, plan, search_hulls,
                                  search_states, verify_plan)
 from exactgrasp.planning.state import image, image_full
 from exactgrasp.numbers.orientation import ccw_between
@@ -84,8 +84,8 @@ def test_ellipse_figure_10_readings(ellipse):
     rl = plan(lit)
     assert (rl.length, rl.verified) == (3, True)
     assert "not monotone" in rl.algorithm
-    # no 2-squeeze plan among the exact-state search's classes either
-    assert search_states(DeterministicAction(lit), max_nodes=20000).actions == rl.actions or rl.length == 3
+    # the exact-state search over every class finds no 2-squeeze plan among its actions
+    assert len(search_states(DeterministicAction(lit), max_nodes=20000).actions) == 3
 
 
 def test_no_plan_when_F_is_the_circle(ellipse):
@@ -168,7 +168,9 @@ def test_state_key_is_rotation_invariant():
     s = image_full(g)
     for phi in (O(3, 1), O(-5, 7), O(1, -1)):
         assert s.rotated(phi).key() == s.key()
-    assert image(s, g, O(3, 1)).key() != s.key() or True
+    # the plan's second squeeze merges fixed points: the shape changes, not only the position
+    t = image(s, g, plan(g).actions[1])
+    assert len(t.points) < len(s.points) and t.key() != s.key()
 
 
 def test_nice_direction_inside_and_small():

@@ -72,7 +72,7 @@ def test_errors_are_one_line(capsys, tmp_path):
 
 def _has_duality():
     try:
-        import exactgrasp.duality  # noqa: F401
+        import exactgrasp.duality  # noqa: F401,F811
     except ImportError:
         return False
     return True

@@ -142,7 +142,16 @@ def _via_dual(hull, gamma, model, reading, mu, where, prog):
     dual = build(hull, mu, reading)
     g_dual = grasp_function(convex_hull(dual))
     r = plan(g_dual, progress=prog)
-    return r, deterministic_map(gamma, _friction(hull, mu, where), reading)
+    gd = deterministic_map(gamma, _friction(hull, mu, where), reading)
+    if r.feasible:
+        # the dual part's plan must orient the original part under friction too
+        from ..planning import verify_plan
+        v = verify_plan(gd, r.actions)
+        r.verified = v.ok
+        if v.ok:
+            r.final = v.final
+        r.algorithm += "; on the dual part at zero friction, verified on Gamma_d of the part"
+    return r, gd
 
 
 def register(sub):

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from ..mechanics.steps import RAMP, STEP, StepRampFunction
 from ..numbers import Orientation
-from .state import FULL, State, image, image_full
+from .state import State, image, image_full
 
 __all__ = ["DeterministicAction", "NondeterministicAction", "is_monotone", "period_of"]
 
@@ -124,16 +124,6 @@ class NondeterministicAction:
         out = self.nmap.outcomes(r)
         return out[0][0], out[-1][1]
 
-    def _out_state(self, arcs):
-        pts, opens = [], []
-        for a, c in arcs:
-            if a == c:
-                pts.append(a)
-            else:
-                pts += [a, c]
-                opens.append((a, c))
-        return pts, opens
-
     def image(self, state: State, phi: Orientation) -> State:
         from ..numbers import Interval
         if state.full:
@@ -163,11 +153,6 @@ class NondeterministicAction:
 
     def image_full(self) -> State:
         return self.image_full_at(_ZERO)
-
-
-def _gcd(a, b):
-    from math import gcd
-    return gcd(a, b)
 
 
 def _rotation(k: int) -> Orientation:

@@ -339,7 +339,7 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
     a step function the classes are exact and the plan is optimal."""
     if not amap.monotone:
         raise ValueError("search_hulls needs a monotone map")
-    g, g_hi, T, k = amap.g_lo, amap.g_hi, amap.period, amap.copies
+    g, T, k = amap.g_lo, amap.period, amap.copies
     G = nx.DiGraph()
     G.add_node(0, label="S^1", depth=0, goal=False)
     if T is None:

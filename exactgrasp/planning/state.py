@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from ..mechanics.steps import RAMP, StepRampFunction
 from ..numbers import Orientation
-from ..numbers.orientation import ccw_between, ccw_sort_key
+from ..numbers.orientation import ccw_between
 
 __all__ = ["State", "FULL", "image", "image_full"]
 
