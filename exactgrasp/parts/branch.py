@@ -30,9 +30,9 @@ from math import lcm
 import flint
 
 from ..algebra import poly as P
-from ..numbers import Real, poly_sign_at, rational_between, Orientation, to_ball
+from ..numbers import Real, poly_sign_at, rational_between, Orientation, to_ball, certified_sign
 
-__all__ = ["PointPartner", "ArcPartner", "sign_runs", "STATS"]
+__all__ = ["PointPartner", "ArcPartner", "PointContact", "sign_runs", "STATS"]
 
 #: counters: eliminations actually computed and served from cache
 STATS = {"eliminations": 0, "cache_hits": 0}
@@ -59,15 +59,116 @@ def _int_scaled(px, py):
     return int(px * L), int(py * L), L
 
 
+def _is_rational(c) -> bool:
+    return not isinstance(c, Real) or c.is_rational()
+
+
+def _as_fraction(c) -> Fraction:
+    return c.to_fraction() if isinstance(c, Real) else Fraction(c)
+
+
 def point_poly(A, point, kind) -> flint.fmpz_poly:
-    """Univariate polynomial in t whose sign is the asked sign."""
-    px, py, L = _int_scaled(*point)
+    """Univariate polynomial in t whose sign is the asked sign, for a point
+    with rational coordinates (see :class:`PointContact` for any point)."""
+    if not (_is_rational(point[0]) and _is_rational(point[1])):
+        from ..errors import UnsupportedError
+        raise UnsupportedError("this computation needs rational vertex coordinates on a part with curves")
+    px, py, L = _int_scaled(_as_fraction(point[0]), _as_fraction(point[1]))
     dx = A.X * L - A.W * px   # L W (x(t) - px)
     dy = A.Y * L - A.W * py
     support = dx * A.Ty - dy * A.Tx       # (c - p) . n,  n = sigma (Ty, -Tx)
     dprime = -(dx * A.Tx + dy * A.Ty)     # cross(c - q, n) = -sigma ((c-q) . T)
     f = _combine(kind, support, dprime)
     return f if A.sigma > 0 else -f
+
+
+def point_terms(A, kind):
+    """``(f0, f1, f2)``, integer polynomials in t: for the point (px, py) the
+    asked sign is that of ``f0 + px f1 + py f2`` (the contact polynomials are
+    affine in the point's coordinates)."""
+    X, Y, W, Tx, Ty = A.X, A.Y, A.W, A.Tx, A.Ty
+    support = (X * Ty - Y * Tx, -(W * Ty), W * Tx)
+    dprime = (-(X * Tx + Y * Ty), W * Tx, W * Ty)
+    out = tuple(_combine(kind, a, b) for a, b in zip(support, dprime))
+    return out if A.sigma > 0 else tuple(-f for f in out)
+
+
+class PointContact:
+    """The contact polynomial of an arc A and a point with exact (rational or
+    real algebraic) coordinates, ``f(t) = f0 + px f1 + py f2``.
+
+    ``norm`` is a non-zero integer polynomial whose real roots include every
+    real root of f (or the zero polynomial exactly when f is identically
+    zero): f itself for a rational point, else the product of f over the
+    conjugates of the irrational coordinates, formed by resultants (for one
+    irrational coordinate u with minimal polynomial m of degree k,
+    ``sum_j m_j (-f0)^j f1^(k-j)``; for two, that polynomial in (t, v) with
+    its factors free of t removed, then Res_v with the minimal polynomial of
+    v).  Roots of the norm that are not roots of f are harmless extra
+    candidates: :meth:`sign` at rational t decides exactly (certified filter,
+    exact fallback).
+    """
+
+    def __init__(self, A, point, kind):
+        terms = point_terms(A, kind)
+        rats = [_as_fraction(c) for c in point if _is_rational(c)]
+        L = lcm(*[q.denominator for q in rats]) if rats else 1
+        f0, rest = terms[0] * L, []   # L f: the same sign
+        for fk, c in zip(terms[1:], point):
+            if _is_rational(c):
+                q = _as_fraction(c) * L
+                f0 = f0 + fk * int(q)
+            else:
+                rest.append((fk * L, c))
+        self.f0, self.rest = f0, rest
+        self.norm = _norm(f0, rest)
+
+    def sign(self, t) -> int:
+        if not self.rest:
+            return poly_sign_at(self.f0, t)
+        cs = [P.value_at(self.f0, t)] + [P.value_at(g, t) for g, _ in self.rest]
+        vs = [v for _, v in self.rest]
+        if len(vs) == 1:
+            return certified_sign(lambda c0, c1, u: c0 + c1 * u, cs[0], cs[1], vs[0])
+        return certified_sign(lambda c0, c1, c2, u, v: c0 + c1 * u + c2 * v, cs[0], cs[1], cs[2], vs[0], vs[1])
+
+
+def _hom_norm(f0, g, m):
+    """sum_j m_j (-f0)^j g^(k-j): prod over the roots u_i of m of (f0 + u_i g),
+    up to a non-zero constant (f0, g univariate or bivariate)."""
+    cs = [int(c) for c in m.coeffs()]
+    k = len(cs) - 1
+    acc = None
+    for j, mj in enumerate(cs):
+        if mj == 0:
+            continue
+        term = (-f0) ** j * g ** (k - j) * mj
+        acc = term if acc is None else acc + term
+    return acc
+
+
+def _norm(f0, rest):
+    if not rest:
+        return f0
+    if len(rest) == 1:
+        (g, u), = rest
+        return _hom_norm(f0, g, u.minimal_polynomial)
+    (g1, u), (g2, v) = rest
+    y = P.BIVARIATE.gens()[1]
+    H = _hom_norm(_bx(f0) + y * _bx(g2), _bx(g1), u.minimal_polynomial)
+    if H.is_zero():
+        return flint.fmpz_poly([])
+    # drop the factors free of t (they vanish identically at a conjugate of v)
+    byx = {}
+    for (i, j), c in H.to_dict().items():
+        byx.setdefault(i, {})[j] = int(c)
+    cont = None
+    for d in byx.values():
+        cy = flint.fmpz_poly([d.get(j, 0) for j in range(max(d) + 1)])
+        cont = cy if cont is None else cont.gcd(cy)
+    if cont is not None and cont.degree() > 0:
+        H = H / _by(cont)
+    return P.resultant_y(H, _by(v.minimal_polynomial))
 
 
 def _combine(kind, support, dprime):
@@ -172,7 +273,8 @@ def branch_factor(A, partner: ArcPartner, lo, hi):
     return F
 
 
-#: three variables: x = t (arc A), y = s (arc B), z = mu (kept symbolic)
+#: three variables: x = t (arc A), y = s (arc B), z = mu (kept symbolic; used by
+#: mechanics.bounds for the critical friction)
 TRIVARIATE = flint.fmpz_mpoly_ctx.get(("x", "y", "z"), "lex")
 _ELIM = {}
 
@@ -182,82 +284,98 @@ def _lift3(g):
 
 
 def eliminant(akey, bkey, kind, F):
-    """Res_s(F, g) for the contact polynomial g of ``kind``, in t.
+    """Res_s(F, g) for the contact polynomial g of ``kind``, in t, cached
+    per (pair, kind, branch).
 
-    For friction kinds ("comb", b, -+a) the elimination is done once with mu
-    symbolic, R(t, mu) = Res_s(F, D - mu d), and every rational mu = a/b is a
-    substitution (a mu sweep never eliminates again)."""
-    if not (isinstance(kind, tuple) and kind[0] == "comb"):
-        ck = (akey, bkey, kind, str(F))
-        R = _ELIM.get(ck)
-        if R is None:
-            R = P.resultant_y(F, _arc_system(akey, bkey, kind)[1])
-            _ELIM[ck] = R
-        else:
-            STATS["cache_hits"] += 1
-        return R
-    _, kD, kd = kind
-    ck = (akey, bkey, "mu", str(F))
-    Rz = _ELIM.get(ck)
-    if Rz is None:
-        _, _, _, sup, dpr = _pair_system(akey, bkey)
-        D, d = _lift3(dpr), _lift3(sup)
-        z = TRIVARIATE.gens()[2]
-        Rz = _lift3(F).resultant(D - z * d, "y")  # in x, z
-        _ELIM[ck] = Rz
+    For a friction kind ("comb", b, -+a) this is Res_s(F, b D -+ a d) for
+    the given mu = a/b: a bivariate resultant is several times cheaper than
+    one with mu symbolic followed by a substitution (measured: 0.03 against
+    0.18 ms per sign on a cubic-conic pair), so a new mu costs one small
+    resultant; the pair system and the branch factor are shared by all mu."""
+    ck = (akey, bkey, kind, str(F))
+    R = _ELIM.get(ck)
+    if R is None:
+        R = P.resultant_y(F, _arc_system(akey, bkey, kind)[1])
+        _ELIM[ck] = R
         STATS["eliminations"] += 1
     else:
         STATS["cache_hits"] += 1
-    # kD D + kd d = kD (D - mu d) with mu = -kd / kD, kD > 0
-    num, den = -kd, kD
-    k = max((e[2] for e in Rz.to_dict()), default=0)
-    coeffs = {}
-    for (i, _j, e), c in Rz.to_dict().items():
-        coeffs[i] = coeffs.get(i, 0) + int(c) * num ** e * den ** (k - e)
-    deg = max(coeffs, default=-1)
-    return flint.fmpz_poly([coeffs.get(i, 0) for i in range(deg + 1)])
+    return R
 
 
-_SHAPE = {}
+def _coeffs_in_y(g):
+    """g(x, y) as the list, by power of y, of its coefficients (integer
+    coefficient lists in x, constant term first)."""
+    d = g.to_dict()
+    degy = max((j for _, j in d), default=-1)
+    out = [dict() for _ in range(degy + 1)]
+    for (i, j), c in d.items():
+        out[j][i] = int(c)
+    return [[row.get(i, 0) for i in range(max(row, default=-1) + 1)] for row in out]
+
+
+def _horner_list(coeffs, b):
+    acc = 0 * b
+    for c in reversed(coeffs):
+        acc = acc * b + c
+    return acc
 
 
 def _genuine(cands, F, g, partner):
-    """Drop candidate roots of Res_s(F, g) that pair with no partner point.
+    """Drop candidate roots t = r of Res_s(F, g) above which F(r, s) and
+    g(r, s) have no common real root s on the partner arc.
 
-    A lex Groebner basis of (F, g) gives the elimination polynomial G (its
-    roots are the t of the common solutions: a root of the resultant that is
-    not a root of G is spurious, decided exactly) and, in shape position,
-    s = -h0(t)/h1(t); a candidate whose s-ball lies certainly outside the
-    partner's parameter range is dropped too.  Keeping a spurious root is
-    harmless (the sign does not change there), so every doubt keeps it."""
-    ck = (str(F), str(g))
-    shape = _SHAPE.get(ck)
-    if shape is None:
-        try:
-            shape = P.groebner_eliminant(F, g)
-        except Exception:  # pragma: no cover - never let the filter fail the answer
-            shape = (flint.fmpz_poly([]), None)
-        if len(_SHAPE) > 4096:
-            _SHAPE.clear()
-        _SHAPE[ck] = shape
-    G, back = shape
+    Pairing by ball arithmetic: the roots s of F(r, s) (balls, from the
+    t-ball of r) that are certainly non-real, certainly off the partner's
+    parameter range, or at which g(r, s) certainly does not vanish are
+    excluded; a candidate with every root excluded is spurious, exactly.  A
+    genuine root is never excluded (there g(r, s) = 0, so its ball holds 0),
+    and every doubt keeps the candidate, which is harmless: the sign does not
+    change there.  No Groebner basis: a few small ball evaluations per
+    candidate, whatever the degrees."""
     lo, hi = partner.s_start, partner.s_end
     if hi < lo:
         lo, hi = hi, lo
-    out = []
-    for r in cands:
-        if not G.is_zero() and poly_sign_at(G, r) != 0:
-            continue  # no common solution above this t
-        if back is not None:
-            h1, h0 = back
-            tb = r._ball(64) if isinstance(r, Real) else to_ball(r)
-            d = _horner_ball(h1, tb)
-            if not d.contains(0):
-                sb = -_horner_ball(h0, tb) / d
-                if sb < to_ball(lo) or sb > to_ball(hi):
-                    continue  # the paired s is off the partner arc
-        out.append(r)
-    return out
+    Fc, gc = _coeffs_in_y(F), _coeffs_in_y(g)
+    if len(Fc) < 2:
+        return list(cands)
+    return [r for r in cands if _may_pair(r, Fc, gc, lo, hi)]
+
+
+def _may_pair(r, Fc, gc, lo, hi):
+    old = flint.ctx.prec
+    try:
+        for prec in (64, 128, 256):
+            flint.ctx.prec = prec + 16
+            tb = r._ball(prec) if isinstance(r, Real) else to_ball(r)
+            slo, shi = to_ball(lo), to_ball(hi)
+            fs = [_horner_list(c, tb) for c in Fc]
+            if fs[-1].contains(0):
+                continue  # the degree in s may drop at r: try a tighter ball
+            try:
+                roots = flint.arb_poly(fs).complex_roots()
+            except (ValueError, ArithmeticError):
+                continue
+            gs = [flint.acb(_horner_list(c, tb)) for c in gc]
+            keep = False
+            for z in roots:
+                if not z.imag.contains(0):
+                    continue  # not real
+                x = z.real
+                if x < slo or x > shi:
+                    continue  # off the partner arc
+                acc = flint.acb(0)
+                for c in reversed(gs):
+                    acc = acc * z + c
+                if acc.contains(0):
+                    keep = True
+                    break
+            if not keep:
+                return False
+            return True
+        return True
+    finally:
+        flint.ctx.prec = old
 
 
 def _horner_ball(f, b):
@@ -265,6 +383,30 @@ def _horner_ball(f, b):
     for c in reversed([int(c) for c in f.coeffs()]):
         acc = acc * b + c
     return acc
+
+
+def _rational_below(x) -> Fraction:
+    if isinstance(x, Real):
+        return x.isolating_interval()[0]
+    return Fraction(x)
+
+
+def _rational_above(x) -> Fraction:
+    if isinstance(x, Real):
+        return x.isolating_interval()[1]
+    return Fraction(x)
+
+
+def _roots_between(f, lo, hi):
+    """The real roots of the non-zero f strictly between the exact lo < hi,
+    increasing: isolated in a rational interval around (lo, hi) only (not
+    all complex roots of f), then compared with lo and hi exactly."""
+    out = []
+    for it in P.real_roots_between(f, _rational_below(lo), _rational_above(hi)):
+        r = Real(it) if isinstance(it, Fraction) else Real._algebraic(*it)
+        if lo < r < hi:
+            out.append(r)
+    return out
 
 
 def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner, flip=False,
@@ -279,11 +421,12 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
     """
     lo, hi = (t_from, t_to) if t_from < t_to else (t_to, t_from)
     if isinstance(partner, PointPartner):
-        f = point_poly(A, partner.point, partner.kind)
+        pc = PointContact(A, partner.point, partner.kind)
+        f = pc.norm
         if f.is_zero():
             return [(th_from, th_to, 0)]
-        cands = [r for r in Real.roots(f) if lo < r < hi]
-        signer = lambda t: poly_sign_at(f, t)  # noqa: E731
+        cands = _roots_between(f, lo, hi)
+        signer = pc.sign
     else:
         akey, bkey = _key(A), _key(partner.geom)
         system = _arc_system(akey, bkey, partner.kind)
@@ -292,7 +435,7 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
         if (g % F).is_zero():
             return [(th_from, th_to, 0)]
         R = eliminant(akey, bkey, partner.kind, F)
-        cands = [r for r in Real.roots(R) if lo < r < hi] if not R.is_zero() else []
+        cands = _roots_between(R, lo, hi) if not R.is_zero() else []
         if cands:
             cands = _genuine(cands, F, g, partner)
 
