@@ -68,7 +68,7 @@ class Orientation:
     ('atan2(0, 1)', 'atan2(1, 4)')
     """
 
-    __slots__ = ("x", "y", "_canon", "_pi")
+    __slots__ = ("x", "y", "_canon", "_pi", "_deg")
 
     def __init__(self, x, y):
         if _is_rat(x) and _is_rat(y):
@@ -309,7 +309,10 @@ class Orientation:
         59.99999999999999), for coordinates of any size.  An angle a hair
         below 360 that would round to 360.0 is shown as the largest double
         below 360, so that the order of angles is kept."""
-        return _display_angle(self, True)
+        d = getattr(self, "_deg", None)
+        if d is None:
+            d = self._deg = _display_angle(self, True)
+        return d
 
     def __str__(self):
         return f"atan2({self.y}, {self.x})"
@@ -354,6 +357,21 @@ def _arb_of(v, prec):
     return v._ball(prec)
 
 
+_CONSTS = {}
+
+
+def _const(prec, which):
+    """2 pi or 180 / pi as an arb ball at the current precision (cached)."""
+    key = (prec, which)
+    c = _CONSTS.get(key)
+    if c is None:
+        import flint
+
+        pi = flint.arb.pi()
+        c = _CONSTS[key] = 2 * pi if which == "2pi" else 180 / pi
+    return c
+
+
 _AXES = {(1, 0): 0, (0, 1): 90, (-1, 0): 180, (0, -1): 270, (1, 1): 45, (-1, 1): 135, (-1, -1): 225, (1, -1): 315}
 
 
@@ -377,9 +395,9 @@ def _display_angle(o, degrees: bool) -> float:
             flint.ctx.prec = prec + 24
             a = flint.arb.atan2(_arb_of(o.y, prec), _arb_of(o.x, prec))
             if not lower_half:
-                a = a + 2 * flint.arb.pi()
+                a = a + _const(prec + 24, "2pi")
             if degrees:
-                a = a * 180 / flint.arb.pi()
+                a = a * _const(prec + 24, "deg")
             lo, hi = float(a.lower()), float(a.upper())
             if lo == hi or prec >= 4096:
                 v = lo if lo == hi else float(a.mid())
@@ -442,12 +460,39 @@ def _clamp_turn(v: float, full: float) -> float:
     return math.nextafter(full, 0.0) if v >= full else v
 
 
+def _measure_degrees_fast(a: Orientation, b: Orientation):
+    """The correctly rounded measure from the cached 64-bit angle balls, in
+    plain arb arithmetic, when those balls settle it (nearly always); None
+    otherwise (then the general path below refines)."""
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = 96
+    try:
+        d = b.angle_ball(64) - a.angle_ball(64)
+        two_pi = _const(96, "2pi")
+        k = math.floor(float((d / two_pi).mid()))
+        r = d - k * two_pi
+        if not (r > 0 and r < two_pi):
+            return None
+        deg = r * _const(96, "deg")
+        lo, hi = float(deg.lower()), float(deg.upper())
+    finally:
+        flint.ctx.prec = old
+    if lo != hi:
+        return None
+    return _clamp_turn(lo, 360.0)
+
+
 def display_measure_degrees(a: Orientation, b: Orientation) -> float:
     """Measure of the ccw arc [a, b) in degrees (360 when a == b), a float
     for display only: correctly rounded from angle balls (no exact
     difference of algebraic angles is built)."""
     if a is b:
         return 360.0
+    fast = _measure_degrees_fast(a, b)
+    if fast is not None:
+        return fast
     import flint
 
     def ball(prec):
