@@ -177,6 +177,27 @@ def test_plan_replay_with_friction_sets():
     assert angle_difference_deg(res.final_deg, 30.0) <= POLYGON_TOL
 
 
+@needs_pymunk
+def test_planner_plan_orients_the_simulated_part():
+    """The planner's verified plan for pie-40 (zero friction), replayed in
+    the engine from unrelated starts: every start ends at the plan's final
+    orientation modulo the period (180 degrees), and every step agrees with
+    the exact chain."""
+    from exactgrasp.planning import plan
+
+    hull, gamma = _part("pie-40")
+    result = plan(gamma)
+    assert result.verified
+    acts = [(a, a.degrees()) for a in result.actions]
+    final = result.final.degrees()
+    for start in (10.0, 100.0, 230.0):
+        res = simulate(hull, gamma, Fraction(0), _near_orientation(start), start, acts,
+                       SqueezeSettings(halvings=1), CURVED_TOL)
+        assert res.agrees("zero")
+        assert res.steps[-1].predicted["zero"] in (result.final, result.final.plus_pi())
+        assert angle_difference_deg(res.final_deg % 180.0, final % 180.0) <= CURVED_TOL
+
+
 # ----------------------------------------------------------------- pieces
 def test_sampled_polygon_is_exactly_on_the_ellipse():
     _, hull, _ = _analyse("ellipse-3x2")
@@ -233,11 +254,11 @@ def test_cli_json(capsys):
 @needs_pymunk
 def test_cli_text_and_animation(capsys, tmp_path):
     gif = tmp_path / "trace.gif"
-    code, out, err = run(capsys, "simulate", "triangle", "--mu", "1/4", "--start", "40", "--plan", "0,30",
+    code, out, err = run(capsys, "simulate", "triangle", "--mu", "1/4", "--start", "40", "--plan", "0,atan2(4, 7)",
                          "--animate", str(gif), "--halvings", "1", "--quiet")
     assert code == 0, err
     assert err == ""
-    assert "step 2/2: gripper at 30.0000 deg" in out
+    assert "step 2/2: gripper at 29.7449 deg" in out                 # atan2(4, 7), exact angles as plan --json gives
     assert "the simulation agrees with: path, literal, wedge, interval" in out
     data = gif.read_bytes()
     assert data[:6] in (b"GIF89a", b"GIF87a")
@@ -253,6 +274,7 @@ def test_cli_text_and_animation(capsys, tmp_path):
     (["--start", "forty"], ["--start forty"]),
     (["--start", "40", "--plan", "0,,30"], ["--plan 0,,30"]),
     (["--start", "40", "--plan", "0,abc"], ["--plan abc"]),
+    (["--start", "40", "--plan", "0,atan2(1,"], ["--plan atan2(1,"]),
     (["--start", "40", "--speed", "0"], ["--speed 0", "> 0"]),
     (["--start", "40", "--halvings", "-1"], ["--halvings -1"]),
     (["--start", "40", "--tolerance", "nan"], ["--tolerance nan"]),

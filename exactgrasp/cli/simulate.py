@@ -31,6 +31,22 @@ def _theta(flag, text):
     return t.theta, float(deg), t.exact
 
 
+def _split_plan(text):
+    """The angles of --plan: split at commas outside parentheses, so that
+    exact angles such as atan2(1, -1) (the "actions" of ``plan --json``) can
+    be given as they are."""
+    out, depth, cur = [], 0, []
+    for ch in text:
+        if ch == "," and depth == 0:
+            out.append("".join(cur))
+            cur = []
+            continue
+        depth += (ch == "(") - (ch == ")")
+        cur.append(ch)
+    out.append("".join(cur))
+    return out
+
+
 def _positive(flag, text, kind=float, minimum=None):
     try:
         v = kind(text)
@@ -124,7 +140,7 @@ def _cmd_simulate(args, out):
     start, start_deg, start_exact = _theta("--start", args.start)
     actions = None
     if args.plan is not None:
-        texts = [t for t in args.plan.split(",")]
+        texts = _split_plan(args.plan)
         if not texts or any(not t.strip() for t in texts):
             raise UsageError(f"--plan {args.plan}: give gripper angles in degrees separated by commas, e.g. 0,45")
         actions = [_theta("--plan", t)[:2] for t in texts]
@@ -186,7 +202,8 @@ def register(sub):
                    help="initial orientation of the part in degrees (or exactly as atan2(Y, X)); with --plan, "
                         "its world orientation")
     s.add_argument("--plan", metavar="DEG,DEG,...",
-                   help="gripper angles in degrees, world frame: squeeze once per angle")
+                   help="gripper angles in the world frame, in degrees or exactly as atan2(Y, X) (as in the "
+                        "\"actions\" of 'plan --json'), separated by commas: squeeze once per angle")
     s.add_argument("--animate", metavar="FILE.gif", help="write a GIF of the trace (the part between the jaws)")
     s.add_argument("--json", action="store_true", help="print JSON instead of tables")
     s.add_argument("--tolerance", metavar="DEG", help="agreement tolerance in degrees (default 0.5)")
