@@ -248,8 +248,10 @@ def test_closedform_help_lists_the_families(capsys):
         assert f"  {fam} " in out
 
 
-def test_progress_reports_only_long_stages():
+def test_progress_reports_only_long_stages(monkeypatch):
     import io
+
+    monkeypatch.delenv("EXACTGRASP_PROGRESS", raising=False)
 
     from exactgrasp.cli.common import Progress
 
