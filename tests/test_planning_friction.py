@@ -86,3 +86,26 @@ def test_check_theorem3_script_runs():
     assert r.returncode == 0, r.stderr
     assert "Theorem 3 (wedge): statement 1" in r.stdout
     assert "Theorem 3 (interval): statement 1 holds 0" in r.stdout
+
+
+def test_box_placement_as_the_paper_states_it():
+    """The proof's box placement (Gamma_1 for bottom-left, Gamma_2 for top-right
+    placements): without friction it reproduces Algorithm A's plans; under the
+    wedge reading its plan does not survive exact verification against every
+    outcome (its images use one map per placement), while the planner's
+    guaranteed plan does."""
+    from exactgrasp.mechanics.friction import FrictionalSet
+    from exactgrasp.planning.boxes import box_placement_plan
+    for name, n in (("rectangle-2x1", 2), ("triangle", 3), ("pie-40", 3)):
+        h = convex_hull(load_builtin(name))
+        g = grasp_function(h)
+        b = box_placement_plan(NondeterministicMap(g, FrictionalSet([]), "wedge"))
+        assert b.complete and b.verified and len(b.actions) == n == plan(g).length
+    h = convex_hull(load_builtin("rectangle-2x1"))
+    g = grasp_function(h)
+    nm = nmap(h, g, "1/10", "wedge")
+    b = box_placement_plan(nm)
+    assert b.complete and not b.verified
+    assert plan(nm).verified
+    bi = box_placement_plan(nmap(h, g, "1/10", "interval"))
+    assert not bi.complete

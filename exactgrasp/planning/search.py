@@ -194,7 +194,7 @@ def _cheap_rep(lo: Orientation, hi: Orientation) -> Orientation:
     if ccw_between(lo, hi, lo.plus_pi()) and not hi == lo.plus_pi() and not hi == lo:
         if lo.is_rational() and hi.is_rational():
             # scale to comparable lengths so the sum is near the bisector (display only)
-            return Orientation(lo.x + hi.x, lo.y + hi.y)
+            return Orientation._from_ints(lo.x + hi.x, lo.y + hi.y)
     return nice_direction(lo, hi)
 
 
@@ -212,7 +212,7 @@ class Hull:
     @property
     def length(self) -> Orientation:
         if self._len is None:
-            self._len = _ZERO if self.lo == self.hi else self.hi - self.lo
+            self._len = _ZERO if self.lo == self.hi else _sub(self.hi, self.lo)
         return self._len
 
     def is_point(self):
@@ -332,6 +332,114 @@ def hull_image(amap, h: Hull, phi: Orientation) -> Hull:
     return Hull(lo + phi, hi + phi, lc, hc)
 
 
+def _sub(a: Orientation, b: Orientation) -> Orientation:
+    """a - b; integer directions on the fast path (no re-validation)."""
+    ax, ay, bx, by = a.x, a.y, b.x, b.y
+    if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
+        return Orientation._from_ints(ax * bx + ay * by, ay * bx - ax * by)
+    return a - b
+
+
+def _add(a: Orientation, b: Orientation) -> Orientation:
+    ax, ay, bx, by = a.x, a.y, b.x, b.y
+    if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
+        return Orientation._from_ints(ax * bx - ay * by, ax * by + ay * bx)
+    return a + b
+
+
+def _rotation_point(vals):
+    """Index of the smallest value of a list that is a rotation of a sorted list."""
+    lo, hi = 0, len(vals) - 1
+    if not vals[hi] < vals[lo]:
+        return 0
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if vals[lo] < vals[mid]:
+            lo = mid
+        else:
+            hi = mid
+    return hi
+
+
+def _det_candidates(g, h: Hull, T, copies):
+    """(class, image hull) for every action class of a hull under a
+    deterministic monotone map, by one sweep over the gripper angle: for an end
+    e, phi = e - t_i runs through the piece starts t_i in decreasing order, so
+    each end's boundaries come sorted (a rotation found by bisection) and the
+    piece holding e - phi is known without a search (i at the boundary, i - 1
+    after it).  A ramp leaves a point where it is, a step moves it to
+    fixed + phi: no other arithmetic."""
+    ps = g.pieces
+    n = len(ps)
+    ends = [("lo", h.lo)] if h.is_point() else [("lo", h.lo), ("hi", h.hi)]
+    lists = {}
+    for tag, e in ends:
+        vals = [_sub(e, p.start) for p in reversed(ps)]          # increasing cyclically; index j <-> piece n-1-j
+        r = _rotation_point(vals)
+        lists[tag] = [(vals[(r + j) % n], n - 1 - ((r + j) % n)) for j in range(n)]
+    # merge the sorted lists into groups of equal phi
+    groups = []
+    ia = {tag: 0 for tag in lists}
+    while True:
+        best = None
+        for tag, lst in lists.items():
+            if ia[tag] < n:
+                v = lst[ia[tag]][0]
+                if best is None or v < best:
+                    best = v
+        if best is None:
+            break
+        grp = {}
+        for tag, lst in lists.items():
+            if ia[tag] < n and lst[ia[tag]][0] == best:
+                grp[tag] = lst[ia[tag]][1]
+                ia[tag] += 1
+        groups.append((best, grp))
+    cur = {tag: (lst[-1][1] - 1) % n for tag, lst in lists.items()}
+    out = []
+    m = len(groups)
+    point = h.is_point()
+    for gi, (phi, grp) in enumerate(groups):
+        at = {tag: grp.get(tag, cur[tag]) for tag in lists}
+        in_period = copies <= 1 or phi < T
+        if in_period:
+            if point:
+                out.append((("at", phi, phi, phi), _img_point(ps[at["lo"]], h.lo, phi)))
+            else:
+                left_hi = (grp["hi"] - 1) % n if "hi" in grp else cur["hi"]
+                out.append((("at", phi, phi, phi), _img_hull(ps[at["lo"]], ps[at["hi"] if h.hc else left_hi], h, phi)))
+        for tag, i in grp.items():
+            cur[tag] = (i - 1) % n
+        if in_period:
+            nxt = groups[gi + 1][0] if gi + 1 < m else groups[0][0]
+            rep = _cheap_rep(phi, nxt)
+            cls = ("open", phi, nxt, rep)
+            if point:
+                out.append((cls, _img_point(ps[cur["lo"]], h.lo, rep)))
+            else:
+                out.append((cls, _img_hull(ps[cur["lo"]], ps[cur["hi"]], h, rep)))
+    return out
+
+
+def _img_point(p, e, phi):
+    v = e if p.kind == RAMP else _add(p.fixed, phi)
+    return Hull(v, v, True, True)
+
+
+def _img_hull(pl, ph, h, phi):
+    if pl.kind == RAMP:
+        lo, lc = h.lo, h.lc
+    else:
+        lo, lc = _add(pl.fixed, phi), True
+    if ph.kind == RAMP:
+        hi, hc = h.hi, h.hc
+    else:
+        hi, hc = _add(ph.fixed, phi), True
+    if lo == hi:
+        return Hull(lo, lo, True, True)
+    return Hull(lo, hi, lc, hc)
+
+
 def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOutcome:
     """Level-by-level search over non-dominated hulls (monotone maps only).
 
@@ -367,13 +475,16 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
             progress(level, G.number_of_nodes())
         cands = []
         for h, nid, acts in frontier:
-            feats = [h.lo] if h.is_point() else [h.lo, h.hi]
-            for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep):
-                phi = cls[3]
-                h2 = hull_image(amap, h, phi)
+            if amap.deterministic:
+                pairs = _det_candidates(g, h, T, k)
+            else:
+                feats = [h.lo] if h.is_point() else [h.lo, h.hi]
+                pairs = [(cls, hull_image(amap, h, cls[3]))
+                         for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep)]
+            for cls, h2 in pairs:
                 if any(o.at_least_as_good(h2) for o in seen):
                     continue
-                cands.append((h2, nid, acts + [phi], cls))
+                cands.append((h2, nid, acts + [cls[3]], cls))
         keep = _non_dominated([c[0] for c in cands])
         # the kept ones act with the simplest rational angle of their class when
         # that is as good (always for step functions: the image only rotates)
