@@ -396,29 +396,58 @@ def _det_candidates(g, h: Hull, T, copies):
                 ia[tag] += 1
         groups.append((best, grp))
     cur = {tag: (lst[-1][1] - 1) % n for tag, lst in lists.items()}
-    out = []
     m = len(groups)
     point = h.is_point()
+    best = []            # non-dominated (length, lc, hc, cls, pieces) of this hull's classes
+    diff_cache = {}
+
+    def consider(cls, il, ih, phi):
+        if point:
+            out_pairs.append((cls, _img_point(ps[il], h.lo, phi)))
+            return
+        pl, ph = ps[il], ps[ih]
+        if pl.kind != RAMP and ph.kind != RAMP:
+            key = (il, ih)
+            L = diff_cache.get(key)
+            if L is None:
+                L = diff_cache[key] = _ZERO if pl.fixed == ph.fixed else _sub(ph.fixed, pl.fixed)
+            lc = hc = True
+        else:
+            hh = _img_hull(pl, ph, h, phi)
+            L, lc, hc = hh.length, hh.lc, hh.hc
+        for b in best:
+            if _tuple_good(b[0], b[1], b[2], L, lc, hc):
+                return
+        best[:] = [b for b in best if not _tuple_good(L, lc, hc, b[0], b[1], b[2])]
+        best.append((L, lc, hc, cls, il, ih, phi))
+
+    out_pairs = []
     for gi, (phi, grp) in enumerate(groups):
         at = {tag: grp.get(tag, cur[tag]) for tag in lists}
         in_period = copies <= 1 or phi < T
         if in_period:
             if point:
-                out.append((("at", phi, phi, phi), _img_point(ps[at["lo"]], h.lo, phi)))
+                consider(("at", phi, phi, phi), at["lo"], None, phi)
             else:
                 left_hi = (grp["hi"] - 1) % n if "hi" in grp else cur["hi"]
-                out.append((("at", phi, phi, phi), _img_hull(ps[at["lo"]], ps[at["hi"] if h.hc else left_hi], h, phi)))
+                consider(("at", phi, phi, phi), at["lo"], at["hi"] if h.hc else left_hi, phi)
         for tag, i in grp.items():
             cur[tag] = (i - 1) % n
         if in_period:
             nxt = groups[gi + 1][0] if gi + 1 < m else groups[0][0]
             rep = _cheap_rep(phi, nxt)
             cls = ("open", phi, nxt, rep)
-            if point:
-                out.append((cls, _img_point(ps[cur["lo"]], h.lo, rep)))
-            else:
-                out.append((cls, _img_hull(ps[cur["lo"]], ps[cur["hi"]], h, rep)))
-    return out
+            consider(cls, cur["lo"], None if point else cur["hi"], rep)
+    if point:
+        return out_pairs
+    return [(b[3], _img_hull(ps[b[4]], ps[b[5]], h, b[6])) for b in best]
+
+
+def _tuple_good(a, alc, ahc, b, blc, bhc):
+    """(a, alc, ahc) fits inside a rotation of (b, blc, bhc) (Hull.at_least_as_good)."""
+    if a == b:
+        return (not alc or blc) and (not ahc or bhc)
+    return a < b
 
 
 def _img_point(p, e, phi):
