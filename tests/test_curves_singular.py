@@ -17,7 +17,7 @@ from fractions import Fraction as F
 import mpmath
 import pytest
 import sympy as sp
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from exactgrasp import Orientation, Real, convex_hull, grasp_function
@@ -26,7 +26,7 @@ from exactgrasp.parts.arcs import convex_pieces
 from exactgrasp.parts.loader import part_from_dict
 from exactgrasp.parts.model import PartSpec, RationalArc
 
-from support import run
+from support import assert_one_line_error, run
 
 SETTINGS = settings(max_examples=8, deadline=None, derandomize=True, database=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
@@ -70,6 +70,14 @@ def _coeffs(arc, which):
     return [int(c) for c in getattr(arc, which)]
 
 
+def _mp(c):
+    """An exact input coordinate as an mpf (an algebraic one from a 300-bit ball)."""
+    if isinstance(c, Real) and not c.is_rational():
+        return mpmath.mpf(c._ball(300).mid().str(100, radius=False))
+    q = F(c.to_fraction() if isinstance(c, Real) else c)
+    return mpmath.mpf(q.numerator) / q.denominator
+
+
 def raw_diameter(spec, dps=50):
     """d(theta) of the convex hull of the raw curves and points of a spec,
     in mpmath: support h(n) = max c(t).n over t0, t1 and the real roots of
@@ -88,8 +96,7 @@ def raw_diameter(spec, dps=50):
         Ty = [0] * (n - len(Ty)) + [int(c) for c in Ty]
         curves.append((arc, Tx, Ty, mpmath.mpf(arc.t0.numerator) / arc.t0.denominator,
                        mpmath.mpf(arc.t1.numerator) / arc.t1.denominator))
-    pts = [(mpmath.mpf(F(p[0]).numerator) / F(p[0]).denominator,
-            mpmath.mpf(F(p[1]).numerator) / F(p[1]).denominator) for p in spec.points]
+    pts = [(_mp(p[0]), _mp(p[1])) for p in spec.points]
 
     def at(arc, t):
         w = mpmath.polyval(_coeffs(arc, "W")[::-1], t)
@@ -373,7 +380,9 @@ def test_random_quartic_graphs_against_the_oracle(a, b, c, lo, hi):
 def test_random_cusps_against_the_oracle(r, k, p, q):
     """Curves with T = (t - r)(t^2 - k) (1 + p t, t + q) (cusps at the rational
     r and at +-sqrt(k), both on [-3, 3]): the hull and the grasp function
-    against the raw oracle."""
+    against the raw oracle.  (p q = 1 makes the two factors proportional: a
+    straight segment, refused as degenerate.)"""
+    assume(p * q != 1)
     t = sp.Symbol("t")
     g = (t - sp.Rational(r.numerator, r.denominator)) * (t ** 2 - k)
     xs = sp.integrate(sp.expand(g * (1 + sp.Rational(p.numerator, p.denominator) * t)), t)
@@ -387,24 +396,64 @@ def test_random_cusps_against_the_oracle(r, k, p, q):
     assert_grasp_matches_raw(spec, grasp_function(h), samples=4)
 
 
+@SETTINGS
+@given(r=st.fractions(min_value=-1, max_value=1, max_denominator=3),
+       a=st.fractions(min_value=F(1, 2), max_value=3, max_denominator=4),
+       b=st.fractions(min_value=-2, max_value=2, max_denominator=4).filter(lambda b: b != 0),
+       h1=st.fractions(min_value=F(1, 4), max_value=1, max_denominator=4),
+       h2=st.fractions(min_value=F(1, 4), max_value=1, max_denominator=4))
+def test_random_ramphoid_cusps_against_the_oracle(r, a, b, h1, h2):
+    """x = u^2, y = a u^4 + b u^5 with u = t - r on [r - h1, r + h2]:
+    a ramphoid cusp at the rational t = r, whose outer branch is on the hull
+    next to the cusp vertex; the hull's cusp vertex is the point (0, 0)."""
+    t = sp.Symbol("t")
+    u = t - sp.Rational(r.numerator, r.denominator)
+    xs = sp.expand(u ** 2)
+    ys = sp.expand(sp.Rational(a.numerator, a.denominator) * u ** 4 + sp.Rational(b.numerator, b.denominator) * u ** 5)
+    xc = [F(str(c)) for c in reversed(sp.Poly(xs, t).all_coeffs())]
+    yc = [F(str(c)) for c in reversed(sp.Poly(ys, t).all_coeffs())]
+    arc = RationalArc.from_fractions(xc, [1], yc, [1], r - h1, r + h2)
+    spec = PartSpec("ramphoid", curves=(arc,))
+    h = convex_hull(spec)
+    assert (0, 0) in vertex_set(h)
+    assert any(p.is_arc and r in (p.t_start, p.t_end) for p in h.pieces)
+    assert_hull_matches_raw(spec, h, n=36)
+    assert_grasp_matches_raw(spec, grasp_function(h), samples=4)
+
+
 # --------------------------------------------------------------- the command line
 
-@pytest.mark.parametrize("part", [CUSP, CUSP_HALF, EGG, CUSP_SQRT2_RATIONAL_POINT],
-                         ids=["cusp", "cusp-half", "egg", "cusp-sqrt2-rational-point"])
+@pytest.mark.parametrize("part", [CUSP, CUSP_HALF, QUARTIC, EGG, CUSP_SQRT2_RATIONAL_POINT, CUSP_SQRT2],
+                         ids=["cusp", "cusp-half", "quartic", "egg", "cusp-sqrt2-rational-point", "cusp-sqrt2"])
 def test_cli_commands_do_not_crash(tmp_path, capsys, part):
+    """grasp (table and JSON), frictional, show and bounds finish without an
+    internal error.  ``bounds`` needs rational vertices on a part with
+    curves: for the cusp at (-4 sqrt(2)/3, -1) it refuses in one line."""
     import json
     path = tmp_path / "part.json"
     path.write_text(json.dumps(part))
     for argv in (["grasp", str(path)], ["grasp", str(path), "--json"],
                  ["frictional", str(path), "--mu", "1/4"], ["show", str(path)], ["bounds", str(path)]):
         code, out, err = run(capsys, *argv)
+        if part is CUSP_SQRT2 and argv[0] == "bounds":
+            assert code == 2
+            assert_one_line_error(err, "rational vertex coordinates")
+            continue
         assert code == 0, (argv, err)
         assert out
 
 
-def test_cli_frictional_on_the_quartic(tmp_path, capsys):
-    import json
-    path = tmp_path / "part.json"
-    path.write_text(json.dumps(QUARTIC))
-    code, out, err = run(capsys, "frictional", str(path), "--mu", "1/4")
-    assert code == 0, err
+def test_irrational_point_with_a_curve():
+    """The half disk x = (1-t^2)/(1+t^2), y = 2t/(1+t^2), t in [-1, 1], with
+    the point (sqrt(2), 0): the two tangents from the point touch the circle
+    at 45 degrees, (1/sqrt 2, +-1/sqrt 2), i.e. at t = +-tan(pi/8) =
+    +-(sqrt(2) - 1); the half circle from there to its ends (0, +-1) and
+    the chord x = 0 close the hull."""
+    arc = RationalArc.from_fractions([1, 0, -1], [1, 0, 1], [0, 2], [1, 0, 1], -1, 1)
+    spec = PartSpec("drop", points=((S2, 0),), curves=(arc,))
+    h = convex_hull(spec)
+    assert vertex_set(h) == {(S2, 0), (0, 1), (0, -1)}
+    ts = {t for p in h.arcs() for t in (p.t_start, p.t_end)}
+    assert S2 - 1 in ts and 1 - S2 in ts and -1 in ts and 1 in ts
+    assert_hull_matches_raw(spec, h)
+    assert_grasp_matches_raw(spec, grasp_function(h))

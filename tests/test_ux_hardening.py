@@ -359,3 +359,74 @@ def test_alpha2_statement_of_bounds_docstring():
         assert side < b.alpha2 or side == b.alpha2
         t = tan_of(side)
         assert t is None or b.mu_disk <= t
+
+
+# ------------------------------------------------- friction maps, linear
+
+def _maps(gamma, F):
+    from exactgrasp.mechanics import NondeterministicMap, deterministic_map
+
+    out = [deterministic_map(gamma, F, r) for r in ("path", "literal")]
+    for r in ("wedge", "interval"):
+        n = NondeterministicMap(gamma, F, r)
+        out += [n.upper, n.lower]
+    return out
+
+
+def test_friction_maps_with_the_index_equal_the_maps_without(monkeypatch):
+    """The friction maps intersect each piece only with the arcs of F that
+    the correctly rounded degree index keeps; the result must be the one of
+    intersecting every arc (exact equality of the step-ramp functions)."""
+    from exactgrasp.mechanics import friction_maps
+
+    rng = random.Random(13)
+    specs = [part_from_dict(random_circle_polygon(60, seed=4)), load_builtin("pie-40"),
+             load_builtin("ellipse-3x2")]
+    specs += [part_from_dict(random_polygon(rng, k=rng.randint(5, 12), box=10 ** 4)) for _ in range(4)]
+    used = 0
+    for spec in specs:
+        hull = convex_hull(spec)
+        gamma = grasp_function(hull)
+        for mu in (Fraction(1, 500), Fraction(1, 20), Fraction(1, 4)):
+            F = frictional_orientations(hull, mu)
+            fast = _maps(gamma, F)
+            used += not F.full and len(F.intervals) >= 8
+            with monkeypatch.context() as m:
+                m.setattr(friction_maps._FIndex, "candidates", lambda self, s, e, F=F: list(F.intervals))
+                slow = _maps(gamma, F)
+            assert fast == slow, (spec.name, mu)
+    assert used >= 3  # the index was exercised
+
+
+def test_friction_map_of_a_3000_gon_is_fast():
+    from exactgrasp.mechanics import NondeterministicMap, deterministic_map
+
+    hull = convex_hull(part_from_dict(random_circle_polygon(3000, seed=1)))
+    gamma = grasp_function(hull)
+    F = frictional_orientations(hull, Fraction(1, 5000))
+    assert len(F.intervals) > 1000
+    t0 = time.process_time()
+    gd = deterministic_map(gamma, F, "path")
+    n = NondeterministicMap(gamma, F, "wedge")
+    n.upper, n.lower
+    # 2 to 3 s of CPU here (was about 4 minutes: every piece against every arc of F)
+    assert time.process_time() - t0 < 40
+    assert len(gd.pieces) > len(gamma.pieces)
+
+
+def test_fast_measure_equals_the_general_one(monkeypatch):
+    """display_measure_degrees' arb fast path gives the same correctly
+    rounded float as its general path (and gives up rather than guess)."""
+    import exactgrasp.numbers.orientation as O
+
+    rng = random.Random(17)
+    os_ = [Orientation(rng.randint(-10 ** 9, 10 ** 9), rng.randint(-10 ** 9, 10 ** 9)) for _ in range(400)]
+    os_ += [Orientation(Real.sqrt(rng.randint(2, 50)), rng.randint(-9, 9) or 1) for _ in range(40)]
+    near = Orientation(10 ** 30, -1)  # a hair below a full turn from 0
+    pairs = [(rng.choice(os_), rng.choice(os_)) for _ in range(800)]
+    pairs += [(Orientation(1, 0), near), (near, Orientation(1, 0)), (os_[0], os_[0])]
+    fast = [O.display_measure_degrees(a, b) for a, b in pairs]
+    monkeypatch.setattr(O, "_measure_degrees_fast", lambda a, b: None)
+    slow = [O.display_measure_degrees(a, b) for a, b in pairs]
+    assert fast == slow
+    assert all(0.0 <= v <= 360.0 for v in fast)

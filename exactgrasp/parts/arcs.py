@@ -9,6 +9,18 @@ degrees (so no two of its points have parallel tangents, paper section 2).
 (the curve turns left), ``-1`` otherwise; the outward normal is
 ``sigma (Ty, -Tx)``.
 
+Singular points (``T(t*) = 0``: cusps, stationary points) are the real roots
+of ``g = gcd(Tx, Ty)``.  Pieces use the *reduced* tangent ``sign(g) T / g``,
+which has no zero and, at a cusp ending the piece, equals the one-sided limit
+of the unit tangent; the cusp point itself joins the hull's point set, so a
+cusp on the hull is a vertex whose normal cone spans the gap between the
+two one-sided normals.  Cut parameters (inflections, cusps) are exact:
+rational or real algebraic; a piece's ends may be either, and every later
+step (hull, events, friction) accepts both.  The hull of a curve that is not
+convex is still made of its convex pieces (cut at these exact parameters,
+then at the tangency parameters of bitangents and tangents from points,
+found by the hull) and straight segments.
+
 Orientation convention (docs/conventions.md): the part rotated by theta touches the
 upper jaw with outward normal ``n = (sin theta, cos theta)``, so the
 orientation at which a normal ``(nx, ny)`` points up is ``atan2(nx, ny)``: for

@@ -13,7 +13,11 @@ are inserted one by one: on the part of the circle where an arc's orientation
 range overlaps a piece, the sign of (support of the arc - support of the
 piece) is found from the roots of one polynomial (point vs arc: tangent lines
 from the point) or of one resultant (arc vs arc: common tangents), sampled at
-rational parameters in between.
+rational parameters in between.  Points may have real algebraic
+coordinates (a cusp at an irrational parameter, or an input point such as
+``sqrt(2)``): the point-vs-arc polynomial then has algebraic coefficients,
+and its candidate roots come from its norm (:class:`branch.PointContact`).
+Arc pieces may end at algebraic parameters (inflections, cusps).
 """
 from __future__ import annotations
 
