@@ -80,8 +80,12 @@ SUPPORTED_FORMATS = tuple(sorted(FigureCanvasAgg(Figure()).get_supported_filetyp
 
 # ------------------------------------------------------------ geometry (floats)
 
-def part_outline(hull, samples_per_arc: int = 120):
+def part_outline(hull, samples_per_arc: int | None = None):
     """The hull boundary as float points for drawing.
+
+    ``samples_per_arc`` defaults to 120, fewer when the hull has many arc
+    pieces (about 24,000 sampled points in all, at least 8 per arc), so the
+    outline stays linear in the size of the part.
 
     Returns ``(outline, arcs, vertices, segments)``: ``outline`` is the closed
     counter-clockwise polyline (segments are straight, arcs sampled),
@@ -89,7 +93,11 @@ def part_outline(hull, samples_per_arc: int = 120):
     hull vertices and ``segments`` the straight sides as point pairs.
     """
     outline, arcs, vertices, ends = [], [], [], []
-    for item in hull.boundary():
+    items = hull.boundary()
+    if samples_per_arc is None:
+        n_arcs = sum(1 for item in items if item[0] != "vertex")
+        samples_per_arc = max(8, min(120, 24000 // max(1, n_arcs)))
+    for item in items:
         if item[0] == "vertex":
             p = (float(item[1][0]), float(item[1][1]))
             outline.append(p)
@@ -230,8 +238,10 @@ def _draw_part(ax, hull, title="part at \u03b8 = 0\u00b0 between the jaws", jaws
     ys = [p[1] for p in outline]
     xmin, xmax, ymin, ymax = min(xs), max(xs), min(ys), max(ys)
     size = max(xmax - xmin, ymax - ymin)
-    ax.add_patch(Polygon(outline, closed=True, facecolor=_PART_FILL, edgecolor=_PART_EDGE,
-                         linewidth=1.4, joinstyle="round", zorder=2))
+    # add_artist, not add_patch: the limits are set below, and computing a
+    # patch's data limits walks every vertex through matplotlib's Bezier code
+    ax.add_artist(Polygon(outline, closed=True, facecolor=_PART_FILL, edgecolor=_PART_EDGE,
+                          linewidth=1.4, joinstyle="round", zorder=2))
     if arcs:
         ax.add_collection(LineCollection(arcs, colors=_ARC, linewidths=2.2, capstyle="round", zorder=3))
     if vertices:

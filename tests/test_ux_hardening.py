@@ -165,6 +165,17 @@ def test_lone_surrogate_name(argv, tmp_path):
     assert j.returncode == 0 and json.loads(j.stdout)["part"] == "\ud800"
 
 
+def test_lone_surrogate_in_an_error_message(tmp_path):
+    # an unknown key spelled with a lone surrogate: the one-line refusal
+    # names it (escaped) instead of crashing the error output
+    part = tmp_path / "badkey.json"
+    part.write_text('{"polygon": [[0,0],[1,0],[0,1]], "\\ud800": 1}')
+    r = _cli(["grasp", str(part)], timeout=60, env={"PYTHONIOENCODING": "utf-8"})
+    assert r.returncode == 2
+    err = r.stderr.decode()
+    assert len(err.splitlines()) == 1 and err.startswith("exactgrasp: error: ") and "\\ud800" in err, err
+
+
 # -------------------------------------------------------- display floats
 
 class _Sqrt:
