@@ -32,6 +32,7 @@ from exactgrasp.mechanics import contact_events, frictional_orientations
 from exactgrasp.mechanics.bounds import fixed_points_frictional, tan_of, theorem3_bounds
 from exactgrasp.numbers import Orientation, Real
 from exactgrasp.parts.builtin import load_builtin
+from exactgrasp.parts.expr import parse_orientation
 from exactgrasp.parts.loader import part_from_dict
 
 from support import PNG_MAGIC, run
@@ -218,6 +219,42 @@ def test_degrees_are_correctly_rounded():
         got = Orientation(_exact(x), _exact(y)).degrees()
         assert 0.0 <= got < 360.0
         assert got == want or (want == 360.0 and got == math.nextafter(360.0, 0)), (x, y, got, want)
+
+
+def test_end_degrees_are_correctly_rounded(capsys):
+    """end_deg is the double nearest the exact unwrapped end (start + measure
+    computed in floats is off by an ulp for about one arc in four)."""
+    from exactgrasp.numbers.orientation import display_end_degrees
+
+    rng = random.Random(19)
+
+    def rnd():
+        if rng.random() < 0.2:
+            return _Sqrt(rng.randint(2, 30), rng.choice((1, -1)))
+        return Fraction(rng.randint(-10 ** 9, 10 ** 9), rng.randint(1, 10 ** 4))
+
+    checked = 0
+    while checked < 400:
+        xa, ya, xb, yb = rnd(), rnd(), rnd(), rnd()
+        if _exact(xa) == 0 == _exact(ya) or _exact(xb) == 0 == _exact(yb):
+            continue
+        a, b = Orientation(_exact(xa), _exact(ya)), Orientation(_exact(xb), _exact(yb))
+        with mpmath.workdps(60):
+            def ang(x, y):
+                v = mpmath.atan2(_mp(y), _mp(x))
+                return v + 2 * mpmath.pi if v < 0 else v
+            A, B = ang(xa, ya), ang(xb, yb)
+            end = B if B > A else B + 2 * mpmath.pi
+            want = float(end * 180 / mpmath.pi)
+            want_full = float(A * 180 / mpmath.pi + 360)
+        assert display_end_degrees(a, b) == want, (a, b)
+        checked += 1
+    assert display_end_degrees(a, a) == display_end_degrees(a, b, full=True) == want_full
+    # and the JSON uses it
+    code, out, err = run(capsys, "grasp", "pie-40", "--json")
+    for p in json.loads(out)["pieces"]:
+        s, e = (parse_orientation(p[k]) for k in ("start", "end"))
+        assert p["end_deg"] == display_end_degrees(s, e)
 
 
 def test_show_hexagon_stable_deg_is_exact(capsys):

@@ -425,10 +425,12 @@ _PIECES_NOTE = "pieces are left-closed, right-open [start, end); angles in degre
 
 
 def _pieces_table(gamma) -> str:
+    from ..numbers.orientation import display_end_degrees
+
     rows = []
     for i, p in enumerate(gamma.pieces, 1):
         s = p.start.degrees()
-        e = s + p.measure_degrees()
+        e = display_end_degrees(p.start, p.end, p.full)
         rows.append([str(i), p.kind, f"{s:.4f}", f"{e:.4f}",
                      "-" if p.fixed is None else f"{p.fixed.degrees():.4f}",
                      str(p.start), "-" if p.fixed is None else str(p.fixed)])

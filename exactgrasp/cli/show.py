@@ -29,12 +29,6 @@ def _ratio_expr(num, den) -> str:
     return f"({n})/({d})"
 
 
-def _measure_deg(start, end) -> float:
-    if start == end:
-        return 360.0
-    return (end - start).degrees()
-
-
 def show_report(name, hull, gamma, events) -> dict:
     """The JSON object of ``exactgrasp show --json``.
 
@@ -47,6 +41,8 @@ def show_report(name, hull, gamma, events) -> dict:
     "stable" (the fixed points of the zero-friction steps, the local minima
     of d); "period_deg".
     """
+    from ..numbers.orientation import display_end_degrees
+
     vertices, arcs = [], []
     for item in hull.boundary():
         if item[0] == "vertex":
@@ -63,7 +59,7 @@ def show_report(name, hull, gamma, events) -> dict:
     evs = []
     for e in events:
         s = e.start.degrees()
-        evs.append({"kind": e.kind, "start_deg": s, "end_deg": s + _measure_deg(e.start, e.end),
+        evs.append({"kind": e.kind, "start_deg": s, "end_deg": display_end_degrees(e.start, e.end),
                     "start": str(e.start), "end": str(e.end)})
     fixed = sorted({p.fixed for p in gamma.pieces if p.kind == "step"}, key=lambda o: o.degrees())
     return {

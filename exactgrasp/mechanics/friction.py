@@ -28,7 +28,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ..numbers import Orientation, certified_sign
-from ..numbers.orientation import ccw_between, ccw_precedes, arc_intersection, display_measure_degrees
+from ..numbers.orientation import ccw_between, ccw_precedes, arc_intersection, display_end_degrees, display_measure_degrees
 from ..parts.hull import Hull
 from .diameter import contact_events, ContactEvent, _sorted, arc_event_runs
 
@@ -85,7 +85,7 @@ class FrictionalSet:
         out = []
         for a, b in self.intervals:
             s = a.degrees()
-            out.append({"start_deg": s, "end_deg": s + display_measure_degrees(a, b), "start": str(a), "end": str(b)})
+            out.append({"start_deg": s, "end_deg": display_end_degrees(a, b), "start": str(a), "end": str(b)})
         return {"full": False, "intervals": out}
 
     def __repr__(self):

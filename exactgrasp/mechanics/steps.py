@@ -11,7 +11,7 @@ from __future__ import annotations
 
 
 from ..numbers import Orientation, Interval, ZERO, PI
-from ..numbers.orientation import ccw_between, display_measure_degrees, maybe_multiple_of_2pi
+from ..numbers.orientation import ccw_between, display_end_degrees, display_measure_degrees, maybe_multiple_of_2pi
 
 __all__ = ["Piece", "StepRampFunction", "STEP", "RAMP"]
 
@@ -295,7 +295,7 @@ class StepRampFunction:
             out.append({
                 "kind": p.kind,
                 "start_deg": s,
-                "end_deg": s + p.measure_degrees(),
+                "end_deg": display_end_degrees(p.start, p.end, p.full),
                 "fixed_deg": None if p.fixed is None else p.fixed.degrees(),
                 "start": str(p.start),
                 "end": str(p.end),

@@ -21,7 +21,7 @@ from math import gcd
 from .real import Real, certified_sign, as_real, ball_to_float
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
-           "arc_intersection", "display_measure_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
+           "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
            "sums_equal"]
 
 
@@ -368,14 +368,25 @@ def _const(prec, which):
         import flint
 
         pi = flint.arb.pi()
-        c = _CONSTS[key] = 2 * pi if which == "2pi" else 180 / pi
+        c = _CONSTS[key] = 2 * pi if which == "2pi" else (180 / pi if which == "deg" else pi / 180)
     return c
 
 
 _AXES = {(1, 0): 0, (0, 1): 90, (-1, 0): 180, (0, -1): 270, (1, 1): 45, (-1, 1): 135, (-1, -1): 225, (1, -1): 315}
 
 
-def _display_angle(o, degrees: bool) -> float:
+def display_end_degrees(a: Orientation, b: Orientation, full: bool = False) -> float:
+    """The unwrapped end of the ccw arc [a, b) in degrees, a float for
+    display: a's angle in [0, 360) plus the arc's measure, computed as b's
+    angle (plus 360 when the arc passes 0), correctly rounded, so that it is
+    the double nearest the exact end (``a.degrees() + measure`` is off by an
+    ulp for about one arc in four).  ``full`` (or a == b): a full turn."""
+    if full or a == b:
+        return _display_angle(a, True, 360)
+    return _display_angle(b, True, 360 if b < a else 0)
+
+
+def _display_angle(o, degrees: bool, offset: int = 0) -> float:
     """atan2(y, x) in [0, 360) degrees (or [0, 2 pi) radians) rounded to the
     nearest double, from arb balls of the exact coordinates: the precision
     doubles until both ends of the ball round to the same double.  Display
@@ -384,9 +395,9 @@ def _display_angle(o, degrees: bool) -> float:
 
     sx, sy = _sgn(o.x), _sgn(o.y)
     if sx == 0 or sy == 0 or (_is_rat(o.x) and _is_rat(o.y) and abs(_rat(o.x)) == abs(_rat(o.y))):
-        k = _AXES[(sx, sy)]
+        k = _AXES[(sx, sy)] + offset
         return float(k) if degrees else math.radians(k)
-    upper = 360.0 if degrees else 2 * math.pi
+    upper = (360.0 if degrees else 2 * math.pi) + offset
     lower_half = sy > 0
     old = flint.ctx.prec
     prec = 64
@@ -397,7 +408,9 @@ def _display_angle(o, degrees: bool) -> float:
             if not lower_half:
                 a = a + _const(prec + 24, "2pi")
             if degrees:
-                a = a * _const(prec + 24, "deg")
+                a = a * _const(prec + 24, "deg") + offset
+            elif offset:
+                a = a + offset * _const(prec + 24, "rad")
             lo, hi = float(a.lower()), float(a.upper())
             if lo == hi or prec >= 4096:
                 v = lo if lo == hi else float(a.mid())
@@ -407,7 +420,7 @@ def _display_angle(o, degrees: bool) -> float:
         flint.ctx.prec = old
     if v >= upper:
         return math.nextafter(upper, 0.0)
-    return max(v, 0.0)
+    return max(v, float(offset) if degrees else math.radians(offset))
 
 
 ZERO = Orientation(1, 0)
