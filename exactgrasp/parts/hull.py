@@ -13,7 +13,11 @@ are inserted one by one: on the part of the circle where an arc's orientation
 range overlaps a piece, the sign of (support of the arc - support of the
 piece) is found from the roots of one polynomial (point vs arc: tangent lines
 from the point) or of one resultant (arc vs arc: common tangents), sampled at
-rational parameters in between.
+rational parameters in between.  Points may have real algebraic
+coordinates (a cusp at an irrational parameter, or an input point such as
+``sqrt(2)``): the point-vs-arc polynomial then has algebraic coefficients,
+and its candidate roots come from its norm (:class:`branch.PointContact`).
+Arc pieces may end at algebraic parameters (inflections, cusps).
 """
 from __future__ import annotations
 
@@ -21,7 +25,7 @@ from collections import namedtuple
 from fractions import Fraction
 from math import gcd
 
-from ..errors import DegeneratePartError, UnsupportedError
+from ..errors import DegeneratePartError
 from ..numbers import Orientation, Real, certified_sign, rational_between
 from ..numbers.orientation import ccw_between, ccw_precedes
 from .arcs import ArcGeom, convex_pieces
@@ -367,8 +371,6 @@ def convex_hull(spec: PartSpec) -> Hull:
         pieces, extra = convex_pieces(arc)
         geoms += pieces
         pts += [tuple(p) for p in extra]
-    if geoms and any(isinstance(c, Real) and not c.is_rational() for p in pts for c in p):
-        raise UnsupportedError("points with irrational coordinates together with curves are not supported yet")
     if not geoms:
         hs = _homogeneous_set(pts)
         if hs is not None:
