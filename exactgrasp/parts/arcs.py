@@ -137,6 +137,11 @@ class ArcGeom:
         if f.is_zero():  # pragma: no cover - a convex piece has a turning tangent
             raise AssertionError("tangent direction constant on a convex piece")
         cands = [r for r in Real.roots(f) if lo <= r <= hi]
+        if len(cands) > 1:
+            # an algebraic theta: the eliminant also vanishes where the tangent
+            # is parallel to a conjugate direction; exclude those by balls
+            # (the true root is unique on a piece turning <= 90 degrees)
+            cands = _exclude_by_balls(cx, cy, ux, uy, cands)
         if len(cands) == 1:
             r = cands[0]
             return lo if r == lo else (hi if r == hi else r)
@@ -180,6 +185,36 @@ class ArcGeom:
             return self.theta_at(t)
         sx = poly_sign_at(cx, t)
         return Orientation(sx * k.denominator, sx * k.numerator)
+
+def _exclude_by_balls(cx, cy, ux, uy, cands):
+    """The candidates t at which the direction (cx, cy)(t) is not certainly
+    off the direction (ux, uy): cross product certainly non-zero or dot
+    product certainly negative, in arb balls at increasing precision.  Stops
+    as soon as one candidate is left (the caller knows one is the answer)."""
+    from ..numbers import to_ball
+    left = list(cands)
+    for prec in (64, 256, 1024):
+        bx, by = to_ball(ux, prec), to_ball(uy, prec)
+        keep = []
+        for r in left:
+            rb = to_ball(r, prec)
+            vx, vy = _horner(cx, rb), _horner(cy, rb)
+            cr, dt = vx * by - vy * bx, vx * bx + vy * by
+            if cr > 0 or cr < 0 or dt < 0:
+                continue
+            keep.append(r)
+        left = keep
+        if len(left) <= 1:
+            break
+    return left
+
+
+def _horner(f, b):
+    acc = flint.arb(0)
+    for c in reversed([int(c) for c in f.coeffs()]):
+        acc = acc * b + c
+    return acc
+
 
 def tangent(X, Y, W):
     """``(X'W - XW', Y'W - YW')``: the velocity of ``(X, Y)/W`` times ``W^2``."""

@@ -556,4 +556,24 @@ def _merge(env):
     if len(out) > 1 and _same_feature(out[0], out[-1]) and out[-1].end == out[0].start:
         q = out.pop()
         out[0] = SupportPiece(q.feature, q.start, out[0].end, q.t_start, out[0].t_end)
+    return _share_breakpoints(out)
+
+
+def _share_breakpoints(env):
+    """One object per breakpoint: each piece's start becomes the very object
+    that ends the previous piece (they are equal: the envelope is
+    contiguous), preferring the one with integer coordinates.  Later tests of
+    the form ``event.start == piece.start`` are then identity tests, never
+    exact comparisons of equal algebraic orientations."""
+    n = len(env)
+    if n < 2:
+        return env
+    shared = []
+    for i in range(n):
+        a, b = env[i - 1].end, env[i].start
+        shared.append(a if (a is b or a.is_rational() or not b.is_rational()) else b)
+    out = []
+    for i, p in enumerate(env):
+        s, e = shared[i], shared[(i + 1) % n]
+        out.append(p if (p.start is s and p.end is e) else p._replace(start=s, end=e))
     return out
