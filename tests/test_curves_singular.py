@@ -457,3 +457,32 @@ def test_irrational_point_with_a_curve():
     assert S2 - 1 in ts and 1 - S2 in ts and -1 in ts and 1 in ts
     assert_hull_matches_raw(spec, h)
     assert_grasp_matches_raw(spec, grasp_function(h))
+
+
+# --------------------------------------------------------------- speed on generic rational arcs
+
+def test_envelope_breakpoints_are_shared_objects():
+    """Consecutive envelope pieces share their breakpoint object, so the
+    events' ``start == piece.start`` tests are identity tests."""
+    for d in (QUARTIC, EGG, CUSP_SQRT2):
+        ps = hull_of(d).pieces
+        assert all(p.end is q.start for p, q in zip(ps, ps[1:] + ps[:1]))
+
+
+def test_degree_four_rational_arc_is_fast():
+    """x = (2 - 4/3 t + 4/3 t^2 - 1/2 t^3)/(1 + t^2/2), y = (-1 + 2t + t^2 +
+    5/2 t^3 - t^4)/(1 + t^2/2) on [-3/4, 1]: event boundaries at algebraic
+    orientations whose direction eliminant has conjugate roots on the piece.
+    This took about 1.4 s of CPU (exact comparisons of algebraic
+    orientations); the ball filter on the candidates and the shared
+    breakpoints make it about 0.04 s (budget: 0.5 s CPU)."""
+    import time
+    arc = RationalArc.from_fractions([2, F(-4, 3), F(4, 3), F(-1, 2)], [1, 0, F(1, 2)],
+                                     [-1, 2, 1, F(5, 2), -1], [1, 0, F(1, 2)], F(-3, 4), 1)
+    spec = PartSpec("quartic-arc", curves=(arc,))
+    t = time.process_time()
+    h = convex_hull(spec)
+    g = grasp_function(h)
+    assert time.process_time() - t < 0.5
+    assert_hull_matches_raw(spec, h, n=36)
+    assert_grasp_matches_raw(spec, g, samples=4)
