@@ -253,3 +253,24 @@ def test_times_matches_mpmath(a, k):
     expected = mpmath.fmod(k * mp_angle(a), two_pi())
     gap = abs(got - expected)
     assert min(gap, two_pi() - gap) < mpmath.mpf(10) ** -40
+
+
+def test_equality_of_algebraic_orientations_uses_filters_then_keys():
+    """Equal orientations given by different algebraic coordinates are equal
+    (decided by their canonical slopes), opposite ones are unequal (decided by
+    the dot-product filter), and hashing agrees with equality."""
+    from exactgrasp.numbers import Orientation, Real
+
+    r2, r3 = Real.sqrt(2), Real.sqrt(3)
+    a = Orientation(r3, 1)
+    b = Orientation(2 * r3, 2)          # same direction, other length
+    c = Orientation(3, r3)              # also 30 degrees: (3, sqrt 3) = sqrt 3 (sqrt 3, 1)
+    d = Orientation(-r3, -1)            # opposite
+    assert a == b == c and hash(a) == hash(b) == hash(c)
+    assert a != d and not (a == a.plus_pi())
+    assert a.plus_pi() == d and hash(a.plus_pi()) == hash(d)
+    assert not (a < b) and not (b < a)
+    assert a < d and Orientation(r2, r2) < a.plus_pi()
+    e = Orientation(r2 + r3, 1)
+    f = Orientation(1, r3 - r2)         # (r2 + r3)(r3 - r2) = 1: the same slope as e's reciprocal
+    assert Orientation(1, r2 + r3) != e and f == Orientation(1, 1 / (r2 + r3))

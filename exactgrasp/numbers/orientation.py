@@ -18,7 +18,7 @@ from fractions import Fraction
 from functools import total_ordering
 from math import gcd
 
-from .real import Real, certified_sign, as_real, ball_to_float
+from .real import FILTER_STATS, Real, certified_sign, as_real, ball_to_float, to_ball
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
            "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
@@ -44,6 +44,27 @@ def _cross(ax, ay, bx, by) -> int:
         v = ax * by - ay * bx
         return (v > 0) - (v < 0)
     return certified_sign(lambda a, b, c, d: a * d - b * c, ax, ay, bx, by)
+
+
+def _cross_ball_sign(ax, ay, bx, by):
+    """The sign of the cross product when arb balls decide it (64, then 160
+    bits), else None: the filter half of :func:`_cross`, for callers that have
+    a cheaper exact test than the cross product when it is (probably) zero."""
+    for prec in (64, 160):
+        v = to_ball(ax, prec) * to_ball(by, prec) - to_ball(ay, prec) * to_ball(bx, prec)
+        if v > 0:
+            FILTER_STATS["filter"] += 1
+            return 1
+        if v < 0:
+            FILTER_STATS["filter"] += 1
+            return -1
+    return None
+
+
+def _dot_ball_negative(ax, ay, bx, by) -> bool:
+    """True when arb balls show the dot product is negative (False: not shown)."""
+    v = to_ball(ax, 64) * to_ball(bx, 64) + to_ball(ay, 64) * to_ball(by, 64)
+    return bool(v < 0)
 
 
 def _dot(ax, ay, bx, by) -> int:
@@ -139,7 +160,15 @@ class Orientation:
         h1, h2 = self.half(), other.half()
         if h1 != h2:
             return -1 if h1 < h2 else 1
-        c = _cross(self.x, self.y, other.x, other.y)
+        c = _cross_ball_sign(self.x, self.y, other.x, other.y)
+        if c is None:
+            # same half-plane and the balls cannot separate them: equal
+            # orientations are told by their canonical keys (one exact slope
+            # each, cached) instead of an exact cross product of algebraic
+            # coordinates, whose degree is the product of theirs
+            if self._key() == other._key():
+                return 0
+            c = _cross(self.x, self.y, other.x, other.y)
         return -c  # cross > 0: other is counter-clockwise of self, so self < other
 
     def __eq__(self, other):
@@ -150,7 +179,11 @@ class Orientation:
         ax, ay, bx, by = self.x, self.y, other.x, other.y
         if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
             return ax == bx and ay == by
-        return _cross(self.x, self.y, other.x, other.y) == 0 and _dot(self.x, self.y, other.x, other.y) > 0
+        if _cross_ball_sign(ax, ay, bx, by) is not None:
+            return False
+        if _dot_ball_negative(ax, ay, bx, by):
+            return False  # opposite directions (theta and theta + pi)
+        return self._key() == other._key()
 
     def __lt__(self, other):
         if not isinstance(other, Orientation):
@@ -158,9 +191,13 @@ class Orientation:
         return self._cmp(other) < 0
 
     def __hash__(self):
-        # canonical key: (sign of x, slope y/x) or (0, sign of y); a rational
-        # slope is a Fraction whatever the coordinates, so equal orientations
-        # hash equal (Real hashes a rational like the Fraction it equals)
+        return hash(self._key())
+
+    def _key(self):
+        """Canonical key: (sign of x, slope y/x) or (0, sign of y), computed
+        once.  Equal orientations have equal keys and vice versa; a rational
+        slope is a Fraction whatever the coordinates, so equal orientations
+        hash equal (Real hashes a rational like the Fraction it equals)."""
         if self._canon is None:
             sx = _sgn(self.x)
             if sx == 0:
@@ -170,7 +207,7 @@ class Orientation:
             else:
                 k = as_real(self.y) / as_real(self.x)
                 self._canon = (sx, k.to_fraction() if k.is_rational() else k)
-        return hash(self._canon)
+        return self._canon
 
     # ---------------------------------------------------------- arithmetic
     def __add__(self, other: "Orientation") -> "Orientation":
