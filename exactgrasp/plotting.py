@@ -80,8 +80,12 @@ SUPPORTED_FORMATS = tuple(sorted(FigureCanvasAgg(Figure()).get_supported_filetyp
 
 # ------------------------------------------------------------ geometry (floats)
 
-def part_outline(hull, samples_per_arc: int = 120):
+def part_outline(hull, samples_per_arc: int | None = None):
     """The hull boundary as float points for drawing.
+
+    ``samples_per_arc`` defaults to 120, fewer when the hull has many arc
+    pieces (about 24,000 sampled points in all, at least 8 per arc), so the
+    outline stays linear in the size of the part.
 
     Returns ``(outline, arcs, vertices, segments)``: ``outline`` is the closed
     counter-clockwise polyline (segments are straight, arcs sampled),
@@ -89,7 +93,11 @@ def part_outline(hull, samples_per_arc: int = 120):
     hull vertices and ``segments`` the straight sides as point pairs.
     """
     outline, arcs, vertices, ends = [], [], [], []
-    for item in hull.boundary():
+    items = hull.boundary()
+    if samples_per_arc is None:
+        n_arcs = sum(1 for item in items if item[0] != "vertex")
+        samples_per_arc = max(8, min(120, 24000 // max(1, n_arcs)))
+    for item in items:
         if item[0] == "vertex":
             p = (float(item[1][0]), float(item[1][1]))
             outline.append(p)
@@ -110,6 +118,22 @@ def part_outline(hull, samples_per_arc: int = 120):
         if math.hypot(a[0] - b[0], a[1] - b[1]) > tol:
             segments.append((a, b))
     return outline, arcs, vertices, segments
+
+
+def _span(a, b, full=False):
+    """(start, end) in degrees of the ccw arc [a, b) for drawing: end =
+    start + measure, the measure taken from the two correctly rounded end
+    degrees (the slow correctly rounded measure only when they coincide:
+    the arc is then a hair long or a hair short of a full turn)."""
+    s = a.degrees()
+    if full:
+        return s, s + 360.0
+    m = (b.degrees() - s) % 360.0
+    if m == 0.0:
+        from .numbers.orientation import display_measure_degrees
+
+        m = display_measure_degrees(a, b)
+    return s, s + m
 
 
 def _rotate(points, theta):
@@ -135,8 +159,7 @@ def gamma_segments(gamma):
     """
     out = []
     for p in gamma.pieces:
-        s = p.start.degrees()
-        e = s + p.measure_degrees()
+        s, e = _span(p.start, p.end, p.full)
         if p.kind == "step":
             # offset of the fixed point from the step's start, signed: more
             # than half a turn forward is backward.  The side is decided
@@ -215,8 +238,10 @@ def _draw_part(ax, hull, title="part at \u03b8 = 0\u00b0 between the jaws", jaws
     ys = [p[1] for p in outline]
     xmin, xmax, ymin, ymax = min(xs), max(xs), min(ys), max(ys)
     size = max(xmax - xmin, ymax - ymin)
-    ax.add_patch(Polygon(outline, closed=True, facecolor=_PART_FILL, edgecolor=_PART_EDGE,
-                         linewidth=1.4, joinstyle="round", zorder=2))
+    # add_artist, not add_patch: the limits are set below, and computing a
+    # patch's data limits walks every vertex through matplotlib's Bezier code
+    ax.add_artist(Polygon(outline, closed=True, facecolor=_PART_FILL, edgecolor=_PART_EDGE,
+                          linewidth=1.4, joinstyle="round", zorder=2))
     if arcs:
         ax.add_collection(LineCollection(arcs, colors=_ARC, linewidths=2.2, capstyle="round", zorder=3))
     if vertices:
@@ -503,8 +528,7 @@ def plot_part(hull, path, gamma=None, events=None, title=None, format=None, prog
         ramps = []
         for p in gamma.pieces:
             if p.kind == "ramp":
-                s = p.start.degrees()
-                e = s + p.measure_degrees()
+                s, e = _span(p.start, p.end, p.full)
                 for shift in (0.0, -360.0):
                     lo, hi = max(s + shift, 0.0), min(e + shift, 360.0)
                     if hi > lo:
@@ -598,8 +622,7 @@ def frictional_spans(F):
         return [(0.0, 360.0)]
     out = []
     for a, b in F.intervals:
-        s = a.degrees()
-        e = s + (360.0 if a == b else (b - a).degrees())
+        s, e = _span(a, b, a == b)
         for shift in (0.0, -360.0):
             lo, hi = max(s + shift, 0.0), min(e + shift, 360.0)
             if hi > lo:

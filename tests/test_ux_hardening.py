@@ -32,6 +32,7 @@ from exactgrasp.mechanics import contact_events, frictional_orientations
 from exactgrasp.mechanics.bounds import fixed_points_frictional, tan_of, theorem3_bounds
 from exactgrasp.numbers import Orientation, Real
 from exactgrasp.parts.builtin import load_builtin
+from exactgrasp.parts.expr import parse_orientation
 from exactgrasp.parts.loader import part_from_dict
 
 from support import PNG_MAGIC, run
@@ -165,6 +166,17 @@ def test_lone_surrogate_name(argv, tmp_path):
     assert j.returncode == 0 and json.loads(j.stdout)["part"] == "\ud800"
 
 
+def test_lone_surrogate_in_an_error_message(tmp_path):
+    # an unknown key spelled with a lone surrogate: the one-line refusal
+    # names it (escaped) instead of crashing the error output
+    part = tmp_path / "badkey.json"
+    part.write_text('{"polygon": [[0,0],[1,0],[0,1]], "\\ud800": 1}')
+    r = _cli(["grasp", str(part)], timeout=60, env={"PYTHONIOENCODING": "utf-8"})
+    assert r.returncode == 2
+    err = r.stderr.decode()
+    assert len(err.splitlines()) == 1 and err.startswith("exactgrasp: error: ") and "\\ud800" in err, err
+
+
 # -------------------------------------------------------- display floats
 
 class _Sqrt:
@@ -209,6 +221,42 @@ def test_degrees_are_correctly_rounded():
         assert got == want or (want == 360.0 and got == math.nextafter(360.0, 0)), (x, y, got, want)
 
 
+def test_end_degrees_are_correctly_rounded(capsys):
+    """end_deg is the double nearest the exact unwrapped end (start + measure
+    computed in floats is off by an ulp for about one arc in four)."""
+    from exactgrasp.numbers.orientation import display_end_degrees
+
+    rng = random.Random(19)
+
+    def rnd():
+        if rng.random() < 0.2:
+            return _Sqrt(rng.randint(2, 30), rng.choice((1, -1)))
+        return Fraction(rng.randint(-10 ** 9, 10 ** 9), rng.randint(1, 10 ** 4))
+
+    checked = 0
+    while checked < 400:
+        xa, ya, xb, yb = rnd(), rnd(), rnd(), rnd()
+        if _exact(xa) == 0 == _exact(ya) or _exact(xb) == 0 == _exact(yb):
+            continue
+        a, b = Orientation(_exact(xa), _exact(ya)), Orientation(_exact(xb), _exact(yb))
+        with mpmath.workdps(60):
+            def ang(x, y):
+                v = mpmath.atan2(_mp(y), _mp(x))
+                return v + 2 * mpmath.pi if v < 0 else v
+            A, B = ang(xa, ya), ang(xb, yb)
+            end = B if B > A else B + 2 * mpmath.pi
+            want = float(end * 180 / mpmath.pi)
+            want_full = float(A * 180 / mpmath.pi + 360)
+        assert display_end_degrees(a, b) == want, (a, b)
+        checked += 1
+    assert display_end_degrees(a, a) == display_end_degrees(a, b, full=True) == want_full
+    # and the JSON uses it
+    code, out, err = run(capsys, "grasp", "pie-40", "--json")
+    for p in json.loads(out)["pieces"]:
+        s, e = (parse_orientation(p[k]) for k in ("start", "end"))
+        assert p["end_deg"] == display_end_degrees(s, e)
+
+
 def test_show_hexagon_stable_deg_is_exact(capsys):
     code, out, err = run(capsys, "show", "hexagon", "--json")
     assert code == 0, err
@@ -248,8 +296,10 @@ def test_closedform_help_lists_the_families(capsys):
         assert f"  {fam} " in out
 
 
-def test_progress_reports_only_long_stages():
+def test_progress_reports_only_long_stages(monkeypatch):
     import io
+
+    monkeypatch.delenv("EXACTGRASP_PROGRESS", raising=False)
 
     from exactgrasp.cli.common import Progress
 
@@ -359,3 +409,74 @@ def test_alpha2_statement_of_bounds_docstring():
         assert side < b.alpha2 or side == b.alpha2
         t = tan_of(side)
         assert t is None or b.mu_disk <= t
+
+
+# ------------------------------------------------- friction maps, linear
+
+def _maps(gamma, F):
+    from exactgrasp.mechanics import NondeterministicMap, deterministic_map
+
+    out = [deterministic_map(gamma, F, r) for r in ("path", "literal")]
+    for r in ("wedge", "interval"):
+        n = NondeterministicMap(gamma, F, r)
+        out += [n.upper, n.lower]
+    return out
+
+
+def test_friction_maps_with_the_index_equal_the_maps_without(monkeypatch):
+    """The friction maps intersect each piece only with the arcs of F that
+    the correctly rounded degree index keeps; the result must be the one of
+    intersecting every arc (exact equality of the step-ramp functions)."""
+    from exactgrasp.mechanics import friction_maps
+
+    rng = random.Random(13)
+    specs = [part_from_dict(random_circle_polygon(60, seed=4)), load_builtin("pie-40"),
+             load_builtin("ellipse-3x2")]
+    specs += [part_from_dict(random_polygon(rng, k=rng.randint(5, 12), box=10 ** 4)) for _ in range(4)]
+    used = 0
+    for spec in specs:
+        hull = convex_hull(spec)
+        gamma = grasp_function(hull)
+        for mu in (Fraction(1, 500), Fraction(1, 20), Fraction(1, 4)):
+            F = frictional_orientations(hull, mu)
+            fast = _maps(gamma, F)
+            used += not F.full and len(F.intervals) >= 8
+            with monkeypatch.context() as m:
+                m.setattr(friction_maps._FIndex, "candidates", lambda self, s, e, F=F: list(F.intervals))
+                slow = _maps(gamma, F)
+            assert fast == slow, (spec.name, mu)
+    assert used >= 3  # the index was exercised
+
+
+def test_friction_map_of_a_3000_gon_is_fast():
+    from exactgrasp.mechanics import NondeterministicMap, deterministic_map
+
+    hull = convex_hull(part_from_dict(random_circle_polygon(3000, seed=1)))
+    gamma = grasp_function(hull)
+    F = frictional_orientations(hull, Fraction(1, 5000))
+    assert len(F.intervals) > 1000
+    t0 = time.process_time()
+    gd = deterministic_map(gamma, F, "path")
+    n = NondeterministicMap(gamma, F, "wedge")
+    n.upper, n.lower
+    # 2 to 3 s of CPU here (was about 4 minutes: every piece against every arc of F)
+    assert time.process_time() - t0 < 40
+    assert len(gd.pieces) > len(gamma.pieces)
+
+
+def test_fast_measure_equals_the_general_one(monkeypatch):
+    """display_measure_degrees' arb fast path gives the same correctly
+    rounded float as its general path (and gives up rather than guess)."""
+    import exactgrasp.numbers.orientation as O
+
+    rng = random.Random(17)
+    os_ = [Orientation(rng.randint(-10 ** 9, 10 ** 9), rng.randint(-10 ** 9, 10 ** 9)) for _ in range(400)]
+    os_ += [Orientation(Real.sqrt(rng.randint(2, 50)), rng.randint(-9, 9) or 1) for _ in range(40)]
+    near = Orientation(10 ** 30, -1)  # a hair below a full turn from 0
+    pairs = [(rng.choice(os_), rng.choice(os_)) for _ in range(800)]
+    pairs += [(Orientation(1, 0), near), (near, Orientation(1, 0)), (os_[0], os_[0])]
+    fast = [O.display_measure_degrees(a, b) for a, b in pairs]
+    monkeypatch.setattr(O, "_measure_degrees_fast", lambda a, b: None)
+    slow = [O.display_measure_degrees(a, b) for a, b in pairs]
+    assert fast == slow
+    assert all(0.0 <= v <= 360.0 for v in fast)

@@ -18,10 +18,10 @@ from fractions import Fraction
 from functools import total_ordering
 from math import gcd
 
-from .real import Real, certified_sign, as_real, ball_to_float
+from .real import FILTER_STATS, Real, certified_sign, as_real, ball_to_float, to_ball
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
-           "arc_intersection", "display_measure_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
+           "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
            "sums_equal"]
 
 
@@ -46,6 +46,27 @@ def _cross(ax, ay, bx, by) -> int:
     return certified_sign(lambda a, b, c, d: a * d - b * c, ax, ay, bx, by)
 
 
+def _cross_ball_sign(ax, ay, bx, by):
+    """The sign of the cross product when arb balls decide it (64, then 160
+    bits), else None: the filter half of :func:`_cross`, for callers that have
+    a cheaper exact test than the cross product when it is (probably) zero."""
+    for prec in (64, 160):
+        v = to_ball(ax, prec) * to_ball(by, prec) - to_ball(ay, prec) * to_ball(bx, prec)
+        if v > 0:
+            FILTER_STATS["filter"] += 1
+            return 1
+        if v < 0:
+            FILTER_STATS["filter"] += 1
+            return -1
+    return None
+
+
+def _dot_ball_negative(ax, ay, bx, by) -> bool:
+    """True when arb balls show the dot product is negative (False: not shown)."""
+    v = to_ball(ax, 64) * to_ball(bx, 64) + to_ball(ay, 64) * to_ball(by, 64)
+    return bool(v < 0)
+
+
 def _dot(ax, ay, bx, by) -> int:
     if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
         v = ax * bx + ay * by
@@ -68,7 +89,7 @@ class Orientation:
     ('atan2(0, 1)', 'atan2(1, 4)')
     """
 
-    __slots__ = ("x", "y", "_canon", "_pi")
+    __slots__ = ("x", "y", "_canon", "_pi", "_deg")
 
     def __init__(self, x, y):
         if _is_rat(x) and _is_rat(y):
@@ -139,7 +160,15 @@ class Orientation:
         h1, h2 = self.half(), other.half()
         if h1 != h2:
             return -1 if h1 < h2 else 1
-        c = _cross(self.x, self.y, other.x, other.y)
+        c = _cross_ball_sign(self.x, self.y, other.x, other.y)
+        if c is None:
+            # same half-plane and the balls cannot separate them: equal
+            # orientations are told by their canonical keys (one exact slope
+            # each, cached) instead of an exact cross product of algebraic
+            # coordinates, whose degree is the product of theirs
+            if self._key() == other._key():
+                return 0
+            c = _cross(self.x, self.y, other.x, other.y)
         return -c  # cross > 0: other is counter-clockwise of self, so self < other
 
     def __eq__(self, other):
@@ -150,7 +179,11 @@ class Orientation:
         ax, ay, bx, by = self.x, self.y, other.x, other.y
         if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
             return ax == bx and ay == by
-        return _cross(self.x, self.y, other.x, other.y) == 0 and _dot(self.x, self.y, other.x, other.y) > 0
+        if _cross_ball_sign(ax, ay, bx, by) is not None:
+            return False
+        if _dot_ball_negative(ax, ay, bx, by):
+            return False  # opposite directions (theta and theta + pi)
+        return self._key() == other._key()
 
     def __lt__(self, other):
         if not isinstance(other, Orientation):
@@ -158,23 +191,23 @@ class Orientation:
         return self._cmp(other) < 0
 
     def __hash__(self):
-        # canonical key: (sign of x, slope y/x) or (0, sign of y); a rational
-        # slope is a Fraction whatever the coordinates, so equal orientations
-        # hash equal (Real hashes a rational like the Fraction it equals)
-        # key: (sign of x, the slope y/x rounded to the nearest double), a
-        # function of the exact angle alone, so equal orientations hash
-        # equal; the slope is rounded from balls, never divided exactly
-        # (only a slope that is a float tie -- a dyadic rational, which balls
-        # cannot round -- is settled by the exact quotient)
+        return hash(self._key())
+
+    def _key(self):
+        """Canonical key: (sign of x, slope y/x) or (0, sign of y), computed
+        once.  Equal orientations have equal keys and vice versa; a rational
+        slope is a Fraction whatever the coordinates, so equal orientations
+        hash equal (Real hashes a rational like the Fraction it equals)."""
         if self._canon is None:
             sx = _sgn(self.x)
             if sx == 0:
                 self._canon = (0, _sgn(self.y))
             elif self.is_rational():
-                self._canon = (sx, _slope_float_q(Fraction(self.y, self.x)))
+                self._canon = (sx, Fraction(self.y, self.x))
             else:
-                self._canon = (sx, _slope_float(self))
-        return hash(self._canon)
+                k = as_real(self.y) / as_real(self.x)
+                self._canon = (sx, k.to_fraction() if k.is_rational() else k)
+        return self._canon
 
     # ---------------------------------------------------------- arithmetic
     def __add__(self, other: "Orientation") -> "Orientation":
@@ -313,43 +346,16 @@ class Orientation:
         59.99999999999999), for coordinates of any size.  An angle a hair
         below 360 that would round to 360.0 is shown as the largest double
         below 360, so that the order of angles is kept."""
-        return _display_angle(self, True)
+        d = getattr(self, "_deg", None)
+        if d is None:
+            d = self._deg = _display_angle(self, True)
+        return d
 
     def __str__(self):
         return f"atan2({self.y}, {self.x})"
 
     def __repr__(self):
         return f"Orientation({self.y!s} / {self.x!s}: {self.degrees():.6f} deg)"
-
-
-def _slope_float_q(q: Fraction):
-    try:
-        return float(q)
-    except OverflowError:
-        return math.inf if q > 0 else -math.inf
-
-
-def _slope_float(o):
-    """y/x correctly rounded to a double (inf beyond the range), from balls."""
-    import flint
-    from .real import _Prec, to_ball
-    from ..algebra.poly import _man_exp_to_pq
-    if _is_rat(o.x) and _is_rat(o.y):
-        return _slope_float_q(Fraction(_rat(o.y)) / Fraction(_rat(o.x)))
-    prec = 64
-    while prec <= 1024:
-        with _Prec(prec + 32):
-            b = to_ball(o.y, prec) / to_ball(o.x, prec)
-        if b.is_finite():
-            m = Fraction(*_man_exp_to_pq(b.mid()))
-            r = Fraction(*_man_exp_to_pq(b.rad()))
-            lo, hi = _slope_float_q(m - r), _slope_float_q(m + r)
-            if lo == hi:
-                return lo
-        prec *= 2
-    k = as_real(o.y) / as_real(o.x)  # a tie (or nearly): the exact quotient decides
-    return _slope_float_q(k.to_fraction()) if k.is_rational() else float(k) if abs(k) < 2 ** 1000 else (
-        math.inf if k > 0 else -math.inf)
 
 
 #: angle enclosures per orientation object (id -> (object, {prec: ball}));
@@ -388,10 +394,36 @@ def _arb_of(v, prec):
     return v._ball(prec)
 
 
+_CONSTS = {}
+
+
+def _const(prec, which):
+    """2 pi or 180 / pi as an arb ball at the current precision (cached)."""
+    key = (prec, which)
+    c = _CONSTS.get(key)
+    if c is None:
+        import flint
+
+        pi = flint.arb.pi()
+        c = _CONSTS[key] = 2 * pi if which == "2pi" else (180 / pi if which == "deg" else pi / 180)
+    return c
+
+
 _AXES = {(1, 0): 0, (0, 1): 90, (-1, 0): 180, (0, -1): 270, (1, 1): 45, (-1, 1): 135, (-1, -1): 225, (1, -1): 315}
 
 
-def _display_angle(o, degrees: bool) -> float:
+def display_end_degrees(a: Orientation, b: Orientation, full: bool = False) -> float:
+    """The unwrapped end of the ccw arc [a, b) in degrees, a float for
+    display: a's angle in [0, 360) plus the arc's measure, computed as b's
+    angle (plus 360 when the arc passes 0), correctly rounded, so that it is
+    the double nearest the exact end (``a.degrees() + measure`` is off by an
+    ulp for about one arc in four).  ``full`` (or a == b): a full turn."""
+    if full or a == b:
+        return _display_angle(a, True, 360)
+    return _display_angle(b, True, 360 if b < a else 0)
+
+
+def _display_angle(o, degrees: bool, offset: int = 0) -> float:
     """atan2(y, x) in [0, 360) degrees (or [0, 2 pi) radians) rounded to the
     nearest double, from arb balls of the exact coordinates: the precision
     doubles until both ends of the ball round to the same double.  Display
@@ -400,9 +432,9 @@ def _display_angle(o, degrees: bool) -> float:
 
     sx, sy = _sgn(o.x), _sgn(o.y)
     if sx == 0 or sy == 0 or (_is_rat(o.x) and _is_rat(o.y) and abs(_rat(o.x)) == abs(_rat(o.y))):
-        k = _AXES[(sx, sy)]
+        k = _AXES[(sx, sy)] + offset
         return float(k) if degrees else math.radians(k)
-    upper = 360.0 if degrees else 2 * math.pi
+    upper = (360.0 if degrees else 2 * math.pi) + offset
     lower_half = sy > 0
     old = flint.ctx.prec
     prec = 64
@@ -411,9 +443,11 @@ def _display_angle(o, degrees: bool) -> float:
             flint.ctx.prec = prec + 24
             a = flint.arb.atan2(_arb_of(o.y, prec), _arb_of(o.x, prec))
             if not lower_half:
-                a = a + 2 * flint.arb.pi()
+                a = a + _const(prec + 24, "2pi")
             if degrees:
-                a = a * 180 / flint.arb.pi()
+                a = a * _const(prec + 24, "deg") + offset
+            elif offset:
+                a = a + offset * _const(prec + 24, "rad")
             lo, hi = float(a.lower()), float(a.upper())
             if lo == hi or prec >= 4096:
                 v = lo if lo == hi else float(a.mid())
@@ -423,7 +457,7 @@ def _display_angle(o, degrees: bool) -> float:
         flint.ctx.prec = old
     if v >= upper:
         return math.nextafter(upper, 0.0)
-    return max(v, 0.0)
+    return max(v, float(offset) if degrees else math.radians(offset))
 
 
 ZERO = Orientation(1, 0)
@@ -476,12 +510,39 @@ def _clamp_turn(v: float, full: float) -> float:
     return math.nextafter(full, 0.0) if v >= full else v
 
 
+def _measure_degrees_fast(a: Orientation, b: Orientation):
+    """The correctly rounded measure from the cached 64-bit angle balls, in
+    plain arb arithmetic, when those balls settle it (nearly always); None
+    otherwise (then the general path below refines)."""
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = 96
+    try:
+        d = b.angle_ball(64) - a.angle_ball(64)
+        two_pi = _const(96, "2pi")
+        k = math.floor(float((d / two_pi).mid()))
+        r = d - k * two_pi
+        if not (r > 0 and r < two_pi):
+            return None
+        deg = r * _const(96, "deg")
+        lo, hi = float(deg.lower()), float(deg.upper())
+    finally:
+        flint.ctx.prec = old
+    if lo != hi:
+        return None
+    return _clamp_turn(lo, 360.0)
+
+
 def display_measure_degrees(a: Orientation, b: Orientation) -> float:
     """Measure of the ccw arc [a, b) in degrees (360 when a == b), a float
     for display only: correctly rounded from angle balls (no exact
     difference of algebraic angles is built)."""
     if a is b:
         return 360.0
+    fast = _measure_degrees_fast(a, b)
+    if fast is not None:
+        return fast
     import flint
 
     def ball(prec):
