@@ -533,6 +533,10 @@ def run_interruptible(fn):
             status = fn()
         except SystemExit as e:
             status = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+        except BaseException:  # EXACTGRASP_DEBUG re-raises: show the traceback
+            import traceback
+            traceback.print_exc()
+            status = 1
         finally:
             try:
                 sys.stdout.flush()

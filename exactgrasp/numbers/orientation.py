@@ -352,7 +352,9 @@ class Orientation:
         return d
 
     def __str__(self):
-        return f"atan2({self.y}, {self.x})"
+        from .real import _unlimited_int_str
+        with _unlimited_int_str():  # exact output has no digit limit
+            return f"atan2({self.y}, {self.x})"
 
     def __repr__(self):
         return f"Orientation({self.y!s} / {self.x!s}: {self.degrees():.6f} deg)"
