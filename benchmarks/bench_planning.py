@@ -3,9 +3,11 @@
 curved parts with friction; growth against the paper's O(n^2 log n).
 
 Polygons: n rational points on the unit circle at jittered, roughly equal
-angles (exactly convex and rational, with many stable edges).  Timed: plan(Gamma) (hull
-search; the exact-state certification is skipped above 24 pieces), then
-verify_plan separately.
+angles (exactly convex and rational, with many stable edges).  Timed:
+plan(Gamma) (Algorithm A with its interval lower bound, which includes the
+exact verification of the plan), then verify_plan again separately; with
+--hulls also the older forward hull search (plan(..., method="hulls")) for
+comparison.
 
 Usage: python benchmarks/bench_planning.py [--max-n 1000]
 """
@@ -39,6 +41,7 @@ def ngon(n, seed=0):
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--max-n", type=int, default=1000)
+    ap.add_argument("--hulls", action="store_true", help="also time the forward hull search")
     a = ap.parse_args(argv)
     rows = []
     for n in (10, 30, 100, 300, 1000):
@@ -52,12 +55,17 @@ def main(argv=None):
         v = verify_plan(g, r.actions)
         t2 = time.perf_counter()
         rows.append((n, len(g.pieces), r.length, t1 - t0, t2 - t1, v.ok))
-        print(f"{n:5d}-gon: {len(g.pieces):5d} pieces, plan length {r.length:3d}, plan {t1 - t0:8.3f} s, "
-              f"verify {t2 - t1:7.3f} s, verified {v.ok}, optimal proven {r.optimal}", flush=True)
+        print(f"{n:5d}-gon: {len(g.pieces):5d} pieces, plan length {r.length:3d} (lower bound {r.lower_bound}), "
+              f"plan {t1 - t0:8.3f} s, verify {t2 - t1:7.3f} s, verified {v.ok}, optimal proven {r.optimal}",
+              flush=True)
+        if a.hulls:
+            t3 = time.perf_counter()
+            rh = plan(g, method="hulls", certify_pieces=0)
+            print(f"        hull search: length {rh.length}, {time.perf_counter() - t3:8.3f} s", flush=True)
     if len(rows) > 1:
         (n0, _, _, t0, _, _), (n1, _, _, t1, _, _) = rows[0], rows[-1]
         k = math.log(t1 / t0) / math.log(n1 / n0) if t0 > 0 else float("nan")
-        print(f"growth exponent of plan time from n = {n0} to {n1}: {k:.2f} (n^2 log n would be ~2.1-2.3)")
+        print(f"growth exponent of plan time from n = {n0} to {n1}: {k:.2f} (n^2 log n would be ~2.1-2.3; the plan length grows like n)")
     for name, mu in (("ellipse-3x2", Fraction(1, 4)), ("pie-40", Fraction(1, 4)), ("stadium", Fraction(1, 5))):
         h = convex_hull(load_builtin(name))
         g = grasp_function(h)

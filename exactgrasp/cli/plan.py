@@ -55,7 +55,8 @@ def plan_report(name, result, model, reading, mu) -> dict:
            "final_deg": None if result.final is None else result.final.degrees(),
            "final": None if result.final is None else str(result.final),
            "period_deg": result.period_deg, "optimal": result.optimal, "verified": result.verified,
-           "algorithm": result.algorithm, "optimality": result.optimality}
+           "algorithm": result.algorithm, "optimality": result.optimality,
+           "lower_bound": result.lower_bound}
     if not result.feasible:
         out["reason"] = result.reason
         out["proven"] = result.proven
@@ -68,7 +69,7 @@ def plan_text(name, result, model, reading, mu) -> str:
         lines.append(f"no plan: {result.reason}")
         return "\n".join(lines)
     lines.append(f"plan: {result.length} squeeze{'s' if result.length != 1 else ''}, "
-                 f"{'optimal (' + result.optimality + ')' if result.optimal else result.optimality}")
+                 f"{'optimal: ' + result.optimality if result.optimal else result.optimality}")
     lines.append("verified: every start (up to measure zero) ends at "
                  f"{result.final.degrees():.4f} deg = {result.final} modulo {result.period_deg:g} deg")
     lines.append("")

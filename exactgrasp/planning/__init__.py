@@ -13,8 +13,10 @@ from .maps import DeterministicAction, NondeterministicAction, is_monotone, peri
 from .search import action_classes, search_states, search_hulls, Hull
 from .verify import Verification, verify_plan
 from .nice import nice_direction
+from .intervals import IntervalPlan, interval_plan
 from .planner import PlanResult, plan
 
 __all__ = ["State", "FULL", "image", "image_full", "DeterministicAction", "NondeterministicAction",
            "is_monotone", "period_of", "action_classes", "search_states", "search_hulls",
-           "Hull", "Verification", "verify_plan", "nice_direction", "PlanResult", "plan"]
+           "Hull", "Verification", "verify_plan", "nice_direction", "PlanResult", "plan",
+           "IntervalPlan", "interval_plan"]

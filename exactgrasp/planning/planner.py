@@ -2,7 +2,10 @@
 
 It picks the search for the map and states how exact the answer is:
 
-* a monotone map (polygons and curved parts at zero friction, deterministic
+* a monotone step function (polygons at zero friction): Algorithm A with
+  its interval lower bound (:mod:`~exactgrasp.planning.intervals`), which
+  proves the plan shortest (or proves that none exists);
+* another monotone map (polygons and curved parts at zero friction, deterministic
   friction when Gamma_d is monotone): Algorithms A and A', the hull search
   over exact action classes (fast); for a step function with few pieces the
   plan is then certified (or shortened) by the complete exact-state search,
@@ -28,6 +31,7 @@ from dataclasses import dataclass, field
 
 from ..errors import ExactGraspError
 from ..numbers import Orientation
+from .intervals import applies, interval_plan
 from .search import search_hulls, search_states
 from .verify import as_action_map, verify_plan
 
@@ -41,6 +45,8 @@ class NoPlanReason:
                   "the whole circle), whatever the gripper angle, so no sequence of squeezes reduces the uncertainty")
     HULL_STALLS = ("no plan found: the hull search stalls (no squeeze shrinks the arc of possible orientations "
                    "any further); not a proof that none exists")
+    STALLED = ("no plan exists: the widths of Algorithm A stop growing below the hull of the fixed points "
+               "(proven by the interval lower bound)")
     EXHAUSTED = "no plan exists: every state reachable by squeezing was searched exactly and none is a single orientation"
     BUDGET = "no plan found within the search budget (the search was not exhaustive: undecided)"
 
@@ -69,6 +75,8 @@ class PlanResult:
     graph: object = None
     states: tuple = ()
     map: object = None
+    lower_bound: int | None = None      # the proven minimum number of squeezes, when a certificate gives one
+    widths_deg: tuple = ()              # Algorithm A's widths W_1, W_2, ... (display)
 
     @property
     def length(self) -> int:
@@ -91,8 +99,11 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
         Search budgets (exact-state search / hull search).
     progress : callable(level, nodes) or None
         Called as the search advances (the CLI draws a progress bar).
-    method : "auto", "hulls" or "states"
-        Force a search (tests compare both).
+    method : "auto", "interval", "hulls" or "states"
+        Force a search (tests compare them).  "auto" uses Algorithm A with
+        its interval lower bound (:mod:`~exactgrasp.planning.intervals`)
+        wherever that certificate applies (monotone step functions: polygons
+        at zero friction), which proves the plan shortest.
 
     Returns
     -------
@@ -109,6 +120,10 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
     if amap.image_full().full:
         return PlanResult(False, reason=NoPlanReason.EVERYTHING, proven=True, algorithm="none", **base)
     exact_ok = amap.deterministic and not amap.has_ramps
+    if method in ("auto", "interval") and not applies(amap):
+        return _interval_result(amap, progress, base)
+    if method == "interval":
+        raise ValueError(f"the interval certificate does not apply: {applies(amap)}")
     if use_hulls:
         out = search_hulls(amap, max_levels=max_levels, progress=progress)
         if not amap.deterministic:
@@ -149,3 +164,36 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
                "rational angle per open class)")
     return PlanResult(True, actions=list(out.actions), final=ver.final, optimal=optimal, verified=True,
                       algorithm=algorithm, optimality=why, graph=out.graph, states=ver.states, **base)
+
+
+OPTIMALITY_INTERVAL = "proven by the interval lower bound (Algorithm A)"
+
+
+def _interval_result(amap, progress, base) -> PlanResult:
+    """Algorithm A with its certificate, as a PlanResult with a path graph."""
+    import networkx as nx
+    from ..numbers.orientation import display_measure_degrees
+    from .search import _edge_attrs
+    algorithm = "A (step function: widest runs with shorter images, two-pointer sweep; interval lower bound)"
+    r = interval_plan(amap, progress=progress)
+    G = nx.DiGraph()
+    G.add_node(0, label="S^1", depth=0, goal=False)
+    if r.actions is None:
+        G.graph["widths_deg"] = ", ".join(f"{w:.6f}" for w in r.widths_deg)
+        return PlanResult(False, reason=NoPlanReason.STALLED, proven=True, algorithm=algorithm, graph=G, **base)
+    for d, ((lo, hi), phi) in enumerate(zip(r.hulls, r.actions), 1):
+        point = lo == hi
+        G.add_node(d, label=f"{{{lo}}}" if point else f"[{lo}, {hi}]", depth=d, goal=d == len(r.actions),
+                   measure_deg=0.0 if point else display_measure_degrees(lo, hi))
+        cls = ("any", phi, phi, phi) if d == 1 else ("open", r.classes[d - 2][0], r.classes[d - 2][1], phi)
+        G.add_edge(d - 1, d, **_edge_attrs(cls, phi))
+    G.graph["lower_bound"] = r.lower_bound
+    G.graph["widths_deg"] = ", ".join(f"{w:.6f}" for w in r.widths_deg)
+    ver = verify_plan(amap, r.actions)
+    if not ver.ok:  # pragma: no cover - a bug: never print an unverified plan
+        raise ExactGraspError(f"internal error: Algorithm A's plan does not verify ({ver.reason})")
+    if len(r.actions) != r.lower_bound:  # pragma: no cover
+        raise ExactGraspError("internal error: Algorithm A's plan does not meet its lower bound")
+    return PlanResult(True, actions=list(r.actions), final=ver.final, optimal=True, verified=True,
+                      algorithm=algorithm, optimality=OPTIMALITY_INTERVAL, graph=G, states=ver.states,
+                      lower_bound=r.lower_bound, widths_deg=tuple(r.widths_deg), **base)

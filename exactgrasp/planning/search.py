@@ -30,8 +30,10 @@ Two searches:
 The hull search is sound (every plan it returns is verified exactly) but it
 is not a proof of optimality: a state whose arc is longer than half the
 period can hide a larger gap inside, and inside one class of a step-ramp map
-the image still slides with phi (a ramp moves nothing).  Optimality is
-claimed only from the complete exact-state search.
+the image still slides with phi (a ramp moves nothing).  The planner claims
+optimality from the complete exact-state search, or, for monotone step
+functions, from the interval lower bound of
+:mod:`~exactgrasp.planning.intervals`.
 """
 from __future__ import annotations
 

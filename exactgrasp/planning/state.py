@@ -54,14 +54,12 @@ class State:
         arcs = _join_arcs(list(arcs))
         if arcs == "full":
             return FULL
+        if arcs:
+            points = [p for p in points if not any(_strictly_inside(a, p, b) for a, b in arcs)]
         pts = []
-        for p in points:
-            if any(_strictly_inside(a, p, b) for a, b in arcs):
-                continue
-            if any(p == q for q in pts):
-                continue
-            pts.append(p)
-        pts.sort()
+        for p in sorted(points):            # exact order; equal points end up adjacent
+            if not pts or not pts[-1] == p:
+                pts.append(p)
         return cls(pts, arcs)
 
     # --------------------------------------------------------------- queries

@@ -1,0 +1,266 @@
+"""Algorithm A with its interval lower bound: shortest plans for monotone
+step functions, *proven* shortest (paper, section 3.2; Goldberg 1993,
+"Orienting polygonal parts without sensors"; Chen and Ierardi;
+docs/planning.md, "Why Algorithm A is optimal").
+
+Setting: a monotone step function s (every piece a left-closed, right-open
+step ``[S_i, S_{i+1})`` with fixed point ``F_i``; polygons at zero
+friction), equivariant under its period T, N steps per period, adjacent
+fixed points distinct.  On the lift to the line the fixed points increase
+strictly and ``F_{i+N} = F_i + T``.
+
+Widths: ``W_0 = 0+`` and ``W_{m+1}`` is the largest width ``S_{j+1} - S_i``
+of a run of consecutive steps ``i..j`` (fewer than N) whose image is shorter
+than ``W_m``: ``F_j - F_i < W_m`` (``F_j = F_i`` for ``W_0``).  A state fits
+in a half-open arc of width ``W_m`` exactly when it can be oriented by m
+squeezes (the lemma of docs/planning.md), so with ``L_1`` the length of the
+hull of the fixed points (the state after any first squeeze), the shortest
+plan has exactly ``1 + min{m : L_1 < W_m}`` squeezes: the plan below meets
+the lower bound.  If the widths stall (``W_{m+1} = W_m``) below ``L_1``, no
+plan exists, and that is proven too.
+
+Every comparison ``F_j - F_i < S_b - S_a`` is decided first on certified
+integer enclosures of the angles (arb balls scaled by 2^64 and rounded
+outwards, so interval sums are exact integer arithmetic), and only when the
+enclosures overlap exactly, as a comparison of ccw measures
+(:func:`~exactgrasp.numbers.orientation.measure_cmp`: balls, then an equality
+of angle *sums*); no difference of algebraic angles is built to compare.
+A two-pointer sweep finds each level in O(N) comparisons, so the whole
+search is O(N k) for a plan of k squeezes (O(n^2), below the paper's
+O(n^2 log n)).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..mechanics.steps import RAMP
+from ..numbers import Orientation
+from ..numbers.orientation import measure_cmp
+from .nice import nice_direction
+
+__all__ = ["IntervalPlan", "interval_plan", "applies"]
+
+_P = 64
+_ZERO = Orientation(1, 0)
+
+
+def _ball_bounds(b):
+    """Integer bounds (lo, hi) with lo <= 2^P * b <= hi for an arb ball b."""
+    s = b * (2 ** _P)
+    m, e = s.lower().man_exp()
+    lo = int(m) << int(e) if e >= 0 else int(m) >> int(-e)
+    m, e = s.upper().man_exp()
+    hi = int(m) << int(e) if e >= 0 else -((-int(m)) >> int(-e))
+    return lo, hi
+
+
+def _angle_bounds(o: Orientation):
+    """Certified integer bounds of 2^P times the angle of o in [0, 2 pi)."""
+    import flint
+    old = flint.ctx.prec
+    flint.ctx.prec = _P + 64
+    try:
+        if o.is_rational():
+            b = flint.arb.atan2(flint.arb(o.y), flint.arb(o.x))
+        else:
+            b = o.angle_ball(_P + 32)
+        h = o.half()
+        pi = flint.arb.pi()
+        if (h == 0 and b.mid() < -1) or (h == 1 and b.mid() < 1.5):
+            b = b + 2 * pi
+        lo, hi = _ball_bounds(b)
+    finally:
+        flint.ctx.prec = old
+    # the representative lies in its half: clamp (keeps the bounds certified)
+    return lo, hi
+
+
+def _two_pi_bounds():
+    import flint
+    old = flint.ctx.prec
+    flint.ctx.prec = _P + 64
+    try:
+        return _ball_bounds(2 * flint.arb.pi())
+    finally:
+        flint.ctx.prec = old
+
+
+def applies(amap) -> str:
+    """'' when the interval certificate applies to this planner map, else the
+    reason it does not (checked exactly)."""
+    if not amap.deterministic:
+        return "the map is not deterministic"
+    g = amap.g
+    if any(p.kind == RAMP for p in g.pieces):
+        return "the map has ramps (Algorithm A' setting)"
+    if not amap.monotone:
+        return "the map is not monotone"
+    if amap.period is None or amap.copies < 1:
+        return "the map has no period"
+    ps = g.pieces
+    n = len(ps)
+    if n % amap.copies:
+        return "the period does not divide the pieces"
+    if n > 1 and any(ps[i].fixed == ps[(i + 1) % n].fixed for i in range(n)):
+        return "two adjacent steps share a fixed point"
+    return ""
+
+
+@dataclass
+class IntervalPlan:
+    """The result of Algorithm A with its certificate.
+
+    ``actions``: the plan (world-frame gripper angles, exact; None when no plan
+    exists); ``lower_bound``: the proven minimum number of squeezes (equal to
+    the plan's length; None when none exists); ``widths``: the runs
+    ``(i, j)`` realising ``W_1, W_2, ...`` (steps i..j-1); ``widths_deg``: their
+    widths for display; ``hulls``: the hull (lo, hi) after each squeeze;
+    ``classes``: for each squeeze after the first the open arc of actions that
+    work as well (the class the action was chosen in)."""
+
+    actions: list | None
+    lower_bound: int | None
+    widths: list
+    widths_deg: list
+    hull_deg: float
+    hulls: list
+    classes: list
+    stalled: bool = False
+
+
+class _Lift:
+    """Lifted starts and fixed points with certified integer enclosures."""
+
+    def __init__(self, g):
+        ps = g.pieces
+        self.n = n = len(ps)
+        self.s = [p.start for p in ps]
+        self.f = [p.fixed for p in ps]
+        tp = _two_pi_bounds()
+        self.tp = tp
+        sb = [_angle_bounds(o) for o in self.s]
+        fb = [_angle_bounds(o) for o in self.f]
+        # wraps of the fixed points: one descent going round (monotone)
+        c = 0
+        for i in range(1, n):
+            if self.f[i] < self.f[i - 1]:
+                c += 1
+            if c:
+                fb[i] = (fb[i][0] + c * tp[0], fb[i][1] + c * tp[1])
+        self.sb, self.fb = sb, fb
+        # lifted enclosures over two turns (every index a search uses is below 2n)
+        self.SL = [(lo + q * tp[0], hi + q * tp[1]) for q in range(3) for lo, hi in sb]
+        self.FL = [(lo + q * tp[0], hi + q * tp[1]) for q in range(3) for lo, hi in fb]
+
+    def start(self, i):
+        return self.s[i % self.n]
+
+    def fixed(self, i):
+        return self.f[i % self.n]
+
+
+def _lt(x, y, u, v, exact):
+    """x - y < u - v for lifted enclosures (x, y, u, v: (lo, hi) pairs),
+    i.e. x + v < u + y; ``exact()`` decides (-1/0/1 for x - y vs u - v) when
+    the enclosures overlap."""
+    llo, lhi = x[0] + v[0], x[1] + v[1]
+    rlo, rhi = u[0] + y[0], u[1] + y[1]
+    if lhi < rlo:
+        return True
+    if llo > rhi:
+        return False
+    return exact() < 0
+
+
+def interval_plan(amap, progress=None) -> IntervalPlan:
+    """Algorithm A and its lower bound on a map for which :func:`applies` is ''.
+
+    Returns an :class:`IntervalPlan`; ``actions`` None with ``stalled`` True
+    when the widths stop growing below the hull: no plan exists (proven)."""
+    g = amap.g
+    k = amap.copies
+    lift = _Lift(g)
+    n = lift.n
+    N = n // k
+    SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed
+
+    def img_lt_width(j, i, a, e):
+        """F_j - F_i < S_e - S_a (lifted indices), i.e. F_j + S_a < S_e + F_i."""
+        x, y, u, v = FL[j], FL[i], SL[e], SL[a]
+        if x[1] + v[1] < u[0] + y[0]:
+            return True
+        if x[0] + v[0] > u[1] + y[1]:
+            return False
+        return measure_cmp(fx(i), fx(j), st(a), st(e)) < 0
+
+    def width_lt(a, e, c, d):
+        """S_e - S_a < S_d - S_c."""
+        return _lt(SL[e], SL[a], SL[d], SL[c], lambda: measure_cmp(st(a), st(e), st(c), st(d)))
+
+    def img_lt_img(j, i, b, a):
+        return _lt(FL[j], FL[i], FL[b], FL[a], lambda: measure_cmp(fx(i), fx(j), fx(a), fx(b)))
+
+    # the hull of the fixed points (any first squeeze): the shortest run of N of them
+    hi0 = 0
+    for i in range(1, N):
+        if img_lt_img(i + N - 1, i, hi0 + N - 1, hi0):
+            hi0 = i
+    widths = []
+
+    def fits(a, e):
+        """The hull of the fixed points fits in the half-open width S_e - S_a."""
+        return img_lt_width(hi0 + N - 1, hi0, a, e)
+
+    if N == 1:
+        m = 0
+    else:
+        # W_1: the widest step
+        best = 0
+        for i in range(1, N):
+            if width_lt(best, best + 1, i, i + 1):
+                best = i
+        widths.append((best, best + 1))
+        m = 1
+        while not fits(*widths[-1]):
+            a, e = widths[-1]
+            bi, be = None, None
+            j = 0
+            for i in range(N):
+                if j < i:
+                    j = i
+                while j + 1 <= i + N - 2 and img_lt_width(j + 1, i, a, e):
+                    j += 1
+                if bi is None or width_lt(bi, be, i, j + 1):
+                    bi, be = i, j + 1
+            if not width_lt(a, e, bi, be):
+                return IntervalPlan(None, None, widths, _deg(lift, widths), _hull_deg(lift, hi0, N), [], [],
+                                    stalled=True)
+            widths.append((bi, be))
+            m += 1
+            if progress is not None:
+                progress(m, m)
+    # forward: the plan that meets the bound
+    lo, hi = fx(hi0), fx(hi0 + N - 1)
+    actions, hulls, classes = [_ZERO], [(lo, hi)], []
+    for level in range(m, 0, -1):
+        a, e = widths[level - 1]
+        c_lo, c_hi = hi - st(e), lo - st(a)       # phi in (hi - S_e, lo - S_a]
+        phi = nice_direction(c_lo, c_hi)
+        lo = g.piece_at(lo - phi).fixed + phi
+        hi = g.piece_at(hi - phi).fixed + phi
+        actions.append(phi)
+        hulls.append((lo, hi))
+        classes.append((c_lo, c_hi))
+    return IntervalPlan(actions, m + 1, widths, _deg(lift, widths), _hull_deg(lift, hi0, N), hulls, classes)
+
+
+def _deg(lift, widths):
+    from ..numbers.orientation import display_measure_degrees
+    return [display_measure_degrees(lift.start(a), lift.start(e)) for a, e in widths]
+
+
+def _hull_deg(lift, i, N):
+    from ..numbers.orientation import display_measure_degrees
+    if N == 1:
+        return 0.0
+    return display_measure_degrees(lift.fixed(i), lift.fixed(i + N - 1))
