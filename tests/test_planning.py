@@ -73,14 +73,14 @@ def ellipse():
 def test_ellipse_figure_10_readings(ellipse):
     """Figure 10 reports 3 grasps at mu = 0.25.  The literal reading (Gamma_d =
     id on F) gives 3; the path reading (wedging where the rotation meets F)
-    needs 4 (shortest found; optimality not proven for step-ramp maps)."""
+    needs 4, proven shortest by the A' interval lower bound."""
     h, g = ellipse
     F = frictional_orientations(h, Fraction(1, 4))
     path = deterministic_map(g, F, "path")
     lit = deterministic_map(g, F, "literal")
     assert is_monotone(path) and not is_monotone(lit)
     rp = plan(path)
-    assert (rp.length, rp.verified) == (4, True)
+    assert (rp.length, rp.verified, rp.optimal, rp.lower_bound) == (4, True, True, 4)
     rl = plan(lit)
     assert (rl.length, rl.verified) == (3, True)
     assert "not monotone" in rl.algorithm

@@ -17,7 +17,7 @@ from exactgrasp import Orientation, PartSpec, convex_hull, deterministic_map, fr
 from exactgrasp.mechanics.steps import STEP, Piece, StepRampFunction
 from exactgrasp.parts.builtin import load_builtin
 from exactgrasp.planning import DeterministicAction, plan, search_states, verify_plan
-from exactgrasp.planning.intervals import applies, interval_plan
+from exactgrasp.planning.intervals import applies, hull_length_lo, interval_plan, ramp_lower_bound
 from exactgrasp.planning.planner import OPTIMALITY_INTERVAL
 
 O = Orientation
@@ -98,7 +98,8 @@ def test_certificate_scope():
     pie = grasp_function(convex_hull(load_builtin("pie-40")))
     assert "ramps" in applies(DeterministicAction(pie))
     r = plan(pie)
-    assert r.optimality != OPTIMALITY_INTERVAL and r.lower_bound is None
+    assert r.optimality != OPTIMALITY_INTERVAL
+    assert r.optimal and "Algorithm A'" in r.optimality and r.lower_bound == r.length == 3   # Figure 9
     h = convex_hull(load_builtin("ellipse-3x2"))
     lit = deterministic_map(grasp_function(h), frictional_orientations(h, Fraction(1, 4)), "literal")
     assert applies(DeterministicAction(lit)) != ""
@@ -134,3 +135,66 @@ def test_hand_made_step_function():
     s = search_states(a, max_nodes=60000)
     assert s.complete and len(s.actions) == 3
     assert verify_plan(g, ir.actions).ok
+
+
+# ----------------------------------------------------- step-ramp maps (A')
+
+def _friction_maps():
+    out = []
+    for name, mu in (("pie-40", 0), ("pie-40", Fraction(1, 4)), ("ellipse-3x2", Fraction(1, 4)),
+                     ("ellipse-3x2", Fraction(1, 10)), ("stadium", Fraction(1, 5)), ("triangle", Fraction(1, 10)),
+                     ("rectangle-2x1", Fraction(1, 5)), ("hexagon", Fraction(1, 10))):
+        h = convex_hull(load_builtin(name))
+        g = grasp_function(h)
+        out.append((f"{name}@{mu}", g if mu == 0 else deterministic_map(g, frictional_orientations(h, mu), "path")))
+    rng = random.Random(77)
+    for k in range(6):
+        h = random_polygon(rng, rng.randint(4, 7), box=30)
+        g = grasp_function(h)
+        mu = Fraction(rng.randint(1, 6), 20)
+        out.append((f"random{k}@{mu}", deterministic_map(g, frictional_orientations(h, mu), "path")))
+    return out
+
+
+FRICTION_MAPS = _friction_maps()
+
+
+@pytest.mark.parametrize("name,m", FRICTION_MAPS, ids=[n for n, _ in FRICTION_MAPS])
+def test_ramp_lower_bound_is_sound(name, m):
+    """The A' lower bound never exceeds the length of any plan found by two
+    other searches (the hull search and the exact-state search over every
+    class), nor does a brute force over a grid of rational angles find a
+    shorter plan; where the verified plan meets it, optimality is claimed."""
+    a = DeterministicAction(m)
+    if not a.has_ramps or not a.monotone or not a.has_steps:
+        pytest.skip("no ramp / not monotone")
+    lb, widths = ramp_lower_bound(a)
+    r = plan(m)
+    if not r.feasible:
+        return
+    assert lb is not None and lb <= r.length
+    assert r.optimal == (r.length == 1 or lb == r.length)
+    if lb == r.length and r.length > 1:
+        assert "Algorithm A'" in r.optimality and r.lower_bound == lb
+    # the lemma on the states the plan passes through: after squeeze j the
+    # state is oriented by k - j more, so its hull is at most W_{k-j}
+    k = r.length
+    # (a width past the list is "a whole period may fit": no constraint)
+    for j in range(1, k):
+        if k - j - 1 < len(widths):
+            assert hull_length_lo(a, r.states[j - 1]) <= widths[k - j - 1], (name, j)
+    if not all(p.start.is_rational() for p in m.pieces) and len(m.pieces) > 6:
+        return      # algebraic breakpoints: the brute forces below are slow there
+    s = search_states(a, max_nodes=300)
+    if s.actions is not None:
+        assert verify_plan(m, s.actions).ok and lb <= len(s.actions)
+    grid = [O(q, p) for q, p in ((1, 0), (4, 1), (2, 1), (1, 1), (1, 2), (1, 4), (0, 1), (-1, 4), (-1, 2), (-1, 1),
+                                 (-2, 1), (-4, 1))]
+    first = a.image_full()
+    import itertools
+    for L in range(2, lb):
+        for seq in itertools.product(grid, repeat=L - 1):
+            st = first
+            for phi in seq:
+                st = a.image(st, phi)
+            assert not (st.is_points() and len(st.points) == a.copies), (name, L, seq)

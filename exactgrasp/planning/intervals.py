@@ -38,7 +38,7 @@ from ..numbers import Orientation
 from ..numbers.orientation import measure_cmp
 from .nice import nice_direction
 
-__all__ = ["IntervalPlan", "interval_plan", "applies"]
+__all__ = ["IntervalPlan", "interval_plan", "applies", "ramp_lower_bound"]
 
 _P = 64
 _ZERO = Orientation(1, 0)
@@ -264,3 +264,124 @@ def _hull_deg(lift, i, N):
     if N == 1:
         return 0.0
     return display_measure_degrees(lift.fixed(i), lift.fixed(i + N - 1))
+
+
+# ------------------------------------------------- step-ramp functions (A')
+
+def ramp_lower_bound(amap):
+    """A proven lower bound on the length of every plan for a monotone
+    step-ramp map with at least one ramp (Algorithm A' setting), or (None,
+    reason).  The "only if" half of the lemma (docs/planning.md): a state
+    oriented by m squeezes lies in a half-open arc of width at most ``W_m``,
+    where ``W_{m+1}`` bounds the preimage widths of arcs of width ``W_m``
+    (runs of pieces, the first and last possibly partial ramps).  Each
+    ``W_m`` is over-estimated on certified integer enclosures, which only
+    weakens the bound, so the bound is sound without exact tie-breaking.
+    Returns ``(k, widths_hi)``: every plan has at least k squeezes."""
+    if not amap.deterministic or not amap.monotone or amap.period is None or amap.copies < 1:
+        return None, "the map is not a monotone deterministic map with a period"
+    g = amap.g
+    ps = g.pieces
+    n = len(ps)
+    if not any(p.kind == RAMP for p in ps):
+        return None, "no ramp (use interval_plan)"
+    if any(p.full for p in ps):
+        return None, "a single full ramp"
+    if n % amap.copies:
+        return None, "the period does not divide the pieces"
+    N = n // amap.copies
+    tp = _two_pi_bounds()
+    sb = [_angle_bounds(p.start) for p in ps]
+    r = next(k for k, p in enumerate(ps) if p.kind == RAMP)
+    # value lift, anchored at ramp r (its values are its own points)
+    dom_mult = lambda k: k // n                                   # noqa: E731
+    fmult = {}
+    prev_o = ps[(r + 1) % n].start
+    prev_m = dom_mult(r + 1)
+    for k in range(r + 1, r + n):
+        p = ps[k % n]
+        if p.kind == RAMP:
+            m = prev_m + (1 if p.start < prev_o else 0)
+            if m != dom_mult(k):
+                return None, "the value lift of a ramp does not match its domain"
+            prev_o, prev_m = ps[(k + 1) % n].start, dom_mult(k + 1)
+        else:
+            m = prev_m + (1 if p.fixed < prev_o else 0)
+            fmult[k % n] = m - dom_mult(k)        # lifted F_k = rep + 2 pi (m) for the lifted index k
+            prev_o, prev_m = p.fixed, m
+    if prev_m + (1 if ps[r].start < prev_o else 0) != 1:
+        return None, "the map does not wrap exactly once"
+    fb = {k: _angle_bounds(ps[k].fixed) for k in fmult}
+
+    def S(i):
+        q, k = divmod(i, n)
+        return sb[k][0] + q * tp[0], sb[k][1] + q * tp[1]
+
+    def F(i):
+        q, k = divmod(i, n)
+        c = q + fmult[k]
+        return fb[k][0] + c * tp[0], fb[k][1] + c * tp[1]
+
+    def kind(i):
+        return ps[i % n].kind
+
+    # the hull of the image of the whole circle (exact), enclosed
+    L1lo = hull_length_lo(amap, amap.image_full())
+    if L1lo is None:
+        return None, "empty image"
+    if L1lo <= 0:
+        return 1, []
+    Whi = max(S(i + 1)[1] - S(i)[0] for i in range(n) if kind(i) != RAMP)
+    widths = [Whi]
+    m = 1
+    for _ in range(4 * n + 8):
+        if L1lo <= Whi:
+            return m + 1, widths
+        best = Whi
+        for i in range(r, r + n):
+            for j in range(i, i + N):
+                ki, kj = kind(i), kind(j)
+                if ki != RAMP and kj != RAMP:
+                    if not F(j)[0] - F(i)[1] < Whi:
+                        continue
+                    w = S(j + 1)[1] - S(i)[0]
+                elif ki == RAMP and kj != RAMP:
+                    x = max(S(i)[0], F(j)[0] - Whi)
+                    if not x < S(i + 1)[1]:
+                        continue
+                    w = S(j + 1)[1] - x
+                elif ki != RAMP and kj == RAMP:
+                    if j == i or not F(i)[1] + Whi > S(j)[0]:
+                        continue
+                    w = min(S(j + 1)[1], F(i)[1] + Whi) - S(i)[0]
+                else:
+                    w = Whi
+                if j == i + N - 1:
+                    # a whole period may fit in W_{m+1}: the hull certainly fits there
+                    return m + 2, widths
+                best = max(best, w)
+        if best <= Whi:
+            return None, "the widths stall (no plan exists)"
+        Whi = best
+        widths.append(Whi)
+        m += 1
+    return None, "no bound within the level budget"
+
+
+def hull_length_lo(amap, state):
+    """A certified lower bound of 2^64 times the hull length of a state (the
+    shortest closed arc holding one period's copy); None for an empty state."""
+    from .search import hulls_of
+    hs = hulls_of(state, amap.period, amap.copies)
+    if not hs:
+        return None
+    tp = _two_pi_bounds()
+    out = None
+    for h in hs:
+        if h.is_point():
+            return 0
+        lo, hi = _angle_bounds(h.lo), _angle_bounds(h.hi)
+        wrap = 1 if h.hi < h.lo else 0
+        v = hi[0] + wrap * tp[0] - lo[1]
+        out = v if out is None else min(out, v)
+    return out

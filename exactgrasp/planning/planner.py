@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 
 from ..errors import ExactGraspError
 from ..numbers import Orientation
-from .intervals import applies, interval_plan
+from .intervals import applies, interval_plan, ramp_lower_bound
 from .search import search_hulls, search_states
 from .verify import as_action_map, verify_plan
 
@@ -154,19 +154,29 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
     ver = verify_plan(amap, out.actions)
     if not ver.ok:  # pragma: no cover - a bug in a search: never print an unverified plan
         raise ExactGraspError(f"internal error: the plan found does not verify ({ver.reason})")
+    lower = None
+    if len(out.actions) > 1 and amap.deterministic and amap.has_ramps and amap.monotone:
+        lower, _ = ramp_lower_bound(amap)
     if len(out.actions) == 1:
         optimal, why = True, "proven: one squeeze (no squeeze at all leaves every orientation possible)"
+    elif lower is not None and lower == len(out.actions):
+        optimal, why = True, OPTIMALITY_RAMPS
     elif out.complete:
         optimal, why = True, "proven: breadth-first search over every exact action class (complete for step functions)"
     else:
         optimal = False
         why = ("not proven optimal: shortest found over the searched actions (class boundaries and one simplest "
                "rational angle per open class)")
+    if not optimal and lower is not None:
+        why += f"; the interval lower bound (Algorithm A') is {lower} squeezes"
     return PlanResult(True, actions=list(out.actions), final=ver.final, optimal=optimal, verified=True,
-                      algorithm=algorithm, optimality=why, graph=out.graph, states=ver.states, **base)
+                      algorithm=algorithm, optimality=why, graph=out.graph, states=ver.states,
+                      lower_bound=lower, **base)
 
 
 OPTIMALITY_INTERVAL = "proven by the interval lower bound (Algorithm A)"
+OPTIMALITY_RAMPS = ("proven by the interval lower bound (Algorithm A'): the verified plan meets the lower bound on "
+                    "the preimage widths")
 
 
 def _interval_result(amap, progress, base) -> PlanResult:
