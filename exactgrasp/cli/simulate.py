@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import sys
 
+from . import common
 from .common import (UsageError, _analyse, _atomic_write, _check_writable, _json_text, _part_name, _parse_mu,
                      _table, parse_theta)
 
@@ -28,6 +29,22 @@ def _theta(flag, text):
         raise UsageError(str(e).replace("--cones", flag, 1)) from None
     deg = t.degrees if t.degrees is not None else t.theta.degrees()
     return t.theta, float(deg), t.exact
+
+
+def _split_plan(text):
+    """The angles of --plan: split at commas outside parentheses, so that
+    exact angles such as atan2(1, -1) (the "actions" of ``plan --json``) can
+    be given as they are."""
+    out, depth, cur = [], 0, []
+    for ch in text:
+        if ch == "," and depth == 0:
+            out.append("".join(cur))
+            cur = []
+            continue
+        depth += (ch == "(") - (ch == ")")
+        cur.append(ch)
+    out.append("".join(cur))
+    return out
 
 
 def _positive(flag, text, kind=float, minimum=None):
@@ -123,7 +140,7 @@ def _cmd_simulate(args, out):
     start, start_deg, start_exact = _theta("--start", args.start)
     actions = None
     if args.plan is not None:
-        texts = [t for t in args.plan.split(",")]
+        texts = _split_plan(args.plan)
         if not texts or any(not t.strip() for t in texts):
             raise UsageError(f"--plan {args.plan}: give gripper angles in degrees separated by commas, e.g. 0,45")
         actions = [_theta("--plan", t)[:2] for t in texts]
@@ -136,17 +153,25 @@ def _cmd_simulate(args, out):
     from ..simulation.engine import require_pymunk
 
     require_pymunk()
+    if args.quiet and common.PROGRESS is not None:
+        common.PROGRESS.close()          # no stage reports either
     spec, hull, gamma = _analyse(args.part)
     name = _part_name(spec, hull)
     from ..simulation import simulate
 
-    def progress(i, run):
-        sys.stderr.write(f"simulate: step {i + 1}: jaw speed {run.speed:g} R/s -> {run.final_deg:.4f} deg "
-                         f"({run.steps} steps)\n")
-        sys.stderr.flush()
+    n = len(actions) if actions else 1
 
+    def progress(i, run):
+        if not args.quiet:
+            sys.stderr.write(f"simulate: step {i + 1}/{n}: jaw speed {run.speed:g} R/s -> {run.final_deg:.4f} deg "
+                             f"({run.steps} steps)\n")
+            sys.stderr.flush()
+        common.progress(f"simulating step {i + 1}/{n} (the jaws close ever more slowly until the result "
+                        f"stops changing)")
+
+    common.progress("exact predictions and the first squeeze")
     result = simulate(hull, gamma, mu, start, start_deg, actions, settings, tol, record=bool(args.animate),
-                      progress=None if args.quiet else progress, name=name)
+                      progress=progress, name=name)
     if args.json:
         report = result.to_json()
         # "start" is the exact orientation predicted from; a degree value
@@ -159,6 +184,7 @@ def _cmd_simulate(args, out):
     if args.animate:
         from ..simulation.animate import animate_gif
 
+        common.progress("drawing the animation")
         _atomic_write(args.animate, animate_gif(result))
         if not args.json:
             text += f"\nanimation written to {args.animate}\n"
@@ -176,7 +202,8 @@ def register(sub):
                    help="initial orientation of the part in degrees (or exactly as atan2(Y, X)); with --plan, "
                         "its world orientation")
     s.add_argument("--plan", metavar="DEG,DEG,...",
-                   help="gripper angles in degrees, world frame: squeeze once per angle")
+                   help="gripper angles in the world frame, in degrees or exactly as atan2(Y, X) (as in the "
+                        "\"actions\" of 'plan --json'), separated by commas: squeeze once per angle")
     s.add_argument("--animate", metavar="FILE.gif", help="write a GIF of the trace (the part between the jaws)")
     s.add_argument("--json", action="store_true", help="print JSON instead of tables")
     s.add_argument("--tolerance", metavar="DEG", help="agreement tolerance in degrees (default 0.5)")
