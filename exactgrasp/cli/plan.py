@@ -89,6 +89,7 @@ def _cmd_plan(args, out):
     from ..planning import plan
 
     prog = _Progress()
+    common.progress("plan search")
     if args.via_dual:
         result, m = _via_dual(hull, gamma, model, reading, mu, where, prog)
     else:

@@ -30,9 +30,14 @@ def _ratio_expr(num, den) -> str:
 
 
 def _measure_deg(start, end) -> float:
+    """Display measure of the ccw arc [start, end) (360 for a full turn),
+    correctly rounded from angle balls: no exact difference of algebraic
+    orientations is built just to print a float."""
+    from ..numbers.orientation import display_measure_degrees
+
     if start == end:
         return 360.0
-    return (end - start).degrees()
+    return display_measure_degrees(start, end)
 
 
 def show_report(name, hull, gamma, events) -> dict:
