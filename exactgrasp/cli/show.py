@@ -29,17 +29,6 @@ def _ratio_expr(num, den) -> str:
     return f"({n})/({d})"
 
 
-def _measure_deg(start, end) -> float:
-    """Display measure of the ccw arc [start, end) (360 for a full turn),
-    correctly rounded from angle balls: no exact difference of algebraic
-    orientations is built just to print a float."""
-    from ..numbers.orientation import display_measure_degrees
-
-    if start == end:
-        return 360.0
-    return display_measure_degrees(start, end)
-
-
 def show_report(name, hull, gamma, events) -> dict:
     """The JSON object of ``exactgrasp show --json``.
 
@@ -52,6 +41,8 @@ def show_report(name, hull, gamma, events) -> dict:
     "stable" (the fixed points of the zero-friction steps, the local minima
     of d); "period_deg".
     """
+    from ..numbers.orientation import display_end_degrees
+
     vertices, arcs = [], []
     for item in hull.boundary():
         if item[0] == "vertex":
@@ -68,7 +59,7 @@ def show_report(name, hull, gamma, events) -> dict:
     evs = []
     for e in events:
         s = e.start.degrees()
-        evs.append({"kind": e.kind, "start_deg": s, "end_deg": s + _measure_deg(e.start, e.end),
+        evs.append({"kind": e.kind, "start_deg": s, "end_deg": display_end_degrees(e.start, e.end),
                     "start": str(e.start), "end": str(e.end)})
     fixed = sorted({p.fixed for p in gamma.pieces if p.kind == "step"}, key=lambda o: o.degrees())
     return {
