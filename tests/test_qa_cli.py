@@ -11,8 +11,6 @@ from support import assert_one_line_error, run
 # --------------------------------------------------------------- huge degree values
 # cli/common.py parse_theta: float(Fraction(10**400)) raises OverflowError, which
 # reaches main() as an internal error (exit 1) instead of a one-line usage error.
-@pytest.mark.xfail(strict=True, reason="cli/common.py parse_theta: float() of a huge degree value overflows "
-                                       "(internal error, exit 1) instead of a one-line error, exit 2 (ux helper)")
 @pytest.mark.parametrize("argv", [
     ("frictional", "rectangle-2x1", "--mu", "1/4", "--cones", "1e400"),
     ("simulate", "rectangle-2x1", "--start", "1e400"),
@@ -39,7 +37,7 @@ def test_plan_names_its_search_stage_on_stderr():
 
 # --------------------------------------------------------------- documented JSON fields
 PLAN_FIELDS = {"part", "model", "reading", "mu", "feasible", "length", "actions_deg", "actions", "final_deg",
-               "final", "period_deg", "optimal", "verified", "algorithm", "optimality"}
+               "final", "period_deg", "optimal", "verified", "algorithm", "optimality", "lower_bound"}
 
 
 @pytest.mark.parametrize("argv,feasible", [(("plan", "pie-40"), True), (("plan", "disk"), False)])

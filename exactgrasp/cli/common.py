@@ -31,6 +31,9 @@ _MU_HELP = "an exact rational >= 0 such as 1/4 or 0.25"
 
 #: a degree value closer than this to a boundary of F is refused (see parse_theta)
 CONES_TOLERANCE_DEG = 1e-9
+#: the largest degree value an angle option accepts (larger ones are typing errors, and their float
+#: stand-ins lose all meaning)
+MAX_DEGREES = 10 ** 6
 
 
 class UsageError(ExactGraspError):
@@ -145,6 +148,9 @@ def parse_theta(text) -> ThetaArg:
     if not isinstance(deg, (int, Fraction)):
         raise UsageError(f"--cones {text}: give degrees as a rational number, or the orientation as atan2(Y, X)")
     deg = Fraction(deg)
+    if abs(deg) > MAX_DEGREES:
+        raise UsageError(f"--cones {text}: an angle in degrees must lie between -{MAX_DEGREES} and {MAX_DEGREES} "
+                         f"(or give the orientation exactly as atan2(Y, X))")
     if (deg / 45).denominator == 1:
         x, y = _EXACT_45[int(deg / 45) % 8]
         return ThetaArg(Orientation(x, y), True, None, float(deg))
