@@ -131,3 +131,29 @@ def test_degrees_correctly_rounded():
     for x, y in [(3, 4), (-7, 2), (5, -11), (10 ** 40 + 1, 10 ** 40)]:
         want = float(mpmath.degrees(mpmath.atan2(y, x)) % 360)
         assert Orientation(x, y).degrees() == want
+
+
+def test_bounds_output_reads_back(tmp_path):
+    """Every exact value ``bounds --json`` writes is read back by the parser
+    (mu1 of this cubic pair is a root of a degree-90 polynomial)."""
+    import json as _json
+
+    from exactgrasp.mechanics import theorem3_bounds
+    from exactgrasp.parts.expr import parse_number, parse_orientation
+    from exactgrasp import PartSpec, convex_hull  # noqa: F401
+    from exactgrasp.parts.loader import part_from_dict
+
+    spec = part_from_dict({"curves": [{"x": "t", "y": "(1-t**2)*(2+t)/2", "t": [-1, 1]},
+                                      {"x": "t", "y": "-(1-t**2)*(3-t)/5", "t": [-1, 1]}]})
+    b = theorem3_bounds(convex_hull(spec)).to_json()
+    for key in ("mu1", "mu2", "mu2_paper_reading", "mu_disk"):
+        v = b.get(key)
+        if isinstance(v, str) and v not in ("inf", "none"):
+            x = parse_number(v)
+            assert str(x) == v
+            if b.get(key + "_float") is not None:
+                assert abs(float(x) - b[key + "_float"]) <= 1e-12 * max(1.0, abs(float(x)))
+    for key in ("alpha1", "alpha2"):
+        if isinstance(b.get(key), str):
+            assert str(parse_orientation(b[key])) == b[key]
+    _json.dumps(b)

@@ -195,8 +195,8 @@ def test_long_text_refused():
 def test_exponent_and_size_limits():
     assert parse_number("2**64") == 2 ** 64
     assert parse_number("2**-64") == F(1, 2 ** 64)
-    _refused_fast(parse_number, "2**65")
-    _refused_fast(parse_number, "2**-65")
+    _refused_fast(parse_number, "2**257")
+    _refused_fast(parse_number, "2**-257")
     _refused_fast(parse_number, "2**2**2**2**2")  # 2**65536
     _refused_fast(parse_number, "2**" * 3000 + "2")
     _refused_fast(parse_number, "((" + "9" * 1000 + ")**64)**64")
@@ -295,7 +295,7 @@ def test_bad_rational_functions(text, words):
 def test_rational_function_limits():
     assert len(parse_rational_function("t**24")[0]) == 25
     assert len(parse_rational_function("1/(1+t**24)")[1]) == 25
-    for text in ("t**25", "1/(1+t**25)", "(1+t)**64", "((1+t)**8)**8", "t**65/t**60"):
+    for text in ("t**25", "1/(1+t**25)", "(1+t)**64", "((1+t)**8)**8", "t**257/t**252"):
         _refused_fast(parse_rational_function, text)
     _refused_fast(parse_rational_function, "*".join(["(t+1/3)"] * 200))
     _refused_fast(parse_rational_function, "+".join(f"1/(t+{k})" for k in range(1, 200)))

@@ -41,17 +41,20 @@ Limits (checked before the work they guard; exceeding one raises
 ``MAX_DECIMAL_EXPONENT``       ``|e| <= 1000`` in a literal like ``1e-3``
 ``MAX_DEPTH``                  100 levels of nesting (parentheses, function
                                arguments, exponents); no RecursionError
-``MAX_EXPONENT``               ``|k| <= 64`` for ``** k``
+``MAX_EXPONENT``               ``|k| <= 256`` for ``** k``
 ``MAX_DEGREE``                 24, the degree of a curve's numerator and of
                                its denominator after reduction
-``MAX_INTERMEDIATE_DEGREE``    128, any polynomial while a curve is built
-``MAX_ROOT_DEGREE``            64, the polynomial of ``root(...)``
+``MAX_INTERMEDIATE_DEGREE``    256, any polynomial while a curve is built
+``MAX_ROOT_DEGREE``            256, the polynomial of ``root(...)`` (the
+                               library writes numbers of degree up to 90
+                               in ``bounds``; it reads back what it writes)
 ``MAX_BITS``                   14,000 bits in any intermediate integer
                                (numerator, denominator, coefficient of a
                                curve or of a minimal polynomial)
 ``MAX_ALGEBRAIC_DEGREE``       64, the degree of the eliminant that one
                                operation on two irrational numbers needs
-                               (``deg a * deg b``), and of any result
+                               (``deg a * deg b``); a single number may
+                               have degree up to ``MAX_ROOT_DEGREE``
 ``MAX_ALGEBRAIC_BITS``         16,384 bits, the predicted coefficient size
                                of that eliminant
 =============================  =========================================
@@ -99,10 +102,10 @@ MAX_TEXT_LENGTH = 10_000
 MAX_LITERAL_DIGITS = 1000
 MAX_DECIMAL_EXPONENT = 1000
 MAX_DEPTH = 100
-MAX_EXPONENT = 64
+MAX_EXPONENT = 256
 MAX_DEGREE = 24
-MAX_INTERMEDIATE_DEGREE = 128
-MAX_ROOT_DEGREE = 64
+MAX_INTERMEDIATE_DEGREE = 256
+MAX_ROOT_DEGREE = 256
 MAX_BITS = 14_000
 MAX_ALGEBRAIC_DEGREE = 64
 MAX_ALGEBRAIC_BITS = 16_384
@@ -260,8 +263,10 @@ class _NumberDomain:
         if isinstance(v, Real):
             if v.is_rational():
                 return _check_qbits(v.to_fraction())
-            if v.degree > MAX_ALGEBRAIC_DEGREE:
-                raise _limit(f"an algebraic number of degree {v.degree} is over the limit of {MAX_ALGEBRAIC_DEGREE}")
+            # one number may have the degree of a root() literal; operations
+            # combining two are held to MAX_ALGEBRAIC_DEGREE (_check_binary)
+            if v.degree > MAX_ROOT_DEGREE:
+                raise _limit(f"an algebraic number of degree {v.degree} is over the limit of {MAX_ROOT_DEGREE}")
             if _height(v) > MAX_BITS:
                 raise _limit(f"an algebraic number has a minimal polynomial with more than {MAX_BITS}-bit "
                              "coefficients (limit)")
