@@ -20,6 +20,7 @@ import math
 from ..numbers import Orientation, certified_sign
 from ..parts.hull import Hull, SupportPiece, Vertex
 from ..parts import branch
+from ..parts.circles import CircleArc
 
 __all__ = ["ContactEvent", "contact_events", "slope_runs", "diameter_float", "event_kind", "arc_event_runs"]
 
@@ -127,7 +128,31 @@ def _event_runs(e: ContactEvent):
     u, l = e.upper, e.lower
     if u.feature.__class__ is Vertex and l.feature.__class__ is Vertex:
         return _vv_runs(e)
+    if u.feature.__class__ is CircleArc or l.feature.__class__ is CircleArc:
+        return circle_event_runs(e)
     return arc_event_runs(e, "dprime")
+
+
+def _centre_or_point(f):
+    return f.center if f.__class__ is CircleArc else f.point
+
+
+def circle_event_runs(e: ContactEvent):
+    """Runs of d' on an event with a circular arc (parts/circles.py): the
+    contact on an arc of centre C is C + r n, and cross(r n, n) = 0, so d' is
+    the vertex-vertex sinusoid of the centres (or centre and vertex); two arcs
+    with the same centre give d' = 0 (a ramp)."""
+    if e.upper.feature.__class__ is not CircleArc and e.lower.feature.__class__ is not CircleArc:
+        raise TypeError("circle_event_runs needs an event with a circular arc")
+    (px, py), (qx, qy) = _centre_or_point(e.upper.feature), _centre_or_point(e.lower.feature)
+    dx, dy = px - qx, py - qy
+    a, b = e.start, e.end
+    if dx == 0 and dy == 0:
+        return ((a, b, 0),)
+    f = lambda dx, dy, tx, ty: dx * tx - dy * ty  # noqa: E731
+    sa = certified_sign(f, dx, dy, a.x, a.y)
+    sb = certified_sign(f, dx, dy, b.x, b.y)
+    return _vv_pieces(a, b, sa, sb, dx, dy)
 
 
 def arc_event_runs(e: ContactEvent, kind, merge_equal=True):
@@ -206,6 +231,8 @@ def diameter_float(hull: Hull, thetas, samples_per_arc: int = 400):
     for item in hull.boundary():
         if item[0] == "vertex":
             pts.append((float(item[1][0]), float(item[1][1])))
+        elif item[0] == "circle":
+            pts += item[1].sample_float(samples_per_arc)
         else:
             _, g, ta, tb = item
             a, b = float(ta), float(tb)

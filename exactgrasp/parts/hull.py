@@ -23,6 +23,7 @@ from math import gcd
 
 from ..errors import DegeneratePartError, UnsupportedError
 from ..numbers import Orientation, Real, certified_sign, rational_between
+from ..numbers.real import as_real
 from ..numbers.orientation import ccw_between, ccw_precedes
 from .arcs import ArcGeom, convex_pieces
 from .model import PartSpec
@@ -118,7 +119,8 @@ class Hull:
 
     def vertices(self):
         """Hull vertices in counter-clockwise order (pieces run clockwise)."""
-        return [p.feature.point for p in reversed(self.pieces) if not p.is_arc]
+        return [p.feature.point for p in reversed(self.pieces)
+                if not p.is_arc and not getattr(p.feature, "is_circle", False)]
 
     def arcs(self):
         return [p for p in self.pieces if p.is_arc]
@@ -130,6 +132,8 @@ class Hull:
         for p in reversed(self.pieces):
             if p.is_arc:
                 out.append(("arc", p.feature, p.t_end, p.t_start))
+            elif getattr(p.feature, "is_circle", False):
+                out.append(("circle", p.feature, p.start, p.end))
             else:
                 out.append(("vertex", p.feature.point))
         return out
@@ -262,6 +266,8 @@ def polygon_envelope(verts):
 def convex_hull(spec: PartSpec) -> Hull:
     """The exact convex hull of everything a part file lists."""
     pts = [tuple(p) for p in spec.points]
+    if spec.arcs:
+        return _circle_hull(spec, pts)
     geoms = []
     for arc in spec.curves:
         pieces, extra = convex_pieces(arc)
@@ -283,6 +289,36 @@ def convex_hull(spec: PartSpec) -> Hull:
         env = _insert_arc(env, g)
     env = _merge(env)
     return Hull(env, name=spec.name, spec=spec)
+
+
+def _circle_hull(spec: PartSpec, pts) -> Hull:
+    """Hull of points and circular arcs (parts/circles.py): the points and
+    the arcs' end-points first, then each arc merged where it supports."""
+    from .circles import insert_circle
+    if spec.curves:
+        raise UnsupportedError("circular 'arcs' together with rational 'curves' are not supported yet")
+    for a in spec.arcs:
+        pts += [a.frm, a.to]
+    pts = [tuple(_simplify(c) for c in p) for p in pts]
+    if not _spans_area(pts):
+        # an arc's mid-normal contact point is in the hull: add one per arc
+        for a in spec.arcs:
+            pts.append(_circle_inner_point(a))
+    env = polygon_envelope(point_hull(pts))
+    env = _rotate_to_zero(env, range(len(env)))
+    for a in spec.arcs:
+        env = insert_circle(env, a)
+    env = _merge(env)
+    return Hull(env, name=spec.name, spec=spec, is_polygon=False)
+
+
+def _circle_inner_point(a):
+    """The arc's middle point ``C + r w/|w|``, ``w = (F - C) + (T - C)`` (the
+    arc turns by less than 180 degrees, so w != 0): exact, one square root."""
+    (fx, fy), (tx, ty), (cx, cy) = a.frm, a.to, a.center
+    wx, wy = fx + tx - 2 * cx, fy + ty - 2 * cy
+    k = Real.sqrt(as_real(a.r2) / as_real(wx * wx + wy * wy))
+    return (_simplify(cx + k * wx), _simplify(cy + k * wy))
 
 
 def _spans_area(pts) -> bool:

@@ -16,6 +16,10 @@ combined.  Top-level keys:
     Rational arcs: X, Y are rational functions of ``t`` with rational
     coefficients (:func:`~exactgrasp.parts.expr.parse_rational_function`),
     T0 < T1 rational, no pole on the closed range, not both constant.
+``arcs``: ``[{"center": [X, Y], "from": [X0, Y0], "to": [X1, Y1]}, ...]``
+    Circular arcs, counter-clockwise from "from" to "to" about "center",
+    turning by less than 180 degrees, |from - center| = |to - center|
+    exactly; coordinates are any exact numbers (also algebraic).
 ``ellipse``: ``{"a": A, "b": B}``
     Centred at the origin, semi-axis ``a`` on x and ``b`` on y (positive
     rationals); four quarter arcs.
@@ -60,6 +64,7 @@ from pathlib import Path
 from ..errors import DegeneratePartError, LimitExceededError, PartFileError
 from ..numbers import Real, certified_sign
 from .expr import ExprError, ExprLimitError, parse_number, parse_rational_function
+from .circles import CircleArc, make_circle_arc
 from .model import PartSpec, RationalArc
 
 __all__ = [
@@ -87,7 +92,7 @@ _SHAPE_KEYS = {
     "sector": ("r", "t"),
     "stadium": ("r", "l"),
 }
-_GEOMETRY_KEYS = ("polygon", "points", "curves") + tuple(_SHAPE_KEYS)
+_GEOMETRY_KEYS = ("polygon", "points", "curves", "arcs") + tuple(_SHAPE_KEYS)
 _TOP_KEYS = ("name", "description") + _GEOMETRY_KEYS
 
 
@@ -166,7 +171,9 @@ def part_from_dict(d, source=None) -> PartSpec:
                 raise ctx.limit(f"more than {MAX_CURVES} curves in all (limit)", key)
     if not points and not curves:
         raise ctx.error("the part lists no points and no curves")
-    return PartSpec(name, points=tuple(points), curves=tuple(curves), source=source)
+    circles = tuple(c for c in curves if isinstance(c, CircleArc))
+    curves = [c for c in curves if not isinstance(c, CircleArc)]
+    return PartSpec(name, points=tuple(points), curves=tuple(curves), arcs=circles, source=source)
 
 
 # ---------------------------------------------------------------- context
@@ -322,6 +329,29 @@ def _read_curve(ctx, c, field) -> RationalArc:
     return _arc(ctx, fx, fy, t0, t1, field)
 
 
+def _read_arcs(ctx, value, field):
+    """Circular arcs: ``{"center": [X, Y], "from": [X0, Y0], "to": [X1, Y1]}``,
+    counter-clockwise from "from" to "to", turning by less than 180 degrees,
+    |from - center| = |to - center| exactly; exact (possibly algebraic)
+    coordinates."""
+    if not isinstance(value, list):
+        raise ctx.error(f"must be a list of arcs, not {_json_type(value)}", field)
+    if len(value) > MAX_CURVES:
+        raise ctx.limit(f"{len(value)} arcs is over the limit of {MAX_CURVES}", field)
+    out = []
+    for i, a in enumerate(value):
+        f = f"{field}[{i}]"
+        _check_keys(ctx, a, f, ("center", "from", "to"))
+        c = tuple(_simplify(v) for v in _point(ctx, a["center"], f"{f}.center"))
+        p0 = tuple(_simplify(v) for v in _point(ctx, a["from"], f"{f}.from"))
+        p1 = tuple(_simplify(v) for v in _point(ctx, a["to"], f"{f}.to"))
+        try:
+            out.append(make_circle_arc(c, p0, p1))
+        except ValueError as e:
+            raise ctx.error(str(e), f) from None
+    return [], out
+
+
 def _ratfunc(ctx, value, field):
     try:
         return parse_rational_function(value, "t")
@@ -444,6 +474,7 @@ _READERS = {
     "polygon": _read_polygon,
     "points": _read_points,
     "curves": _read_curves,
+    "arcs": _read_arcs,
     "ellipse": _read_ellipse,
     "rectangle": _read_rectangle,
     "regular_polygon": _read_regular_polygon,

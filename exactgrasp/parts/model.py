@@ -153,10 +153,12 @@ def _has_root_in_closed(f, a: Fraction, b: Fraction) -> bool:
 
 @dataclass(frozen=True)
 class PartSpec:
-    """What a part file lists: a name, exact points and rational arcs.  The
-    part itself is the convex hull of all of it."""
+    """What a part file lists: a name, exact points, rational arcs and
+    circular arcs (:class:`~exactgrasp.parts.circles.CircleArc`).  The part
+    itself is the convex hull of all of it."""
 
     name: str
     points: tuple = ()
     curves: tuple = ()
+    arcs: tuple = ()
     source: str | None = field(default=None, compare=False)

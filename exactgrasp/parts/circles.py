@@ -1,0 +1,260 @@
+"""Circular arcs with exact, possibly algebraic, centre and end-points (floor 3).
+
+A part file's ``"arcs"`` entry ``{"center": C, "from": F, "to": T}`` is the
+arc of the circle about ``C`` through ``F`` and ``T``, counter-clockwise from
+``F`` to ``T``, turning by less than 180 degrees, with ``|F - C| = |T - C|``
+exactly (docs/conventions.md, "Part files").  Unlike a rational "curves"
+parametrisation, the coordinates may be any exact real algebraic numbers: the
+generalized-polygonal (GP) parts of the duality construction (paper, section
+3.1) have circle arcs centred at the origin through algebraic vertices.
+
+Why circle arcs are cheap: at the jaw orientation theta the upper jaw's
+outward normal is ``n = (sin theta, cos theta)``; on the arc's normal range
+the contact point is ``C + r n``, so its support is ``C.n + r`` and the sign
+of the diameter's slope ``cross(p - q, n)`` equals ``cross(C - q, n)``
+(``cross(r n, n) = 0``).  For the sign runs of ``d'`` an arc behaves exactly
+like a vertex at its centre over its normal range, and two arcs with the same
+centre facing each other give a ramp (``d`` constant).  Only the hull needs
+more: where an arc meets a point or another arc the support functions are
+compared through ``rho - w.n(theta)``, whose zeros are tangent directions (one
+square root).
+"""
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+from ..numbers import Orientation, Real, certified_sign
+from ..numbers.orientation import ccw_between
+
+__all__ = ["CircleArc", "make_circle_arc", "insert_circle", "support_difference_runs"]
+
+
+def _sq(c):
+    return c * c
+
+
+class CircleArc:
+    """A circular arc feature: ``center``, ``frm`` and ``to`` exact points,
+    ``r2`` the exact squared radius; counter-clockwise from ``frm`` to ``to``.
+
+    On the hull it touches the upper jaw for theta in ``theta_range()``.
+    Equality is by value (centre, end-points)."""
+
+    __slots__ = ("center", "frm", "to", "r2", "_r", "_range")
+    is_circle = True
+    h = None  # no homogeneous integer coordinates (keeps polygon fast paths off)
+
+    def __init__(self, center, frm, to, r2):
+        self.center, self.frm, self.to, self.r2 = tuple(center), tuple(frm), tuple(to), r2
+        self._r = None
+        self._range = None
+
+    @property
+    def radius(self) -> Real:
+        """The exact radius (a square root, built on first use)."""
+        if self._r is None:
+            self._r = Real.sqrt(self.r2)
+        return self._r
+
+    def theta_range(self):
+        """``(start, end)``: the jaw orientations on which the arc's normal
+        points up.  Normal direction ``(nx, ny)`` is theta = atan2(nx, ny);
+        counter-clockwise normals run clockwise in theta, so the range is from
+        the ``to`` normal to the ``from`` normal."""
+        if self._range is None:
+            (cx, cy), (fx, fy), (tx, ty) = self.center, self.frm, self.to
+            self._range = (Orientation(ty - cy, tx - cx), Orientation(fy - cy, fx - cx))
+        return self._range
+
+    def point_float(self, theta: float):
+        """The contact point at jaw orientation theta (radians), floats, for plots."""
+        r = math.sqrt(float(self.r2))
+        return (float(self.center[0]) + r * math.sin(theta), float(self.center[1]) + r * math.cos(theta))
+
+    def sample_float(self, k: int = 64):
+        """Points along the arc from ``frm`` to ``to`` (floats, for plots)."""
+        cx, cy = float(self.center[0]), float(self.center[1])
+        a0 = math.atan2(float(self.frm[1]) - cy, float(self.frm[0]) - cx)
+        a1 = math.atan2(float(self.to[1]) - cy, float(self.to[0]) - cx)
+        if a1 <= a0:
+            a1 += 2 * math.pi
+        r = math.sqrt(float(self.r2))
+        return [(cx + r * math.cos(a0 + (a1 - a0) * i / k), cy + r * math.sin(a0 + (a1 - a0) * i / k))
+                for i in range(k + 1)]
+
+    def __eq__(self, other):
+        if not isinstance(other, CircleArc):
+            return NotImplemented
+        return self.center == other.center and self.frm == other.frm and self.to == other.to
+
+    def __hash__(self):
+        return hash(("circle", self.center))
+
+    def __repr__(self):
+        return f"CircleArc(center={self.center}, from={self.frm}, to={self.to})"
+
+
+def make_circle_arc(center, frm, to) -> CircleArc:
+    """Check and build an arc.  Raises ValueError (one line) when the end-points
+    are not at the same distance from the centre, the radius is zero, or the
+    arc does not turn by strictly between 0 and 180 degrees counter-clockwise."""
+    (cx, cy), (fx, fy), (tx, ty) = center, frm, to
+    r2f = _sq(fx - cx) + _sq(fy - cy)
+    r2t = _sq(tx - cx) + _sq(ty - cy)
+    if not r2f == r2t:
+        raise ValueError("|from - center| != |to - center|: the end-points are not on one circle about the centre")
+    if r2f == 0:
+        raise ValueError("the radius is zero")
+    turn = certified_sign(lambda ax, ay, bx, by: ax * by - ay * bx, fx - cx, fy - cy, tx - cx, ty - cy)
+    if turn <= 0:
+        raise ValueError("the arc must turn counter-clockwise from 'from' to 'to' by more than 0 and less "
+                         "than 180 degrees")
+    r2 = r2f.to_fraction() if isinstance(r2f, Real) and r2f.is_rational() else r2f
+    if isinstance(r2, Fraction) and r2.denominator == 1:
+        r2 = r2.numerator
+    return CircleArc(center, frm, to, r2)
+
+
+# ------------------------------------------------------- support comparison
+
+def _sign_rho_sqrtN_minus_L(sr, rho2, L, N) -> int:
+    """sign(rho * sqrt(N) - L) for rho of sign ``sr`` with rho2 = rho**2, exact
+    L and N > 0, with no square root: compare squares when the signs agree."""
+    sl = _sgn(L)
+    if sr >= 0 and sl <= 0:
+        return 0 if sr == 0 and sl == 0 else 1
+    if sr <= 0 and sl >= 0:
+        return -1
+    s = certified_sign(lambda a, b, c: a * b - c * c, rho2, N, L)
+    return s if sr > 0 else -s
+
+
+def _sgn(v) -> int:
+    if isinstance(v, Real):
+        return v.sign()
+    return (v > 0) - (v < 0)
+
+
+def _f_sign(sr, rho2, w, theta: Orientation) -> int:
+    """sign of rho - w.n(theta), n(theta) = (theta.y, theta.x)/|theta|."""
+    L = w[0] * theta.y + w[1] * theta.x
+    N = theta.x * theta.x + theta.y * theta.y
+    return _sign_rho_sqrtN_minus_L(sr, rho2, L, N)
+
+
+def _tangent_orientations(rho, sr, rho2, w):
+    """The jaw orientations where rho = w.n exactly (0, 1 or 2 of them);
+    ``rho`` is a function returning the exact rho (built only when needed)."""
+    wx, wy = w
+    W2 = wx * wx + wy * wy
+    c = certified_sign(lambda a, b: a - b, W2, rho2)
+    if c < 0:
+        return []
+    if c == 0:
+        # n = sign(rho) w/|w|
+        return [Orientation(sr * wy, sr * wx)] if sr != 0 else []
+    disc = W2 - rho2
+    sq = Real.sqrt(disc)
+    rho = rho()
+    out = []
+    for sgn in (1, -1):
+        # n ~ rho w + sgn sq J w, J(x, y) = (-y, x)
+        nx = rho * wx - sgn * sq * wy
+        ny = rho * wy + sgn * sq * wx
+        out.append(Orientation(ny, nx))
+    return out
+
+
+def orientation_between(a: Orientation, b: Orientation) -> Orientation:
+    """A rational orientation strictly inside the counter-clockwise arc (a, b)
+    (a != b), found in floats and certified exactly."""
+    ra, rb = a.radians(), b.radians()
+    span = (rb - ra) % (2 * math.pi)
+    if span == 0.0:
+        span = 2 * math.pi
+    for k in range(20, 200, 20):
+        m = ra + span / 2
+        den = 1 << k
+        o = Orientation(Fraction(round(math.cos(m) * den), den), Fraction(round(math.sin(m) * den), den))
+        if ccw_between(a, o, b) and not o == a:
+            return o
+    # fall back to an exact bisector (a square root)
+    return a + (b - a).halved()
+
+
+def support_difference_runs(rho, sr, rho2, w, lo: Orientation, hi: Orientation):
+    """Sign runs ``(s, e, sign)`` of ``f(theta) = rho - w.n(theta)`` on the
+    counter-clockwise arc [lo, hi) (shorter than pi); rho has sign ``sr`` and
+    square ``rho2``; ``rho()`` returns it exactly (called only for tangents)."""
+    if w[0] == 0 and w[1] == 0:
+        return [(lo, hi, sr)]
+    cuts = [t for t in _tangent_orientations(rho, sr, rho2, w) if ccw_between(lo, t, hi) and not t == lo]
+    if len(cuts) == 2 and not ccw_between(lo, cuts[0], cuts[1]):
+        cuts.reverse()
+    pts = [lo] + cuts + [hi]
+    runs = []
+    for s, e in zip(pts, pts[1:]):
+        if s == e:
+            continue
+        sign = _f_sign(sr, rho2, w, orientation_between(s, e))
+        if runs and runs[-1][2] == sign:
+            runs[-1] = (runs[-1][0], e, sign)
+        else:
+            runs.append((s, e, sign))
+    return runs
+
+
+def _rho_w(arc: CircleArc, piece):
+    """(rho(), sign of rho, rho**2, w) with support(arc) - support(piece
+    feature) = rho - w.n."""
+    f = piece.feature
+    C = arc.center
+    if isinstance(f, CircleArc):
+        w = (f.center[0] - C[0], f.center[1] - C[1])
+        sr = certified_sign(lambda a, b: a - b, arc.r2, f.r2)
+        if sr == 0:
+            return (lambda: 0), 0, 0, w
+        rho = arc.radius - f.radius
+        return (lambda: rho), sr, rho * rho, w
+    p = f.point
+    return (lambda: arc.radius), 1, arc.r2, (p[0] - C[0], p[1] - C[1])
+
+
+def insert_circle(env, arc: CircleArc):
+    """Merge the circle arc into a support envelope (see
+    :func:`exactgrasp.parts.hull.convex_hull`): where its support exceeds the
+    current piece's, the arc touches the jaw."""
+    from . import hull as H
+    from .hull import SupportPiece
+    a0, a1 = arc.theta_range()
+    n = len(env)
+    i0 = H._locate(env, a0)
+    run = []
+    k = 0
+    while k < n:
+        p = env[(i0 + k) % n]
+        lo, hi = H._overlap(p.start, p.end, a0, a1)
+        if lo is None:
+            break
+        rep = []
+        if not lo == p.start:
+            rep.append(H._restrict(p, p.start, lo))
+        rho, sr, rho2, w = _rho_w(arc, p)
+        for s, e, sign in support_difference_runs(rho, sr, rho2, w, lo, hi):
+            rep.append(SupportPiece(arc, s, e) if sign > 0 else H._restrict(p, s, e))
+        if not hi == p.end:
+            rep.append(H._restrict(p, hi, p.end))
+        run.append(rep)
+        k += 1
+    if not run:
+        return env
+    new = [q for rep in run for q in rep]
+    if i0 + k <= n:
+        out = env[:i0] + new + env[i0 + k:]
+        touched = range(i0, i0 + len(new))
+    else:
+        r = (i0 + k) - n
+        out = new + env[r:i0]
+        touched = range(len(new))
+    return H._rotate_to_zero(out, touched) if i0 == 0 or i0 + k > n else out
