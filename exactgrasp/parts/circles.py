@@ -100,12 +100,15 @@ def make_circle_arc(center, frm, to) -> CircleArc:
     are not at the same distance from the centre, the radius is zero, or the
     arc does not turn by strictly between 0 and 180 degrees counter-clockwise."""
     (cx, cy), (fx, fy), (tx, ty) = center, frm, to
-    r2f = _sq(fx - cx) + _sq(fy - cy)
-    r2t = _sq(tx - cx) + _sq(ty - cy)
-    if not r2f == r2t:
+    # decide |F - C|^2 = |T - C|^2 by one certified sign on the input
+    # coordinates (no algebraic number is built unless they are equal)
+    same = certified_sign(lambda cx, cy, fx, fy, tx, ty: (fx - cx) ** 2 + (fy - cy) ** 2 - (tx - cx) ** 2 - (ty - cy) ** 2,
+                          cx, cy, fx, fy, tx, ty)
+    if same != 0:
         raise ValueError("|from - center| != |to - center|: the end-points are not on one circle about the centre")
-    if r2f == 0:
+    if fx == cx and fy == cy:
         raise ValueError("the radius is zero")
+    r2f = _sq(fx - cx) + _sq(fy - cy)
     turn = certified_sign(lambda ax, ay, bx, by: ax * by - ay * bx, fx - cx, fy - cy, tx - cx, ty - cy)
     if turn <= 0:
         raise ValueError("the arc must turn counter-clockwise from 'from' to 'to' by more than 0 and less "
