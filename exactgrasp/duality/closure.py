@@ -1,0 +1,130 @@
+"""Predicates of the duality construction: is the paper's chain defined, does
+it close, and does any zero-friction part have the given grasp function
+(docs/duality.md states and proves the closure theorem).
+
+All decisions are exact signs and equalities of polynomials in the input
+direction vectors (STYLE.md: decide on input data).  With ``u, a, v`` a
+step's start, fixed point and end as direction vectors, the paper's
+parallelogram for the step exists iff ``u.a > 0`` and ``v.a > 0`` (angles
+MLO = pi/2 - (a - u) and LMO = pi/2 - (v - a) positive), and by the law of
+sines ``|OM| / |OL| = cos(a - u) / cos(v - a)``.  A ramp rotated about its
+midpoint gives ``|OM| = |OL|``.  The chain closes after half a turn iff the
+product of these ratios over the steps of a half turn is 1.
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+from ..mechanics.steps import STEP, RAMP
+from ..numbers import Real, certified_sign
+from ..numbers.real import as_real
+from .stepramp import step_kind, INTERIOR, DECREASING, INCREASING
+
+__all__ = ["dot", "ratio", "half_turn", "paper_defined", "paper_closes", "feasibility"]
+
+
+def dot(a, b):
+    """Dot product of two orientations' direction vectors (exact)."""
+    return a.x * b.x + a.y * b.y
+
+
+def ratio(a, b):
+    """a / b exactly, rational when possible."""
+    if isinstance(a, (int, Fraction)) and isinstance(b, (int, Fraction)):
+        q = Fraction(a) / Fraction(b)
+        return q.numerator if q.denominator == 1 else q
+    r = as_real(a) / as_real(b)
+    if r.is_rational():
+        q = r.to_fraction()
+        return q.numerator if q.denominator == 1 else q
+    return r
+
+
+def _sign(v) -> int:
+    if isinstance(v, Real):
+        return v.sign()
+    return (v > 0) - (v < 0)
+
+
+def half_turn(g, start: int = 0):
+    """The n/2 pieces of one half turn beginning with piece ``start``."""
+    ps = g.pieces
+    n = len(ps)
+    return [ps[(start + i) % n] for i in range(n // 2)]
+
+
+def paper_defined(g):
+    """(True, None) when every step's parallelogram exists, else (False,
+    reason): a step whose fixed point is 90 degrees or more from one of its
+    ends has no triangle OLM with the paper's angles."""
+    for i, p in enumerate(half_turn(g)):
+        if p.kind != STEP:
+            continue
+        for end, name in ((p.start, "start"), (p.end, "end")):
+            if _sign(dot(end, p.fixed)) <= 0:
+                return False, (f"step {i} ([{p.start.degrees():.6g}, {p.start.degrees() + p.measure_degrees():.6g}) deg) "
+                               f"has its fixed point {p.fixed.degrees():.6g} deg at 90 degrees or more from its {name}: "
+                               "the paper's parallelogram does not exist")
+    return True, None
+
+
+def paper_closure_product(g):
+    """(P, G, lam): the chain's scale after half a turn is P sqrt(G) times
+    the first vertex's, and the ray it lands on is -lam times the first ray;
+    P = prod over steps of (u.a)/(v.a), G = prod over ramps of |u|^2/|v|^2."""
+    P, G = 1, 1
+    half = half_turn(g)
+    for p in half:
+        if p.kind == RAMP:
+            G = G * ratio(dot(p.start, p.start), dot(p.end, p.end))
+        else:
+            P = P * ratio(dot(p.start, p.fixed), dot(p.end, p.fixed))
+    u0, um = half[0].start, half[-1].end
+    lam = ratio(-dot(um, u0), dot(u0, u0))
+    return P, G, lam
+
+
+def paper_closes(g) -> bool:
+    """Whether the paper's chain, as written, closes after half a turn:
+    prod over the steps of a half turn of cos(a - u) / cos(v - a) = 1,
+    decided exactly as (P lam)^2 G = 1 (see :func:`paper_closure_product`).
+    False when the chain is not defined (:func:`paper_defined`)."""
+    ok, _ = paper_defined(g)
+    if not ok:
+        return False
+    P, G, lam = paper_closure_product(g)
+    return certified_sign(lambda P, G, lam: (P * lam) ** 2 * G - 1, P, G, lam) == 0
+
+
+def feasibility(g):
+    """The closure theorem (docs/duality.md): a valid step-ramp function is
+    the zero-friction grasp function of some convex part iff
+
+    1. every decreasing step (fixed point at its right end) is followed by a
+       ramp and every increasing step (fixed point at its left end) follows a
+       ramp, and
+    2. it has an interior step (fixed point strictly inside), or both a
+       decreasing and an increasing step.
+
+    Returns (True, None) or (False, reason)."""
+    ps = g.pieces
+    n = len(ps)
+    kinds = set()
+    for i, p in enumerate(ps):
+        if p.kind != STEP:
+            continue
+        k = step_kind(p)
+        kinds.add(k)
+        where = f"step [{p.start.degrees():.6g}, {p.start.degrees() + p.measure_degrees():.6g}) deg"
+        if k == DECREASING and ps[(i + 1) % n].kind != RAMP:
+            return False, (f"the {where} has its fixed point at its right end but is not followed by a ramp: "
+                           "zero friction would carry orientations just left of it on past its end")
+        if k == INCREASING and ps[(i - 1) % n].kind != RAMP:
+            return False, (f"the {where} has its fixed point at its left end but does not follow a ramp: "
+                           "zero friction would carry orientations just right of it back past its start")
+    if INTERIOR in kinds or (DECREASING in kinds and INCREASING in kinds):
+        return True, None
+    which = "right" if DECREASING in kinds else "left"
+    return False, (f"every step has its fixed point at its {which} end: the width would have to "
+                   f"{'fall' if which == 'right' else 'rise'} across every step and stay constant on every ramp, "
+                   "so it could not return to its value after half a turn (no zero-friction part exists)")

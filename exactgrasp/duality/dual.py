@@ -1,0 +1,173 @@
+"""Friction/curvature duality (paper, Theorem 2 and section 3.1): from a
+step-ramp function to a GP part with that zero-friction grasp function,
+exactly, with its verification built in.
+
+>>> from exactgrasp.parts.loader import load_part
+>>> from exactgrasp.duality import dual, gamma_d_of
+>>> import exactgrasp, os
+>>> here = os.path.join(os.path.dirname(exactgrasp.__file__), "data", "ellipse-3x2.json")
+>>> r = dual(gamma_d_of(load_part(here), "1/4"))
+>>> r.feasible, r.verified, r.closes, r.construction
+(True, True, True, 'paper')
+"""
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass, field
+
+from ..mechanics.grasp import grasp_function
+from ..mechanics.steps import StepRampFunction
+from ..numbers import Real
+from ..parts.loader import loads_part
+from .chain import ConstructionFailed, corrected_chain, paper_chain
+from .closure import feasibility, paper_closes, paper_defined
+from .stepramp import validate
+
+__all__ = ["DualResult", "dual", "coordinate_sizes", "PAPER", "CORRECTED"]
+
+PAPER, CORRECTED = "paper", "projection-chain"
+
+
+@dataclass
+class DualResult:
+    """The outcome of :func:`dual`.
+
+    Attributes
+    ----------
+    feasible : bool
+        Whether any zero-friction part has the input as its grasp function
+        (the closure theorem, docs/duality.md); ``reason`` says why not.
+    closes : bool
+        Whether the paper's chain of parallelograms, as written, closes.
+    paper_defined : bool
+        Whether the paper's parallelograms exist at all (every step's fixed
+        point within 90 degrees of both ends); ``paper_reason`` otherwise.
+    construction : str or None
+        "paper" or "projection-chain" (the corrected one).
+    verified : bool
+        The part file was written, read back by the ordinary loader, and its
+        zero-friction grasp function (the general machinery) equals the input
+        exactly.  Every result with ``feasible`` True has ``verified`` True.
+    part_json : dict or None
+        The dual as a part-file object (exact strings).
+    part_spec : PartSpec or None
+        That file read back.
+    gamma : StepRampFunction
+        The canonical input; ``gamma_dual`` is the dual's computed function.
+    chain :
+        The construction's half-turn chain (vertices, ramps), for plots.
+    sizes : dict
+        Coordinate sizes: max degree, max bits, counts.
+    """
+
+    gamma: StepRampFunction
+    feasible: bool
+    reason: str | None = None
+    closes: bool = False
+    paper_defined: bool = False
+    paper_reason: str | None = None
+    construction: str | None = None
+    verified: bool = False
+    part_json: dict | None = None
+    part_spec: object = None
+    gamma_dual: StepRampFunction | None = None
+    chain: object = None
+    sizes: dict = field(default_factory=dict)
+    timings: dict = field(default_factory=dict)
+
+    @property
+    def spec(self):
+        return self.part_spec
+
+    def to_part_file_json(self) -> str:
+        """The dual part file's text (JSON)."""
+        if self.part_json is None:
+            raise ValueError("no dual part: " + (self.reason or "not feasible"))
+        return json.dumps(self.part_json, indent=1) + "\n"
+
+
+class DualVerificationError(AssertionError):
+    """Internal: a constructed dual failed its verification (a bug)."""
+
+
+def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction: str | None = None) -> DualResult:
+    """The GP part whose zero-friction grasp function is ``gamma``.
+
+    Parameters
+    ----------
+    gamma : StepRampFunction
+        Validated first (:func:`~exactgrasp.duality.stepramp.validate`).
+    construction : None, "paper" or "projection-chain"
+        None: the paper's where it closes, else the corrected one.  Forcing
+        "paper" on an input where it does not close returns an unverified,
+        infeasible-looking result with the reason.
+
+    Raises
+    ------
+    StepRampInputError
+        When gamma is not a valid step-ramp function.
+    """
+    t0 = time.perf_counter()
+    g = validate(gamma, source)
+    ok, why = feasibility(g)
+    pd, preason = paper_defined(g)
+    closes = pd and paper_closes(g)
+    res = DualResult(gamma=g, feasible=ok, reason=why, closes=closes, paper_defined=pd, paper_reason=preason)
+    res.timings["checks_s"] = time.perf_counter() - t0
+    if not ok:
+        return res
+    use = construction or (PAPER if closes else CORRECTED)
+    if use == PAPER and not closes:
+        res.feasible = True
+        res.reason = "the paper's chain does not close on this input" if pd else preason
+        res.construction = None
+        return res
+    t1 = time.perf_counter()
+    try:
+        chain = paper_chain(g) if use == PAPER else corrected_chain(g)
+    except ConstructionFailed as e:  # pragma: no cover - the theorem says it exists
+        raise DualVerificationError(f"the corrected construction found no plan: {e}") from None
+    if not chain.closes():  # pragma: no cover
+        raise DualVerificationError("the constructed chain does not close")
+    res.chain = chain
+    res.construction = chain.name
+    res.part_json = chain.part_dict(name)
+    res.timings["construct_s"] = time.perf_counter() - t1
+    t2 = time.perf_counter()
+    text = json.dumps(res.part_json)
+    spec = loads_part(text, source=f"<dual of {source or 'input'}>")
+    gd = grasp_function(spec)
+    res.timings["verify_s"] = time.perf_counter() - t2
+    res.part_spec, res.gamma_dual = spec, gd
+    res.verified = gd == g
+    res.sizes = coordinate_sizes(spec)
+    if not res.verified:  # pragma: no cover - a bug: never hand it out
+        raise DualVerificationError("the dual's grasp function differs from the input")
+    return res
+
+
+def _bits(c) -> tuple:
+    if isinstance(c, Real) and not c.is_rational():
+        f = c.minimal_polynomial
+        return c.degree, max(abs(int(x)).bit_length() for x in f.coeffs())
+    q = c.to_fraction() if isinstance(c, Real) else c
+    from fractions import Fraction
+    q = Fraction(q)
+    return 1, max(abs(q.numerator).bit_length(), q.denominator.bit_length())
+
+
+def coordinate_sizes(spec) -> dict:
+    """Sizes of a part's exact coordinates: the largest algebraic degree and
+    the largest bit size (of a rational, or of a minimal polynomial's
+    coefficients), over all points and arc end-points."""
+    coords = [c for p in spec.points for c in p]
+    for a in spec.arcs:
+        coords += list(a.frm) + list(a.to)
+    sizes = [_bits(c) for c in coords]
+    if not sizes:
+        return {}
+    return {"coordinates": len(sizes), "max_degree": max(d for d, _ in sizes),
+            "max_bits": max(b for _, b in sizes),
+            "mean_bits": round(sum(b for _, b in sizes) / len(sizes), 1),
+            "points": len(spec.points), "arcs": len(spec.arcs)}
