@@ -277,39 +277,75 @@ def _propagate(s, links, verts):
     return s
 
 
-def _plan(half, absorber, levels=(1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128)):
-    """Float plan: per-piece (nd, ni) and the absorber's (nd, ni) whose tilt
-    range contains the radius ratio that closes the chain."""
-    for Ld in levels:
-        for Li in levels:
-            cfg = []
-            prod = 1.0
-            for j, p in enumerate(half):
-                if p.kind == RAMP:
-                    cfg.append(None)
-                    continue
-                u, a, v = _angles(p)
-                nd = max(_min_links(a - u), Ld) if a > u else 0
-                ni = max(_min_links(v - a), Li) if v > a else 0
-                cfg.append((nd, ni))
-                if j != absorber:
-                    prod *= _step_ratio(p, nd, ni)
-            target = 1.0 / prod
-            p = half[absorber]
-            u, a, v = _angles(p)
-            ni = cfg[absorber][1]
-            for nd in range(2, 400):
-                rng = _tilt_range(p, nd, ni)
-                if rng is None:
-                    continue
+_LEVELS = (1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128)
+
+
+def _absorber_fit(p, target):
+    """(nd, ni) for the absorbing step whose tilt range contains the float
+    radius ratio ``target``, or None."""
+    u, a, v = _angles(p)
+    k = step_kind(p)
+    nis = [0] if k == DECREASING else sorted({max(_min_links(v - a), L) for L in _LEVELS})
+    for ni in nis:
+        nd = 2
+        while nd < 2000:
+            rng = _tilt_range(p, nd, ni)
+            if rng is not None:
                 lo, hi = rng
                 if lo * (1 + 1e-9) < target < hi * (1 - 1e-9):
-                    cfg[absorber] = (nd, ni)
-                    yield cfg
-                    break
-                if hi < target * (1 - 1e-12) and nd > 3:
-                    continue
-            # try the next levels
+                    return nd, ni
+                if hi >= target:
+                    break  # larger nd only raises the range further
+            nd += 1
+    return None
+
+
+def _plan(half, absorber):
+    """Float plans: per-piece (nd, ni) -- falling and rising link counts --
+    and the absorber's (nd, ni) whose tilt range contains the radius ratio
+    that closes the chain.  Greedy: start from the paper's links (or the
+    fewest links under 90 degrees) and double the links of the side that
+    pulls the log of the product of radius ratios furthest out of the
+    absorber's window, until it falls inside.  Yields plans, simplest first."""
+    p = half[absorber]
+    u, a, v = _angles(p)
+    if step_kind(p) == DECREASING:
+        B0 = -math.log(math.cos(min(v - u, _LIMIT)))
+        A, B = 0.05 * B0, 0.5 * B0
+    else:
+        A = 0.5 * math.log(math.cos(min(v - a, _LIMIT)))
+        B = -0.5 * math.log(math.cos(min(a - u, _LIMIT)))
+    items = []  # [sign, span, count, piece index, side]
+    for j, q in enumerate(half):
+        if q.kind == RAMP or j == absorber:
+            continue
+        qu, qa, qv = _angles(q)
+        if qa > qu:
+            items.append([-1, qa - qu, _min_links(qa - qu), j, 0])
+        if qv > qa:
+            items.append([1, qv - qa, _min_links(qv - qa), j, 1])
+
+    def contrib(it):
+        sgn, span, k = it[0], it[1], it[2]
+        return sgn * -k * math.log(math.cos(span / k))
+
+    for _ in range(400):
+        total = sum(contrib(it) for it in items)
+        if A < total < B:
+            cfg = [None if q.kind == RAMP else [0, 0] for q in half]
+            for it in items:
+                cfg[it[3]][it[4]] = it[2]
+            fit = _absorber_fit(p, math.exp(-total))
+            if fit is not None:
+                cfg[absorber] = fit
+                yield [tuple(c) if c is not None else None for c in cfg]
+            return
+        want = -1 if total <= A else 1
+        cands = [it for it in items if it[0] == want and it[2] < 1 << 14]
+        if not cands:
+            return
+        worst = max(cands, key=lambda it: abs(contrib(it)))
+        worst[2] *= 2
 
 
 def corrected_chain(g, max_tries=6) -> Chain:
@@ -321,24 +357,24 @@ def corrected_chain(g, max_tries=6) -> Chain:
     dual exists; reported as such)."""
     n2 = len(g.pieces) // 2
     base = half_turn(g)
-    # the absorber: an interior step if any, else a decreasing one
-    idx = next((i for i, p in enumerate(base) if p.kind == STEP and step_kind(p) == INTERIOR), None)
-    if idx is None:
-        idx = next((i for i, p in enumerate(base) if p.kind == STEP and step_kind(p) == DECREASING), None)
-    if idx is None:
+    # absorbers: interior steps first, then decreasing ones
+    cands = [i for i, p in enumerate(base) if p.kind == STEP and step_kind(p) == INTERIOR]
+    cands += [i for i, p in enumerate(base) if p.kind == STEP and step_kind(p) == DECREASING]
+    if not cands:
         raise ConstructionFailed("no interior or decreasing step to absorb the closure")
-    start = (idx + 1) % n2
-    half = half_turn(g, start)
-    absorber = n2 - 1
-    tries = 0
-    for cfg in _plan(half, absorber):
-        tries += 1
-        if tries > max_tries:
-            break
-        try:
-            return _build(half, cfg, absorber)
-        except ConstructionFailed:
-            continue
+    for idx in cands[:8]:
+        start = (idx + 1) % n2
+        half = half_turn(g, start)
+        absorber = n2 - 1
+        tries = 0
+        for cfg in _plan(half, absorber):
+            tries += 1
+            if tries > max_tries:
+                break
+            try:
+                return _build(half, cfg, absorber)
+            except ConstructionFailed:
+                continue
     raise ConstructionFailed("no closing configuration found")
 
 

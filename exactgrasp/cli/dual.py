@@ -1,0 +1,117 @@
+"""``exactgrasp dual``: the friction/curvature dual of a part or of a
+step-ramp function (paper, Theorem 2, section 3.1; docs/duality.md)."""
+from __future__ import annotations
+
+import json
+
+from . import common
+from .common import UsageError, _atomic_write, _check_plot_target, _check_writable, _json_text, _load, _named
+
+
+def dual_report(res, source, mu=None, reading=None) -> dict:
+    """The JSON object of ``dual --json``."""
+    out = {"input": source, "feasible": res.feasible, "closes": res.closes,
+           "paper_defined": res.paper_defined, "construction": res.construction,
+           "verified": res.verified}
+    if mu is not None:
+        out["model"] = "deterministic"
+        out["reading"] = reading
+        out["mu"] = str(mu)
+    if not res.feasible:
+        out["reason"] = res.reason
+    if not res.paper_defined:
+        out["paper_reason"] = res.paper_reason
+    out["pieces"] = res.gamma.to_json()["pieces"]
+    out["period_deg"] = res.gamma.period_degrees()
+    if res.gamma_dual is not None:
+        out["dual_pieces"] = res.gamma_dual.to_json()["pieces"]
+        out["pieces_equal"] = res.gamma_dual == res.gamma
+    out["sizes"] = res.sizes
+    out["timings_s"] = {k: round(v, 4) for k, v in res.timings.items()}
+    return out
+
+
+def _text(res, source, out_path):
+    lines = [f"input: {source}", f"pieces: {len(res.gamma.pieces)} "
+             f"({len(res.gamma.steps())} steps, {len(res.gamma.ramps())} ramps)"]
+    lines.append("paper's chain: " + ("closes" if res.closes else
+                                      ("does not close" if res.paper_defined else "not defined: " + res.paper_reason)))
+    if not res.feasible:
+        lines.append("no zero-friction part has this grasp function: " + res.reason)
+        return "\n".join(lines) + "\n"
+    lines.append(f"construction: {res.construction}; verified: {res.verified} "
+                 f"(the dual's zero-friction grasp function equals the input exactly)")
+    s = res.sizes
+    lines.append(f"dual: {s['points']} points, {s['arcs']} arcs; coordinates: max degree {s['max_degree']}, "
+                 f"max {s['max_bits']} bits")
+    if out_path:
+        lines.append(f"dual part written to {out_path}")
+    return "\n".join(lines) + "\n"
+
+
+def _cmd_dual(args, out):
+    from ..duality import dual, gamma_d_of, load_pieces
+
+    if (args.part is None) == (args.from_grasp is None):
+        raise UsageError("give a PART (with --mu) or --from-grasp PIECES.json, not both")
+    fmt = _check_plot_target(args.plot) if args.plot else None
+    if args.output:
+        _check_writable(args.output)
+    hull = None
+    mu = reading = None
+    if args.part is not None:
+        if args.mu is None:
+            raise UsageError("dual PART needs --mu MU (the friction coefficient of Gamma_d)")
+        from ..mechanics.friction import parse_mu
+        from ..parts.hull import convex_hull
+        try:
+            mu = parse_mu(args.mu)
+        except (ValueError, TypeError) as e:
+            raise UsageError(f"--mu {args.mu}: {e}") from None
+        reading = args.reading or "path"
+        spec = _load(args.part)
+        where = getattr(spec, "source", None) or args.part
+        hull = _named(where, convex_hull, spec)
+        g = _named(where, gamma_d_of, hull, mu, reading)
+        source = str(where)
+        name = f"{spec.name}-dual"
+    else:
+        if args.mu is not None or args.reading is not None:
+            raise UsageError("--mu and --reading apply to a PART, not to --from-grasp")
+        g = load_pieces(args.from_grasp)
+        source = args.from_grasp
+        name = "dual"
+    res = dual(g, name=name, source=source)
+    data = None
+    if args.plot and res.feasible:
+        from ..duality.plot import plot_dual
+        data = common._render(plot_dual, res, format=fmt, part_hull=hull,
+                              title=f"dual of {source}" + (f" at \u03bc = {mu}" if mu is not None else ""))
+    if res.feasible and args.output:
+        _atomic_write(args.output, res.to_part_file_json())
+    if data is not None:
+        _atomic_write(args.plot, data)
+    if args.json:
+        out.write(_json_text(dual_report(res, source, mu, reading)))
+    else:
+        out.write(_text(res, source, args.output if res.feasible else None))
+    return 0
+
+
+def register(sub):
+    d = sub.add_parser("dual", help="the friction/curvature dual: a GP part with a given grasp function (Theorem 2)",
+                       description="Build, exactly, a generalized-polygonal part (straight edges and circular arcs) "
+                                   "whose zero-friction grasp function equals a part's deterministic-friction grasp "
+                                   "map Gamma_d, or a given step-ramp function; the result is verified by computing "
+                                   "its grasp function from the written part file.  When no zero-friction part can "
+                                   "have the function, says why (exit 0, \"feasible\": false).")
+    d.add_argument("part", metavar="PART", nargs="?", help="part file (JSON) or built-in part name")
+    d.add_argument("--from-grasp", metavar="PIECES.json",
+                   help="a step-ramp function as written by 'exactgrasp grasp --json' (exact strings read back)")
+    d.add_argument("--mu", metavar="MU", help="friction coefficient of Gamma_d, an exact rational such as 1/4")
+    d.add_argument("--reading", choices=("path", "literal"),
+                   help="reading of deterministic friction (default path; literal only where it is monotone)")
+    d.add_argument("-o", "--output", metavar="DUAL.json", help="write the dual part file here")
+    d.add_argument("--plot", metavar="FILE", help="plot the part, Q' and Q with the shared grasp function")
+    d.add_argument("--json", action="store_true", help="print a JSON report")
+    d.set_defaults(func=_cmd_dual)
