@@ -222,12 +222,17 @@ def _tilt_range(p, nd, ni):
     return lo, hi
 
 
-def _rational_direction(phi, lo: Orientation, hi: Orientation, bits=8):
-    """A small rational direction near the float angle phi strictly inside the
+def _rational_direction(phi, lo: Orientation, hi: Orientation, tol, bits=8):
+    """A small rational direction within ``tol`` radians of the float angle
+    phi (so that later rays keep their order) and strictly inside the
     counter-clockwise arc (lo, hi)."""
-    for b in range(bits, 200, 4):
+    b0 = max(bits, int(math.log2(4.0 / max(tol, 1e-300))) + 1)
+    for b in range(b0, b0 + 200, 4):
         den = 1 << b
-        o = Orientation(round(math.cos(phi) * den), round(math.sin(phi) * den))
+        c, s = math.cos(phi), math.sin(phi)
+        o = Orientation(round(c * den), round(s * den))
+        if abs(math.atan2(float(o.y), float(o.x)) - math.atan2(s, c)) > tol:
+            continue
         if ccw_between(lo, o, hi) and not o == lo:
             return o
     raise ConstructionFailed("no rational direction found")  # pragma: no cover
@@ -244,23 +249,23 @@ def _step_links(p, nd, ni):
     kinds = []
     if k == DECREASING:
         for i in range(1, nd):
-            rays.append(_rational_direction(u + (v - u) * i / nd, rays[-1], V))
+            rays.append(_rational_direction(u + (v - u) * i / nd, rays[-1], V, (v - u) / nd / 4))
         rays.append(V)
         kinds = ["fall"] * nd
     elif k == INCREASING:
         for i in range(1, ni):
-            rays.append(_rational_direction(u + (v - u) * i / ni, rays[-1], V))
+            rays.append(_rational_direction(u + (v - u) * i / ni, rays[-1], V, (v - u) / ni / 4))
         rays.append(V)
         kinds = ["rise"] * ni
     else:
         for i in range(1, nd):
-            rays.append(_rational_direction(u + (a - u) * i / nd, rays[-1], A))
+            rays.append(_rational_direction(u + (a - u) * i / nd, rays[-1], A, (a - u) / nd / 4))
         kinds = ["fall"] * (nd - 1) + ["cross"]
         first_inc = True
         for i in range(1, ni):
             lo = A if first_inc else rays[-1]
             first_inc = False
-            rays.append(_rational_direction(a + (v - a) * i / ni, lo, V))
+            rays.append(_rational_direction(a + (v - a) * i / ni, lo, V, (v - a) / ni / 4))
         rays.append(V)
         kinds += ["rise"] * (ni - 1)
     links = []
@@ -294,7 +299,7 @@ def _absorber_fit(p, target):
                 lo, hi = rng
                 if lo * (1 + 1e-9) < target < hi * (1 - 1e-9):
                     return nd, ni
-                if hi >= target:
+                if lo * (1 + 1e-9) >= target:
                     break  # larger nd only raises the range further
             nd += 1
     return None
@@ -339,7 +344,10 @@ def _plan(half, absorber):
             if fit is not None:
                 cfg[absorber] = fit
                 yield [tuple(c) if c is not None else None for c in cfg]
-            return
+                return
+            # the absorber cannot reach this ratio: aim closer to 1
+            A, B = A / 2, B / 2
+            continue
         want = -1 if total <= A else 1
         cands = [it for it in items if it[0] == want and it[2] < 1 << 14]
         if not cands:
