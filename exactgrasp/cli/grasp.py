@@ -8,7 +8,7 @@ from .common import (MODELS, READINGS, _MU_HELP, _PIECES_NOTE, _analyse, _atomic
 
 
 def grasp_report(name, gamma, model="zero", reading=None, mu=None) -> dict:
-    """The JSON object of ``exactgrasp grasp --json``: CONVENTIONS.md's
+    """The JSON object of ``exactgrasp grasp --json``: docs/conventions.md's
     "period_deg" and "pieces", plus "part" and "model"; the deterministic
     model adds "reading" and "mu" (exact, e.g. "1/4")."""
     out = {"part": name, "model": model}
@@ -55,6 +55,7 @@ def _cmd_grasp(args, out):
     where = getattr(spec, "source", None) or args.part
     data = None
     if model == "zero":
+        common.progress("formatting the output")
         text = _json_text(grasp_report(name, gamma)) if args.json else grasp_text(name, gamma) + "\n"
         if args.plot:
             from ..plotting import plot_grasp
@@ -64,8 +65,10 @@ def _cmd_grasp(args, out):
         from ..mechanics import NondeterministicMap, deterministic_map
 
         F = _friction(hull, mu, where)
+        common.progress(f"the {model} grasp map (reading {reading})")
         if model == "deterministic":
             gd = _named(where, deterministic_map, gamma, F, reading)
+            common.progress("formatting the output")
             text = (_json_text(grasp_report(name, gd, model, reading, mu)) if args.json
                     else grasp_text(name, gd, model, reading, mu) + "\n")
             maps = {f"$\\Gamma_d$ ({reading})": gd}
@@ -73,6 +76,7 @@ def _cmd_grasp(args, out):
         else:
             nmap = NondeterministicMap(gamma, F, reading)
             upper, lower = _named(where, lambda: nmap.upper), _named(where, lambda: nmap.lower)
+            common.progress("formatting the output")
             text = (_json_text(nondeterministic_report(name, nmap, reading, mu)) if args.json
                     else nondeterministic_text(name, nmap, reading, mu) + "\n")
             maps = {"\u0393\u2081 = max of the outcomes": upper, "\u0393\u2082 = min of the outcomes": lower}
@@ -95,14 +99,15 @@ def register(sub):
                        description="Compute the exact grasp function of a part: its steps and ramps over one "
                                    "full turn, with every angle exact and in degrees.")
     g.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
-    g.add_argument("--json", action="store_true", help="print JSON (CONVENTIONS.md fields) instead of a table")
+    g.add_argument("--json", action="store_true", help="print JSON (docs/conventions.md fields) instead of a table")
     g.add_argument("--plot", metavar="FILE", help="write a plot: Figure 2 style for zero friction, Figures 8 and 11 "
                                                   "style (the map over Gamma, F shaded) for the friction models; "
                                                   "format from the extension, e.g. .png")
     g.add_argument("--model", choices=MODELS, default="zero",
                    help="friction model (default: zero); deterministic and nondeterministic need --mu")
-    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {_MU_HELP} (ignored by the zero model)")
+    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {_MU_HELP}; needed by the deterministic and nondeterministic "
+                        f"models, refused by the zero model (which has no friction)")
     g.add_argument("--reading", choices=sorted({r for rs in READINGS.values() for r in rs}),
                    help="reading of the friction model: deterministic: path (default) or literal; "
-                        "nondeterministic: wedge (default) or interval")
+                        "nondeterministic: wedge (default) or interval; the zero model has none")
     g.set_defaults(func=_cmd_grasp)

@@ -19,3 +19,17 @@ from .symmetral import symmetral
 __all__ = ["dual", "DualResult", "coordinate_sizes", "PAPER", "CORRECTED", "feasibility", "paper_closes",
            "paper_defined", "gamma_d_of", "from_pieces_json", "load_pieces", "validate", "canonical",
            "symmetral", "StepRampInputError", "NotMonotoneError"]
+
+
+def dual_part(part, mu, reading: str = "path"):
+    """The verified dual GP part (a PartSpec, read back from its file) of a
+    part's Gamma_d at rational mu: the part to plan on at zero friction.
+    Raises ExactGraspError with the exact reason when no dual exists."""
+    from ..errors import ExactGraspError
+    r = dual(gamma_d_of(part, mu, reading), name=f"{getattr(part, 'name', 'part')}-dual")
+    if not (r.feasible and r.verified):
+        raise ExactGraspError(f"no verified dual: {r.reason}")
+    return r.part_spec
+
+
+__all__.append("dual_part")

@@ -305,6 +305,13 @@ def _absorber_fit(p, target):
     return None
 
 
+def _window_width(p):
+    u, a, v = _angles(p)
+    if step_kind(p) == DECREASING:
+        return -math.log(math.cos(min(v - u, _LIMIT)))
+    return min(-math.log(math.cos(min(v - a, _LIMIT))), -math.log(math.cos(min(a - u, _LIMIT))))
+
+
 def _plan(half, absorber):
     """Float plans: per-piece (nd, ni) -- falling and rising link counts --
     and the absorber's (nd, ni) whose tilt range contains the radius ratio
@@ -368,9 +375,12 @@ def corrected_chain(g, max_tries=6) -> Chain:
     # absorbers: interior steps first, then decreasing ones
     cands = [i for i, p in enumerate(base) if p.kind == STEP and step_kind(p) == INTERIOR]
     cands += [i for i, p in enumerate(base) if p.kind == STEP and step_kind(p) == DECREASING]
+    # widest absorbing window first: the others then need the fewest links
+    # (every link adds bits to the coordinates)
+    cands = sorted(cands, key=lambda i: -_window_width(base[i]))[:4] + cands
     if not cands:
         raise ConstructionFailed("no interior or decreasing step to absorb the closure")
-    for idx in cands[:8]:
+    for idx in cands[:12]:
         start = (idx + 1) % n2
         half = half_turn(g, start)
         absorber = n2 - 1

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from ..mechanics.grasp import grasp_function
 from ..mechanics.steps import StepRampFunction
 from ..numbers import Real
+from ..errors import LimitExceededError
 from ..parts.loader import loads_part
 from .chain import ConstructionFailed, corrected_chain, paper_chain
 from .closure import feasibility, paper_closes, paper_defined
@@ -136,7 +137,15 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     res.timings["construct_s"] = time.perf_counter() - t1
     t2 = time.perf_counter()
     text = json.dumps(res.part_json)
-    spec = loads_part(text, source=f"<dual of {source or 'input'}>")
+    try:
+        spec = loads_part(text, source=f"<dual of {source or 'input'}>")
+    except LimitExceededError as e:
+        # honest failure: the construction exists but its file is over the
+        # loader's size limits (too many refined links); never hand it out
+        res.part_json = None
+        res.reason = f"the dual was built but its coordinates exceed the part-file limits: {e}"
+        res.timings["verify_s"] = time.perf_counter() - t2
+        return res
     gd = grasp_function(spec)
     res.timings["verify_s"] = time.perf_counter() - t2
     res.part_spec, res.gamma_dual = spec, gd

@@ -1,7 +1,7 @@
 """Frictional orientations F (paper section 2, Lemmas 1 and 2; eqs. (3)-(6)).
 
 A contact configuration is frictional when the open segment joining the two
-contacts lies strictly inside both friction cones (CONVENTIONS.md).  With
+contacts lies strictly inside both friction cones (docs/conventions.md).  With
 parallel jaws both cones are about the jaw normal n, so the two conditions
 (3) and (4) coincide: with upper contact p, lower contact q,
 
@@ -28,7 +28,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ..numbers import Orientation, certified_sign
-from ..numbers.orientation import ccw_between, ccw_precedes, arc_intersection, display_measure_degrees
+from ..numbers.orientation import ccw_between, ccw_precedes, arc_intersection, display_end_degrees, display_measure_degrees
 from ..parts.hull import Hull
 from .diameter import contact_events, ContactEvent, _sorted, arc_event_runs
 
@@ -85,7 +85,7 @@ class FrictionalSet:
         out = []
         for a, b in self.intervals:
             s = a.degrees()
-            out.append({"start_deg": s, "end_deg": s + display_measure_degrees(a, b), "start": str(a), "end": str(b)})
+            out.append({"start_deg": s, "end_deg": display_end_degrees(a, b), "start": str(a), "end": str(b)})
         return {"full": False, "intervals": out}
 
     def __repr__(self):

@@ -9,7 +9,7 @@ Gaussian integers and every operation stays in integer arithmetic.
 
 Angles are compared in the cyclic order of [0, 2 pi) (``angle_key`` order);
 intervals of S^1 are counter-clockwise from ``start`` to ``end``.  Angles
-follow CONVENTIONS.md: the counter-clockwise rotation of the part.
+follow docs/conventions.md: the counter-clockwise rotation of the part.
 """
 from __future__ import annotations
 
@@ -18,10 +18,11 @@ from fractions import Fraction
 from functools import total_ordering
 from math import gcd
 
-from .real import Real, certified_sign, as_real
+from .real import FILTER_STATS, Real, certified_sign, as_real, ball_to_float, to_ball
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
-           "arc_intersection", "display_measure_degrees"]
+           "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
+           "sums_equal"]
 
 
 def _is_rat(v) -> bool:
@@ -43,6 +44,27 @@ def _cross(ax, ay, bx, by) -> int:
         v = ax * by - ay * bx
         return (v > 0) - (v < 0)
     return certified_sign(lambda a, b, c, d: a * d - b * c, ax, ay, bx, by)
+
+
+def _cross_ball_sign(ax, ay, bx, by):
+    """The sign of the cross product when arb balls decide it (64, then 160
+    bits), else None: the filter half of :func:`_cross`, for callers that have
+    a cheaper exact test than the cross product when it is (probably) zero."""
+    for prec in (64, 160):
+        v = to_ball(ax, prec) * to_ball(by, prec) - to_ball(ay, prec) * to_ball(bx, prec)
+        if v > 0:
+            FILTER_STATS["filter"] += 1
+            return 1
+        if v < 0:
+            FILTER_STATS["filter"] += 1
+            return -1
+    return None
+
+
+def _dot_ball_negative(ax, ay, bx, by) -> bool:
+    """True when arb balls show the dot product is negative (False: not shown)."""
+    v = to_ball(ax, 64) * to_ball(bx, 64) + to_ball(ay, 64) * to_ball(by, 64)
+    return bool(v < 0)
 
 
 def _dot(ax, ay, bx, by) -> int:
@@ -67,7 +89,7 @@ class Orientation:
     ('atan2(0, 1)', 'atan2(1, 4)')
     """
 
-    __slots__ = ("x", "y", "_canon", "_pi")
+    __slots__ = ("x", "y", "_canon", "_pi", "_deg")
 
     def __init__(self, x, y):
         if _is_rat(x) and _is_rat(y):
@@ -138,7 +160,15 @@ class Orientation:
         h1, h2 = self.half(), other.half()
         if h1 != h2:
             return -1 if h1 < h2 else 1
-        c = _cross(self.x, self.y, other.x, other.y)
+        c = _cross_ball_sign(self.x, self.y, other.x, other.y)
+        if c is None:
+            # same half-plane and the balls cannot separate them: equal
+            # orientations are told by their canonical keys (one exact slope
+            # each, cached) instead of an exact cross product of algebraic
+            # coordinates, whose degree is the product of theirs
+            if self._key() == other._key():
+                return 0
+            c = _cross(self.x, self.y, other.x, other.y)
         return -c  # cross > 0: other is counter-clockwise of self, so self < other
 
     def __eq__(self, other):
@@ -149,7 +179,11 @@ class Orientation:
         ax, ay, bx, by = self.x, self.y, other.x, other.y
         if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
             return ax == bx and ay == by
-        return _cross(self.x, self.y, other.x, other.y) == 0 and _dot(self.x, self.y, other.x, other.y) > 0
+        if _cross_ball_sign(ax, ay, bx, by) is not None:
+            return False
+        if _dot_ball_negative(ax, ay, bx, by):
+            return False  # opposite directions (theta and theta + pi)
+        return self._key() == other._key()
 
     def __lt__(self, other):
         if not isinstance(other, Orientation):
@@ -157,9 +191,13 @@ class Orientation:
         return self._cmp(other) < 0
 
     def __hash__(self):
-        # canonical key: (sign of x, slope y/x) or (0, sign of y); a rational
-        # slope is a Fraction whatever the coordinates, so equal orientations
-        # hash equal (Real hashes a rational like the Fraction it equals)
+        return hash(self._key())
+
+    def _key(self):
+        """Canonical key: (sign of x, slope y/x) or (0, sign of y), computed
+        once.  Equal orientations have equal keys and vice versa; a rational
+        slope is a Fraction whatever the coordinates, so equal orientations
+        hash equal (Real hashes a rational like the Fraction it equals)."""
         if self._canon is None:
             sx = _sgn(self.x)
             if sx == 0:
@@ -169,7 +207,7 @@ class Orientation:
             else:
                 k = as_real(self.y) / as_real(self.x)
                 self._canon = (sx, k.to_fraction() if k.is_rational() else k)
-        return hash(self._canon)
+        return self._canon
 
     # ---------------------------------------------------------- arithmetic
     def __add__(self, other: "Orientation") -> "Orientation":
@@ -234,17 +272,83 @@ class Orientation:
             acc = acc + self
         return acc
 
+    def angle_ball(self, prec: int = 64):
+        """An arb ball containing a real number congruent to this angle
+        modulo 2 pi (a certified enclosure for filters; not reduced to
+        [0, 2 pi): use :func:`maybe_multiple_of_2pi` on differences).  Built
+        from the coordinate balls by the well-conditioned one of atan(y/x)
+        and atan(x/y), so it works for any exponent (no Python floats)."""
+        import flint
+        from .real import to_ball
+        cache = self._angle_cache()
+        b = cache.get(prec)
+        if b is not None:
+            return b
+        p = prec
+        while True:
+            old = flint.ctx.prec
+            flint.ctx.prec = p + 16
+            try:
+                X, Y = to_ball(self.x, p), to_ball(self.y, p)
+                pi = flint.arb.pi()
+                if abs(X) > abs(Y) and (X > 0 or X < 0):
+                    b = (Y / X).atan() + (0 if X > 0 else pi)
+                elif Y > 0 or Y < 0:
+                    b = (pi / 2 if Y > 0 else -pi / 2) - (X / Y).atan()
+                elif X > 0 or X < 0:
+                    b = (Y / X).atan() + (0 if X > 0 else pi)
+                else:
+                    b = None
+            finally:
+                flint.ctx.prec = old
+            if b is not None and b.is_finite():
+                cache[prec] = b
+                return b
+            p *= 2
+
+    def _angle_cache(self):
+        c = _ANGLE_BALLS.get(id(self))
+        if c is None or c[0] is not self:
+            if len(_ANGLE_BALLS) > 50000:
+                _ANGLE_BALLS.clear()
+            c = (self, {})
+            _ANGLE_BALLS[id(self)] = c
+        return c[1]
+
     # ----------------------------------------------------------- display
+    def _turn_ball(self, prec: int, scale=None):
+        """An arb ball of the representative in [0, 2 pi) (times ``scale``)."""
+        import flint
+        b = self.angle_ball(prec)
+        old = flint.ctx.prec
+        flint.ctx.prec = prec + 16
+        try:
+            pi = flint.arb.pi()
+            h = self.half()
+            if h == 0 and b.mid() < -1:
+                b = b + 2 * pi
+            elif h == 1 and b.mid() < 1.5:
+                b = b + 2 * pi
+            if scale is not None:
+                b = b * scale(pi)
+        finally:
+            flint.ctx.prec = old
+        return b
+
     def radians(self) -> float:
-        v = math.atan2(float(self.y), float(self.x))
-        return v + 2 * math.pi if v < 0 else v
+        """Float radians in [0, 2 pi), for display only (correctly rounded,
+        like :meth:`degrees`)."""
+        return _display_angle(self, False)
 
     def degrees(self) -> float:
-        """Float degrees in [0, 360), for display only."""
-        d = math.degrees(self.radians())
-        if d >= 360.0 or (d == 0.0 and not self.half() == 0):
-            # a float cannot show an angle a hair below 360: keep the order
-            return 0.0 if self == ZERO else math.nextafter(360.0, 0.0)
+        """Float degrees in [0, 360), for display only: the exact angle
+        rounded to the nearest double (so atan2(sqrt(3), 1) is 60.0, not
+        59.99999999999999), for coordinates of any size.  An angle a hair
+        below 360 that would round to 360.0 is shown as the largest double
+        below 360, so that the order of angles is kept."""
+        d = getattr(self, "_deg", None)
+        if d is None:
+            d = self._deg = _display_angle(self, True)
         return d
 
     def __str__(self):
@@ -252,6 +356,108 @@ class Orientation:
 
     def __repr__(self):
         return f"Orientation({self.y!s} / {self.x!s}: {self.degrees():.6f} deg)"
+
+
+#: angle enclosures per orientation object (id -> (object, {prec: ball}));
+#: Orientation has fixed __slots__, so the cache lives beside the class
+_ANGLE_BALLS = {}
+
+
+def maybe_multiple_of_2pi(ball) -> bool:
+    """False only when the arb ball certainly contains no integer multiple
+    of 2 pi (so an angle difference enclosed by it is certainly not 0 mod
+    2 pi); True when it might.  A certified filter: True proves nothing."""
+    import flint
+    if not ball.is_finite():
+        return True
+    q = ball / (2 * flint.arb.pi())
+    lo, hi = _frac_bounds(q)
+    # is there an integer k with lo <= k <= hi?
+    return -((-lo.numerator) // lo.denominator) <= hi.numerator // hi.denominator
+
+
+def _frac_bounds(b):
+    from ..algebra.poly import _man_exp_to_pq
+    m, r = b.mid(), b.rad()
+    mq = Fraction(*_man_exp_to_pq(m))
+    rq = Fraction(*_man_exp_to_pq(r))
+    return mq - rq, mq + rq
+
+
+def _arb_of(v, prec):
+    import flint
+
+    if isinstance(v, int):
+        return flint.arb(v)
+    if isinstance(v, Fraction):
+        return flint.arb(flint.fmpq(v.numerator, v.denominator))
+    return v._ball(prec)
+
+
+_CONSTS = {}
+
+
+def _const(prec, which):
+    """2 pi or 180 / pi as an arb ball at the current precision (cached)."""
+    key = (prec, which)
+    c = _CONSTS.get(key)
+    if c is None:
+        import flint
+
+        pi = flint.arb.pi()
+        c = _CONSTS[key] = 2 * pi if which == "2pi" else (180 / pi if which == "deg" else pi / 180)
+    return c
+
+
+_AXES = {(1, 0): 0, (0, 1): 90, (-1, 0): 180, (0, -1): 270, (1, 1): 45, (-1, 1): 135, (-1, -1): 225, (1, -1): 315}
+
+
+def display_end_degrees(a: Orientation, b: Orientation, full: bool = False) -> float:
+    """The unwrapped end of the ccw arc [a, b) in degrees, a float for
+    display: a's angle in [0, 360) plus the arc's measure, computed as b's
+    angle (plus 360 when the arc passes 0), correctly rounded, so that it is
+    the double nearest the exact end (``a.degrees() + measure`` is off by an
+    ulp for about one arc in four).  ``full`` (or a == b): a full turn."""
+    if full or a == b:
+        return _display_angle(a, True, 360)
+    return _display_angle(b, True, 360 if b < a else 0)
+
+
+def _display_angle(o, degrees: bool, offset: int = 0) -> float:
+    """atan2(y, x) in [0, 360) degrees (or [0, 2 pi) radians) rounded to the
+    nearest double, from arb balls of the exact coordinates: the precision
+    doubles until both ends of the ball round to the same double.  Display
+    only; nothing is decided with it."""
+    import flint
+
+    sx, sy = _sgn(o.x), _sgn(o.y)
+    if sx == 0 or sy == 0 or (_is_rat(o.x) and _is_rat(o.y) and abs(_rat(o.x)) == abs(_rat(o.y))):
+        k = _AXES[(sx, sy)] + offset
+        return float(k) if degrees else math.radians(k)
+    upper = (360.0 if degrees else 2 * math.pi) + offset
+    lower_half = sy > 0
+    old = flint.ctx.prec
+    prec = 64
+    try:
+        while True:
+            flint.ctx.prec = prec + 24
+            a = flint.arb.atan2(_arb_of(o.y, prec), _arb_of(o.x, prec))
+            if not lower_half:
+                a = a + _const(prec + 24, "2pi")
+            if degrees:
+                a = a * _const(prec + 24, "deg") + offset
+            elif offset:
+                a = a + offset * _const(prec + 24, "rad")
+            lo, hi = float(a.lower()), float(a.upper())
+            if lo == hi or prec >= 4096:
+                v = lo if lo == hi else float(a.mid())
+                break
+            prec *= 2
+    finally:
+        flint.ctx.prec = old
+    if v >= upper:
+        return math.nextafter(upper, 0.0)
+    return max(v, float(offset) if degrees else math.radians(offset))
 
 
 ZERO = Orientation(1, 0)
@@ -300,13 +506,219 @@ def arc_intersection(lo: Orientation, hi: Orientation, s: Orientation, e: Orient
     return out
 
 
+def _clamp_turn(v: float, full: float) -> float:
+    return math.nextafter(full, 0.0) if v >= full else v
+
+
+def _measure_degrees_fast(a: Orientation, b: Orientation):
+    """The correctly rounded measure from the cached 64-bit angle balls, in
+    plain arb arithmetic, when those balls settle it (nearly always); None
+    otherwise (then the general path below refines)."""
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = 96
+    try:
+        d = b.angle_ball(64) - a.angle_ball(64)
+        two_pi = _const(96, "2pi")
+        k = math.floor(float((d / two_pi).mid()))
+        r = d - k * two_pi
+        if not (r > 0 and r < two_pi):
+            return None
+        deg = r * _const(96, "deg")
+        lo, hi = float(deg.lower()), float(deg.upper())
+    finally:
+        flint.ctx.prec = old
+    if lo != hi:
+        return None
+    return _clamp_turn(lo, 360.0)
+
+
 def display_measure_degrees(a: Orientation, b: Orientation) -> float:
-    """Measure of the ccw arc [a, b) in degrees, in floats, for display only
-    (an exact difference of algebraic angles is costly and not needed here)."""
-    d = (b.degrees() - a.degrees()) % 360.0
-    if d == 0.0 and not a == b:
-        return (b - a).degrees() or 360.0
-    return d
+    """Measure of the ccw arc [a, b) in degrees (360 when a == b), a float
+    for display only: correctly rounded from angle balls (no exact
+    difference of algebraic angles is built)."""
+    if a is b:
+        return 360.0
+    fast = _measure_degrees_fast(a, b)
+    if fast is not None:
+        return fast
+    import flint
+
+    def ball(prec):
+        old = flint.ctx.prec
+        flint.ctx.prec = prec + 16
+        try:
+            pi = flint.arb.pi()
+            d = b.angle_ball(prec) - a.angle_ball(prec)
+            lo, hi = _frac_bounds(d / (2 * pi))
+            k = lo.numerator // lo.denominator
+            if k == hi.numerator // hi.denominator:   # d - 2 pi k in [0, 2 pi)
+                return (d - 2 * pi * k) * (180 / pi)
+            return flint.arb(0).union(flint.arb(360))  # straddles: refine
+        finally:
+            flint.ctx.prec = old
+    for prec in (64, 256, 1024):
+        if not maybe_multiple_of_2pi(b.angle_ball(prec) - a.angle_ball(prec)):
+            return _clamp_turn(ball_to_float(ball), 360.0)
+    if a == b:
+        return 360.0
+    return _clamp_turn(ball_to_float(ball), 360.0)
+
+
+# ------------------------------------------------- measures by comparison
+
+def _measure_ball(a: Orientation, b: Orientation, prec: int):
+    """An arb ball of the ccw measure of [a, b) in [0, 2 pi), or None when
+    the ball of b - a straddles a multiple of 2 pi at this precision."""
+    import flint
+    old = flint.ctx.prec
+    flint.ctx.prec = prec + 16
+    try:
+        pi2 = 2 * flint.arb.pi()
+        d = b.angle_ball(prec) - a.angle_ball(prec)
+        lo, hi = _frac_bounds(d / pi2)
+        k = lo.numerator // lo.denominator
+        if k != hi.numerator // hi.denominator:
+            return None
+        return d - pi2 * k
+    finally:
+        flint.ctx.prec = old
+
+
+def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> bool:
+    """a + b == c + d as angles, exactly: the direction vectors' complex
+    products are parallel and point the same way.  Balls first; the exact
+    test evaluates cross and dot of the products as single expressions
+    (one elimination each, :meth:`Real.from_expression`) instead of building
+    the sums' coordinates."""
+    if (a is c and b is d) or (a is d and b is c):
+        return True
+    for prec in (64, 256):
+        if not maybe_multiple_of_2pi(a.angle_ball(prec) + b.angle_ball(prec) - c.angle_ball(prec) - d.angle_ball(prec)):
+            return False
+    args = (a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y)
+
+    def prod(ax, ay, bx, by):
+        return ax * bx - ay * by, ax * by + ay * bx
+
+    def cross(ax, ay, bx, by, cx, cy, dx, dy):
+        ux, uy = prod(ax, ay, bx, by)
+        vx, vy = prod(cx, cy, dx, dy)
+        return ux * vy - uy * vx
+
+    def dot(ax, ay, bx, by, cx, cy, dx, dy):
+        ux, uy = prod(ax, ay, bx, by)
+        vx, vy = prod(cx, cy, dx, dy)
+        return ux * vx + uy * vy
+    if all(_is_rat(v) for v in args):
+        qs = [_rat(v) for v in args]
+        return cross(*qs) == 0 and dot(*qs) > 0
+    return Real.from_expression(cross, args).sign() == 0 and certified_sign(dot, *args) > 0
+
+
+def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> int:
+    """Compare the ccw measures of [a, b) and [c, d) (each in [0, 2 pi),
+    an arc with a == b measuring 0): -1, 0 or 1.  Decided on angle balls;
+    a tie the balls cannot split is settled by :func:`sums_equal`
+    (b - a == d - c iff b + c == d + a), never by building a difference."""
+    m1 = m2 = None
+    for prec in (64, 256, 1024):
+        m1 = _measure_ball(a, b, prec) if not a == b else _zero_ball()
+        m2 = _measure_ball(c, d, prec) if not c == d else _zero_ball()
+        if m1 is None or m2 is None:
+            continue
+        if m1 < m2:
+            return -1
+        if m1 > m2:
+            return 1
+    if _measure_equal(a, b, c, d):
+        return 0
+    prec = 2048
+    while True:
+        m1 = _measure_ball(a, b, prec) if not a == b else _zero_ball()
+        m2 = _measure_ball(c, d, prec) if not c == d else _zero_ball()
+        if m1 is not None and m2 is not None:
+            if m1 < m2:
+                return -1
+            if m1 > m2:
+                return 1
+        prec *= 2
+
+
+_MEASURES = {}
+_NORMALISED = {}
+
+
+def _normalised(o: Orientation):
+    """(1, y/x) or (x/y, 1): a vector parallel to o (up to a real factor)
+    with one coordinate 1, built in one elimination and cached."""
+    k = id(o)
+    hit = _NORMALISED.get(k)
+    if hit is not None and hit[0] is o:
+        return hit[1]
+    if len(_NORMALISED) > 20000:
+        _NORMALISED.clear()
+    x, y = o.x, o.y
+    if _is_rat(x) and _is_rat(y):
+        v = (x, y)
+    elif _sgn(x) != 0 and (_is_rat(x) or not _is_rat(y)) and _sgn(y) != 0 or (_sgn(x) != 0 and _sgn(y) == 0):
+        r = Real.from_expression(lambda x, y: y, (x, y), den=lambda x, y: x) if _sgn(y) else Real(0)
+        v = (1, r.to_fraction() if r.is_rational() else r)
+    else:
+        r = Real.from_expression(lambda x, y: x, (x, y), den=lambda x, y: y)
+        v = (r.to_fraction() if r.is_rational() else r, 1)
+    _NORMALISED[k] = (o, v)
+    return v
+
+
+def _measure_equal(a, b, c, d) -> bool:
+    """Exact tie test of two measures: both are built once (cached) as
+    (sign of dot, tangent) and the tangents compared as Reals (equal Reals
+    share a minimal polynomial, so no new number is built)."""
+    u, v = _cached_measure(a, b), _cached_measure(c, d)
+    return u == v
+
+
+def _cached_measure(a, b):
+    k = (id(a), id(b))
+    hit = _MEASURES.get(k)
+    if hit is not None and hit[0] is a and hit[1] is b:
+        return hit[2]
+    if len(_MEASURES) > 20000:
+        _MEASURES.clear()
+    m = measure(a, b) if not a == b else ZERO
+    key = (_sgn(m.x), _sgn(m.y), (as_real(m.y) / as_real(m.x)) if _sgn(m.x) else 0)
+    _MEASURES[k] = (a, b, key)
+    return key
+
+
+def _zero_ball():
+    import flint
+    return flint.arb(0)
+
+
+def measure(a: Orientation, b: Orientation) -> Orientation:
+    """The ccw measure of [a, b) as an exact Orientation (a construction,
+    for values that are output).  Integer directions subtract exactly;
+    otherwise the angle is rebuilt from its tangent cross(a, b) / dot(a, b),
+    one elimination (:meth:`Real.from_expression`), with the signs of cross
+    and dot from the certified filter."""
+    if a.is_rational() and b.is_rational():
+        return b - a
+    args = (a.x, a.y, b.x, b.y)
+    cross = lambda ax, ay, bx, by: ax * by - ay * bx  # noqa: E731
+    dot = lambda ax, ay, bx, by: ax * bx + ay * by  # noqa: E731
+    sc, sd = certified_sign(cross, *args), certified_sign(dot, *args)
+    if sd == 0:
+        return Orientation(0, sc)
+    if sc == 0:
+        return Orientation(sd, 0)
+    # the tangent does not change when a vector is scaled: bring each to
+    # (1, y/x) or (x/y, 1) first, so the elimination has two variables, not four
+    t = Real.from_expression(cross, _normalised(a) + _normalised(b), den=dot)
+    t = t.to_fraction() if t.is_rational() else t
+    return Orientation(sd, t * sd)
 
 
 class Interval:
