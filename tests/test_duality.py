@@ -23,7 +23,7 @@ from exactgrasp.numbers import Orientation
 from exactgrasp.parts.hull import point_hull
 from exactgrasp.parts.loader import load_part, loads_part, part_from_dict
 
-from support import run
+from support import assert_one_line_error, run
 
 DATA = Path(exactgrasp.__file__).parent / "data"
 ROOT = Path(__file__).resolve().parent.parent
@@ -313,3 +313,29 @@ def test_proofs_script_small():
                         "--synthetic", "6", "--seed", "3"], capture_output=True, text=True, timeout=300, env=env)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "failures: 0" in r.stdout and "polygons: 3 inputs" in r.stdout
+
+
+def test_construction_failure_is_reported_not_an_internal_error(tmp_path, capsys, monkeypatch):
+    """When the corrected construction finds no closing configuration (a known
+    limitation), dual() says so and hands out nothing; the CLI refuses in one
+    line (exit 2) and writes no file."""
+    import importlib
+
+    from exactgrasp.duality.chain import ConstructionFailed
+
+    dual_mod = importlib.import_module("exactgrasp.duality.dual")  # the module (the package exports the function)
+
+    g = _periodic([("step", 0, 90, 20), ("step", 90, 180, 150)])  # needs the corrected construction
+
+    def fail(_g):
+        raise ConstructionFailed("no closing configuration found")
+
+    monkeypatch.setattr(dual_mod, "corrected_chain", fail)
+    r = dual(g)
+    assert r.feasible and not r.verified and r.part_json is None and "closing configuration" in r.reason
+    p = tmp_path / "g.json"
+    p.write_text(json.dumps(g.to_json()))
+    out = tmp_path / "d.json"
+    code, o, e = run(capsys, "dual", "--from-grasp", str(p), "-o", str(out), "--json")
+    assert code == 2 and o == "" and not out.exists()
+    assert_one_line_error(e, "no dual produced")

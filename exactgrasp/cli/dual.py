@@ -82,6 +82,9 @@ def _cmd_dual(args, out):
         source = args.from_grasp
         name = "dual"
     res = dual(g, name=name, source=source)
+    if res.feasible and res.part_json is None:
+        from ..errors import UnsupportedError
+        raise UnsupportedError(f"{source}: no dual produced: {res.reason}")
     data = None
     if args.plot and res.feasible:
         from ..duality.plot import plot_dual

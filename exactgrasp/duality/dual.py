@@ -127,8 +127,14 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     t1 = time.perf_counter()
     try:
         chain = paper_chain(g) if use == PAPER else corrected_chain(g)
-    except ConstructionFailed as e:  # pragma: no cover - the theorem says it exists
-        raise DualVerificationError(f"the corrected construction found no plan: {e}") from None
+    except ConstructionFailed as e:
+        # the closure theorem says a dual exists, but the corrected
+        # construction's search for a closing configuration came back empty
+        # (a known limitation, docs/duality.md): say so, hand out nothing
+        res.reason = (f"a dual exists (closure theorem) but the {use} construction found no closing "
+                      f"configuration: {e}")
+        res.timings["construct_s"] = time.perf_counter() - t1
+        return res
     if not chain.closes():  # pragma: no cover
         raise DualVerificationError("the constructed chain does not close")
     res.chain = chain
