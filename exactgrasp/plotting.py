@@ -103,6 +103,11 @@ def part_outline(hull, samples_per_arc: int | None = None):
             outline.append(p)
             vertices.append(p)
             ends.append((p, p))
+        elif item[0] == "circle":
+            pts = item[1].sample_float(samples_per_arc)
+            outline.extend(pts)
+            arcs.append(pts)
+            ends.append((pts[0], pts[-1]))
         else:
             _, geom, t_from, t_to = item
             a, b = float(t_from), float(t_to)
@@ -441,6 +446,8 @@ def _float_or_huge(v) -> float:
 def _piece_points(piece, samples):
     """Float points of one support piece (display): the vertex, or
     ``samples + 1`` points of the arc over the piece's parameter range."""
+    if getattr(piece.feature, "is_circle", False):
+        return np.array(piece.feature.sample_float(samples))
     if not piece.is_arc:
         x, y = piece.feature.point
         return np.array([[_float_or_huge(x), _float_or_huge(y)]])

@@ -339,3 +339,29 @@ def test_construction_failure_is_reported_not_an_internal_error(tmp_path, capsys
     code, o, e = run(capsys, "dual", "--from-grasp", str(p), "-o", str(out), "--json")
     assert code == 2 and o == "" and not out.exists()
     assert_one_line_error(e, "no dual produced")
+
+
+def test_every_command_on_a_dual_part_answers_or_refuses_in_one_line(tmp_path, capsys):
+    """A dual part file (circular arcs) through the other commands: show
+    (text, JSON with its "circles", plot), grasp --plot and plan work; F, the
+    bounds and simulate are refused in one line (not computed for circular
+    arcs in this version), never an internal error."""
+    out = tmp_path / "d.json"
+    code, _, e = run(capsys, "dual", str(DATA / "ellipse-3x2.json"), "--mu", "1/4", "-o", str(out))
+    assert code == 0, e
+    code, o, e = run(capsys, "show", str(out), "--json", "--plot", str(tmp_path / "s.png"))
+    assert code == 0, e
+    rep = json.loads(o)
+    assert len(rep["circles"]) == 4 and all(c["center"] == ["0", "0"] for c in rep["circles"])
+    code, o, e = run(capsys, "show", str(out))
+    assert code == 0 and "4 circular arcs" in o
+    code, o, e = run(capsys, "grasp", str(out), "--plot", str(tmp_path / "g.png"))
+    assert code == 0, e
+    code, o, e = run(capsys, "plan", str(out), "--json")
+    assert code == 0 and json.loads(o)["verified"]
+    for argv in (("frictional", str(out), "--mu", "1/10"), ("bounds", str(out)),
+                 ("grasp", str(out), "--model", "deterministic", "--mu", "1/10"),
+                 ("simulate", str(out), "--start", "10")):
+        code, o, e = run(capsys, *argv)
+        assert code == 2 and o == "", argv
+        assert_one_line_error(e, "circular arcs")

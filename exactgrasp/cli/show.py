@@ -43,11 +43,17 @@ def show_report(name, hull, gamma, events) -> dict:
     """
     from ..numbers.orientation import display_end_degrees
 
-    vertices, arcs = [], []
+    vertices, arcs, circles = [], [], []
     for item in hull.boundary():
         if item[0] == "vertex":
             x, y = item[1]
             vertices.append({"x": _exact(x), "y": _exact(y), "x_float": _float_or_none(x), "y_float": _float_or_none(y)})
+        elif item[0] == "circle":
+            c = item[1]
+            circles.append({"center": [_exact(v) for v in c.center], "from": [_exact(v) for v in c.frm],
+                            "to": [_exact(v) for v in c.to], "radius_squared": _exact(c.r2),
+                            "from_float": [_float_or_none(v) for v in c.frm],
+                            "to_float": [_float_or_none(v) for v in c.to]})
         else:
             _, geom, t_from, t_to = item
             a = geom.arc
@@ -66,6 +72,7 @@ def show_report(name, hull, gamma, events) -> dict:
         "part": name,
         "vertices": vertices,
         "arcs": arcs,
+        "circles": circles,
         "contact_events": evs,
         "stable_deg": [f.degrees() for f in fixed],
         "stable": [str(f) for f in fixed],
@@ -77,7 +84,9 @@ def show_text(report) -> str:
     lines = [f"part: {report['part']}"]
     v = report["vertices"]
     na = len(report["arcs"])
-    lines.append(f"hull: {len(v)} vertices, {na} arc piece{'s' if na != 1 else ''} (counter-clockwise)")
+    nc = len(report.get("circles", ()))
+    lines.append(f"hull: {len(v)} vertices, {na} arc piece{'s' if na != 1 else ''}"
+                 + (f", {nc} circular arc{'s' if nc != 1 else ''}" if nc else "") + " (counter-clockwise)")
     if v:
         lines.append("")
         lines.append(_table([[str(i), _g(p['x_float']), _g(p['y_float']), p["x"], p["y"]]
@@ -92,6 +101,14 @@ def show_text(report) -> str:
                          f"[{a['t_from']}, {a['t_to']}]", f"x = {a['x']},  y = {a['y']}"])
         lines.append(_table(rows, ["arc", "from", "to", "t range", "curve"], [">", "<", "<", "<", "<"],
                             exact_columns=(3,)))
+    if report.get("circles"):
+        lines.append("")
+        rows = [[str(i), f"({_g(c['from_float'][0])}, {_g(c['from_float'][1])})",
+                 f"({_g(c['to_float'][0])}, {_g(c['to_float'][1])})",
+                 f"({c['center'][0]}, {c['center'][1]})", c["radius_squared"]]
+                for i, c in enumerate(report["circles"], 1)]
+        lines.append(_table(rows, ["circle arc", "from", "to", "centre (exact)", "radius^2 (exact)"],
+                            [">", "<", "<", "<", "<"], exact_columns=(3, 4)))
     ev = report["contact_events"]
     lines.append("")
     lines.append(f"contact events: {len(ev)} (upper jaw feature - lower jaw feature)")

@@ -45,7 +45,7 @@ from ..numbers.orientation import measure, measure_cmp
 from ..parts import branch
 from ..parts.hull import Hull
 from .diameter import contact_events, _sorted
-from .friction import frictional_orientations, contact_points
+from .friction import contact_points, frictional_orientations, refuse_circles
 from .grasp import grasp_function
 from .steps import StepRampFunction
 
@@ -407,6 +407,7 @@ def theorem3_bounds(hull: Hull, gamma: StepRampFunction | None = None) -> Bounds
     The extremes are chosen by comparing measures (angle balls, exact only
     on ties) over one step of each half-turn pair; only the three winning
     angles are built exactly."""
+    refuse_circles(hull, "the Theorem 3 bounds")
     gamma = grasp_function(hull) if gamma is None else gamma
     events = contact_events(hull)
     offs = _step_triples(gamma)

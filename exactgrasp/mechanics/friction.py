@@ -186,11 +186,22 @@ def _strict(e: ContactEvent, theta: Orientation, mu: Fraction) -> bool:
     return s1 < 0 and s2 > 0
 
 
+def refuse_circles(hull: Hull, what: str):
+    """F is not computed for circular-arc pieces yet (the zero-friction grasp
+    function, plans and duality handle them): one clear error instead of a
+    wrong answer."""
+    if getattr(hull, "has_circles", None) and hull.has_circles():
+        from ..errors import UnsupportedError
+        raise UnsupportedError(f"{what} of parts with circular arcs are not supported in this version "
+                               "(the zero-friction grasp function, show and plan are)")
+
+
 def frictional_orientations(hull: Hull, mu, events=None) -> FrictionalSet:
     """The exact set F of frictional orientations of a part at friction mu."""
     mu = parse_mu(mu)
     if mu == 0:
         return FrictionalSet((), mu=mu)
+    refuse_circles(hull, "frictional orientations (F)")
     alpha = Orientation.atan(mu)
     events = contact_events(hull) if events is None else events
     arcs = []  # (a, b, event at a, event at b)

@@ -129,6 +129,10 @@ class Hull:
     def arcs(self):
         return [p for p in self.pieces if p.is_arc]
 
+    def has_circles(self) -> bool:
+        """Does the hull have circular-arc pieces (the "arcs" part-file form)?"""
+        return any(getattr(p.feature, "is_circle", False) for p in self.pieces)
+
     def boundary(self):
         """Counter-clockwise boundary items: ('vertex', p) and
         ('arc', ArcGeom, t_from, t_to) (t_from -> t_to runs counter-clockwise)."""

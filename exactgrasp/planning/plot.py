@@ -25,6 +25,8 @@ def _outline(hull, samples=60):
     for item in hull.boundary():
         if item[0] == "vertex":
             pts.append((float(item[1][0]), float(item[1][1])))
+        elif item[0] == "circle":
+            pts += item[1].sample_float(samples)
         else:
             _, geom, t0, t1 = item
             a, b = float(t0), float(t1)

@@ -107,6 +107,9 @@ def _centroid(pts):
 def simulation_polygon(hull: Hull, facet_deg: float = 0.25) -> SimPolygon:
     """The polygon to simulate for ``hull`` (see the module docstring)."""
     items = hull.boundary()
+    if any(item[0] == "circle" for item in items):
+        from ..errors import UnsupportedError
+        raise UnsupportedError("simulating parts with circular arcs is not supported in this version")
     rational = all(item[0] == "vertex" and all(isinstance(c, (int, Fraction)) for c in item[1]) for item in items)
     if rational:
         poly = hull
