@@ -2,8 +2,6 @@
 step-ramp function (paper, Theorem 2, section 3.1; docs/duality.md)."""
 from __future__ import annotations
 
-import json
-
 from . import common
 from .common import UsageError, _atomic_write, _check_plot_target, _check_writable, _json_text, _load, _named
 

@@ -57,18 +57,6 @@ class CircleArc:
             self._r = Real.sqrt(self.r2)
         return self._r
 
-    def sample_float(self, n: int):
-        """``n + 1`` float points from ``frm`` to ``to``, counter-clockwise
-        (for display only)."""
-        import math
-        cx, cy = float(self.center[0]), float(self.center[1])
-        fx, fy = float(self.frm[0]) - cx, float(self.frm[1]) - cy
-        tx, ty = float(self.to[0]) - cx, float(self.to[1]) - cy
-        r = math.hypot(fx, fy)
-        a0 = math.atan2(fy, fx)
-        turn = (math.atan2(ty, tx) - a0) % (2 * math.pi)
-        return [(cx + r * math.cos(a0 + turn * k / n), cy + r * math.sin(a0 + turn * k / n)) for k in range(n + 1)]
-
     def theta_range(self):
         """``(start, end)``: the jaw orientations on which the arc's normal
         points up.  Normal direction ``(nx, ny)`` is theta = atan2(nx, ny);

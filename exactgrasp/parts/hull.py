@@ -25,7 +25,7 @@ from collections import namedtuple
 from fractions import Fraction
 from math import gcd
 
-from ..errors import DegeneratePartError
+from ..errors import DegeneratePartError, UnsupportedError
 from ..numbers import Orientation, Real, certified_sign, rational_between
 from ..numbers.real import as_real
 from ..numbers.orientation import ccw_between, ccw_precedes
