@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 from fractions import Fraction
 
-from ..numbers import Orientation, Real, certified_sign
+from ..numbers import Orientation, Real, as_real, certified_sign
 from ..numbers.orientation import ccw_between
 
 __all__ = ["CircleArc", "make_circle_arc", "insert_circle", "support_difference_runs"]
@@ -95,6 +95,14 @@ class CircleArc:
         return f"CircleArc(center={self.center}, from={self.frm}, to={self.to})"
 
 
+def _sub(a, b):
+    """a - b exactly, as a rational when it is one."""
+    if isinstance(a, (int, Fraction)) and isinstance(b, (int, Fraction)):
+        return a - b
+    d = as_real(a) - as_real(b)
+    return d.to_fraction() if d.is_rational() else d
+
+
 def make_circle_arc(center, frm, to) -> CircleArc:
     """Check and build an arc.  Raises ValueError (one line) when the end-points
     are not at the same distance from the centre, the radius is zero, or the
@@ -102,8 +110,11 @@ def make_circle_arc(center, frm, to) -> CircleArc:
     (cx, cy), (fx, fy), (tx, ty) = center, frm, to
     # decide |F - C|^2 = |T - C|^2 by one certified sign on the input
     # coordinates (no algebraic number is built unless they are equal)
-    same = certified_sign(lambda cx, cy, fx, fy, tx, ty: (fx - cx) ** 2 + (fy - cy) ** 2 - (tx - cx) ** 2 - (ty - cy) ** 2,
-                          cx, cy, fx, fy, tx, ty)
+    # coordinates relative to the centre first: one subtraction each, and a
+    # translated part's differences are usually rational again, so the sign
+    # needs no six-variable elimination (its degree is the product of six)
+    ux, uy, vx, vy = _sub(fx, cx), _sub(fy, cy), _sub(tx, cx), _sub(ty, cy)
+    same = certified_sign(lambda ux, uy, vx, vy: ux * ux + uy * uy - vx * vx - vy * vy, ux, uy, vx, vy)
     if same != 0:
         raise ValueError("|from - center| != |to - center|: the end-points are not on one circle about the centre")
     if fx == cx and fy == cy:
