@@ -314,6 +314,15 @@ def test_demo_writes_files(tmp_path, capsys):
     assert g["part"].startswith("pie-40") and g["model"] == "zero"
     check_pieces(g)
     assert "rectangle-2x1" in out and "pie-40" in out
+    # the plan (Figure 9: 3 squeezes, proven optimal, verified) and the Figure 8 dual
+    p = json.loads((outdir / "pie-40-plan.json").read_text())
+    assert p["feasible"] and p["verified"] and p["optimal"] and p["length"] == 3
+    dual_file = outdir / "ellipse-3x2-deterministic-mu-1_4-dual.json"
+    assert (outdir / "ellipse-3x2-deterministic-mu-1_4-dual.png").read_bytes().startswith(PNG_MAGIC)
+    code, o, e = run(capsys, "grasp", str(dual_file), "--json")
+    assert code == 0, e
+    gd = json.loads((outdir / "ellipse-3x2-deterministic-mu-1_4.json").read_text())
+    assert [q["start"] for q in json.loads(o)["pieces"]] == [q["start"] for q in gd["pieces"]]
     assert no_temp_files(outdir)
 
 

@@ -16,6 +16,7 @@ DEFAULT_DEMO_DIR = "exactgrasp-demo"
 
 
 DEMO_FRICTION_PART = "ellipse-3x2"
+DEMO_PLAN_PART = "pie-40"
 
 
 def _cmd_demo(args, out):
@@ -32,6 +33,13 @@ def _cmd_demo(args, out):
         events = contact_events(hull)
         name = _part_name(spec, hull)
         texts.append(grasp_text(name, gamma))
+        if part == DEMO_PLAN_PART:  # a sensorless plan (section 3.2, Figure 9)
+            from ..planning import plan
+            from .plan import plan_report, plan_text
+
+            result = plan(gamma)
+            texts.append(plan_text(name, result, "zero", None, None))
+            files.append((f"{part}-plan.json", _json_text(plan_report(name, result, "zero", None, None))))
         files.append((f"{part}-grasp.png", common._render(plot_grasp, hull, gamma)))
         files.append((f"{part}-show.png", common._render(plot_part, hull, gamma=gamma, events=events)))
         files.append((f"{part}-grasp.json", _json_text(grasp_report(name, gamma))))
@@ -54,6 +62,18 @@ def _cmd_demo(args, out):
                                          title=title,
                                          map_title="$\\Gamma_d$: grasp map under deterministic friction")))
     files.append((f"{stem}.json", _json_text(grasp_report(name, gd, "deterministic", "path", mu))))
+    # its friction/curvature dual (Theorem 2, Figure 8), verified
+    from ..duality import dual
+    from ..duality.plot import plot_dual
+
+    res = dual(gd, name=f"{name}-dual", source=DEMO_FRICTION_PART)
+    texts.append(f"dual of {name} at mu = {_plot_mu(mu)} (Theorem 2): construction {res.construction}, "
+                 f"paper's chain closes: {res.closes}, verified: {res.verified} (the dual's zero-friction "
+                 f"grasp function equals Gamma_d exactly); {res.sizes.get('points')} points, "
+                 f"{res.sizes.get('arcs')} circular arcs")
+    files.append((f"{stem}-dual.json", res.to_part_file_json()))
+    files.append((f"{stem}-dual.png", common._render(plot_dual, res, part_hull=hull,
+                                                     title=f"{name} at \u03bc = {_plot_mu(mu)} and its dual")))
     os.makedirs(outdir, exist_ok=True)
     paths = []
     for fname, data in files:
