@@ -70,22 +70,6 @@ def test_errors_are_one_line(capsys, tmp_path):
     assert not (tmp_path / "nodir").exists()
 
 
-def _has_duality():
-    try:
-        import exactgrasp.duality  # noqa: F401,F811
-    except ImportError:
-        return False
-    return True
-
-
-@pytest.mark.skipif(_has_duality(), reason="exactgrasp.duality is installed")
-def test_via_dual_without_duality_is_one_clean_line(capsys):
-    code, _, err = run(capsys, "plan", "ellipse-3x2", "--model", "deterministic", "--mu", "1/4", "--via-dual")
-    assert code == 2
-    assert_one_line_error(err, "duality")
-
-
-@pytest.mark.skipif(not _has_duality(), reason="exactgrasp.duality is not available on this branch")
 def test_via_dual_same_length_and_verified(capsys):
     """Planning on the dual GP part at zero friction gives the same length as
     planning on Gamma_d, and a verified plan."""

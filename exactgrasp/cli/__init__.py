@@ -129,7 +129,8 @@ def main(argv=None) -> int:
     for errors it reports)."""
     err = _SafeText(sys.stderr)
     parser = build_parser()
-    try:
+
+    def run():
         try:
             args = parser.parse_args(argv)
         except _ArgError as e:
@@ -149,27 +150,5 @@ def main(argv=None) -> int:
         if argv is None:  # the real command line: Ctrl-C must work inside flint too
             return common.run_interruptible(lambda: _guarded(work, err))
         return work()
-    except KeyboardInterrupt:
-        return 130
-    except ExactGraspError as e:
-        err.write(f"{PROG}: error: {_one_line(e)}\n")
-        return 2
-    except OSError as e:
-        if isinstance(e, BrokenPipeError):
-            try:
-                devnull = os.open(os.devnull, os.O_WRONLY)
-                os.dup2(devnull, sys.stdout.fileno())
-            except (OSError, ValueError):
-                pass
-            return 141
-        err.write(f"{PROG}: error: {_one_line(_os_error_text(e))}\n")
-        return 2
-    except RecursionError:
-        err.write(f"{PROG}: error: the input is nested too deeply\n")
-        return 2
-    except Exception as e:  # a bug: say so in one line, traceback on request
-        if os.environ.get("EXACTGRASP_DEBUG"):
-            raise
-        err.write(f"{PROG}: internal error (a bug; please report it, EXACTGRASP_DEBUG=1 shows the traceback): "
-                  f"{type(e).__name__}: {_one_line(e)}\n")
-        return 1
+
+    return _guarded(run, err)

@@ -128,20 +128,15 @@ def _cmd_plan(args, out):
 
 
 def _via_dual(hull, gamma, model, reading, mu, where, prog):
-    try:
-        from .. import duality  # noqa: F401
-    except ImportError:
-        raise UsageError("--via-dual needs the exactgrasp.duality module, which this installation does not have")
     if model != "deterministic":
         raise UsageError("--via-dual applies to --model deterministic (the dual part has the same map at zero friction)")
     from ..mechanics import deterministic_map
     from ..planning import plan
     from .. import convex_hull, grasp_function
 
-    build = getattr(duality, "dual_part", None)
-    if build is None:
-        raise UsageError("--via-dual: exactgrasp.duality has no dual_part(hull, mu, reading)")
-    dual = build(hull, mu, reading)
+    from ..duality import dual_part
+
+    dual = dual_part(hull, mu, reading)
     g_dual = grasp_function(convex_hull(dual))
     r = plan(g_dual, progress=prog)
     gd = deterministic_map(gamma, _friction(hull, mu, where), reading)

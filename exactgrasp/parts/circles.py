@@ -263,12 +263,4 @@ def insert_circle(env, arc: CircleArc):
         k += 1
     if not run:
         return env
-    new = [q for rep in run for q in rep]
-    if i0 + k <= n:
-        out = env[:i0] + new + env[i0 + k:]
-        touched = range(i0, i0 + len(new))
-    else:
-        r = (i0 + k) - n
-        out = new + env[r:i0]
-        touched = range(len(new))
-    return H._rotate_to_zero(out, touched) if i0 == 0 or i0 + k > n else out
+    return H.splice_run(env, i0, run)

@@ -521,6 +521,14 @@ def _insert_arc(env, g: ArcGeom):
         k += 1
     if not run:
         return env
+    return splice_run(env, i0, run)
+
+
+def splice_run(env, i0, run):
+    """Replace the ``len(run)`` envelope pieces from index ``i0`` on (cyclically)
+    by the pieces of ``run`` (a list of replacement lists), keeping the
+    envelope starting at orientation 0."""
+    n, k = len(env), len(run)
     new = [q for rep in run for q in rep]
     if i0 + k <= n:
         out = env[:i0] + new + env[i0 + k:]
@@ -529,7 +537,7 @@ def _insert_arc(env, g: ArcGeom):
         r = (i0 + k) - n
         out = new + env[r:i0]
         touched = range(len(new))
-    return _rotate_to_zero(out, touched) if any(j == 0 for j in range(i0, i0 + k)) or i0 + k > n else out
+    return _rotate_to_zero(out, touched) if i0 == 0 or i0 + k > n else out
 
 
 def _tsort(a, b):

@@ -313,11 +313,11 @@ def ramp_lower_bound(amap):
         return None, "the map does not wrap exactly once"
     fb = {k: _angle_bounds(ps[k].fixed) for k in fmult}
 
-    def S(i):
+    def start_lim(i):
         q, k = divmod(i, n)
         return sb[k][0] + q * tp[0], sb[k][1] + q * tp[1]
 
-    def F(i):
+    def fixed_lim(i):
         q, k = divmod(i, n)
         c = q + fmult[k]
         return fb[k][0] + c * tp[0], fb[k][1] + c * tp[1]
@@ -331,7 +331,7 @@ def ramp_lower_bound(amap):
         return None, "empty image"
     if L1lo <= 0:
         return 1, []
-    Whi = max(S(i + 1)[1] - S(i)[0] for i in range(n) if kind(i) != RAMP)
+    Whi = max(start_lim(i + 1)[1] - start_lim(i)[0] for i in range(n) if kind(i) != RAMP)
     widths = [Whi]
     m = 1
     for _ in range(4 * n + 8):
@@ -342,18 +342,18 @@ def ramp_lower_bound(amap):
             for j in range(i, i + N):
                 ki, kj = kind(i), kind(j)
                 if ki != RAMP and kj != RAMP:
-                    if not F(j)[0] - F(i)[1] < Whi:
+                    if not fixed_lim(j)[0] - fixed_lim(i)[1] < Whi:
                         continue
-                    w = S(j + 1)[1] - S(i)[0]
+                    w = start_lim(j + 1)[1] - start_lim(i)[0]
                 elif ki == RAMP and kj != RAMP:
-                    x = max(S(i)[0], F(j)[0] - Whi)
-                    if not x < S(i + 1)[1]:
+                    x = max(start_lim(i)[0], fixed_lim(j)[0] - Whi)
+                    if not x < start_lim(i + 1)[1]:
                         continue
-                    w = S(j + 1)[1] - x
+                    w = start_lim(j + 1)[1] - x
                 elif ki != RAMP and kj == RAMP:
-                    if j == i or not F(i)[1] + Whi > S(j)[0]:
+                    if j == i or not fixed_lim(i)[1] + Whi > start_lim(j)[0]:
                         continue
-                    w = min(S(j + 1)[1], F(i)[1] + Whi) - S(i)[0]
+                    w = min(start_lim(j + 1)[1], fixed_lim(i)[1] + Whi) - start_lim(i)[0]
                 else:
                     w = Whi
                 if j == i + N - 1:
