@@ -19,7 +19,8 @@ isolating interval).
 from __future__ import annotations
 
 from fractions import Fraction
-from math import isqrt
+from functools import lru_cache
+from math import gcd, isqrt
 
 import flint
 
@@ -56,9 +57,10 @@ class Real:
     'sqrt(3)/2'
     """
 
-    __slots__ = ("_q", "_f", "_lo", "_hi", "_balls", "_hash")
+    __slots__ = ("_q", "_f", "_lo", "_hi", "_balls", "_hash", "_quad")
 
     def __init__(self, value=0):
+        self._quad = None
         if isinstance(value, Real):
             self._q, self._f, self._lo, self._hi = value._q, value._f, value._lo, value._hi
         elif isinstance(value, _RATIONAL_TYPES) and not isinstance(value, bool):
@@ -78,6 +80,7 @@ class Real:
         r._f, r._lo, r._hi = f, Fraction(lo), Fraction(hi)
         r._balls = {}
         r._hash = None
+        r._quad = None
         ball = P.ROOT_BALLS.get((tuple(int(c) for c in f.coeffs()), r._lo, r._hi))
         if ball is not None:
             r._balls["root"] = ball
@@ -455,6 +458,9 @@ class Real:
             return self + other._q
         if self._q is not None:
             return other._shift(self._q)
+        quick = _quadratic_op(self, other, False)
+        if quick is not None:
+            return quick
         # Res_y(f(y), g(x - y))
         x, y = P.BIVARIATE.gens()
         fy = _in_var(self._f, y)
@@ -486,6 +492,9 @@ class Real:
             return self * other._q
         if self._q is not None:
             return other * self._q
+        quick = _quadratic_op(self, other, True)
+        if quick is not None:
+            return quick
         # Res_y(f(y), y^m g(x / y))
         x, y = P.BIVARIATE.gens()
         fy = _in_var(self._f, y)
@@ -719,6 +728,55 @@ def _mpoly_to_z(e, zctx):
     return zctx.from_dict({k: int(c.p) * (L // int(c.q)) for k, c in d.items()})
 
 
+def _quadratic_form(x: "Real"):
+    """``(alpha, beta, D)`` with ``x = alpha + beta sqrt(D)`` (rationals,
+    D > 1 a non-square integer) for an irrational x of degree 2, cached."""
+    if x._quad is None:
+        r, q, p = (int(c) for c in x._f.coeffs())
+        D = q * q - 4 * p * r
+        alpha = Fraction(-q, 2 * p)
+        beta = Fraction(1, 2 * abs(p))
+        if x._lt_q(alpha):
+            beta = -beta
+        x._quad = (alpha, beta, D)
+    return x._quad
+
+
+def _from_quadratic(a: Fraction, b: Fraction, D: int) -> "Real":
+    """The number ``a + b sqrt(D)`` (D > 1 a non-square integer), with its
+    minimal polynomial ``x^2 - 2 a x + a^2 - b^2 D`` and an isolating
+    interval from ``isqrt(D) < sqrt(D) < isqrt(D) + 1`` (the other root lies
+    on the other side of a)."""
+    if b == 0:
+        return Real(a)
+    g = P.primitive(P.poly_from_fractions([a * a - b * b * D, -2 * a, Fraction(1)]))
+    s = isqrt(D)
+    lo, hi = a + b * s, a + b * (s + 1)
+    if b < 0:
+        lo, hi = hi, lo
+    r = Real._algebraic(g, lo, hi)
+    r._quad = (a, b, D)
+    return r
+
+
+def _quadratic_op(x: "Real", y: "Real", multiply: bool):
+    """x + y or x * y in closed form when both are quadratic irrationals of
+    the same field (``D_x D_y`` a perfect square), else None.  Keeps the
+    arithmetic of numbers such as ``a + b sqrt(D)`` rational (no resultant,
+    no factoring)."""
+    if x._f.degree() != 2 or y._f.degree() != 2:
+        return None
+    a1, b1, D1 = _quadratic_form(x)
+    a2, b2, D2 = _quadratic_form(y)
+    k = isqrt(D1 * D2)
+    if k * k != D1 * D2:
+        return None
+    b2 = b2 * Fraction(k, D1)  # sqrt(D2) = (k / D1) sqrt(D1)
+    if multiply:
+        return _from_quadratic(a1 * a2 + b1 * b2 * D1, a1 * b2 + a2 * b1, D1)
+    return _from_quadratic(a1 + a2, b1 + b2, D1)
+
+
 def _fmpq_to_fmpz(f: "flint.fmpq_poly") -> "flint.fmpz_poly":
     coeffs = [Fraction(int(c.p), int(c.q)) for c in f.coeffs()]
     return P.primitive(P.poly_from_fractions(coeffs))
@@ -764,14 +822,39 @@ def _poly_str(f) -> str:
     return out
 
 
+def _small_primes(limit: int = 10000):
+    sieve = bytearray([1]) * limit
+    sieve[0:2] = b"\x00\x00"
+    for i in range(2, isqrt(limit) + 1):
+        if sieve[i]:
+            sieve[i * i::i] = bytearray(len(sieve[i * i::i]))
+    return [i for i in range(limit) if sieve[i]]
+
+
+_SMALL_PRIMES = _small_primes()
+_PRIMORIAL = 1
+for _p in _SMALL_PRIMES:
+    _PRIMORIAL *= _p
+del _p
+
+
+@lru_cache(maxsize=4096)
 def _squarefree_split(n: int):
-    """n = k^2 * m with m square-free as far as trial division to 10^4 shows."""
-    k, m, p = 1, n, 2
-    while p * p <= m and p < 10000:
-        while m % (p * p) == 0:
-            m //= p * p
+    """n = k^2 * m with m free of the squares of the primes below 10^4 (and
+    not a perfect square unless 1).  Only the primes dividing
+    ``gcd(n, primorial)`` are tried, so a large n costs one gcd."""
+    k, m = 1, n
+    g = gcd(n, _PRIMORIAL)
+    for p in _SMALL_PRIMES:
+        if g == 1:
+            break
+        if g % p:
+            continue
+        g //= p
+        pp = p * p
+        while m % pp == 0:
+            m //= pp
             k *= p
-        p += 1 if p == 2 else 2
     r = isqrt(m)
     if r * r == m:
         k, m = k * r, 1
