@@ -106,7 +106,20 @@ def random_stepramp(rnd):
 
 
 def expected_feasible(g):
-    kinds = {step_kind(p) for p in g.pieces if p.kind == "step"}
+    """The closure theorem's two conditions, read off the canonical pieces
+    (written out here, independently of exactgrasp.duality.feasibility):
+    every decreasing step is followed by a ramp and every increasing step
+    follows one; and there is an interior step or both end kinds."""
+    ps = g.pieces
+    n = len(ps)
+    for i, p in enumerate(ps):
+        if p.kind != "step":
+            continue
+        if p.fixed == p.end and ps[(i + 1) % n].kind != "ramp":
+            return False
+        if p.fixed == p.start and ps[(i - 1) % n].kind != "ramp":
+            return False
+    kinds = {step_kind(p) for p in ps if p.kind == "step"}
     return "interior" in kinds or {"decreasing", "increasing"} <= kinds
 
 
@@ -129,6 +142,9 @@ def float_closes(g):
 
 
 def check(g, label, stats, failures):
+    if len(g.pieces) == 1:  # Gamma_d = identity: F is everything (a disk), nothing to build
+        stats["disk"] += 1
+        return
     t = time.perf_counter()
     r = dual(g)
     stats["time"] += time.perf_counter() - t
@@ -171,7 +187,8 @@ def main(argv=None):
     rnd = random.Random(args.seed)
     failures = []
     for fam in ("polygons", "conics", "synthetic"):
-        stats = {"closes": 0, "corrected": 0, "infeasible": 0, "time": 0.0, "max_degree": 1, "max_bits": 0}
+        stats = {"closes": 0, "corrected": 0, "infeasible": 0, "disk": 0, "time": 0.0, "max_degree": 1,
+                 "max_bits": 0}
         count = getattr(args, fam)
         t0 = time.perf_counter()
         for i in range(count):
@@ -196,7 +213,7 @@ def main(argv=None):
             except Exception:
                 failures.append(f"{label}: exception\n{traceback.format_exc()}")
         print(f"{fam}: {count} inputs: closes {stats['closes']}, corrected {stats['corrected']}, "
-              f"infeasible {stats['infeasible']}; dual + verification {stats['time']:.2f} s "
+              f"infeasible {stats['infeasible']}, identity (a disk) {stats['disk']}; dual + verification {stats['time']:.2f} s "
               f"(total {time.perf_counter() - t0:.2f} s); max degree {stats['max_degree']}, "
               f"max bits {stats['max_bits']}", flush=True)
     for f in failures:

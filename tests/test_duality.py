@@ -96,7 +96,11 @@ def test_figure6_quadrilateral_A_B_C_D():
     # C = Q' (a polygon, strictly convex), D = Q with arcs
     qp = r.chain.polygon()
     assert len(point_hull(qp)) == len(qp)
-    assert r.sizes["arcs"] == 2 * len(gA.ramps()) // 2 * 1 or r.sizes["arcs"] == len(gA.ramps())
+    # every ramp is an arc about the centre O (the origin); the arc-chain's
+    # other arcs are centred on the breakpoint rays, away from O
+    about_O = [a for a in r.part_spec.arcs if a.center == (0, 0)]
+    assert len(about_O) == len(gA.ramps())
+    assert r.construction == "paper" or len(r.part_spec.arcs) > len(about_O)
     del gB
 
 
@@ -303,9 +307,6 @@ def test_curved_parts(a, b, mu):
         assert r.verified and r.gamma_dual == r.gamma
 
 
-@pytest.mark.xfail(reason="known gap: on some synthetic functions the corrected construction's float planner "
-                          "finds no plan, and on some polygons the refined dual exceeds the part-file digit limit "
-                          "(reported by dual as unverified); the script prints them in full", strict=False)
 def test_proofs_script_small():
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
@@ -330,7 +331,7 @@ def test_construction_failure_is_reported_not_an_internal_error(tmp_path, capsys
     def fail(_g):
         raise ConstructionFailed("no closing configuration found")
 
-    monkeypatch.setattr(dual_mod, "corrected_chain", fail)
+    monkeypatch.setattr(dual_mod, "arc_chain", fail)
     r = dual(g)
     assert r.feasible and not r.verified and r.part_json is None and "closing configuration" in r.reason
     p = tmp_path / "g.json"

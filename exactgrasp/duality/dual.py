@@ -21,13 +21,16 @@ from ..mechanics.steps import StepRampFunction
 from ..numbers import Real
 from ..errors import LimitExceededError
 from ..parts.loader import loads_part
+from .arcchain import arc_chain
 from .chain import ConstructionFailed, corrected_chain, paper_chain
 from .closure import feasibility, paper_closes, paper_defined
 from .stepramp import validate
 
-__all__ = ["DualResult", "dual", "coordinate_sizes", "PAPER", "CORRECTED"]
+__all__ = ["DualResult", "dual", "coordinate_sizes", "PAPER", "CORRECTED", "PROJECTION", "CONSTRUCTIONS"]
 
-PAPER, CORRECTED = "paper", "projection-chain"
+#: the paper's chain, the default corrected construction, and the polygonal alternative
+PAPER, CORRECTED, PROJECTION = "paper", "arc-chain", "projection-chain"
+CONSTRUCTIONS = (PAPER, CORRECTED, PROJECTION)
 
 
 @dataclass
@@ -126,7 +129,7 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
         return res
     t1 = time.perf_counter()
     try:
-        chain = paper_chain(g) if use == PAPER else corrected_chain(g)
+        chain = {PAPER: paper_chain, CORRECTED: arc_chain, PROJECTION: corrected_chain}[use](g)
     except ConstructionFailed as e:
         # the closure theorem says a dual exists, but the corrected
         # construction's search for a closing configuration came back empty
