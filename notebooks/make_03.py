@@ -42,12 +42,22 @@ function, computed by the general machinery, is compared with the input exactly.
   $\prod_{\text{steps}} \cos(a-u)/\cos(v-a) = 1$ (Proposition 1) — the paper checks only the angle sum;
 * a zero-friction part with grasp function $\Gamma$ exists iff (local) every decreasing step is
   followed by a ramp and every increasing step follows a ramp, and (global) $\Gamma$ has an
-  interior step, or both a decreasing and an increasing one. Where it exists, a corrected
-  construction ("projection-chain") builds it even when the paper's chain does not close.
+  interior step, or both a decreasing and an increasing one. Where it exists, the corrected
+  construction builds it even when the paper's chain does not close.
+
+The corrected construction used by default is the **arc-chain** (`docs/duality.md`, "The arc-chain
+construction"): at every breakpoint $w$ of $\Gamma$ the support point lies on the ray of $w$ at a
+*rational* distance $t_w$; a ramp becomes an arc about $O$ of radius $t_u = t_v$, and a step gets
+its stable edge between a corner and a circular arc centred on a point of its breakpoint's ray. The
+distances only have to satisfy one ratio window per step and come back to $t_0$ after half a turn,
+which is possible exactly when the closure theorem says so. For rational input directions every
+coordinate has degree at most 2 and the bit sizes do not grow with the number of pieces. (The
+earlier polygonal "projection-chain" is still available with `construction="projection-chain"`.)
 
 Sections: **(1)** Figure 8, the $3\times 2$ ellipse at $\mu = 1/4$; **(2)** Figure 1, one part at
 $\mu = 0.1$ and $\mu = 0.5$; **(3)** Figure 6, quadrilateral $A \to$ symmetral $B \to$ dual;
-**(4)** the closure result, including a real part with no zero-friction dual.
+**(4)** the closure result, including a real part with no zero-friction dual; **(5)** the arc-chain
+on an input where the paper's chain does not close: which arcs are centred where.
 
 All assertions compare exact objects (`==`); degrees and plots are display only. Angles are jaw
 orientations as in `docs/conventions.md`.
@@ -204,7 +214,7 @@ $G = \prod_{\text{ramps}} |u|^2/|v|^2$ and $\lambda$ the factor with
 $\mathrm{dir}(u_0+\pi) = -\lambda\,\mathrm{dir}(u_0)$, the chain closes iff $(P\lambda)^2 G = 1$,
 decided exactly by `paper_closes`. On the built-in triangle at $\mu = 1/4$ it holds and `dual`
 uses the paper's construction; on the quadrilateral $A$ it fails: forcing the paper's construction
-gives no verified part, and the corrected construction closes exactly.
+gives no verified part, and the corrected construction (the arc-chain) closes exactly.
 """)
 
 code(r"""
@@ -227,7 +237,7 @@ for name, part in (("triangle", tri), ("quadrilateral A", A)):
         forced = dual(gd, construction=PAPER)
         print("  forcing the paper's construction: verified", forced.verified, "--", forced.reason)
         assert not forced.verified
-        show_dual(r, part, title=f"{name} at \u03bc = {MU6}: corrected construction")
+        show_dual(r, part, title=f"{name} at \u03bc = {MU6}: corrected construction ({r.construction})")
 print(f"cell time {time.perf_counter() - t0:.2f} s")
 """)
 
@@ -255,6 +265,110 @@ print(f"cell time {time.perf_counter() - t0:.2f} s")
 """)
 
 md(r"""
+## (5) The arc-chain where the paper's chain does not close
+
+The convex hull $P$ of five random integer points (a quadrilateral) at $\mu = 1/10$: its $\Gamma_d$ has interior
+steps and ramps, and the paper's chain does not close (the product condition fails exactly). The
+default construction is then the arc-chain. In the second plot every **ramp** is an arc about $O$
+(blue); every other arc (orange) is centred on a point of its **breakpoint's ray** (centre: small dot,
+joined to $O$ along the ray), tangent there to the ray's normal; black dots are corners. The cell
+after it checks exactly that each orange centre lies on the ray of a breakpoint of $\Gamma_d$ and
+prints the rational support distances $t_w$ at the half turn's breakpoints.
+
+The same is shown for the purely synthetic $\Gamma$ with steps $[0^\circ, 90^\circ) \to 20^\circ$ and
+$[90^\circ, 180^\circ) \to 150^\circ$ (and their turns by $\pi$), read from the JSON form that
+`grasp --json` writes: no ramps, so no arc about $O$ at all.
+""")
+
+code(r"""
+import math
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+from exactgrasp.numbers import Orientation
+from exactgrasp.duality import from_pieces_json
+
+
+def show_boundary(r, title):
+    # display only: the dual's boundary, arcs coloured by their centre
+    spec = r.part_spec
+    outline, _, _, _ = plotting.part_outline(convex_hull(spec))
+    fig, ax = plt.subplots(figsize=(6, 6))
+    ax.plot([p[0] for p in outline] + [outline[0][0]], [p[1] for p in outline] + [outline[0][1]], "k:", lw=1)
+    for a in spec.arcs:
+        pts = a.sample_float(48)
+        about_O = a.center == (0, 0)
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "-", lw=3, color="C0" if about_O else "C1")
+        if not about_O:
+            cx, cy = float(a.center[0]), float(a.center[1])
+            reach = math.hypot(cx, cy) + math.sqrt(float(a.r2))    # out to the arc, along the ray
+            s = reach / math.hypot(cx, cy)
+            ax.plot([0, cx * s], [0, cy * s], "-", lw=0.6, color="C1", alpha=0.6)
+            ax.plot([cx], [cy], "o", ms=3, color="C1")
+    ax.plot([float(x) for x, _ in spec.points], [float(y) for _, y in spec.points], "k.", ms=6)
+    ax.plot([0], [0], "r+", ms=12)
+    ax.annotate("O", (0, 0), textcoords="offset points", xytext=(4, 4), color="r")
+    ax.plot([], [], "-", lw=3, color="C0", label="arc about O (a ramp)")
+    ax.plot([], [], "-", lw=3, color="C1", label="arc about a point of a breakpoint ray")
+    ax.plot([], [], "k.", ms=6, label="corner")
+    ax.legend(loc="lower left", fontsize=8)
+    ax.set_aspect("equal")
+    ax.set_title(title)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    display(Image(buf.getvalue()))
+
+
+t0 = time.perf_counter()
+P5 = part_from_dict({"name": "P", "polygon": [[5, 8], [5, 5], [7, 9], [-3, -4], [7, 6]]})
+gd5 = gamma_d_of(P5, Q(1, 10))
+table(gd5, "Gamma_d of P at mu = 1/10")
+r5 = dual(gd5, name="P-dual")
+summary(r5)
+check(r5, gd5)
+assert not paper_closes(canonical(gd5)) and not r5.closes and r5.construction == CORRECTED == "arc-chain"
+assert not dual(gd5, construction=PAPER).verified        # the paper's chain, as written, gives nothing
+show_dual(r5, P5, title="P at \u03bc = 1/10: the paper's chain does not close; the arc-chain dual")
+show_boundary(r5, "arc-chain dual of P: arcs about O vs arcs about ray points")
+
+# the synthetic steps-only input, in the grasp --json form (exact atan2 strings)
+def ori(deg):
+    t = math.radians(deg)
+    return f"atan2({round(math.sin(t) * 2 ** 20)}, {round(math.cos(t) * 2 ** 20)})"
+
+half = [("step", 0, 90, 20), ("step", 90, 180, 150)]
+pieces = [{"kind": k, "start": ori(a + turn), "end": ori(b + turn), "fixed": ori(f + turn)}
+          for turn in (0, 180) for k, a, b, f in half]
+gs = from_pieces_json({"pieces": pieces})
+rs = dual(gs, name="steps-dual")
+summary(rs)
+assert rs.verified and not rs.closes and rs.construction == "arc-chain"
+assert all(a.center != (0, 0) for a in rs.part_spec.arcs)   # no ramp, no arc about O
+show_boundary(rs, "steps [0,90) -> 20, [90,180) -> 150: arc-chain dual")
+print(f"cell time {time.perf_counter() - t0:.2f} s")
+""")
+
+code(r"""
+for name, r in (("P at mu = 1/10", r5), ("steps-only", rs)):
+    assert r.verified                                   # its own grasp function equals the input exactly
+    print(name)
+    print("  sizes:", r.sizes)
+    # the rational support distances t_w at the half turn's breakpoints (last = first: closed)
+    print("  distances t_w:", [str(t) for t in r.chain.distances])
+    assert all(isinstance(t, (int, Q)) for t in r.chain.distances)
+    assert r.chain.distances[-1] == r.chain.distances[0]
+    rays = {p.start for p in r.gamma.pieces}
+    off_O = [a for a in r.part_spec.arcs if a.center != (0, 0)]
+    # every other arc's centre c lies on the ray of a breakpoint w: c = s (sin w, cos w), s > 0,
+    # i.e. the orientation atan2(c_x, c_y) is a breakpoint (exact comparison of directions)
+    assert all(Orientation(a.center[1], a.center[0]) in rays for a in off_O)
+    print(f"  {len(r.part_spec.arcs) - len(off_O)} arcs about O ({len(r.gamma.ramps())} ramps), "
+          f"{len(off_O)} arcs centred on breakpoint rays, {len(r.part_spec.points)} corners")
+    assert len(r.part_spec.arcs) - len(off_O) == len(r.gamma.ramps())
+""")
+
+md(r"""
 ## Summary
 
 * Figure 8: the ellipse's dual is the paper's GP part (8 rational vertices, 4 arcs), verified exactly.
@@ -263,6 +377,8 @@ md(r"""
 * Closure: the paper's chain closes iff the product condition holds (triangle: yes; $A$: no, corrected
   construction); a dual exists iff the local and global conditions hold, and the quadrilateral above
   at $\mu = 7/4$ has none.
+* The arc-chain: ramps become arcs about $O$, steps get arcs centred on their breakpoint rays; the
+  support distances at the breakpoints are rational and the dual is verified exactly.
 
 On random parts: `python proofs/check_duality.py`.
 """)
