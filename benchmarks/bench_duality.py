@@ -303,16 +303,21 @@ def growth_summary(rows):
         print(f"| {fam} | {'-' if mu is None else mu} | {len(rs)} | {rs[0].pieces}-{rs[-1].pieces} | "
               f"{min(per):.1f}-{max(per):.1f} | {'-' if st is None else f'{st:.2f}'} | {min(bits)}-{max(bits)} | "
               f"{'-' if sb is None else f'{sb:.2f}'} | {tb} | {max(r.sizes['max_degree'] for r in rs)} |")
-    arc = [r for r in built if r.construction == "arc-chain"]
+    # the polygon-derived and synthetic inputs (rational directions); the curved parts
+    # (4 or 8 pieces, algebraic breakpoints) would only blur the slopes
+    arc = [r for r in built if r.construction == "arc-chain" and r.family != "d"]
     if arc:
         allb = sorted(arc, key=lambda r: r.pieces)
-        st = _slope([r.pieces for r in allb], [r.t_total - r.t_gamma for r in allb])
-        sb = _slope([r.pieces for r in allb], [r.sizes["max_bits"] for r in allb])
-        print(f"\nAll verified arc-chain rows of families a-d ({len(allb)} rows, {allb[0].pieces}-{allb[-1].pieces} "
-              f"pieces): dual CPU ~ pieces^{st:.2f}, max bits ~ pieces^{sb:.2f} (max bits {min(r.sizes['max_bits'] for r in allb)}"
-              f"-{max(r.sizes['max_bits'] for r in allb)}); max degree "
-              f"{max(r.sizes['max_degree'] for r in allb)} (rational-direction inputs: "
-              f"{max(r.sizes['max_degree'] for r in allb if r.family != 'd')}).")
+        st = sb = None
+        if len({r.pieces for r in allb}) >= 3:
+            st = _slope([r.pieces for r in allb], [r.t_total - r.t_gamma for r in allb])
+            sb = _slope([r.pieces for r in allb], [r.sizes["max_bits"] for r in allb])
+        fmt = lambda v: "-" if v is None else f"{v:.2f}"  # noqa: E731
+        print(f"\nAll verified arc-chain rows of families a-c ({len(allb)} rows, {allb[0].pieces}-{allb[-1].pieces} "
+              f"pieces, rational directions): dual CPU ~ pieces^{fmt(st)}, max bits ~ pieces^{fmt(sb)} (max bits "
+              f"{min(r.sizes['max_bits'] for r in allb)}-{max(r.sizes['max_bits'] for r in allb)}, t_w bits "
+              f"{min(r.t_bits for r in allb)}-{max(r.t_bits for r in allb)}); max degree "
+              f"{max(r.sizes['max_degree'] for r in allb)}.")
     for r in rows:
         if r.family == "a" and r.n in (100, 1000) and r.mu == tenth_q:
             aim = 5 if r.n == 100 else 60
@@ -400,7 +405,7 @@ def main(argv=None):
     budget = 30  # CPU s: a size is skipped when the previous one of its series took longer
     nc = [10, 100] if quick else [10, 100, 300, 1000]
     tenth, milli = Q(1, 10), Q(1, 1000)
-    rows, sections = [], []
+    rows = []
 
     def section(title, rs):
         rs = list(rs)
