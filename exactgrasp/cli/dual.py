@@ -79,7 +79,7 @@ def _cmd_dual(args, out):
         g = load_pieces(args.from_grasp)
         source = args.from_grasp
         name = "dual"
-    res = dual(g, name=name, source=source)
+    res = dual(g, name=name, source=source, construction=args.construction)
     if res.feasible and res.part_json is None:
         from ..errors import UnsupportedError
         raise UnsupportedError(f"{source}: no dual produced: {res.reason}")
@@ -112,6 +112,9 @@ def register(sub):
     d.add_argument("--mu", metavar="MU", help="friction coefficient of Gamma_d, an exact rational such as 1/4")
     d.add_argument("--reading", choices=("path", "literal"),
                    help="reading of deterministic friction (default path; literal only where it is monotone)")
+    d.add_argument("--construction", choices=("paper", "arc-chain", "projection-chain"),
+                   help="force a construction (default: the paper's chain where it closes, else arc-chain; "
+                        "projection-chain: arcs only about O, polygonal links, slower)")
     d.add_argument("-o", "--output", metavar="DUAL.json", help="write the dual part file here")
     d.add_argument("--plot", metavar="FILE", help="plot the part, Q' and Q with the shared grasp function")
     d.add_argument("--json", action="store_true", help="print a JSON report")

@@ -81,7 +81,8 @@ def plot_dual(result, out, format="png", part_hull=None, title=None):
         ax.plot(xs, ys, "k:", lw=1)
         ax.plot(xs, ys, "k.", ms=3)
     ax.plot([0], [0], "r+", ms=10)
-    ax.set_title("Q' (ramps rotated into steps)")
+    ax.set_title("Q' (ramps rotated into steps)" if result.construction != "arc-chain"
+                 else "Q with its arcs straightened (chords)")
     ax.set_aspect("equal")
     col += 1
     ax = fig.add_subplot(gs[0, col])

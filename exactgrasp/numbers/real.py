@@ -178,6 +178,11 @@ class Real:
         if rb is not None and not rb.contains(0) and rb.rad() < _pow2(-prec) * abs(rb.mid()):
             self._balls[prec] = rb
             return rb
+        if self._quad is not None:
+            b = _quadratic_ball(self._quad, prec)
+            if b is not None:
+                self._balls[prec] = b
+                return b
         with _Prec(prec + 16):
             if self._q is not None:
                 b = flint.arb(P.fq(self._q))
@@ -422,7 +427,11 @@ class Real:
         f = flint.fmpq_poly([int(c) for c in self._f.coeffs()])
         lin = flint.fmpq_poly([P.fq(-q), 1])
         g = _fmpq_to_fmpz(f(lin))
-        return Real._algebraic(g, self._lo + q, self._hi + q)
+        r = Real._algebraic(g, self._lo + q, self._hi + q)
+        if self._quad is not None:
+            a, b, D = self._quad
+            r._quad = (a + q, b, D)
+        return r
 
     def _scale(self, q: Fraction) -> "Real":
         """self * q for rational q != 0: minimal polynomial f(x / q)."""
@@ -433,7 +442,11 @@ class Real:
         lo, hi = self._lo * q, self._hi * q
         if q < 0:
             lo, hi = hi, lo
-        return Real._algebraic(g, lo, hi)
+        r = Real._algebraic(g, lo, hi)
+        if self._quad is not None:
+            a, b, D = self._quad
+            r._quad = (a * q, b * q, D)
+        return r
 
     def __neg__(self):
         if self._q is not None:
@@ -742,6 +755,40 @@ def _quadratic_form(x: "Real"):
     return x._quad
 
 
+def _quadratic_ball(quad, prec: int):
+    """An arb ball of ``a + b sqrt(D)`` of relative radius below 2**-prec,
+    straight from the closed form (no root refinement), or None when
+    cancellation would need more than a few rounds of extra precision."""
+    a, b, D = quad
+    wp = prec + 40
+    for _ in range(4):
+        with _Prec(wp):
+            v = flint.arb(P.fq(a)) + flint.arb(P.fq(b)) * flint.arb(D).sqrt()
+            if not v.contains(0) and v.rad() < _pow2(-prec) * abs(v.mid()):
+                return v
+        wp *= 2
+    return None
+
+
+def _same_quadratic_field(args):
+    """True when every irrational argument is a quadratic irrational and all
+    lie in one field Q(sqrt D) (products of their radicands are squares)."""
+    D0 = None
+    for a in args:
+        if a._q is not None:
+            continue
+        if a._f.degree() != 2:
+            return False
+        D = _quadratic_form(a)[2]
+        if D0 is None:
+            D0 = D
+        else:
+            k = isqrt(D0 * D)
+            if k * k != D0 * D:
+                return False
+    return True
+
+
 def _from_quadratic(a: Fraction, b: Fraction, D: int) -> "Real":
     """The number ``a + b sqrt(D)`` (D > 1 a non-square integer), with its
     minimal polynomial ``x^2 - 2 a x + a^2 - b^2 D`` and an isolating
@@ -947,6 +994,9 @@ def expression_sign(fn, args) -> int:
     if all(a._q is not None for a in args):
         v = Fraction(fn(*[a._q for a in args]))
         return (v > 0) - (v < 0)
+    if _same_quadratic_field(args):
+        # one field Q(sqrt D): the value in closed form (no elimination)
+        return as_real(fn(*args)).sign()
     prod, seen = 1, []
     for a in args:
         if a._q is None and not any(a is b for b in seen):
