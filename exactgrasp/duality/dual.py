@@ -48,7 +48,8 @@ class DualResult:
         Whether the paper's parallelograms exist at all (every step's fixed
         point within 90 degrees of both ends); ``paper_reason`` otherwise.
     construction : str or None
-        "paper" or "projection-chain" (the corrected one).
+        "paper", "arc-chain" (the default corrected one) or
+        "projection-chain" (arcs only about O; on request).
     verified : bool
         The part file was written, read back by the ordinary loader, and its
         zero-friction grasp function (the general machinery) equals the input
@@ -102,8 +103,8 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     ----------
     gamma : StepRampFunction
         Validated first (:func:`~exactgrasp.duality.stepramp.validate`).
-    construction : None, "paper" or "projection-chain"
-        None: the paper's where it closes, else the corrected one.  Forcing
+    construction : None, "paper", "arc-chain" or "projection-chain"
+        None: the paper's where it closes, else the arc-chain.  Forcing
         "paper" on an input where it does not close returns an unverified,
         infeasible-looking result with the reason.
 
@@ -112,6 +113,8 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     StepRampInputError
         When gamma is not a valid step-ramp function.
     """
+    if construction is not None and construction not in CONSTRUCTIONS:
+        raise ValueError(f"construction must be one of {', '.join(CONSTRUCTIONS)}, not {construction!r}")
     t0 = time.perf_counter()
     g = validate(gamma, source)
     ok, why = feasibility(g)
