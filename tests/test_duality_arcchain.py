@@ -278,3 +278,19 @@ def test_dual_file_reads_back_and_every_arc_is_checked():
     # arcs about O are exactly the ramps (one per ramp)
     about_o = [a for a in spec.arcs if a.center == (0, 0)]
     assert len(about_o) == len(g.ramps())
+
+
+@pytest.mark.parametrize("seed", [21, 22, 23])
+def test_every_feature_of_the_dual_is_on_its_hull(seed):
+    """The dual is convex as written: the exact hull of its part file keeps
+    every corner as a vertex and every arc as a circular piece (nothing is
+    swallowed), so the file describes the GP part itself, not a superset."""
+    from exactgrasp.parts.hull import convex_hull
+    g = synthetic(random.Random(seed), 5)
+    r = dual(g, construction="arc-chain")
+    assert r.verified
+    items = convex_hull(r.part_spec).boundary()
+    verts = [it[1] for it in items if it[0] == "vertex"]
+    circles = [it[1] for it in items if it[0] == "circle"]
+    assert len(verts) == len(r.part_spec.points) and set(verts) == set(r.part_spec.points)
+    assert len(circles) == len(r.part_spec.arcs)
