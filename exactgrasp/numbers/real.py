@@ -133,8 +133,11 @@ class Real:
             rn, rd = isqrt(n), isqrt(d)
             if rn * rn == n and rd * rd == d:
                 return Real(Fraction(rn, rd))
-            f = flint.fmpz_poly([-n, 0, d])
-            return cls._from_candidates(f, lambda prec: x._ball(prec).sqrt())
+            # sqrt(n / d) = sqrt(n d) / d: closed form, no factoring
+            k, m = _squarefree_split(n * d)
+            if m == 1:  # pragma: no cover - n d a square means n/d is one
+                return Real(Fraction(k, d))
+            return _from_quadratic(Fraction(0), Fraction(k, d), m)
         g = x._f
         coeffs = []
         for c in g.coeffs():
@@ -181,6 +184,14 @@ class Real:
         if self._quad is not None:
             b = _quadratic_ball(self._quad, prec)
             if b is not None:
+                # the ball also narrows the isolating interval (callers such
+                # as rational_between read it after asking for a ball); the
+                # root is irrational, so it lies strictly inside
+                lo, hi = _arb_bounds(b)
+                if lo > self._lo:
+                    self._lo = lo
+                if hi < self._hi:
+                    self._hi = hi
                 self._balls[prec] = b
                 return b
         with _Prec(prec + 16):
@@ -437,8 +448,13 @@ class Real:
         """self * q for rational q != 0: minimal polynomial f(x / q)."""
         if q == 1:
             return self
-        coeffs = [Fraction(int(c)) for c in self._f.coeffs()]
-        g = P.primitive(P.poly_from_fractions([c / q ** k for k, c in enumerate(coeffs)]))
+        # f(x / q) with q = n / d, times n^m: coefficient k is c_k d^k n^(m-k)
+        # (integers only)
+        q = Fraction(q)
+        n, d = q.numerator, q.denominator
+        cs = [int(c) for c in self._f.coeffs()]
+        m = len(cs) - 1
+        g = P.primitive(flint.fmpz_poly([c * d ** k * n ** (m - k) for k, c in enumerate(cs)]))
         lo, hi = self._lo * q, self._hi * q
         if q < 0:
             lo, hi = hi, lo
@@ -753,6 +769,15 @@ def _quadratic_form(x: "Real"):
             beta = -beta
         x._quad = (alpha, beta, D)
     return x._quad
+
+
+def _arb_bounds(b):
+    """Exact rational end-points (mid -+ rad) of an arb ball."""
+    mm, me = b.mid().man_exp()
+    rm, re_ = b.rad().man_exp()
+    mid = Fraction(int(mm)) * (Fraction(2) ** int(me))
+    rad = Fraction(int(rm)) * (Fraction(2) ** int(re_))
+    return mid - rad, mid + rad
 
 
 def _quadratic_ball(quad, prec: int):
