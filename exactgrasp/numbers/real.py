@@ -133,8 +133,11 @@ class Real:
             rn, rd = isqrt(n), isqrt(d)
             if rn * rn == n and rd * rd == d:
                 return Real(Fraction(rn, rd))
-            f = flint.fmpz_poly([-n, 0, d])
-            return cls._from_candidates(f, lambda prec: x._ball(prec).sqrt())
+            # sqrt(n / d) = sqrt(n d) / d: closed form, no factoring
+            k, m = _squarefree_split(n * d)
+            if m == 1:  # pragma: no cover - n d a square means n/d is one
+                return Real(Fraction(k, d))
+            return _from_quadratic(Fraction(0), Fraction(k, d), m)
         g = x._f
         coeffs = []
         for c in g.coeffs():
@@ -178,6 +181,19 @@ class Real:
         if rb is not None and not rb.contains(0) and rb.rad() < _pow2(-prec) * abs(rb.mid()):
             self._balls[prec] = rb
             return rb
+        if self._quad is not None:
+            b = _quadratic_ball(self._quad, prec)
+            if b is not None:
+                # the ball also narrows the isolating interval (callers such
+                # as rational_between read it after asking for a ball); the
+                # root is irrational, so it lies strictly inside
+                lo, hi = _arb_bounds(b)
+                if lo > self._lo:
+                    self._lo = lo
+                if hi < self._hi:
+                    self._hi = hi
+                self._balls[prec] = b
+                return b
         with _Prec(prec + 16):
             if self._q is not None:
                 b = flint.arb(P.fq(self._q))
@@ -422,18 +438,31 @@ class Real:
         f = flint.fmpq_poly([int(c) for c in self._f.coeffs()])
         lin = flint.fmpq_poly([P.fq(-q), 1])
         g = _fmpq_to_fmpz(f(lin))
-        return Real._algebraic(g, self._lo + q, self._hi + q)
+        r = Real._algebraic(g, self._lo + q, self._hi + q)
+        if self._quad is not None:
+            a, b, D = self._quad
+            r._quad = (a + q, b, D)
+        return r
 
     def _scale(self, q: Fraction) -> "Real":
         """self * q for rational q != 0: minimal polynomial f(x / q)."""
         if q == 1:
             return self
-        coeffs = [Fraction(int(c)) for c in self._f.coeffs()]
-        g = P.primitive(P.poly_from_fractions([c / q ** k for k, c in enumerate(coeffs)]))
+        # f(x / q) with q = n / d, times n^m: coefficient k is c_k d^k n^(m-k)
+        # (integers only)
+        q = Fraction(q)
+        n, d = q.numerator, q.denominator
+        cs = [int(c) for c in self._f.coeffs()]
+        m = len(cs) - 1
+        g = P.primitive(flint.fmpz_poly([c * d ** k * n ** (m - k) for k, c in enumerate(cs)]))
         lo, hi = self._lo * q, self._hi * q
         if q < 0:
             lo, hi = hi, lo
-        return Real._algebraic(g, lo, hi)
+        r = Real._algebraic(g, lo, hi)
+        if self._quad is not None:
+            a, b, D = self._quad
+            r._quad = (a * q, b * q, D)
+        return r
 
     def __neg__(self):
         if self._q is not None:
@@ -742,6 +771,49 @@ def _quadratic_form(x: "Real"):
     return x._quad
 
 
+def _arb_bounds(b):
+    """Exact rational end-points (mid -+ rad) of an arb ball."""
+    mm, me = b.mid().man_exp()
+    rm, re_ = b.rad().man_exp()
+    mid = Fraction(int(mm)) * (Fraction(2) ** int(me))
+    rad = Fraction(int(rm)) * (Fraction(2) ** int(re_))
+    return mid - rad, mid + rad
+
+
+def _quadratic_ball(quad, prec: int):
+    """An arb ball of ``a + b sqrt(D)`` of relative radius below 2**-prec,
+    straight from the closed form (no root refinement), or None when
+    cancellation would need more than a few rounds of extra precision."""
+    a, b, D = quad
+    wp = prec + 40
+    for _ in range(4):
+        with _Prec(wp):
+            v = flint.arb(P.fq(a)) + flint.arb(P.fq(b)) * flint.arb(D).sqrt()
+            if not v.contains(0) and v.rad() < _pow2(-prec) * abs(v.mid()):
+                return v
+        wp *= 2
+    return None
+
+
+def _same_quadratic_field(args):
+    """True when every irrational argument is a quadratic irrational and all
+    lie in one field Q(sqrt D) (products of their radicands are squares)."""
+    D0 = None
+    for a in args:
+        if a._q is not None:
+            continue
+        if a._f.degree() != 2:
+            return False
+        D = _quadratic_form(a)[2]
+        if D0 is None:
+            D0 = D
+        else:
+            k = isqrt(D0 * D)
+            if k * k != D0 * D:
+                return False
+    return True
+
+
 def _from_quadratic(a: Fraction, b: Fraction, D: int) -> "Real":
     """The number ``a + b sqrt(D)`` (D > 1 a non-square integer), with its
     minimal polynomial ``x^2 - 2 a x + a^2 - b^2 D`` and an isolating
@@ -947,6 +1019,9 @@ def expression_sign(fn, args) -> int:
     if all(a._q is not None for a in args):
         v = Fraction(fn(*[a._q for a in args]))
         return (v > 0) - (v < 0)
+    if _same_quadratic_field(args):
+        # one field Q(sqrt D): the value in closed form (no elimination)
+        return as_real(fn(*args)).sign()
     prod, seen = 1, []
     for a in args:
         if a._q is None and not any(a is b for b in seen):
