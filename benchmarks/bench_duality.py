@@ -14,7 +14,7 @@ pieces).
 Families
 --------
 (a) Gamma_d of random n-gons near a 3 x 2 ellipse (vertices with
-    denominator 4096) at mu = 1/10: the issue's family.  At mu = 1/10 these
+    denominator 4096) at mu = 1/10 (the headline family).  At mu = 1/10 these
     have few pieces (12-24, whatever n); one more row runs the largest at
     mu = 1/2, where F is everything (Gamma_d the identity, no dual to
     build): such rows say so.
