@@ -90,11 +90,11 @@ def test_algebraic_radius_checked_exactly():
         part_from_dict({"arcs": [bad], "points": [[0, 0]]})
 
 
-def test_circle_arcs_with_rational_curves_are_refused_in_one_line(tmp_path, capsys):
-    from support import assert_one_line_error, run
+def test_circle_arcs_with_rational_curves_work(tmp_path, capsys):
+    """Once refused; now a hull of circles, curves and edges (tests/test_parts_mixed.py)."""
+    from support import run
     p = tmp_path / "mix.json"
     p.write_text('{"arcs": [{"center": [0,0], "from": [1,0], "to": [0,1]}], '
                  '"curves": [{"x": "t", "y": "t-2", "t": [0,1]}]}')
     code, out, err = run(capsys, "grasp", str(p))
-    assert code == 2 and out == ""
-    assert_one_line_error(err, "not supported")
+    assert code == 0 and err == ""

@@ -99,7 +99,69 @@ def _cmd_dual(args, out):
     return 0
 
 
+def symmetral_report(source, spec_b, hull_b, gamma_a, gamma_b, symmetric) -> dict:
+    """The JSON object of ``symmetral --json``."""
+    pieces = gamma_a.to_json()["pieces"]
+    return {"input": source, "name": spec_b.name, "verified": gamma_a == gamma_b,
+            "centrally_symmetric": symmetric,
+            "points": len(spec_b.points), "curves": len(spec_b.curves), "arcs": len(spec_b.arcs),
+            "hull_pieces": len(hull_b.pieces), "pieces": pieces, "period_deg": gamma_a.period_degrees()}
+
+
+def _cmd_symmetral(args, out):
+    from ..duality.symmetral import is_centrally_symmetric, symmetral
+    from ..mechanics.grasp import grasp_function
+    from ..parts.hull import convex_hull
+
+    fmt = _check_plot_target(args.plot) if args.plot else None
+    if args.output:
+        _check_writable(args.output)
+    spec_a, hull_a, gamma_a = common._analyse(args.part)
+    where = getattr(spec_a, "source", None) or args.part
+    common.progress("symmetral (A - A)/2")
+    from ..duality.symmetral import symmetral_dict
+    import json
+    data_b = _named(where, symmetral_dict, hull_a)
+    spec_b = _named(where, symmetral, hull_a)
+    hull_b = convex_hull(spec_b)
+    common.progress("grasp function of B")
+    gamma_b = grasp_function(hull_b)
+    symmetric = is_centrally_symmetric(hull_b)
+    if gamma_a != gamma_b or not symmetric:  # pragma: no cover - a bug: never hand it out
+        raise RuntimeError("the symmetral failed its verification")
+    png = None
+    if args.plot:
+        from ..duality.plot import plot_symmetral
+        png = common._render(plot_symmetral, hull_a, hull_b, gamma_a, format=fmt,
+                             title=f"Figure 6, first step: {spec_a.name} and (A - A)/2")
+    if args.output:
+        _atomic_write(args.output, json.dumps(data_b, indent=1) + "\n")
+    if png is not None:
+        _atomic_write(args.plot, png)
+    if args.json:
+        out.write(_json_text(symmetral_report(str(where), spec_b, hull_b, gamma_a, gamma_b, symmetric)))
+    else:
+        out.write(f"input: {where}\n"
+                  f"symmetral B = (A - A)/2: {len(spec_b.points)} points, {len(spec_b.curves)} curves, "
+                  f"{len(spec_b.arcs)} circular arcs listed; hull of {len(hull_b.pieces)} pieces\n"
+                  f"verified: B is centrally symmetric about the origin and its zero-friction grasp function "
+                  f"equals A's exactly ({len(gamma_a.pieces)} pieces)\n"
+                  + (f"written to {args.output}\n" if args.output else ""))
+    return 0
+
+
 def register(sub):
+    m = sub.add_parser("symmetral", help="the central symmetral (A - A)/2: same width, same grasp function",
+                       description="Write the central symmetral B = (A - A)/2 of a part (polygons, edges and "
+                                   "circular arcs, rational curves facing vertices, or centrally symmetric curved "
+                                   "parts) as a part file, exactly; checks that B is centrally symmetric about the "
+                                   "origin and that its zero-friction grasp function equals the part's (Figure 6, "
+                                   "first step).")
+    m.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
+    m.add_argument("-o", "--output", metavar="B.json", help="write the symmetral part file here")
+    m.add_argument("--plot", metavar="FILE", help="plot A, B and the shared grasp function")
+    m.add_argument("--json", action="store_true", help="print a JSON report")
+    m.set_defaults(func=_cmd_symmetral)
     d = sub.add_parser("dual", help="the friction/curvature dual: a GP part with a given grasp function (Theorem 2)",
                        description="Build, exactly, a generalized-polygonal part (straight edges and circular arcs) "
                                    "whose zero-friction grasp function equals a part's deterministic-friction grasp "

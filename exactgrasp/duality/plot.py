@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["plot_dual"]
+__all__ = ["plot_dual", "plot_symmetral"]
 
 
 def _boundary_xy(hull, k=48):
@@ -108,6 +108,48 @@ def plot_dual(result, out, format="png", part_hull=None, title=None):
     ax.set_ylabel("final orientation (deg)")
     ax.legend(loc="upper left", fontsize=8)
     ax.set_title("shared grasp function" + (" (verified exactly)" if result.verified else ""))
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out, format=format)
+    plt.close(fig)
+
+
+def plot_symmetral(hull_a, hull_b, gamma, out, format="png", title=None):
+    """Figure 6's first step: the part A, its central symmetral B = (A - A)/2
+    (circular arcs bold, the centre of symmetry O marked) and their shared
+    zero-friction grasp function.  Writes to ``out`` (path or binary file)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(8, 7.5))
+    gs = fig.add_gridspec(2, 2, height_ratios=[1, 0.8])
+    for col, (hull, label) in enumerate(((hull_a, f"A: {hull_a.name}"), (hull_b, "B = (A - A)/2"))):
+        ax = fig.add_subplot(gs[0, col])
+        x, y = _boundary_xy(hull)
+        ax.fill(x, y, color="0.88")
+        ax.plot(x, y, color="k", lw=1)
+        for item in hull.boundary():
+            if item[0] == "circle":
+                c = item[1]
+                a, b = item[2].radians(), item[3].radians()
+                span = (b - a) % (2 * math.pi)
+                pts = [c.point_float(a + span * i / 32) for i in range(33)]
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], "k-", lw=3)
+        if col == 1:
+            ax.plot([0], [0], "r+", ms=10)
+            ax.annotate("O", (0, 0), textcoords="offset points", xytext=(4, 4), color="r")
+        ax.set_title(label)
+        ax.set_aspect("equal")
+    ax = fig.add_subplot(gs[1, :])
+    x, y = _steps_xy(gamma)
+    ax.plot(x, y, "k-", lw=2, label="zero-friction grasp function of A and of B (equal exactly)")
+    ax.set_xlim(0, 360)
+    ax.set_xlabel("initial orientation (deg)")
+    ax.set_ylabel("final orientation (deg)")
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title("shared grasp function")
     if title:
         fig.suptitle(title)
     fig.tight_layout()

@@ -36,6 +36,7 @@ import mpmath
 
 from ..numbers import Real, to_ball
 from ..parts.arcs import ArcGeom
+from ..parts.circles import CircleArc
 from ..parts.hull import Hull, Vertex
 
 __all__ = ["mp_diameter", "CrosscheckReport", "Disagreement", "crosscheck_frictional", "lemma1_bound"]
@@ -108,11 +109,13 @@ def _angle(o, prec_bits):
 
 
 class _Geometry:
-    """The hull's features in mpmath: vertex points and arcs (X, Y, W, range)."""
+    """The hull's features in mpmath: vertex points, arcs (X, Y, W, range)
+    and circular arcs (centre, radius, end-points)."""
 
     def __init__(self, hull: Hull, prec_bits):
         self.points = []
         self.arcs = []
+        self.circles = []
         seen = set()
         for piece in hull.pieces:
             f = piece.feature
@@ -132,6 +135,15 @@ class _Geometry:
                 self.arcs.append((X, Y, W, Tx, Ty, ta, tb))
                 for t in (ta, tb):
                     self.points.append(self._at(X, Y, W, t))
+            elif isinstance(f, CircleArc):
+                if id(f) in seen:
+                    continue
+                seen.add(id(f))
+                c = (_mpf(f.center[0], prec_bits), _mpf(f.center[1], prec_bits))
+                a = (_mpf(f.frm[0], prec_bits) - c[0], _mpf(f.frm[1], prec_bits) - c[1])
+                b = (_mpf(f.to[0], prec_bits) - c[0], _mpf(f.to[1], prec_bits) - c[1])
+                self.circles.append((c, mpmath.sqrt(_mpf(f.r2, prec_bits)), a, b))
+                self.points += [(c[0] + a[0], c[1] + a[1]), (c[0] + b[0], c[1] + b[1])]
             else:  # pragma: no cover
                 raise TypeError(f"unknown hull feature {f!r}")
 
@@ -149,14 +161,23 @@ class _Geometry:
             coeffs = [(Tx[k] if k < len(Tx) else 0) * nx + (Ty[k] if k < len(Ty) else 0) * ny for k in range(m)]
             for t in _real_roots(coeffs, ta, tb):
                 out.append(self._at(X, Y, W, t))
+        m = mpmath.sqrt(nx * nx + ny * ny)
+        for (cx, cy), r, (ax, ay), (bx, by) in self.circles:
+            # the arc (< 180 degrees, counter-clockwise from a to b) holds the
+            # point of outward normal u iff u lies between a and b; both n
+            # and -n (the candidates serve the maximum and the minimum)
+            for ux, uy in ((nx, ny), (-nx, -ny)):
+                if ax * uy - ay * ux >= 0 and ux * by - uy * bx >= 0:
+                    out.append((cx + r * ux / m, cy + r * uy / m))
         return out
 
 
 def mp_diameter(hull: Hull, digits: int = 50):
     """d(theta) as a function of an mpmath angle, computed from the hull's
     features in mpmath at the current precision (``mpmath.mp``; ``digits``
-    sets the precision of the conversions): vertices, arc end-points and the
-    arc points whose tangent is horizontal after rotation.  An oracle for
+    sets the precision of the conversions): vertices, arc end-points, the
+    arc points whose tangent is horizontal after rotation and the points of
+    circular arcs whose normal is vertical.  An oracle for
     checks (proofs, notebooks), independent of the exact contact events; it
     never decides anything in the library."""
     geom = _Geometry(hull, int(digits * 3.33) + 40)

@@ -206,6 +206,10 @@ def _event_runs(e: ContactEvent):
     if u.feature.__class__ is Vertex and l.feature.__class__ is Vertex:
         return _vv_runs(e)
     if u.feature.__class__ is CircleArc or l.feature.__class__ is CircleArc:
+        if u.is_arc or l.is_arc:
+            # a circle facing a rational arc: d' is that of the circle's centre
+            # against the arc (cross(r n, n) = 0), a point-vs-arc sign run
+            return arc_event_runs(e, "dprime")
         return circle_event_runs(e)
     return arc_event_runs(e, "dprime")
 
@@ -232,10 +236,26 @@ def circle_event_runs(e: ContactEvent):
     return _vv_pieces(a, b, sa, sb, dx, dy)
 
 
+def _point_partner(f, kind):
+    """The partner of an arc in an event: a vertex, or a circular arc, which
+    for the slope d' (kind "dprime") is its centre: the contact ``C +- r n``
+    gives ``cross(+-r n, n) = 0``.  Other kinds (the support d, friction
+    combinations) depend on r and are refused here for circles."""
+    if f.__class__ is CircleArc:
+        if kind != "dprime":
+            from ..errors import UnsupportedError
+            raise UnsupportedError("this computation is not supported on events where a circular arc faces a "
+                                   "rational curve (the zero-friction grasp function is)")
+        return branch.PointPartner(f.center, kind=kind)
+    return branch.PointPartner(f.point, kind=kind)
+
+
 def arc_event_runs(e: ContactEvent, kind, merge_equal=True):
     """Sign runs, over the event, of the contact polynomial ``kind`` (see
     :mod:`exactgrasp.parts.branch`) for an event with at least one arc:
-    driven by the upper arc's parameter, else by the lower arc's."""
+    driven by the upper arc's parameter, else by the lower arc's.  The
+    partner of an arc may be a vertex or, for ``kind = "dprime"``, a
+    circular arc (its centre)."""
     u, l = e.upper, e.lower
     if u.is_arc:
         A = u.feature
@@ -245,14 +265,14 @@ def arc_event_runs(e: ContactEvent, kind, merge_equal=True):
         if l.is_arc:
             partner = branch.ArcPartner(l.feature, l.t_start, l.t_end, same_direction=False, kind=kind)
         else:
-            partner = branch.PointPartner(l.feature.point, kind=kind)
+            partner = _point_partner(l.feature, kind)
         return branch.sign_runs(A, t_from, t_to, e.start, e.end, partner, merge_equal=merge_equal)
     # upper vertex, lower arc: drive by the lower arc's parameter
     B = l.feature
     lo, hi = _sorted(l.t_start, l.t_end)
     s_from = l.t_start if e.start.plus_pi() == l.start else B.param_at(e.start.plus_pi(), lo, hi)
     s_to = l.t_end if e.end.plus_pi() == l.end else B.param_at(e.end.plus_pi(), lo, hi)
-    partner = branch.PointPartner(u.feature.point, kind=kind)
+    partner = _point_partner(u.feature, kind)
     return branch.sign_runs(B, s_from, s_to, e.start, e.end, partner, flip=True, merge_equal=merge_equal)
 
 

@@ -32,7 +32,7 @@ import flint
 from ..algebra import poly as P
 from ..numbers import Real, poly_sign_at, rational_between, Orientation, to_ball, certified_sign
 
-__all__ = ["PointPartner", "ArcPartner", "PointContact", "sign_runs", "STATS"]
+__all__ = ["PointPartner", "ArcPartner", "CirclePartner", "PointContact", "CircleContact", "sign_runs", "STATS"]
 
 #: counters: eliminations actually computed and served from cache
 STATS = {"eliminations": 0, "cache_hits": 0}
@@ -51,6 +51,18 @@ class ArcPartner:
     s_end: object
     same_direction: bool
     kind: object
+
+
+@dataclass(frozen=True, eq=False)
+class CirclePartner:
+    """A circular arc (parts/circles.py) as the partner of a rational arc
+    piece, for ``kind = "support"`` only: the sign of support(A) -
+    support(circle), i.e. of ``(c(t) - C).n(t) - r`` (see
+    :class:`CircleContact`).  For the slope ``d'`` a circle behaves like a
+    vertex at its centre (``cross(r n, n) = 0``): use a PointPartner there."""
+
+    center: tuple
+    r2: object
 
 
 def _int_scaled(px, py):
@@ -131,6 +143,47 @@ class PointContact:
         if len(vs) == 1:
             return certified_sign(lambda c0, c1, u: c0 + c1 * u, cs[0], cs[1], vs[0])
         return certified_sign(lambda c0, c1, c2, u, v: c0 + c1 * u + c2 * v, cs[0], cs[1], cs[2], vs[0], vs[1])
+
+
+class CircleContact:
+    """The sign of ``support(A) - support(circle)`` along a rational arc piece
+    A at the orientation of its point c(t): ``(c(t) - C).n(t) - r`` for a
+    circle of rational centre C and rational squared radius ``r2 = p/q``.
+
+    With ``f = L W (c - C).N`` (the point polynomial of C, kind "support",
+    L > 0 the centre's denominator, W > 0 on the arc, ``N`` the outward
+    normal ``sigma (Ty, -Tx)``) the difference is ``(f - r L W |N|)/(L W
+    |N|)``, so its sign is that of ``q f - sqrt(M)``, ``M = p q L^2 W^2
+    (Tx^2 + Ty^2) > 0``: -1 where ``f <= 0``, else the sign of ``G = q^2
+    f^2 - M``.  The sign can change only at real roots of ``G`` (where
+    ``q f = sqrt(M)``): they are the parameters of the arc's tangent lines at
+    distance r from C, the common tangents of arc and circle.  ``norm`` is
+    G (zero exactly when the arc lies on the circle: then the sign is 0 where
+    ``f > 0``)."""
+
+    def __init__(self, A, center, r2):
+        if not (_is_rational(center[0]) and _is_rational(center[1]) and _is_rational(r2)):
+            from ..errors import UnsupportedError
+            raise UnsupportedError("a circular arc with an irrational centre or squared radius together with "
+                                   "rational curves is not supported (rational centre and radius**2 are)")
+        cx, cy, L = _int_scaled(_as_fraction(center[0]), _as_fraction(center[1]))
+        r2 = _as_fraction(r2)
+        p, q = r2.numerator, r2.denominator
+        dx = A.X * L - A.W * cx
+        dy = A.Y * L - A.W * cy
+        f = dx * A.Ty - dy * A.Tx
+        self.f = (f if A.sigma > 0 else -f) * q
+        self.M = (A.W * A.W) * (A.Tx * A.Tx + A.Ty * A.Ty) * (p * q * L * L)
+        self.norm = self.f * self.f - self.M
+
+    def sign(self, t) -> int:
+        fv = P.value_at(self.f, t) if not isinstance(t, Real) else None
+        if fv is None:  # pragma: no cover - sign_runs samples at rationals
+            raise TypeError("CircleContact.sign needs a rational parameter")
+        if fv <= 0:
+            return -1
+        g = fv * fv - P.value_at(self.M, t)
+        return (g > 0) - (g < 0)
 
 
 def _hom_norm(f0, g, m):
@@ -427,6 +480,10 @@ def sign_runs(A, t_from, t_to, th_from: Orientation, th_to: Orientation, partner
             return [(th_from, th_to, 0)]
         cands = _roots_between(f, lo, hi)
         signer = pc.sign
+    elif isinstance(partner, CirclePartner):
+        cc = CircleContact(A, partner.center, partner.r2)
+        cands = _roots_between(cc.norm, lo, hi) if not cc.norm.is_zero() else []
+        signer = cc.sign
     else:
         akey, bkey = _key(A), _key(partner.geom)
         system = _arc_system(akey, bkey, partner.kind)

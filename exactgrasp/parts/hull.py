@@ -25,7 +25,7 @@ from collections import namedtuple
 from fractions import Fraction
 from math import gcd
 
-from ..errors import DegeneratePartError, UnsupportedError
+from ..errors import DegeneratePartError
 from ..numbers import Orientation, Real, certified_sign, rational_between
 from ..numbers.real import as_real
 from ..numbers.orientation import ccw_between, ccw_precedes
@@ -374,13 +374,13 @@ def polygon_envelope(verts):
 def convex_hull(spec: PartSpec) -> Hull:
     """The exact convex hull of everything a part file lists."""
     pts = [tuple(p) for p in spec.points]
-    if spec.arcs:
-        return _circle_hull(spec, pts)
     geoms = []
     for arc in spec.curves:
         pieces, extra = convex_pieces(arc)
         geoms += pieces
         pts += [tuple(p) for p in extra]
+    if spec.arcs:
+        return _circle_hull(spec, pts, geoms)
     if not geoms:
         hs = _homogeneous_set(pts)
         if hs is not None:
@@ -399,12 +399,17 @@ def convex_hull(spec: PartSpec) -> Hull:
     return Hull(env, name=spec.name, spec=spec)
 
 
-def _circle_hull(spec: PartSpec, pts) -> Hull:
-    """Hull of points and circular arcs (parts/circles.py): the points and
-    the arcs' end-points first, then each arc merged where it supports."""
+def _circle_hull(spec: PartSpec, pts, geoms=()) -> Hull:
+    """Hull of points, circular arcs (parts/circles.py) and convex pieces of
+    rational curves: the points (with the arcs' end-points) first, then each
+    circle merged where it supports (against vertices and circles only), then
+    each rational piece (against vertices, circles -- through
+    :class:`branch.CirclePartner`, the common tangents of a curve and a
+    circle -- and earlier pieces).  The envelope is the pointwise maximum of
+    the support functions, so the order of insertion does not matter; putting
+    circles first means a circle never has to be compared with a curve
+    piece already in the envelope."""
     from .circles import insert_circle
-    if spec.curves:
-        raise UnsupportedError("circular 'arcs' together with rational 'curves' are not supported yet")
     for a in spec.arcs:
         pts += [a.frm, a.to]
     pts = [tuple(_simplify(c) for c in p) for p in pts]
@@ -412,10 +417,14 @@ def _circle_hull(spec: PartSpec, pts) -> Hull:
         # an arc's mid-normal contact point is in the hull: add one per arc
         for a in spec.arcs:
             pts.append(_circle_inner_point(a))
+        for g in geoms:
+            pts.append(tuple(_simplify(c) for c in g.point(rational_between(g.ta, g.tb))))
     env = polygon_envelope(point_hull(pts))
     env = _rotate_to_zero(env, range(len(env)))
     for a in spec.arcs:
         env = insert_circle(env, a)
+    for g in geoms:
+        env = _insert_arc(env, g)
     env = _merge(env)
     return Hull(env, name=spec.name, spec=spec, is_polygon=False)
 
@@ -547,7 +556,10 @@ def _tsort(a, b):
 def _support_difference_spec(g: ArcGeom, p: SupportPiece):
     if p.is_arc:
         return branch.ArcPartner(p.feature, p.t_start, p.t_end, same_direction=True, kind="support")
-    return branch.PointPartner(p.feature.point, kind="support")
+    f = p.feature
+    if getattr(f, "is_circle", False):
+        return branch.CirclePartner(f.center, f.r2)
+    return branch.PointPartner(f.point, kind="support")
 
 
 def _restrict(p: SupportPiece, s, e) -> SupportPiece:
