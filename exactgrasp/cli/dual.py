@@ -109,7 +109,7 @@ def symmetral_report(source, spec_b, hull_b, gamma_a, gamma_b, symmetric) -> dic
 
 
 def _cmd_symmetral(args, out):
-    from ..duality.symmetral import is_centrally_symmetric, symmetral
+    from ..duality.symmetral import is_centrally_symmetric
     from ..mechanics.grasp import grasp_function
     from ..parts.hull import convex_hull
 
@@ -120,9 +120,10 @@ def _cmd_symmetral(args, out):
     where = getattr(spec_a, "source", None) or args.part
     common.progress("symmetral (A - A)/2")
     from ..duality.symmetral import symmetral_dict
+    from ..parts.loader import loads_part
     import json
     data_b = _named(where, symmetral_dict, hull_a)
-    spec_b = _named(where, symmetral, hull_a)
+    spec_b = loads_part(json.dumps(data_b), source=f"<symmetral of {where}>")
     hull_b = convex_hull(spec_b)
     common.progress("grasp function of B")
     gamma_b = grasp_function(hull_b)

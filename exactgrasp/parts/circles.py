@@ -151,10 +151,18 @@ def _sgn(v) -> int:
 
 
 def _f_sign(sr, rho2, w, theta: Orientation) -> int:
-    """sign of rho - w.n(theta), n(theta) = (theta.y, theta.x)/|theta|."""
-    L = w[0] * theta.y + w[1] * theta.x
-    N = theta.x * theta.x + theta.y * theta.y
-    return _sign_rho_sqrtN_minus_L(sr, rho2, L, N)
+    """sign of rho - w.n(theta), n(theta) = (theta.y, theta.x)/|theta|:
+    sign(rho |theta| - L), L = w.(theta.y, theta.x), from two certified signs
+    on the inputs (no product of algebraic numbers is built unless the
+    filter cannot decide)."""
+    wx, wy, tx, ty = w[0], w[1], theta.x, theta.y
+    sl = certified_sign(lambda a, b, c, d: a * d + b * c, wx, wy, tx, ty)
+    if sr >= 0 and sl <= 0:
+        return 0 if sr == 0 and sl == 0 else 1
+    if sr <= 0 and sl >= 0:
+        return -1
+    s = certified_sign(lambda r2, a, b, c, d: r2 * (c * c + d * d) - (a * d + b * c) ** 2, rho2, wx, wy, tx, ty)
+    return s if sr > 0 else -s
 
 
 def _tangent_orientations(rho, sr, rho2, w):
@@ -197,12 +205,46 @@ def orientation_between(a: Orientation, b: Orientation) -> Orientation:
     return a + (b - a).halved()
 
 
+def _single_run(sr, rho2, w, lo: Orientation, hi: Orientation):
+    """The sign of f = rho - w.n on all of [lo, hi] when it has no zero
+    there, decided without square roots, else None.
+
+    On the circle of normals f = rho - |w| cos(angle(n, w)) is unimodal: its
+    minimum rho - |w| is at n = w/|w|, its maximum rho + |w| at -w/|w|, and
+    it is monotone in between.  An arc [lo, hi] shorter than pi holds at most
+    one of the two.  If it holds neither, f is monotone there and keeps the
+    common sign of its ends; if it holds the minimum, ends of sign -1 (f
+    below them everywhere) or ends of sign +1 with rho - |w| > 0 decide it;
+    the maximum likewise.  Any other case (a zero at an end, different end
+    signs, an extremum of the other sign) goes to the exact tangents."""
+    s_lo, s_hi = _f_sign(sr, rho2, w, lo), _f_sign(sr, rho2, w, hi)
+    if s_lo == 0 or s_lo != s_hi:
+        return None
+    wx, wy = w
+    for o, at_min in ((Orientation(wy, wx), True), (Orientation(-wy, -wx), False)):
+        if ccw_between(lo, o, hi) and not o == lo:
+            if at_min == (s_lo < 0):
+                return s_lo  # f stays on the far side of its ends
+            # sign of the extremum rho -+ |w| must agree with the ends
+            W2 = wx * wx + wy * wy
+            c = certified_sign(lambda a, b: a - b, rho2, W2)  # sign(|rho| - |w|)
+            if at_min and sr > 0 and c > 0:
+                return 1
+            if not at_min and sr < 0 and c > 0:
+                return -1
+            return None
+    return s_lo
+
+
 def support_difference_runs(rho, sr, rho2, w, lo: Orientation, hi: Orientation):
     """Sign runs ``(s, e, sign)`` of ``f(theta) = rho - w.n(theta)`` on the
     counter-clockwise arc [lo, hi) (shorter than pi); rho has sign ``sr`` and
     square ``rho2``; ``rho()`` returns it exactly (called only for tangents)."""
     if w[0] == 0 and w[1] == 0:
         return [(lo, hi, sr)]
+    one = _single_run(sr, rho2, w, lo, hi)
+    if one is not None:
+        return [(lo, hi, one)]
     cuts = [t for t in _tangent_orientations(rho, sr, rho2, w) if ccw_between(lo, t, hi) and not t == lo]
     if len(cuts) == 2 and not ccw_between(lo, cuts[0], cuts[1]):
         cuts.reverse()
