@@ -21,7 +21,6 @@ from fractions import Fraction as F
 import mpmath
 import pytest
 
-from exactgrasp.errors import UnsupportedError
 from exactgrasp.mechanics.crosscheck import mp_diameter
 from exactgrasp.mechanics.diameter import contact_events
 from exactgrasp.mechanics.grasp import grasp_function
@@ -107,17 +106,16 @@ def raw_diameter(spec):
     """d(theta) from the raw spec in mpmath: support over the points, over
     each rational curve (its end-points and the roots of T.n) and over each
     circular arc (its end-points, and C + r n when n lies between them)."""
-    pts = [tuple(_mpq(str(c)) if not (isinstance(c, Real) and not c.is_rational())
-                 else mpmath.mpf(float(c)) for c in p) for p in spec.points]
+    pts = [tuple(_mpexact(c) for c in p) for p in spec.points]
     curves = []
     for arc in spec.curves:
         X, Y, W = ([int(c) for c in getattr(arc, k)] for k in ("X", "Y", "W"))
         curves.append((X, Y, W, _mpq(arc.t0), _mpq(arc.t1)))
     circles = []
     for a in spec.arcs:
-        c = tuple(_mpq(str(v)) for v in a.center)
-        f = tuple(_mpq(str(v)) - cc for v, cc in zip(a.frm, c))
-        t = tuple(_mpq(str(v)) - cc for v, cc in zip(a.to, c))
+        c = tuple(_mpexact(v) for v in a.center)
+        f = tuple(_mpexact(v) - cc for v, cc in zip(a.frm, c))
+        t = tuple(_mpexact(v) - cc for v, cc in zip(a.to, c))
         circles.append((c, mpmath.sqrt(f[0] ** 2 + f[1] ** 2), f, t))
 
     def ev(c, t):
@@ -339,21 +337,28 @@ def test_random_mixed_parts_have_circle_curve_events():
 
 # ------------------------------------------------------------ refusals
 
-def test_irrational_circle_with_curves_is_refused_in_one_line(tmp_path, capsys):
-    """Comparing a curve with a circle of irrational centre is not implemented:
-    one line, exit 2 (when they do meet on the hull)."""
-    from support import assert_one_line_error, run
-    p = tmp_path / "mix.json"
+@pytest.mark.parametrize("arc", [
     # the arc about (sqrt(2)/4, 0) of radius 21/10 crosses the ellipse quarter
-    # (3 cos, 2 sin): the hull has to compare them
-    p.write_text(json.dumps({"arcs": [{"center": ["sqrt(2)/4", 0], "from": ["sqrt(2)/4 + 21/10", 0],
-                                       "to": ["sqrt(2)/4", "21/10"]}],
-                             "curves": [QE], "points": [[-3, -3]]}))
-    code, out, err = run(capsys, "grasp", str(p))
-    assert code == 2 and out == ""
-    assert_one_line_error(err, "irrational centre")
-    with pytest.raises(UnsupportedError):
-        grasp_function(convex_hull(part_from_dict(json.loads(p.read_text()))))
+    {"center": ["sqrt(2)/4", 0], "from": ["sqrt(2)/4 + 21/10", 0], "to": ["sqrt(2)/4", "21/10"]},
+    # radius sqrt(5) about (0, 1/3)
+    {"center": [0, "1/3"], "from": ["sqrt(5)", "1/3"], "to": [0, "sqrt(5) + 1/3"]},
+    # both irrational: centre (sqrt(3)/5, -1/7), radius sqrt(6)
+    {"center": ["sqrt(3)/5", "-1/7"], "from": ["sqrt(3)/5 + sqrt(6)", "-1/7"], "to": ["sqrt(3)/5", "sqrt(6) - 1/7"]},
+])
+def test_irrational_circles_with_curves_against_the_oracle(arc):
+    """A circle of irrational centre or radius crossing a rational curve: the
+    common tangents come from the norm of G over the conjugates
+    (branch.CircleContact); checked against the raw 50-digit oracle."""
+    spec = part_from_dict({"arcs": [arc], "curves": [QE], "points": [[-3, -3]]})
+    h = convex_hull(spec)
+    kinds = [type(p.feature).__name__ for p in h.pieces]
+    assert "CircleArc" in kinds and "ArcGeom" in kinds
+    i = [k for k, p in enumerate(h.pieces) if isinstance(p.feature, CircleArc)][0]
+    assert {type(h.pieces[i - 1].feature), type(h.pieces[(i + 1) % len(h.pieces)].feature)} & {ArcGeom}
+    g = grasp_function(h)
+    d = raw_diameter(spec)
+    assert_hull_matches_oracle(h, d, n=24)
+    assert_grasp_matches_oracle(spec, g, d)
 
 
 def test_mixed_part_cli_grasp_and_show(tmp_path, capsys):

@@ -189,7 +189,6 @@ def _circle_circle(U: CircleArc, L: CircleArc) -> dict:
     if lo is None:  # pragma: no cover - the event lies in both ranges
         raise AssertionError("facing circles with disjoint normal ranges")
     C, D = U.center, L.center
-    ratio_ul = None  # r'/r and r/r', exact, built once
 
     def ratio(num, den):
         s = certified_sign(lambda a, b: a - b, num, den)
@@ -198,7 +197,6 @@ def _circle_circle(U: CircleArc, L: CircleArc) -> dict:
         return _simp(Real.sqrt(as_real(num) / as_real(den)))
 
     def point_at(theta):
-        nonlocal ratio_ul
         # theta is an end of U's range (U's own end-point E there) or of L's
         # range turned by pi (L's end-point E' there, with normal -n)
         for o, E in ((a0, U.to), (a1, U.frm)):

@@ -58,7 +58,8 @@ class CirclePartner:
     """A circular arc (parts/circles.py) as the partner of a rational arc
     piece, for ``kind = "support"`` only: the sign of support(A) -
     support(circle), i.e. of ``(c(t) - C).n(t) - r`` (see
-    :class:`CircleContact`).  For the slope ``d'`` a circle behaves like a
+    :class:`CircleContact`; centre and squared radius exact, rational or
+    real algebraic).  For the slope ``d'`` a circle behaves like a
     vertex at its centre (``cross(r n, n) = 0``): use a PointPartner there."""
 
     center: tuple
@@ -148,42 +149,100 @@ class PointContact:
 class CircleContact:
     """The sign of ``support(A) - support(circle)`` along a rational arc piece
     A at the orientation of its point c(t): ``(c(t) - C).n(t) - r`` for a
-    circle of rational centre C and rational squared radius ``r2 = p/q``.
+    circle of centre C and squared radius ``r2`` (exact: rational or real
+    algebraic).
 
-    With ``f = L W (c - C).N`` (the point polynomial of C, kind "support",
-    L > 0 the centre's denominator, W > 0 on the arc, ``N`` the outward
-    normal ``sigma (Ty, -Tx)``) the difference is ``(f - r L W |N|)/(L W
-    |N|)``, so its sign is that of ``q f - sqrt(M)``, ``M = p q L^2 W^2
-    (Tx^2 + Ty^2) > 0``: -1 where ``f <= 0``, else the sign of ``G = q^2
-    f^2 - M``.  The sign can change only at real roots of ``G`` (where
-    ``q f = sqrt(M)``): they are the parameters of the arc's tangent lines at
-    distance r from C, the common tangents of arc and circle.  ``norm`` is
-    G (zero exactly when the arc lies on the circle: then the sign is 0 where
-    ``f > 0``)."""
+    With ``f = W (c - C).N`` (affine in C: ``f0 + Cx f1 + Cy f2``,
+    :func:`point_terms`; ``W > 0`` on the arc, ``N`` the outward normal
+    ``sigma (Ty, -Tx)``) the difference is ``(f - r W |N|)/(W |N|)``, so its
+    sign is that of ``f - sqrt(r2 H)``, ``H = W^2 (Tx^2 + Ty^2) > 0``: -1
+    where ``f <= 0``, else the sign of ``G = f^2 - r2 H``.  The sign can
+    change only at real roots of ``G`` (where ``f = sqrt(r2 H)``): the
+    parameters of the arc's tangent lines at distance r from C, i.e. the
+    common tangents of arc and circle.  ``norm`` is an integer polynomial
+    whose real roots include those of G: G itself (cleared of denominators)
+    for rational C and r2, else the product of G over the conjugates of the
+    irrational ones (resultants with their minimal polynomials; extra roots
+    are harmless candidates: the sign is read between them).  A zero
+    ``norm`` means the arc lies on the circle (G = 0: the sign is 0 where
+    f > 0); that needs rational data."""
 
     def __init__(self, A, center, r2):
-        if not (_is_rational(center[0]) and _is_rational(center[1]) and _is_rational(r2)):
+        f0, f1, f2 = point_terms(A, "support")
+        H = (A.W * A.W) * (A.Tx * A.Tx + A.Ty * A.Ty)
+        rats = [_as_fraction(c) for c in (center[0], center[1], r2) if _is_rational(c)]
+        L = lcm(*[q.denominator for q in rats]) if rats else 1
+        # F = L f = F0 + sum_k Fk c_k over the irrational coordinates c_k
+        F0, alg = f0 * L, []
+        for fk, c in ((f1, center[0]), (f2, center[1])):
+            if _is_rational(c):
+                F0 = F0 + fk * int(_as_fraction(c) * L)
+            else:
+                alg.append((fk * L, c))
+        self.F0, self.alg, self.H = F0, alg, H
+        # r2 L^2 H, with r2 = p/q rational (G scaled by q) or irrational
+        if _is_rational(r2):
+            q = _as_fraction(r2)
+            self.q, self.rH, self.s = q.denominator, H * (q.numerator * L * L), None
+        else:
+            self.q, self.rH, self.s = 1, H * (L * L), r2
+        self.norm = self._norm()
+
+    def _norm(self):
+        if not self.alg and self.s is None:
+            return (self.F0 * self.F0) * self.q - self.rH
+        names = ("t",) + tuple(f"u{k}" for k in range(len(self.alg))) + (("s",) if self.s is not None else ())
+        ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
+        gens = ctx.gens()
+
+        def lift(f):
+            return ctx.from_dict({(i,) + (0,) * (len(names) - 1): int(c) for i, c in enumerate(f.coeffs()) if c})
+        Fm = lift(self.F0)
+        for k, (fk, _) in enumerate(self.alg):
+            Fm = Fm + lift(fk) * gens[1 + k]
+        G = Fm * Fm * self.q - lift(self.rH) * (gens[-1] if self.s is not None else 1)
+        vals = [c for _, c in self.alg] + ([self.s] if self.s is not None else [])
+        for k, v in enumerate(vals):
+            var = names[1 + k]
+            m = v.minimal_polynomial
+            g = gens[1 + k]
+            mp = ctx.from_dict({})
+            for i, c in enumerate(m.coeffs()):
+                if c:
+                    mp = mp + g ** i * int(c)
+            G = G.resultant(mp, var)
+        d = {}
+        for exps, c in G.to_dict().items():
+            d[exps[0]] = int(c)
+        if not d:  # pragma: no cover - impossible, see below
+            # G vanishes identically for some conjugate data only if the curve
+            # (rational coefficients, so Galois-invariant) lies on that circle,
+            # hence on all conjugate circles; but a circle through three
+            # rational points has a rational centre and squared radius
             from ..errors import UnsupportedError
-            raise UnsupportedError("a circular arc with an irrational centre or squared radius together with "
-                                   "rational curves is not supported (rational centre and radius**2 are)")
-        cx, cy, L = _int_scaled(_as_fraction(center[0]), _as_fraction(center[1]))
-        r2 = _as_fraction(r2)
-        p, q = r2.numerator, r2.denominator
-        dx = A.X * L - A.W * cx
-        dy = A.Y * L - A.W * cy
-        f = dx * A.Ty - dy * A.Tx
-        self.f = (f if A.sigma > 0 else -f) * q
-        self.M = (A.W * A.W) * (A.Tx * A.Tx + A.Ty * A.Ty) * (p * q * L * L)
-        self.norm = self.f * self.f - self.M
+            raise UnsupportedError("a rational curve on a circle of irrational centre or radius")
+        return flint.fmpz_poly([d.get(i, 0) for i in range(max(d) + 1)])
 
     def sign(self, t) -> int:
-        fv = P.value_at(self.f, t) if not isinstance(t, Real) else None
-        if fv is None:  # pragma: no cover - sign_runs samples at rationals
+        if isinstance(t, Real):  # pragma: no cover - sign_runs samples at rationals
             raise TypeError("CircleContact.sign needs a rational parameter")
-        if fv <= 0:
+        c0 = P.value_at(self.F0, t)
+        cs = [P.value_at(fk, t) for fk, _ in self.alg]
+        vs = [v for _, v in self.alg]
+        h = P.value_at(self.rH, t)
+        k = len(cs)
+        if k == 0:
+            fsign = (c0 > 0) - (c0 < 0)
+        else:
+            fsign = certified_sign(lambda *a: a[0] + sum(a[1 + i] * a[1 + k + i] for i in range(k)), c0, *cs, *vs)
+        if fsign <= 0:
             return -1
-        g = fv * fv - P.value_at(self.M, t)
-        return (g > 0) - (g < 0)
+        if k == 0 and self.s is None:
+            g = c0 * c0 * self.q - h
+            return (g > 0) - (g < 0)
+        s = self.s if self.s is not None else 1
+        return certified_sign(lambda *a: (a[0] + sum(a[1 + i] * a[1 + k + i] for i in range(k))) ** 2 * self.q
+                              - a[-2] * a[-1], c0, *cs, *vs, s, h)
 
 
 def _hom_norm(f0, g, m):
