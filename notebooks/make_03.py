@@ -195,6 +195,36 @@ show_dual(r6, A, title=f"Figure 6: A, C = Q', D = Q at \u03bc = {MU6}")
 print(f"cell time {time.perf_counter() - t0:.2f} s")
 """)
 
+md(r"""
+### Figure 6's first step on a GP part
+
+The symmetral of a part made of straight edges and circular arcs is again a GP part: each pair of
+features facing each other across the part (vertex or arc above, vertex or arc below) gives one
+vertex or arc of $B$, with end-points that are averages of $A$'s (`docs/duality.md`). A half disk
+with one corner cut off: $B$ is centrally symmetric, has $A$'s grasp function exactly, and the dual
+of that function (zero friction: $\Gamma_d = \Gamma$) realises it once more.
+""")
+
+code(r"""
+t0 = time.perf_counter()
+from exactgrasp.duality.plot import plot_symmetral
+from exactgrasp.duality.symmetral import is_centrally_symmetric
+A6 = part_from_dict({"name": "cut half disk", "points": [[1, 0], [-1, 0], ["1/2", "-1/2"]], "arcs": [
+    {"center": [0, 0], "from": [1, 0], "to": [0, 1]}, {"center": [0, 0], "from": [0, 1], "to": [-1, 0]}]})
+B6 = symmetral(A6)
+print("B:", len(B6.points), "points,", len(B6.arcs), "arcs:",
+      sorted({(str(a.center), str(a.r2)) for a in B6.arcs}))
+g6 = grasp_function(A6)
+assert grasp_function(B6) == g6 and is_centrally_symmetric(B6)
+buf = io.BytesIO()
+plot_symmetral(convex_hull(A6), convex_hull(B6), g6, buf, format="png", title="A (GP) and B = (A - A)/2")
+display(Image(buf.getvalue()))
+r6gp = dual(g6, name="D")
+summary(r6gp)
+check(r6gp, g6)
+print(f"cell time {time.perf_counter() - t0:.2f} s")
+""")
+
 # ---------------------------------------------------------------- closure
 md(r"""
 ## (4) The closure result
@@ -259,7 +289,8 @@ md(r"""
 
 * Figure 8: the ellipse's dual is the paper's GP part (8 rational vertices, 4 arcs), verified exactly.
 * Figure 1: one part at $\mu = 0.1$ and $0.5$ has two different duals, both verified.
-* Figure 6: $A$ and its symmetral $B$ share their grasp function exactly; $D$ realises $A$'s $\Gamma_d$.
+* Figure 6: $A$ and its symmetral $B$ share their grasp function exactly; $D$ realises $A$'s $\Gamma_d$;
+  the same for a GP part (its symmetral is a GP part) at zero friction.
 * Closure: the paper's chain closes iff the product condition holds (triangle: yes; $A$: no, corrected
   construction); a dual exists iff the local and global conditions hold, and the quadrilateral above
   at $\mu = 7/4$ has none.
