@@ -209,7 +209,9 @@ def random_gp(seed):
             return [str(c[0] + x), str(c[1] + y)]
         arcs.append({"center": [str(c[0]), str(c[1])], "from": on(u0), "to": on(u1)})
     pts = [[str(q(-4, 4)), str(q(-4, 4))] for _ in range(R.randint(0, 4))]
-    if len(arcs) + len(pts) < 2:
+    if not arcs:  # the draw may give none: keep one circle
+        arcs.append({"center": ["1/3", "-1/2"], "from": ["4/3", "-1/2"], "to": ["-4/15", "3/10"]})
+    if len(pts) < 2:
         pts += [["-5", "-5"], ["5", "-4"]]
     return {"name": f"gp{seed}", "arcs": arcs, "points": pts}
 
