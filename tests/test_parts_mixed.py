@@ -372,3 +372,26 @@ def test_mixed_part_cli_grasp_and_show(tmp_path, capsys):
     assert data["pieces"]
     code, out, err = run(capsys, "show", str(p))
     assert code == 0 and "1 circular arc" in out and "1 arc piece" in out
+
+
+def test_wide_arcs_facing_each_other_by_hand():
+    """A lens: the arc about (0, -1) of radius 2 on top, the arc about
+    (0, 1/2) of radius 1 below (each as a circular arc and, in the twin, as a
+    rational curve).  Where both contacts are on the arcs, d = (C_up -
+    C_low).n + 3 = 3 - (3/2) cos(theta): a local minimum at theta = 0 with d'
+    = (3/2) sin(theta) RISING through 0 (the centres' offset is -3/2 < 0:
+    unlike two vertices, d'' > 0 there).  Fixed points 0 and 180 exactly."""
+    up_curve = {"x": "2*(1-t**2)/(1+t**2)", "y": "-1 + 4*t/(1+t**2)", "t": ["1/3", 3]}
+    lo_arc = {"center": [0, "1/2"], "from": ["-3/5", "-3/10"], "to": ["3/5", "-3/10"]}
+    lo_curve = {"x": "-(1-t**2)/(1+t**2)", "y": "1/2 - 2*t/(1+t**2)", "t": ["1/2", 2]}
+    # an arc must turn by less than 180 degrees: the top one in two halves
+    tops = [{"center": [0, -1], "from": ["8/5", "1/5"], "to": [0, 1]},
+            {"center": [0, -1], "from": [0, 1], "to": ["-8/5", "1/5"]}]
+    variants = [{"arcs": tops + [lo_arc]}, {"curves": [up_curve, lo_curve]},
+                {"arcs": tops, "curves": [lo_curve]}, {"arcs": [lo_arc], "curves": [up_curve]}]
+    gs = [grasp_function(part_from_dict(v)) for v in variants]
+    for g in gs:
+        assert {p.fixed for p in g.steps()} == {Orientation(1, 0), Orientation(-1, 0)}
+        same_pieces(g, gs[0])
+    spec = part_from_dict(variants[2])
+    assert_grasp_matches_oracle(spec, gs[2], raw_diameter(spec))

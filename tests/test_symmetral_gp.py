@@ -292,3 +292,22 @@ def test_figure6_chain_on_a_gp_part_at_zero_friction():
     r = dual(g, name="D")
     assert r.feasible and r.verified
     assert grasp_function(r.part_spec) == grasp_function(B) == g
+
+
+def test_rational_curves_that_are_circles_become_arcs():
+    """A lens of two circle arcs written as rational curves, facing each
+    other (not centrally symmetric): each curve is recognised exactly as a
+    circle arc (centre (0, -1), r^2 = 4 and centre (0, 1/2), r^2 = 1), so the
+    facing pair gives B's arc about ((0, -1) - (0, 1/2))/2 = (0, -3/4) of
+    radius (2 + 1)/2."""
+    from exactgrasp.duality.symmetral import _circle_of
+    up = {"x": "2*(1-t**2)/(1+t**2)", "y": "-1 + 4*t/(1+t**2)", "t": ["1/3", 3]}
+    lo = {"x": "-(1-t**2)/(1+t**2)", "y": "1/2 - 2*t/(1+t**2)", "t": ["1/2", 2]}
+    A = part_from_dict({"name": "lens", "curves": [up, lo]})
+    assert [_circle_of(a) for a in A.curves] == [((0, -1), 4), ((0, F(1, 2)), 1)]
+    assert _circle_of(part_from_dict({"curves": [QE]}).curves[0]) is None  # an ellipse is no circle
+    assert symmetry_centre(convex_hull(A)) is None
+    B, hB = check(A, oracle=True)
+    assert B.curves == ()
+    assert any(a.center == (0, F(-3, 4)) and a.r2 == F(9, 4) for a in B.arcs)
+    assert any(p.feature.center == (0, F(-3, 4)) for p in circle_pieces(hB))

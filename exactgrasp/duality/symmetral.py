@@ -39,12 +39,15 @@ curve (the Minkowski sum of two curves, in general not rationally
 parametrisable) is not a part of points, curves and arcs; such parts get a
 one-line refusal -- unless A is centrally symmetric about a rational point c
 (an ellipse centred anywhere, a stadium), which is checked exactly; then B
-is A translated by -c.
+is A translated by -c.  A rational curve that is a circle arc is recognised
+exactly and rewritten as circular arcs first.
 """
 from __future__ import annotations
 
 import json
 from fractions import Fraction
+
+import flint
 
 from ..errors import UnsupportedError
 from ..mechanics.diameter import contact_events
@@ -98,10 +101,14 @@ def symmetral_dict(part, name=None) -> dict:
     curved = [e for e in events if _kind(e.upper.feature) + _kind(e.lower.feature) in ("AA", "AC", "CA")]
     if curved:
         c = symmetry_centre(hull, events)
-        if c is None:
-            e = curved[0]
-            raise UnsupportedError(_refusal(e))
-        return _translated(spec, c, base)
+        if c is not None:
+            return _translated(spec, c, base)
+        # rational curves that are circle arcs become "arcs" items (the same
+        # point sets), after which a circle facing a circle is an arc of B
+        circ = _circles_as_arcs(spec) if isinstance(spec, PartSpec) else None
+        if circ is None:
+            raise UnsupportedError(_refusal(curved[0]))
+        return symmetral_dict(circ, base)
     points, arcs, curves = [], [], []
     seen = set()
 
@@ -271,6 +278,82 @@ def _refusal(e) -> str:
             f"{e.start.degrees():.4f} deg {what[k]} across the part and {why[k]} (supported: polygons, "
             f"edges and circular arcs, curves facing vertices, and parts centrally symmetric about a rational "
             f"point)")
+
+
+# ------------------------------------------------------------ circles written as curves
+
+def _circle_of(arc: RationalArc):
+    """(centre, r2) when the rational curve lies on a circle (rational centre
+    and squared radius: a circle through three rational points has them),
+    else None.  Exact: solve X^2 + Y^2 = 2a XW + 2b YW - k W^2 for (a, b, k)
+    by Gaussian elimination over Q on the coefficients and check the identity;
+    then r2 = a^2 + b^2 - k."""
+    X, Y, W = (flint.fmpz_poly(list(c)) for c in (arc.X, arc.Y, arc.W))
+    lhs = X * X + Y * Y
+    cols = [X * W * 2, Y * W * 2, -(W * W)]
+    n = max(f.degree() for f in [lhs] + cols) + 1
+    rows = [[Fraction(int(f.coeffs()[i])) if i <= f.degree() else Fraction(0) for f in cols]
+            + [Fraction(int(lhs.coeffs()[i])) if i <= lhs.degree() else Fraction(0)] for i in range(n)]
+    sol = _solve3(rows)
+    if sol is None:
+        return None
+    a, b, k = sol
+    if not all(r[0] * a + r[1] * b + r[2] * k == r[3] for r in rows):
+        return None
+    r2 = a * a + b * b - k
+    if r2 <= 0:
+        return None
+    return (_simp(a), _simp(b)), _simp(r2)
+
+
+def _solve3(rows):
+    """The unique solution of the 3-unknown linear system (augmented rows),
+    or None when it has none or is not unique."""
+    m = [list(r) for r in rows]
+    piv = []
+    r = 0
+    for c in range(3):
+        p = next((i for i in range(r, len(m)) if m[i][c] != 0), None)
+        if p is None:
+            return None
+        m[r], m[p] = m[p], m[r]
+        for i in range(len(m)):
+            if i != r and m[i][c] != 0:
+                f = m[i][c] / m[r][c]
+                m[i] = [x - f * y for x, y in zip(m[i], m[r])]
+        piv.append(r)
+        r += 1
+    if any(row[3] != 0 for row in m[3:]):
+        return None
+    return tuple(m[i][3] / m[i][i] for i in range(3))
+
+
+def _circles_as_arcs(spec: PartSpec):
+    """The spec with every rational curve that is a circle arc rewritten as
+    "arcs" items over its convex pieces (each turns by at most 90 degrees,
+    counter-clockwise from its first point to its last), or None when no
+    curve is a circle arc."""
+    from ..parts.arcs import convex_pieces
+    from ..parts.circles import make_circle_arc
+    curves, arcs, points, changed = [], list(spec.arcs), list(spec.points), False
+    for arc in spec.curves:
+        circ = _circle_of(arc)
+        if circ is None:
+            curves.append(arc)
+            continue
+        pieces, extra = convex_pieces(arc)
+        if any(_rational(g.ta) is None or _rational(g.tb) is None for g in pieces):
+            curves.append(arc)  # pragma: no cover - a circle has no inflection
+            continue
+        changed = True
+        points += [tuple(p) for p in extra]
+        for g in pieces:
+            p0, p1 = g.point(g.ta), g.point(g.tb)
+            frm, to = (p0, p1) if g.sigma > 0 else (p1, p0)
+            arcs.append(make_circle_arc(circ[0], tuple(map(_simp, frm)), tuple(map(_simp, to))))
+    if not changed:
+        return None
+    return PartSpec(spec.name, points=tuple(points), curves=tuple(curves), arcs=tuple(arcs), source=spec.source)
 
 
 # ------------------------------------------------------------ central symmetry

@@ -221,8 +221,10 @@ def _centre_or_point(f):
 def circle_event_runs(e: ContactEvent):
     """Runs of d' on an event with a circular arc (parts/circles.py): the
     contact on an arc of centre C is C + r n, and cross(r n, n) = 0, so d' is
-    the vertex-vertex sinusoid of the centres (or centre and vertex); two arcs
-    with the same centre give d' = 0 (a ramp)."""
+    the sinusoid cross(C - q, n) of the centres (or centre and vertex) -- not
+    necessarily falling through its zero as for two vertices
+    (:func:`_sinusoid_runs`); two arcs with the same centre give d' = 0 (a
+    ramp)."""
     if e.upper.feature.__class__ is not CircleArc and e.lower.feature.__class__ is not CircleArc:
         raise TypeError("circle_event_runs needs an event with a circular arc")
     (px, py), (qx, qy) = _centre_or_point(e.upper.feature), _centre_or_point(e.lower.feature)
@@ -230,10 +232,34 @@ def circle_event_runs(e: ContactEvent):
     a, b = e.start, e.end
     if dx == 0 and dy == 0:
         return ((a, b, 0),)
+    return _sinusoid_runs(a, b, dx, dy)
+
+
+def _sinusoid_runs(a, b, dx, dy):
+    """Sign runs of ``D(theta) = cross((dx, dy), n(theta)) = dx theta.x - dy
+    theta.y`` on the event [a, b) (shorter than pi), with no assumption on
+    its slope.  For two vertices D is decreasing where it vanishes (D' = -d
+    < 0, :func:`_vv_pieces`); with a circle the offset between the centres
+    (or centre and vertex) is ``d - r``, which may be negative (a wide arc
+    whose centre lies beyond the opposite contact), and D may then rise
+    through 0.  Its zeros are the two orientations at which (dx, dy) is
+    vertical, pi apart, so at most one lies inside the event; the sign of
+    each side is read at a rational orientation inside it (exact)."""
+    from ..numbers.orientation import ccw_between
+    from ..parts.circles import orientation_between
+    zs = (Orientation(dy, dx), Orientation(-dy, -dx))
+    cuts = [z for z in zs if ccw_between(a, z, b) and not z == a and not z == b]
+    pts = [a] + cuts + [b]
     f = lambda dx, dy, tx, ty: dx * tx - dy * ty  # noqa: E731
-    sa = certified_sign(f, dx, dy, a.x, a.y)
-    sb = certified_sign(f, dx, dy, b.x, b.y)
-    return _vv_pieces(a, b, sa, sb, dx, dy)
+    runs = []
+    for s, t in zip(pts, pts[1:]):
+        m = orientation_between(s, t)
+        sign = certified_sign(f, dx, dy, m.x, m.y)
+        if runs and runs[-1][2] == sign:
+            runs[-1] = (runs[-1][0], t, sign)
+        else:
+            runs.append((s, t, sign))
+    return tuple(runs)
 
 
 def _point_partner(f, kind):
