@@ -152,17 +152,31 @@ def _sgn(v) -> int:
 
 def _f_sign(sr, rho2, w, theta: Orientation) -> int:
     """sign of rho - w.n(theta), n(theta) = (theta.y, theta.x)/|theta|:
-    sign(rho |theta| - L), L = w.(theta.y, theta.x), from two certified signs
-    on the inputs (no product of algebraic numbers is built unless the
-    filter cannot decide)."""
-    wx, wy, tx, ty = w[0], w[1], theta.x, theta.y
-    sl = certified_sign(lambda a, b, c, d: a * d + b * c, wx, wy, tx, ty)
-    if sr >= 0 and sl <= 0:
-        return 0 if sr == 0 and sl == 0 else 1
-    if sr <= 0 and sl >= 0:
-        return -1
-    s = certified_sign(lambda r2, a, b, c, d: r2 * (c * c + d * d) - (a * d + b * c) ** 2, rho2, wx, wy, tx, ty)
-    return s if sr > 0 else -s
+    sign(rho |theta| - L), L = w.(theta.y, theta.x).  A ball filter on the
+    inputs first; exact arithmetic (:func:`_sign_rho_sqrtN_minus_L`) only
+    when it cannot decide (a zero, typically: an arc ending on a tangent)."""
+    s = _f_sign_ball(sr, rho2, w, theta)
+    if s is not None:
+        return s
+    L = w[0] * theta.y + w[1] * theta.x
+    N = theta.x * theta.x + theta.y * theta.y
+    return _sign_rho_sqrtN_minus_L(sr, rho2, L, N)
+
+
+def _f_sign_ball(sr, rho2, w, theta):
+    """The sign of rho |theta| - L from arb balls (64 and 160 bits), or None."""
+    from ..numbers import to_ball
+    for prec in (64, 160):
+        r2, wx, wy = to_ball(rho2, prec), to_ball(w[0], prec), to_ball(w[1], prec)
+        tx, ty = to_ball(theta.x, prec), to_ball(theta.y, prec)
+        L = wx * ty + wy * tx
+        rn = (r2 * (tx * tx + ty * ty)).sqrt() * sr  # rho |theta|
+        v = rn - L
+        if v > 0:
+            return 1
+        if v < 0:
+            return -1
+    return None
 
 
 def _tangent_orientations(rho, sr, rho2, w):
@@ -215,10 +229,17 @@ def _single_run(sr, rho2, w, lo: Orientation, hi: Orientation):
     one of the two.  If it holds neither, f is monotone there and keeps the
     common sign of its ends; if it holds the minimum, ends of sign -1 (f
     below them everywhere) or ends of sign +1 with rho - |w| > 0 decide it;
-    the maximum likewise.  Any other case (a zero at an end, different end
-    signs, an extremum of the other sign) goes to the exact tangents."""
-    s_lo, s_hi = _f_sign(sr, rho2, w, lo), _f_sign(sr, rho2, w, hi)
-    if s_lo == 0 or s_lo != s_hi:
+    the maximum likewise.  Any other case (a possible zero at an end,
+    different end signs, an extremum of the other sign) goes to the exact
+    tangents.  Only certified ball signs and exact comparisons of
+    orientations: no algebraic number is built here."""
+    # ends by the ball filter only: an end where f may vanish (an arc ending
+    # on a tangent) goes to the exact path at once
+    s_lo = _f_sign_ball(sr, rho2, w, lo)
+    if s_lo is None:
+        return None
+    s_hi = _f_sign_ball(sr, rho2, w, hi)
+    if s_hi != s_lo:
         return None
     wx, wy = w
     for o, at_min in ((Orientation(wy, wx), True), (Orientation(-wy, -wx), False)):
