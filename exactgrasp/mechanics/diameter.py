@@ -11,7 +11,10 @@ On each event the diameter ``d(theta) = max y - min y`` has slope
 upper normal): the horizontal offset between the contacts in the gripper
 frame.  Its sign pattern decides the grasp function.  For two vertices d' is
 a decreasing sinusoid (d'' = -d), so one comparison at each end settles it;
-arcs go through :mod:`exactgrasp.parts.branch`.
+arcs go through :mod:`exactgrasp.parts.branch`.  A circular arc of centre C
+contributes C + r n, and cross(r n, n) = 0: against a vertex or another
+circle d' is the sinusoid cross(C - q, n) (which may rise through 0), and
+against a rational arc it is the arc's slope against the point C.
 """
 from __future__ import annotations
 

@@ -18,6 +18,14 @@ coordinates (a cusp at an irrational parameter, or an input point such as
 ``sqrt(2)``): the point-vs-arc polynomial then has algebraic coefficients,
 and its candidate roots come from its norm (:class:`branch.PointContact`).
 Arc pieces may end at algebraic parameters (inflections, cusps).
+
+Circular arcs (parts/circles.py) are inserted before the rational pieces, so
+a circle is only ever compared with vertices and circles (tangent
+directions, one square root), and a rational piece with a circle through
+:class:`branch.CircleContact` (the common tangents of curve and circle: one
+polynomial, or its norm when the centre or radius is irrational).  The
+envelope is the pointwise maximum of the support functions, so the order of
+insertion does not change it.
 """
 from __future__ import annotations
 
