@@ -294,3 +294,20 @@ def test_every_feature_of_the_dual_is_on_its_hull(seed):
     circles = [it[1] for it in items if it[0] == "circle"]
     assert len(verts) == len(r.part_spec.points) and set(verts) == set(r.part_spec.points)
     assert len(circles) == len(r.part_spec.arcs)
+
+
+def test_high_degree_breakpoints_refused_in_one_line():
+    """A cubic-and-circle part whose Gamma_d has breakpoints of degree 5: the
+    dual's coordinates would have degree 10 and the verification is out of
+    reach, so dual() says so (feasible, nothing handed out) instead of
+    hanging; the CLI exits 2 with one line and writes no file."""
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).parent))
+    from test_stress import random_part
+    from exactgrasp.duality.dual import breakpoint_degree, MAX_BREAKPOINT_DEGREE
+    g = gamma_d_of(part_from_dict(random_part(0)), "1/10")
+    assert breakpoint_degree(g) > MAX_BREAKPOINT_DEGREE
+    r = dual(g)
+    assert r.feasible and not r.verified and r.part_json is None
+    assert "degree" in r.reason and "out of reach" in r.reason

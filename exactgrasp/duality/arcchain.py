@@ -106,12 +106,12 @@ def _div(a, b):
     return _q(as_real(a) / as_real(b))
 
 
-def _norm(o: Orientation):
+def _norm(o):
     """|W| exactly (rational when it is a perfect square)."""
     return _q(Real.sqrt(_add(_mul(o.x, o.x), _mul(o.y, o.y))))
 
 
-def _ndot(p, o: Orientation):
+def _ndot(p, o):
     """p . (the unnormalised normal (y, x) of orientation o)."""
     return _add(_mul(p[0], o.y), _mul(p[1], o.x))
 
@@ -363,12 +363,36 @@ def _pick(lo: float, hi: float) -> Fraction:
     return simplest_between(Fraction(lo + w / 4), Fraction(hi - w / 4))
 
 
+class _Vec:
+    """A direction vector ``(x, y)`` of an orientation, chosen with the
+    smallest degree: the integer vector of a rational orientation, else
+    ``(+-1, +-slope)`` (or ``(0, +-1)``).  An algebraic orientation's own
+    coordinates can each have a high degree (curved parts); its slope has
+    the degree of the angle itself, and so has ``|W|^2 = 1 + slope^2``."""
+
+    __slots__ = ("x", "y")
+
+    def __init__(self, o: Orientation):
+        if o.is_rational():
+            self.x, self.y = o.x, o.y
+            return
+        sx, k = o._key()
+        if sx == 0:
+            self.x, self.y = 0, k
+        else:
+            self.x, self.y = sx, _mul(sx, k)
+
+
+def _vecs(p):
+    return _Vec(p.start), (None if p.fixed is None else _Vec(p.fixed)), _Vec(p.end)
+
+
 def _rot(n):
     """n'(theta) for the unit normal n = n(theta) = (sin, cos): (cos, -sin)."""
     return (n[1], -n[0])
 
 
-def _unit(o: Orientation, norm):
+def _unit(o, norm):
     return (_div(o.y, norm), _div(o.x, norm))
 
 
@@ -376,7 +400,7 @@ def _interior(p, sp, tu, tv, feats):
     """Falling arc about a point of ray u, corner, stable edge of normal a at
     the rational offset eta (times |A|), corner, rising arc about a point of
     ray v: coordinates in Q(|U|) and Q(|V|) respectively."""
-    U, A, V = p.start, p.fixed, p.end
+    U, A, V = _vecs(p)
     nu_, nv_ = _norm(U), _norm(V)
     UA, VA = dot(U, A), dot(V, A)
     qA, q2A = _ndot(sp.q.n, A), _ndot(sp.q2.n, A)
@@ -402,7 +426,7 @@ def _decreasing(p, sp, tu, tv, feats):
     """Arc about a point of ray u up to the rational normal r, where its
     support is the rational eta; edge of normal r to the corner E2 on the
     line of normal v at t_v; edge of normal v onto the ramp's arc."""
-    U, V = p.start, p.end
+    U, _, V = _vecs(p)
     nu_, nv_ = _norm(U), _norm(V)
     r = sp.q.n
     dr = _rot(r)
@@ -436,7 +460,7 @@ def _increasing(p, sp, tu, tv, feats):
     """The mirror image of :func:`_decreasing`: edge of normal u from the
     ramp's arc to the corner E1, edge of normal r (rational) at the rational
     offset eta, arc about a point of ray v."""
-    U, V = p.start, p.end
+    U, _, V = _vecs(p)
     nu_, nv_ = _norm(U), _norm(V)
     r = sp.q2.n
     dr = _rot(r)
@@ -467,7 +491,7 @@ def _increasing(p, sp, tu, tv, feats):
 
 
 def _ramp(p, t, feats):
-    U, V = p.start, p.end
+    U, _, V = _vecs(p)
     PU = _scale(t, _unit(U, _norm(U)))
     PV = _scale(t, _unit(V, _norm(V)))
     feats.append(("arc", (0, 0), PU, PV))

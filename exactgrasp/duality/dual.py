@@ -26,7 +26,8 @@ from .chain import ConstructionFailed, corrected_chain, paper_chain
 from .closure import feasibility, paper_closes, paper_defined
 from .stepramp import validate
 
-__all__ = ["DualResult", "dual", "coordinate_sizes", "PAPER", "CORRECTED", "PROJECTION", "CONSTRUCTIONS"]
+__all__ = ["DualResult", "dual", "coordinate_sizes", "breakpoint_degree", "MAX_BREAKPOINT_DEGREE", "PAPER",
+           "CORRECTED", "PROJECTION", "CONSTRUCTIONS"]
 
 #: the paper's chain, the default corrected construction, and the polygonal alternative
 PAPER, CORRECTED, PROJECTION = "paper", "arc-chain", "projection-chain"
@@ -92,6 +93,25 @@ class DualResult:
         return json.dumps(self.part_json, indent=1) + "\n"
 
 
+#: the largest algebraic degree of a breakpoint direction (its slope) that
+#: dual() builds and verifies; conic parts at rational mu have degree <= 2
+MAX_BREAKPOINT_DEGREE = 2
+
+
+def breakpoint_degree(g) -> int:
+    """The largest algebraic degree of the slopes of g's breakpoints and
+    fixed points (1 for rational directions)."""
+    deg = 1
+    for p in g.pieces:
+        for o in (p.start, p.end, p.fixed):
+            if o is None or o.is_rational():
+                continue
+            k = o._key()[1]
+            if isinstance(k, Real):
+                deg = max(deg, k.degree)
+    return deg
+
+
 class DualVerificationError(AssertionError):
     """Internal: a constructed dual failed its verification (a bug)."""
 
@@ -123,6 +143,15 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     res = DualResult(gamma=g, feasible=ok, reason=why, closes=closes, paper_defined=pd, paper_reason=preason)
     res.timings["checks_s"] = time.perf_counter() - t0
     if not ok:
+        return res
+    deg = breakpoint_degree(g)
+    if deg > MAX_BREAKPOINT_DEGREE:
+        # the dual's coordinates live in Q(slope, sqrt(1 + slope^2)) per
+        # breakpoint: degree 2 deg, and the verification combines two such
+        # fields (degree (2 deg)^2): out of reach, say so instead of hanging
+        res.reason = (f"the breakpoints of this step-ramp function are algebraic of degree {deg} (over "
+                      f"{MAX_BREAKPOINT_DEGREE} in this version): the dual's coordinates would have degree "
+                      f"{2 * deg} and its exact verification is out of reach; no dual is handed out")
         return res
     use = construction or (PAPER if closes else CORRECTED)
     if use == PAPER and not closes:
