@@ -343,9 +343,9 @@ def test_construction_failure_is_reported_not_an_internal_error(tmp_path, capsys
 
 def test_every_command_on_a_dual_part_answers_or_refuses_in_one_line(tmp_path, capsys):
     """A dual part file (circular arcs) through the other commands: show
-    (text, JSON with its "circles", plot), grasp --plot and plan work; F, the
-    bounds and simulate are refused in one line (not computed for circular
-    arcs in this version), never an internal error."""
+    (text, JSON with its "circles", plot), grasp --plot, plan, F, the bounds,
+    grasp under friction and simulate all answer (exit 0), never an internal
+    error."""
     out = tmp_path / "d.json"
     code, _, e = run(capsys, "dual", str(DATA / "ellipse-3x2.json"), "--mu", "1/4", "-o", str(out))
     assert code == 0, e
@@ -360,8 +360,11 @@ def test_every_command_on_a_dual_part_answers_or_refuses_in_one_line(tmp_path, c
     code, o, e = run(capsys, "plan", str(out), "--json")
     assert code == 0 and json.loads(o)["verified"]
     for argv in (("frictional", str(out), "--mu", "1/10"), ("bounds", str(out)),
-                 ("grasp", str(out), "--model", "deterministic", "--mu", "1/10"),
-                 ("simulate", str(out), "--start", "10")):
+                 ("grasp", str(out), "--model", "deterministic", "--mu", "1/10")):
         code, o, e = run(capsys, *argv)
-        assert code == 2 and o == "", argv
-        assert_one_line_error(e, "circular arcs")
+        assert code == 0 and o and "Traceback" not in e, (argv, e)
+    code, o, e = run(capsys, "simulate", str(out), "--start", "10")
+    if "pymunk is not installed" in e:
+        assert code == 2
+    else:
+        assert code == 0 and "Traceback" not in e, e

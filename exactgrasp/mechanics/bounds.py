@@ -45,7 +45,8 @@ from ..numbers.orientation import measure, measure_cmp
 from ..parts import branch
 from ..parts.hull import Hull
 from .diameter import contact_events, _sorted
-from .friction import contact_points, frictional_orientations, refuse_circles
+from .friction import contact_points, frictional_orientations
+from . import circle_friction as _circ
 from .grasp import grasp_function
 from .steps import StepRampFunction
 
@@ -119,6 +120,9 @@ def slope_ratio(event, theta: Orientation):
     pair of parameters for two arcs), not by arithmetic on the contact
     coordinates (whose minimal polynomials would multiply)."""
     u, l = event.upper, event.lower
+    if _circ.is_circle_event(event):
+        r = _circ.slope_ratio(event, theta)
+        return Fraction(r) if isinstance(r, int) else r
     if u.is_arc or l.is_arc:
         r = _arc_slope_ratio(event, theta)
     else:
@@ -166,6 +170,60 @@ def _arc_slope_ratio(event, theta):
 
 
 _RATIOS = {}
+
+
+def _ratio_ball(e, theta, prec):
+    """An arb ball of the slope ratio, or None where only the exact value is
+    cheap to get (vertex pairs with rational data; rational-curve arcs)."""
+    if _circ.is_circle_event(e):
+        return _circ.slope_ratio_ball(e, theta, prec)
+    return None
+
+
+def _arb_key(v):
+    """An exact arb point (a bound of a ball) as a Fraction, for comparisons."""
+    man, exp = v.mid().man_exp()
+    man, exp = int(man), int(exp)
+    return Fraction(man * 2 ** exp) if exp >= 0 else Fraction(man, 2 ** -exp)
+
+
+def _extreme_ratio(pairs, largest=True):
+    """The exact max (or min) of the slope ratios at ``(event, theta)``
+    pairs, deciding with balls first: only the candidates whose balls
+    overlap the winner's are built exactly (ties built and compared)."""
+    from ..numbers.real import _Prec
+    exact = {}
+    alive = list(range(len(pairs)))
+    for prec in (64, 256, 1024):
+        balls = {}
+        for i in alive:
+            if i in exact:
+                continue
+            with _Prec(prec + 32):
+                b = _ratio_ball(*pairs[i], prec)
+            if b is None:
+                exact[i] = _ratio(*pairs[i])
+            else:
+                balls[i] = b
+        bs = {i: (as_real(exact[i])._ball(prec) if i in exact else balls[i]) for i in alive}
+        fin = [i for i in alive if bs[i].is_finite()]
+        if not fin:
+            continue
+        # the winner's ball overlaps [bar, ...) (largest) or (..., bar]
+        if largest:
+            bar = max((bs[i].lower() for i in fin), key=_arb_key)
+            alive = [i for i in alive if not (i in fin and bs[i].upper() < bar)]
+        else:
+            bar = min((bs[i].upper() for i in fin), key=_arb_key)
+            alive = [i for i in alive if not (i in fin and bs[i].lower() > bar)]
+        if len(alive) == 1:
+            break
+    vals = [exact[i] if i in exact else _ratio(*pairs[i]) for i in alive]
+    best = vals[0]
+    for v in vals[1:]:
+        if (v > best) if largest else (v < best):
+            best = v
+    return best
 
 
 def _ratio(e, theta):
@@ -234,7 +292,7 @@ def critical_friction(hull: Hull, gamma: StepRampFunction | None = None, events=
             per.append((b, seen[key]))
             continue
         l, r = _events_at(events, b)
-        v = pick(_ratio(l, b), _ratio(r, b)) if l is not r else _ratio(l, b)
+        v = _extreme_ratio([(l, b), (r, b)], largest=pick is max) if l is not r else _ratio(l, b)
         seen[key] = v
         per.append((b, v))
     if not per:
@@ -324,17 +382,35 @@ def mu_disk(hull: Hull, events=None):
     Candidates are |D|/d at every event boundary and at interior critical
     points (roots of one eliminant per arc event); the supremum is the
     candidate c with F_mu = S^1 just above c and not at c (exact tests at
-    rational mu between candidates: F_mu = S^1 exactly when mu > sup)."""
+    rational mu between candidates: F_mu = S^1 exactly when mu > sup).
+    Vertex pairs and circle events (:mod:`.circle_friction`: the interior
+    extremum is added only when it lies in the event) give the supremum
+    itself as the largest candidate, with no search."""
     events = contact_events(hull) if events is None else events
-    cands = set()
     # the configuration at theta + pi is the one at theta with the jaws
     # swapped (same |D| / d): events starting in [0, pi) give every candidate
     half = [e for e in events if e.start.half() == 0] or events
+    if not any(e.upper.is_arc or e.lower.is_arc for e in events):
+        # vertex pairs and circle events: the largest candidate is the
+        # supremum; balls choose it, only the winners are built exactly
+        pairs = []
+        for e in half:
+            pairs += [(e, e.start), (e, e.end)]
+        exact = [as_real(c) for e in half if _circ.is_circle_event(e) for c in _circ.critical_ratios(e)]
+        best = as_real(_extreme_ratio(pairs, largest=True))
+        for c in exact:
+            if c > best:
+                best = c
+        return best.to_fraction() if best.is_rational() else best
+    cands = set()
     for e in half:
         cands.add(as_real(_ratio(e, e.start)))
         # the limit at the event's end, with this event's contacts
         cands.add(as_real(_ratio(e, e.end)))
-        if e.upper.is_arc or e.lower.is_arc:
+        if _circ.is_circle_event(e):
+            # the exact interior extremum, only when it lies in the window
+            cands.update(as_real(c) for c in _circ.critical_ratios(e))
+        elif e.upper.is_arc or e.lower.is_arc:
             cands.update(as_real(c) for c in _interior_candidates(e))
     cs = sorted(cands)
     if all(not (e.upper.is_arc or e.lower.is_arc) for e in events):
@@ -407,7 +483,6 @@ def theorem3_bounds(hull: Hull, gamma: StepRampFunction | None = None) -> Bounds
     The extremes are chosen by comparing measures (angle balls, exact only
     on ties) over one step of each half-turn pair; only the three winning
     angles are built exactly."""
-    refuse_circles(hull, "the Theorem 3 bounds")
     gamma = grasp_function(hull) if gamma is None else gamma
     events = contact_events(hull)
     offs = _step_triples(gamma)

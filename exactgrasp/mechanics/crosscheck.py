@@ -13,7 +13,9 @@ It shares no code with the elimination: the contact points p (maximising
 ``x sin + y cos``) and q (minimising it) are found from the hull's *features*
 (vertex coordinates, and the polynomials ``X, Y, W`` of each arc, solved for
 the parameter where the arc's tangent is perpendicular to n with
-``mpmath.polyroots``), never from the hull's envelope pieces, the contact
+``mpmath.polyroots``; for a circular arc its centre, end-points and squared
+radius, the candidates ``centre +- r n`` kept when their polar angle lies on
+the arc), never from the hull's envelope pieces, the contact
 events or the branch eliminants.  The only exact numbers it reads are the
 hull's input data, mu, and the endpoints of F (converted to high-precision
 floats).
@@ -36,6 +38,7 @@ import mpmath
 
 from ..numbers import Real, to_ball
 from ..parts.arcs import ArcGeom
+from ..parts.circles import CircleArc
 from ..parts.hull import Hull, Vertex
 
 __all__ = ["mp_diameter", "CrosscheckReport", "Disagreement", "crosscheck_frictional", "lemma1_bound"]
@@ -113,6 +116,7 @@ class _Geometry:
     def __init__(self, hull: Hull, prec_bits):
         self.points = []
         self.arcs = []
+        self.circles = []  # (cx, cy, r, polar angle of from, ccw turn to "to")
         seen = set()
         for piece in hull.pieces:
             f = piece.feature
@@ -132,6 +136,16 @@ class _Geometry:
                 self.arcs.append((X, Y, W, Tx, Ty, ta, tb))
                 for t in (ta, tb):
                     self.points.append(self._at(X, Y, W, t))
+            elif isinstance(f, CircleArc):
+                if id(f) in seen:
+                    continue
+                seen.add(id(f))
+                cx, cy = _mpf(f.center[0], prec_bits), _mpf(f.center[1], prec_bits)
+                ends = [(_mpf(p[0], prec_bits), _mpf(p[1], prec_bits)) for p in (f.frm, f.to)]
+                a0 = mpmath.atan2(ends[0][1] - cy, ends[0][0] - cx)
+                turn = (mpmath.atan2(ends[1][1] - cy, ends[1][0] - cx) - a0) % (2 * mpmath.pi)
+                self.circles.append((cx, cy, mpmath.sqrt(_mpf(f.r2, prec_bits)), a0, turn))
+                self.points += ends
             else:  # pragma: no cover
                 raise TypeError(f"unknown hull feature {f!r}")
 
@@ -149,6 +163,13 @@ class _Geometry:
             coeffs = [(Tx[k] if k < len(Tx) else 0) * nx + (Ty[k] if k < len(Ty) else 0) * ny for k in range(m)]
             for t in _real_roots(coeffs, ta, tb):
                 out.append(self._at(X, Y, W, t))
+        if self.circles:
+            m = mpmath.sqrt(nx * nx + ny * ny)
+            ux, uy = nx / m, ny / m
+            for cx, cy, r, a0, turn in self.circles:
+                for sx, sy in ((ux, uy), (-ux, -uy)):  # the extremes in directions n and -n
+                    if (mpmath.atan2(sy, sx) - a0) % (2 * mpmath.pi) <= turn:
+                        out.append((cx + r * sx, cy + r * sy))
         return out
 
 

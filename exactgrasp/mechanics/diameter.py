@@ -45,7 +45,11 @@ class ContactEvent(namedtuple("_ContactEvent", "start end upper lower")):
 
 
 def event_kind(u, l) -> str:
-    return ("arc" if u.is_arc else "vertex") + "-" + ("arc" if l.is_arc else "vertex")
+    """The event kind: "vertex", "arc" (a rational curve piece) or "circle" (a circular arc),
+    upper then lower, e.g. "circle-vertex"."""
+    def name(p):
+        return "arc" if p.is_arc else ("circle" if p.feature.__class__ is CircleArc else "vertex")
+    return name(u) + "-" + name(l)
 
 
 def _rotate_min(pieces):

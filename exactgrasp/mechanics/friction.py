@@ -17,7 +17,10 @@ value removed by keeping the sign of each side: no squaring).
 * arc-vertex / vertex-arc: roots of one polynomial in the arc parameter;
 * arc-arc: roots of Res_s(F_branch, b D -+ a d), F_branch the factor of the
   parallel-tangent equation (2) holding the contact pairs
-  (:mod:`exactgrasp.parts.branch`, one elimination per event pair, cached).
+  (:mod:`exactgrasp.parts.branch`, one elimination per event pair, cached);
+* events with a circular arc (the "arcs" part-file form): one quadratic per
+  boundary system in the direction vector, exact square roots
+  (:mod:`exactgrasp.mechanics.circle_friction`).
 
 Only the O(n) contact events are solved (Lemma 2).  F is open; intervals that
 abut at an event boundary are joined (the boundary configuration is then
@@ -31,6 +34,7 @@ from ..numbers import Orientation, certified_sign
 from ..numbers.orientation import ccw_between, ccw_precedes, arc_intersection, display_end_degrees, display_measure_degrees
 from ..parts.hull import Hull
 from .diameter import contact_events, ContactEvent, _sorted, arc_event_runs
+from . import circle_friction as _circ
 
 __all__ = ["FrictionalSet", "frictional_orientations", "parse_mu", "contact_points"]
 
@@ -152,6 +156,9 @@ def _end_before(s, b1, b2):
 
 
 def _event_frictional(e: ContactEvent, mu: Fraction, alpha: Orientation, counts=None):
+    if _circ.is_circle_event(e):
+        minus, plus = _circ.frictional_arcs(e, mu, counts)
+        return _intersect_lists(minus, plus, e.start)
     if not e.upper.is_arc and not e.lower.is_arc:
         return _vv_frictional(e, alpha)
     a, b = mu.numerator, mu.denominator
@@ -165,6 +172,9 @@ def _event_frictional(e: ContactEvent, mu: Fraction, alpha: Orientation, counts=
 
 def contact_points(e: ContactEvent, theta: Orientation):
     """Exact upper and lower contact points of the event at theta."""
+    if _circ.is_circle_event(e):
+        return _circ.contact_points(e, theta)
+
     def pt(piece, th):
         if not piece.is_arc:
             return piece.feature.point
@@ -175,6 +185,8 @@ def contact_points(e: ContactEvent, theta: Orientation):
 
 def _strict(e: ContactEvent, theta: Orientation, mu: Fraction) -> bool:
     """Is the event's configuration at theta strictly frictional (|D| < mu d)?"""
+    if _circ.is_circle_event(e):
+        return _circ.strictly_frictional(e, theta, mu)
     (px, py), (qx, qy) = contact_points(e, theta)
     a, b = mu.numerator, mu.denominator
     nx, ny = theta.y, theta.x
@@ -186,22 +198,11 @@ def _strict(e: ContactEvent, theta: Orientation, mu: Fraction) -> bool:
     return s1 < 0 and s2 > 0
 
 
-def refuse_circles(hull: Hull, what: str):
-    """F is not computed for circular-arc pieces yet (the zero-friction grasp
-    function, plans and duality handle them): one clear error instead of a
-    wrong answer."""
-    if getattr(hull, "has_circles", None) and hull.has_circles():
-        from ..errors import UnsupportedError
-        raise UnsupportedError(f"{what} of parts with circular arcs are not supported in this version "
-                               "(the zero-friction grasp function, show and plan are)")
-
-
 def frictional_orientations(hull: Hull, mu, events=None) -> FrictionalSet:
     """The exact set F of frictional orientations of a part at friction mu."""
     mu = parse_mu(mu)
     if mu == 0:
         return FrictionalSet((), mu=mu)
-    refuse_circles(hull, "frictional orientations (F)")
     alpha = Orientation.atan(mu)
     events = contact_events(hull) if events is None else events
     arcs = []  # (a, b, event at a, event at b)

@@ -151,10 +151,21 @@ def _sgn(v) -> int:
 
 
 def _f_sign(sr, rho2, w, theta: Orientation) -> int:
-    """sign of rho - w.n(theta), n(theta) = (theta.y, theta.x)/|theta|."""
-    L = w[0] * theta.y + w[1] * theta.x
-    N = theta.x * theta.x + theta.y * theta.y
-    return _sign_rho_sqrtN_minus_L(sr, rho2, L, N)
+    """sign of rho - w.n(theta), n(theta) = (theta.y, theta.x)/|theta|.
+
+    Decided on the input numbers by the certified filter (sign of
+    ``L = w.(y, x)``, then of ``rho^2 N - L^2`` with ``N = x^2 + y^2``):
+    neither L nor N is built (with algebraic directions that would cost one
+    elimination per sum)."""
+    args = (w[0], w[1], theta.x, theta.y)
+    sl = certified_sign(lambda a, b, x, y: a * y + b * x, *args)
+    if sr >= 0 and sl <= 0:
+        return 0 if sr == 0 and sl == 0 else 1
+    if sr <= 0 and sl >= 0:
+        return -1
+    s = certified_sign(lambda r2, a, b, x, y: r2 * (x * x + y * y) - (a * y + b * x) * (a * y + b * x),
+                       rho2, *args)
+    return s if sr > 0 else -s
 
 
 def _tangent_orientations(rho, sr, rho2, w):
@@ -165,9 +176,14 @@ def _tangent_orientations(rho, sr, rho2, w):
     c = certified_sign(lambda a, b: a - b, W2, rho2)
     if c < 0:
         return []
+    terms = getattr(rho, "terms", None)
     if c == 0:
         # n = sign(rho) w/|w|
-        return [Orientation(sr * wy, sr * wx)] if sr != 0 else []
+        if sr == 0:
+            return []
+        o = Orientation(sr * wy, sr * wx)
+        _record(o, terms, 0, 0, w, sr)
+        return [o]
     disc = W2 - rho2
     sq = Real.sqrt(disc)
     rho = rho()
@@ -176,8 +192,57 @@ def _tangent_orientations(rho, sr, rho2, w):
         # n ~ rho w + sgn sq J w, J(x, y) = (-y, x)
         nx = rho * wx - sgn * sq * wy
         ny = rho * wy + sgn * sq * wx
-        out.append(Orientation(ny, nx))
+        o = Orientation(ny, nx)
+        _record(o, terms, sgn, sq, w, sr)
+        out.append(o)
     return out
+
+
+#: how each tangent orientation was built (``id -> (orientation, info)``),
+#: so that later exact constructions at it can work in the generators
+#: (radii, one square root) instead of its two algebraic coordinates
+TANGENT_NORMALS = {}
+
+
+def _record(o, terms, sgn, sq, w, sr):
+    if terms is None:
+        return
+    if len(TANGENT_NORMALS) > 200000:
+        TANGENT_NORMALS.clear()
+    TANGENT_NORMALS[id(o)] = (o, TangentNormal(terms, sgn, sq, w, sr))
+
+
+class TangentNormal:
+    """A jaw normal built as a tangent direction: the direction vector
+    ``(nx, ny) = rho w + sgn sq J w`` (``J (x, y) = (-y, x)``) of length
+    ``|w|^2``, or, when ``sgn == 0``, ``sr w`` of length ``sr rho``;
+    ``rho = sum(k * arc.radius for k, arc in terms)``."""
+
+    __slots__ = ("terms", "sgn", "sq", "w", "sr")
+
+    def __init__(self, terms, sgn, sq, w, sr):
+        self.terms, self.sgn, self.sq, self.w, self.sr = terms, sgn, sq, w, sr
+
+
+def tangent_normal(o: Orientation):
+    """``(info, flip)`` when ``o`` (or ``o`` minus pi, flip -1) is a recorded
+    tangent orientation, else None."""
+    hit = TANGENT_NORMALS.get(id(o))
+    if hit is not None and hit[0] is o:
+        return hit[1], 1
+    op = o._pi
+    if op is not None:
+        hit = TANGENT_NORMALS.get(id(op))
+        if hit is not None and hit[0] is op:
+            return hit[1], -1
+    return None
+
+
+def _rho_fn(value, terms):
+    def rho():
+        return value
+    rho.terms = terms
+    return rho
 
 
 def orientation_between(a: Orientation, b: Orientation) -> Orientation:
@@ -230,9 +295,9 @@ def _rho_w(arc: CircleArc, piece):
         if sr == 0:
             return (lambda: 0), 0, 0, w
         rho = arc.radius - f.radius
-        return (lambda: rho), sr, rho * rho, w
+        return _rho_fn(rho, ((1, arc), (-1, f))), sr, rho * rho, w
     p = f.point
-    return (lambda: arc.radius), 1, arc.r2, (p[0] - C[0], p[1] - C[1])
+    return _rho_fn(arc.radius, ((1, arc),)), 1, arc.r2, (p[0] - C[0], p[1] - C[1])
 
 
 def insert_circle(env, arc: CircleArc):

@@ -147,7 +147,8 @@ class Hull:
         return out
 
     def __repr__(self):
-        kinds = "".join("A" if p.is_arc else "v" for p in self.pieces)
+        kinds = "".join("A" if p.is_arc else ("C" if getattr(p.feature, "is_circle", False) else "v")
+                        for p in self.pieces)
         return f"Hull({self.name!r}, {len(self.pieces)} pieces: {kinds})"
 
 

@@ -7,7 +7,10 @@ hull is replaced by an inscribed polygon: each arc piece of the hull boundary
 parameters, so that every sample is an exact rational point *on* the curve,
 chosen so that the tangent turns by about ``facet_deg`` from one sample to the
 next; the polygon is the exact convex hull of the samples and the hull's
-vertices.  Because it is an exact rational polygon, the library can compute
+vertices.  A circular arc (the "arcs" part-file form) is sampled in floats
+``facet_deg`` apart and rounded to rationals within about 1e-9 of the
+circle (simulation is float anyway); the sampled polygon is still exact
+once rounded, so its own grasp maps are exact.  Because it is an exact rational polygon, the library can compute
 its own grasp maps exactly, which separates the engine's error from the
 sampling error (docs/simulation.md).
 """
@@ -94,6 +97,18 @@ def _arc_samples(geom, t_from, t_to, facet_deg):
     return out
 
 
+def _circle_samples(arc, start, end, facet_deg):
+    """Float points of the circle arc's part on the hull (jaw orientations
+    [start, end), contact ``centre + r n(theta)``), ``facet_deg`` apart in
+    normal direction, end-points included.  Display grade: after rounding
+    to rationals they lie within about 1e-9 of the circle, not exactly on it
+    (a circle with an irrational radius has few rational points)."""
+    a = start.radians()
+    span = (end.radians() - a) % (2 * math.pi)
+    k = max(2, math.ceil(math.degrees(span) / facet_deg))
+    return [arc.point_float(a + span * i / k) for i in range(k + 1)]
+
+
 def _centroid(pts):
     area = cx = cy = 0.0
     for (x0, y0), (x1, y1) in zip(pts, pts[1:] + pts[:1]):
@@ -107,9 +122,6 @@ def _centroid(pts):
 def simulation_polygon(hull: Hull, facet_deg: float = 0.25) -> SimPolygon:
     """The polygon to simulate for ``hull`` (see the module docstring)."""
     items = hull.boundary()
-    if any(item[0] == "circle" for item in items):
-        from ..errors import UnsupportedError
-        raise UnsupportedError("simulating parts with circular arcs is not supported in this version")
     rational = all(item[0] == "vertex" and all(isinstance(c, (int, Fraction)) for c in item[1]) for item in items)
     if rational:
         poly = hull
@@ -118,6 +130,8 @@ def simulation_polygon(hull: Hull, facet_deg: float = 0.25) -> SimPolygon:
         for item in items:
             if item[0] == "vertex":
                 pts.append((_rational(item[1][0]), _rational(item[1][1])))
+            elif item[0] == "circle":
+                pts += [(_rational(x), _rational(y)) for x, y in _circle_samples(*item[1:], facet_deg)]
             else:
                 _, geom, t_from, t_to = item
                 pts += [(_rational(x), _rational(y)) for x, y in _arc_samples(geom, t_from, t_to, facet_deg)]
