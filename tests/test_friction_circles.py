@@ -276,3 +276,40 @@ def test_cli_friction_bounds_grasp_plan_on_circle_parts(tmp_path, capsys):
     code, out, err = run(capsys, "plan", str(p), "--model", "deterministic", "--mu", "1/10", "--json")
     assert code == 0, err
     assert json.loads(out)["verified"]
+
+
+def test_cli_check_covers_circle_arcs(tmp_path, capsys):
+    p = tmp_path / "gp.json"
+    p.write_text(json.dumps(ALGEBRAIC_GP))
+    code, out, err = run(capsys, "frictional", str(p), "--mu", "3/5", "--check", "--json")
+    assert code == 0, err
+    check = json.loads(out)["check"]
+    assert check["ok"] and check["samples"] > 100 and check["lemma1_bound_checks"] > 0
+
+
+# ------------------------------------------------------------ simulate
+
+def test_simulation_polygon_samples_circle_arcs():
+    import math
+    from exactgrasp.simulation.outline import simulation_polygon
+    h = _hull(STADIUM_ARCS)
+    sim = simulation_polygon(h, facet_deg=1.0)
+    assert sim.kind == "sampled" and not sim.is_part
+    # 180 degrees of normal per semicircle at 1 degree: 181 samples each
+    assert 300 <= sim.n_vertices <= 370
+    for x, y in sim.hull.vertices():
+        x, y = float(x), float(y)
+        # every vertex on the stadium's boundary: a semicircle about (+-1, 0)
+        # of radius 1 (|x| >= 1) or a flat side y = +-1
+        dist = abs(math.hypot(abs(x) - 1, y) - 1) if abs(x) >= 1 else abs(abs(y) - 1)
+        assert dist < 1e-8, (x, y)
+
+
+def test_cli_simulate_circle_part(tmp_path, capsys):
+    pytest.importorskip("pymunk")
+    p = tmp_path / "gp.json"
+    p.write_text(json.dumps(ALGEBRAIC_GP))
+    code, out, err = run(capsys, "simulate", str(p), "--start", "10", "--mu", "1/4", "--json", "--quiet")
+    assert code == 0, err
+    rep = json.loads(out)
+    assert rep["polygon"]["kind"] == "sampled" and rep["converged"]

@@ -168,9 +168,30 @@ def _f_sign(sr, rho2, w, theta: Orientation) -> int:
     return s if sr > 0 else -s
 
 
-def _tangent_orientations(rho, sr, rho2, w):
+def _outside(nx, ny, window, prec=64) -> bool:
+    """Is the direction with normal balls (nx, ny) (orientation (ny, nx))
+    certainly outside the ccw arc [lo, hi) (a certified filter; False when
+    undecided)?"""
+    import flint
+    lo, hi = window
+    two_pi = 2 * flint.arb.pi()
+
+    def norm(b):
+        if not b.is_finite():
+            return None
+        return b - two_pi * math.floor(float(b.mid()) / float(two_pi.mid()))
+    a = norm(flint.arb.atan2(nx, ny) - lo.angle_ball(prec))
+    span = norm(hi.angle_ball(prec) - lo.angle_ball(prec))
+    if a is None or span is None:
+        return False
+    return bool(a > 0 and a < two_pi and span > 0 and span < two_pi and a > span)
+
+
+def _tangent_orientations(rho, sr, rho2, w, window=None):
     """The jaw orientations where rho = w.n exactly (0, 1 or 2 of them);
-    ``rho`` is a function returning the exact rho (built only when needed)."""
+    ``rho`` is a function returning the exact rho (built only when needed).
+    With ``window = (lo, hi)`` the roots that the balls place certainly
+    outside [lo, hi) are not built (their callers drop them anyway)."""
     wx, wy = w
     W2 = wx * wx + wy * wy
     c = certified_sign(lambda a, b: a - b, W2, rho2)
@@ -184,11 +205,22 @@ def _tangent_orientations(rho, sr, rho2, w):
         o = Orientation(sr * wy, sr * wx)
         _record(o, terms, 0, 0, w, sr)
         return [o]
+    sgns = (1, -1)
+    if window is not None:
+        from ..numbers.real import _Prec, to_ball
+        with _Prec(96):
+            bw = (to_ball(wx, 64), to_ball(wy, 64))
+            br = sr * to_ball(rho2, 64).sqrt()
+            bq = (to_ball(W2, 64) - to_ball(rho2, 64)).sqrt()
+            sgns = tuple(g for g in sgns if not _outside(br * bw[0] - g * bq * bw[1],
+                                                         br * bw[1] + g * bq * bw[0], window))
+        if not sgns:
+            return []
     disc = W2 - rho2
     sq = Real.sqrt(disc)
     rho = rho()
     out = []
-    for sgn in (1, -1):
+    for sgn in sgns:
         # n ~ rho w + sgn sq J w, J(x, y) = (-y, x)
         nx = rho * wx - sgn * sq * wy
         ny = rho * wy + sgn * sq * wx
@@ -268,7 +300,7 @@ def support_difference_runs(rho, sr, rho2, w, lo: Orientation, hi: Orientation):
     square ``rho2``; ``rho()`` returns it exactly (called only for tangents)."""
     if w[0] == 0 and w[1] == 0:
         return [(lo, hi, sr)]
-    cuts = [t for t in _tangent_orientations(rho, sr, rho2, w) if ccw_between(lo, t, hi) and not t == lo]
+    cuts = [t for t in _tangent_orientations(rho, sr, rho2, w, (lo, hi)) if ccw_between(lo, t, hi) and not t == lo]
     if len(cuts) == 2 and not ccw_between(lo, cuts[0], cuts[1]):
         cuts.reverse()
     pts = [lo] + cuts + [hi]
