@@ -21,13 +21,16 @@ from ..mechanics.steps import StepRampFunction
 from ..numbers import Real
 from ..errors import LimitExceededError
 from ..parts.loader import loads_part
+from .arcchain import arc_chain
 from .chain import ConstructionFailed, corrected_chain, paper_chain
 from .closure import feasibility, paper_closes, paper_defined
 from .stepramp import validate
 
-__all__ = ["DualResult", "dual", "coordinate_sizes", "PAPER", "CORRECTED"]
+__all__ = ["DualResult", "dual", "coordinate_sizes", "PAPER", "CORRECTED", "PROJECTION", "CONSTRUCTIONS"]
 
-PAPER, CORRECTED = "paper", "projection-chain"
+#: the paper's chain, the default corrected construction, and the polygonal alternative
+PAPER, CORRECTED, PROJECTION = "paper", "arc-chain", "projection-chain"
+CONSTRUCTIONS = (PAPER, CORRECTED, PROJECTION)
 
 
 @dataclass
@@ -45,7 +48,8 @@ class DualResult:
         Whether the paper's parallelograms exist at all (every step's fixed
         point within 90 degrees of both ends); ``paper_reason`` otherwise.
     construction : str or None
-        "paper" or "projection-chain" (the corrected one).
+        "paper", "arc-chain" (the default corrected one) or
+        "projection-chain" (arcs only about O; on request).
     verified : bool
         The part file was written, read back by the ordinary loader, and its
         zero-friction grasp function (the general machinery) equals the input
@@ -99,8 +103,8 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     ----------
     gamma : StepRampFunction
         Validated first (:func:`~exactgrasp.duality.stepramp.validate`).
-    construction : None, "paper" or "projection-chain"
-        None: the paper's where it closes, else the corrected one.  Forcing
+    construction : None, "paper", "arc-chain" or "projection-chain"
+        None: the paper's where it closes, else the arc-chain.  Forcing
         "paper" on an input where it does not close returns an unverified,
         infeasible-looking result with the reason.
 
@@ -109,6 +113,8 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     StepRampInputError
         When gamma is not a valid step-ramp function.
     """
+    if construction is not None and construction not in CONSTRUCTIONS:
+        raise ValueError(f"construction must be one of {', '.join(CONSTRUCTIONS)}, not {construction!r}")
     t0 = time.perf_counter()
     g = validate(gamma, source)
     ok, why = feasibility(g)
@@ -126,7 +132,7 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
         return res
     t1 = time.perf_counter()
     try:
-        chain = paper_chain(g) if use == PAPER else corrected_chain(g)
+        chain = {PAPER: paper_chain, CORRECTED: arc_chain, PROJECTION: corrected_chain}[use](g)
     except ConstructionFailed as e:
         # the closure theorem says a dual exists, but the corrected
         # construction's search for a closing configuration came back empty
