@@ -16,6 +16,9 @@ import random
 import sys
 import time
 from fractions import Fraction as Q
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
 def circle_polygon_gp(seed, n=50, p_arc=0.5, radius=1000):
