@@ -9,6 +9,7 @@ from fractions import Fraction as Q
 import json
 import random
 
+from hypothesis import HealthCheck, given, settings, strategies as st
 import mpmath
 import pytest
 
@@ -17,6 +18,7 @@ from exactgrasp.mechanics import (NondeterministicMap, deterministic_map, fricti
 from exactgrasp.mechanics.crosscheck import _Geometry, crosscheck_frictional
 from exactgrasp.numbers import Orientation, as_real, rational_between
 from exactgrasp.parts.builtin import load_builtin
+from exactgrasp.parts.circles import orientation_between
 from exactgrasp.parts.hull import convex_hull, point_hull
 from exactgrasp.parts.loader import part_from_dict
 
@@ -313,3 +315,53 @@ def test_cli_simulate_circle_part(tmp_path, capsys):
     assert code == 0, err
     rep = json.loads(out)
     assert rep["polygon"]["kind"] == "sampled" and rep["converged"]
+
+
+def test_mu_disk_at_an_interior_extremum_of_a_circle_event():
+    # a random GP part (found by scanning seeds) whose sup |D| / d is reached
+    # inside a circle-circle event, at w.n = -|w|^2 / R: mu_disk is then
+    # |w| / sqrt(R^2 - |w|^2) (not an end value); the sup is smooth there, so
+    # the mpmath sampling comes within the square of its step
+    from exactgrasp.mechanics import circle_friction as C
+    from exactgrasp.mechanics.diameter import contact_events
+    h = _hull(bisector_gp(31, n=6, size=10))
+    md = as_real(theorem3_bounds(h).mu_disk)
+    interior = [as_real(c) for e in contact_events(h) if C.is_circle_event(e) for c in C.critical_ratios(e)]
+    assert md in interior and not md.is_rational()
+    sampled = _mp_ratio_sup(h)
+    assert float(md) >= float(sampled) - 1e-20 and float(md) - float(sampled) < 1e-6
+    assert frictional_orientations(h, rational_between(md, md + Q(1, 10 ** 9))).full
+    assert not frictional_orientations(h, rational_between(md - Q(1, 10 ** 9), md)).full
+
+
+def test_F_grows_with_mu_on_circle_parts():
+    # |D| < mu d is monotone in mu: every arc of F at a smaller mu lies in
+    # an arc of F at a larger one (exact containment)
+    from exactgrasp.numbers.orientation import ccw_between, ccw_precedes
+    h = _hull(bisector_gp(5))
+    Fs = [frictional_orientations(h, mu) for mu in (Q(1, 20), Q(1, 7), Q(1, 3), Q(5, 6))]
+    assert not Fs[0].is_empty() and sum(len(F) for F in Fs) > 4
+
+    def inside(a, b, c, d):  # (a, b) within (c, d), counter-clockwise from c
+        return (ccw_between(c, a, d) and (ccw_between(c, b, d) or b == d)
+                and (b == d or ccw_precedes(c, a, b)))
+    for small, big in zip(Fs, Fs[1:]):
+        for a, b in small:
+            assert big.full or any(inside(a, b, c, d) for c, d in big), (a, b)
+
+
+@settings(max_examples=12, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 10 ** 6), n=st.integers(3, 9), p_arc=st.sampled_from([0.3, 0.6, 1.0]),
+       num=st.integers(1, 60), den=st.integers(1, 60))
+def test_hypothesis_gp_parts_F_against_the_oracle(seed, n, p_arc, num, den):
+    mu = Q(num, den)
+    h = _hull(bisector_gp(seed, n=n, p_arc=p_arc, size=30))
+    F = frictional_orientations(h, mu)
+    rep = crosscheck_frictional(h, F, mu)
+    assert rep.ok, rep
+    # Gamma_d (path reading) is the identity on F
+    gd = deterministic_map(grasp_function(h), F)
+    for a, b in list(F)[:3]:
+        t = orientation_between(a, b)
+        assert gd(t) == t

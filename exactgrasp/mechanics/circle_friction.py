@@ -40,8 +40,34 @@ supremum over the event's window is the larger of that value (when one of
 the two critical directions lies in the window, decided exactly) and the
 values at the window's ends.
 
+Exact values are built only where they are output: the bounds choose their
+extremes with arb balls (:func:`slope_ratio_ball`), and a ratio at a tangent
+breakpoint of the hull is built from the generators of that tangent
+direction (the radii and one square root, recorded by
+:mod:`exactgrasp.parts.circles`) rather than from its two algebraic
+coordinates.
+
 A circle arc and a rational "curves" arc never meet in one event: the hull
 refuses the combination (:func:`exactgrasp.parts.hull.convex_hull`).
+
+The stadium (semicircles of radius 1 about (+-1, 0)): on the semicircle pair
+|D| / d = tan(|theta - 90 deg| / 2), so F = (90 - 2 atan mu, 90 + 2 atan mu)
+and its half turn; at mu = 1/4 the ends have tan = 8/15:
+
+>>> from exactgrasp.parts.loader import part_from_dict
+>>> from exactgrasp.parts.hull import convex_hull
+>>> from exactgrasp.mechanics import frictional_orientations
+>>> def quarters(c, ends):  # consecutive quarter arcs about c
+...     return [{"center": c, "from": p, "to": q} for p, q in zip(ends, ends[1:])]
+>>> arcs = quarters([1, 0], [[1, -1], [2, 0], [1, 1]]) + quarters([-1, 0], [[-1, 1], [-2, 0], [-1, -1]])
+>>> F = frictional_orientations(convex_hull(part_from_dict({"arcs": arcs})), "1/4")
+>>> [(str(a), str(b)) for a, b in F][0]
+('atan2(15, 8)', 'atan2(15, -8)')
+
+References
+----------
+Rao & Goldberg (1994), section 2, equations (3)-(6), Lemmas 1 and 2;
+section 3.1 (generalized-polygonal parts); section 3.3 (Theorem 3).
 """
 from __future__ import annotations
 
