@@ -365,3 +365,23 @@ def test_hypothesis_gp_parts_F_against_the_oracle(seed, n, p_arc, num, den):
     for a, b in list(F)[:3]:
         t = orientation_between(a, b)
         assert gd(t) == t
+
+
+def test_circle_facing_a_rational_curve_is_refused_in_one_line(tmp_path, capsys):
+    # the upper half of the ellipse (3 cos, 2 sin) faces the lower half of the
+    # circle of radius 2: F there is not computed (the zero-friction grasp
+    # function is)
+    from support import assert_one_line_error
+    part = {"name": "mix", "curves": [{"x": "3*(1-t**2)/(1+t**2)", "y": "4*t/(1+t**2)", "t": [0, 1]},
+                                      {"x": "-3*(1-t**2)/(1+t**2)", "y": "4*t/(1+t**2)", "t": [0, 1]}],
+            "arcs": [{"center": [0, 0], "from": [-2, 0], "to": [0, -2]},
+                     {"center": [0, 0], "from": [0, -2], "to": [2, 0]}]}
+    p = tmp_path / "mix.json"
+    p.write_text(json.dumps(part))
+    code, out, err = run(capsys, "grasp", str(p))
+    assert code == 0, err
+    for argv in (("frictional", str(p), "--mu", "1/4"), ("bounds", str(p)),
+                 ("grasp", str(p), "--model", "deterministic", "--mu", "1/4")):
+        code, out, err = run(capsys, *argv)
+        assert code == 2 and out == "", argv
+        assert_one_line_error(err, "circular arc faces a rational curve")

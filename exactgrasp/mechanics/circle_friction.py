@@ -47,8 +47,10 @@ direction (the radii and one square root, recorded by
 :mod:`exactgrasp.parts.circles`) rather than from its two algebraic
 coordinates.
 
-A circle arc and a rational "curves" arc never meet in one event: the hull
-refuses the combination (:func:`exactgrasp.parts.hull.convex_hull`).
+Where a circle arc faces a rational "curves" arc in one event (the hull
+allows the combination), ``b D -+ a d`` carries the irrational radius next
+to a rational function of the curve's parameter; those events are refused
+in one line (:class:`~exactgrasp.errors.UnsupportedError`), not solved.
 
 The stadium (semicircles of radius 1 about (+-1, 0)): on the semicircle pair
 |D| / d = tan(|theta - 90 deg| / 2), so F = (90 - 2 atan mu, 90 + 2 atan mu)
@@ -123,12 +125,23 @@ class CircleEventData:
 
 _DATA = {}
 
+MIXED = ("F, Gamma_d/Gamma_n and the Theorem 3 bounds are not computed where a circular arc faces a rational "
+         "curve in one contact event (the zero-friction grasp function is); give the curve as circular arcs or "
+         "the circle as a rational curve")
+
+
+def _refuse_mixed(e):
+    if e.upper.is_arc or e.lower.is_arc:
+        from ..errors import UnsupportedError
+        raise UnsupportedError(MIXED)
+
 
 def circle_data(e) -> CircleEventData:
     """The event's ``w`` and ``R`` (cached per event object)."""
     hit = _DATA.get(id(e))
     if hit is not None and hit[0] is e:
         return hit[1]
+    _refuse_mixed(e)
     u, l = e.upper.feature, e.lower.feature
     cu = u.center if u.__class__ is CircleArc else u.point
     cl = l.center if l.__class__ is CircleArc else l.point
@@ -294,6 +307,7 @@ def critical_ratios(e):
 def contact_points(e, theta: Orientation):
     """The exact upper and lower contact points at theta (``c + r n``,
     ``c' - r' n``; one square root for the unit normal)."""
+    _refuse_mixed(e)
     x, y = theta.x, theta.y
     inv = Real.sqrt(as_real(x * x + y * y)).inverse()
     nx, ny = as_real(y) * inv, as_real(x) * inv

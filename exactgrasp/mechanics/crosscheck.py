@@ -13,9 +13,7 @@ It shares no code with the elimination: the contact points p (maximising
 ``x sin + y cos``) and q (minimising it) are found from the hull's *features*
 (vertex coordinates, and the polynomials ``X, Y, W`` of each arc, solved for
 the parameter where the arc's tangent is perpendicular to n with
-``mpmath.polyroots``; for a circular arc its centre, end-points and squared
-radius, the candidates ``centre +- r n`` kept when their polar angle lies on
-the arc), never from the hull's envelope pieces, the contact
+``mpmath.polyroots``), never from the hull's envelope pieces, the contact
 events or the branch eliminants.  The only exact numbers it reads are the
 hull's input data, mu, and the endpoints of F (converted to high-precision
 floats).
@@ -111,12 +109,13 @@ def _angle(o, prec_bits):
 
 
 class _Geometry:
-    """The hull's features in mpmath: vertex points and arcs (X, Y, W, range)."""
+    """The hull's features in mpmath: vertex points, arcs (X, Y, W, range)
+    and circular arcs (centre, radius, end-points)."""
 
     def __init__(self, hull: Hull, prec_bits):
         self.points = []
         self.arcs = []
-        self.circles = []  # (cx, cy, r, polar angle of from, ccw turn to "to")
+        self.circles = []
         seen = set()
         for piece in hull.pieces:
             f = piece.feature
@@ -140,12 +139,11 @@ class _Geometry:
                 if id(f) in seen:
                     continue
                 seen.add(id(f))
-                cx, cy = _mpf(f.center[0], prec_bits), _mpf(f.center[1], prec_bits)
-                ends = [(_mpf(p[0], prec_bits), _mpf(p[1], prec_bits)) for p in (f.frm, f.to)]
-                a0 = mpmath.atan2(ends[0][1] - cy, ends[0][0] - cx)
-                turn = (mpmath.atan2(ends[1][1] - cy, ends[1][0] - cx) - a0) % (2 * mpmath.pi)
-                self.circles.append((cx, cy, mpmath.sqrt(_mpf(f.r2, prec_bits)), a0, turn))
-                self.points += ends
+                c = (_mpf(f.center[0], prec_bits), _mpf(f.center[1], prec_bits))
+                a = (_mpf(f.frm[0], prec_bits) - c[0], _mpf(f.frm[1], prec_bits) - c[1])
+                b = (_mpf(f.to[0], prec_bits) - c[0], _mpf(f.to[1], prec_bits) - c[1])
+                self.circles.append((c, mpmath.sqrt(_mpf(f.r2, prec_bits)), a, b))
+                self.points += [(c[0] + a[0], c[1] + a[1]), (c[0] + b[0], c[1] + b[1])]
             else:  # pragma: no cover
                 raise TypeError(f"unknown hull feature {f!r}")
 
@@ -163,21 +161,23 @@ class _Geometry:
             coeffs = [(Tx[k] if k < len(Tx) else 0) * nx + (Ty[k] if k < len(Ty) else 0) * ny for k in range(m)]
             for t in _real_roots(coeffs, ta, tb):
                 out.append(self._at(X, Y, W, t))
-        if self.circles:
-            m = mpmath.sqrt(nx * nx + ny * ny)
-            ux, uy = nx / m, ny / m
-            for cx, cy, r, a0, turn in self.circles:
-                for sx, sy in ((ux, uy), (-ux, -uy)):  # the extremes in directions n and -n
-                    if (mpmath.atan2(sy, sx) - a0) % (2 * mpmath.pi) <= turn:
-                        out.append((cx + r * sx, cy + r * sy))
+        m = mpmath.sqrt(nx * nx + ny * ny)
+        for (cx, cy), r, (ax, ay), (bx, by) in self.circles:
+            # the arc (< 180 degrees, counter-clockwise from a to b) holds the
+            # point of outward normal u iff u lies between a and b; both n
+            # and -n (the candidates serve the maximum and the minimum)
+            for ux, uy in ((nx, ny), (-nx, -ny)):
+                if ax * uy - ay * ux >= 0 and ux * by - uy * bx >= 0:
+                    out.append((cx + r * ux / m, cy + r * uy / m))
         return out
 
 
 def mp_diameter(hull: Hull, digits: int = 50):
     """d(theta) as a function of an mpmath angle, computed from the hull's
     features in mpmath at the current precision (``mpmath.mp``; ``digits``
-    sets the precision of the conversions): vertices, arc end-points and the
-    arc points whose tangent is horizontal after rotation.  An oracle for
+    sets the precision of the conversions): vertices, arc end-points, the
+    arc points whose tangent is horizontal after rotation and the points of
+    circular arcs whose normal is vertical.  An oracle for
     checks (proofs, notebooks), independent of the exact contact events; it
     never decides anything in the library."""
     geom = _Geometry(hull, int(digits * 3.33) + 40)

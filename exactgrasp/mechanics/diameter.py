@@ -11,7 +11,10 @@ On each event the diameter ``d(theta) = max y - min y`` has slope
 upper normal): the horizontal offset between the contacts in the gripper
 frame.  Its sign pattern decides the grasp function.  For two vertices d' is
 a decreasing sinusoid (d'' = -d), so one comparison at each end settles it;
-arcs go through :mod:`exactgrasp.parts.branch`.
+arcs go through :mod:`exactgrasp.parts.branch`.  A circular arc of centre C
+contributes C + r n, and cross(r n, n) = 0: against a vertex or another
+circle d' is the sinusoid cross(C - q, n) (which may rise through 0), and
+against a rational arc it is the arc's slope against the point C.
 """
 from __future__ import annotations
 
@@ -210,6 +213,10 @@ def _event_runs(e: ContactEvent):
     if u.feature.__class__ is Vertex and l.feature.__class__ is Vertex:
         return _vv_runs(e)
     if u.feature.__class__ is CircleArc or l.feature.__class__ is CircleArc:
+        if u.is_arc or l.is_arc:
+            # a circle facing a rational arc: d' is that of the circle's centre
+            # against the arc (cross(r n, n) = 0), a point-vs-arc sign run
+            return arc_event_runs(e, "dprime")
         return circle_event_runs(e)
     return arc_event_runs(e, "dprime")
 
@@ -221,8 +228,10 @@ def _centre_or_point(f):
 def circle_event_runs(e: ContactEvent):
     """Runs of d' on an event with a circular arc (parts/circles.py): the
     contact on an arc of centre C is C + r n, and cross(r n, n) = 0, so d' is
-    the vertex-vertex sinusoid of the centres (or centre and vertex); two arcs
-    with the same centre give d' = 0 (a ramp)."""
+    the sinusoid cross(C - q, n) of the centres (or centre and vertex) -- not
+    necessarily falling through its zero as for two vertices
+    (:func:`_sinusoid_runs`); two arcs with the same centre give d' = 0 (a
+    ramp)."""
     if e.upper.feature.__class__ is not CircleArc and e.lower.feature.__class__ is not CircleArc:
         raise TypeError("circle_event_runs needs an event with a circular arc")
     (px, py), (qx, qy) = _centre_or_point(e.upper.feature), _centre_or_point(e.lower.feature)
@@ -230,16 +239,56 @@ def circle_event_runs(e: ContactEvent):
     a, b = e.start, e.end
     if dx == 0 and dy == 0:
         return ((a, b, 0),)
+    return _sinusoid_runs(a, b, dx, dy)
+
+
+def _sinusoid_runs(a, b, dx, dy):
+    """Sign runs of ``D(theta) = cross((dx, dy), n(theta)) = dx theta.x - dy
+    theta.y`` on the event [a, b) (shorter than pi), with no assumption on
+    its slope.  For two vertices D is decreasing where it vanishes (D' = -d
+    < 0, :func:`_vv_pieces`); with a circle the offset between the centres
+    (or centre and vertex) is ``d - r``, which may be negative (a wide arc
+    whose centre lies beyond the opposite contact), and D may then rise
+    through 0.  Its zeros are the two orientations at which (dx, dy) is
+    vertical, pi apart, so at most one lies inside the event; the sign of
+    each side is read at a rational orientation inside it (exact)."""
+    from ..numbers.orientation import ccw_between
+    from ..parts.circles import orientation_between
+    zs = (Orientation(dy, dx), Orientation(-dy, -dx))
+    cuts = [z for z in zs if ccw_between(a, z, b) and not z == a and not z == b]
+    pts = [a] + cuts + [b]
     f = lambda dx, dy, tx, ty: dx * tx - dy * ty  # noqa: E731
-    sa = certified_sign(f, dx, dy, a.x, a.y)
-    sb = certified_sign(f, dx, dy, b.x, b.y)
-    return _vv_pieces(a, b, sa, sb, dx, dy)
+    runs = []
+    for s, t in zip(pts, pts[1:]):
+        m = orientation_between(s, t)
+        sign = certified_sign(f, dx, dy, m.x, m.y)
+        if runs and runs[-1][2] == sign:
+            runs[-1] = (runs[-1][0], t, sign)
+        else:
+            runs.append((s, t, sign))
+    return tuple(runs)
+
+
+def _point_partner(f, kind):
+    """The partner of an arc in an event: a vertex, or a circular arc, which
+    for the slope d' (kind "dprime") is its centre: the contact ``C +- r n``
+    gives ``cross(+-r n, n) = 0``.  Other kinds (the support d, friction
+    combinations) depend on r and are refused here for circles."""
+    if f.__class__ is CircleArc:
+        if kind != "dprime":
+            from ..errors import UnsupportedError
+            raise UnsupportedError("this computation is not supported on events where a circular arc faces a "
+                                   "rational curve (the zero-friction grasp function is)")
+        return branch.PointPartner(f.center, kind=kind)
+    return branch.PointPartner(f.point, kind=kind)
 
 
 def arc_event_runs(e: ContactEvent, kind, merge_equal=True):
     """Sign runs, over the event, of the contact polynomial ``kind`` (see
     :mod:`exactgrasp.parts.branch`) for an event with at least one arc:
-    driven by the upper arc's parameter, else by the lower arc's."""
+    driven by the upper arc's parameter, else by the lower arc's.  The
+    partner of an arc may be a vertex or, for ``kind = "dprime"``, a
+    circular arc (its centre)."""
     u, l = e.upper, e.lower
     if u.is_arc:
         A = u.feature
@@ -249,14 +298,14 @@ def arc_event_runs(e: ContactEvent, kind, merge_equal=True):
         if l.is_arc:
             partner = branch.ArcPartner(l.feature, l.t_start, l.t_end, same_direction=False, kind=kind)
         else:
-            partner = branch.PointPartner(l.feature.point, kind=kind)
+            partner = _point_partner(l.feature, kind)
         return branch.sign_runs(A, t_from, t_to, e.start, e.end, partner, merge_equal=merge_equal)
     # upper vertex, lower arc: drive by the lower arc's parameter
     B = l.feature
     lo, hi = _sorted(l.t_start, l.t_end)
     s_from = l.t_start if e.start.plus_pi() == l.start else B.param_at(e.start.plus_pi(), lo, hi)
     s_to = l.t_end if e.end.plus_pi() == l.end else B.param_at(e.end.plus_pi(), lo, hi)
-    partner = branch.PointPartner(u.feature.point, kind=kind)
+    partner = _point_partner(u.feature, kind)
     return branch.sign_runs(B, s_from, s_to, e.start, e.end, partner, flip=True, merge_equal=merge_equal)
 
 

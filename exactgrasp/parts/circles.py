@@ -151,21 +151,32 @@ def _sgn(v) -> int:
 
 
 def _f_sign(sr, rho2, w, theta: Orientation) -> int:
-    """sign of rho - w.n(theta), n(theta) = (theta.y, theta.x)/|theta|.
+    """sign of rho - w.n(theta), n(theta) = (theta.y, theta.x)/|theta|:
+    sign(rho |theta| - L), L = w.(theta.y, theta.x).  A ball filter on the
+    inputs first; exact arithmetic (:func:`_sign_rho_sqrtN_minus_L`) only
+    when it cannot decide (a zero, typically: an arc ending on a tangent)."""
+    s = _f_sign_ball(sr, rho2, w, theta)
+    if s is not None:
+        return s
+    L = w[0] * theta.y + w[1] * theta.x
+    N = theta.x * theta.x + theta.y * theta.y
+    return _sign_rho_sqrtN_minus_L(sr, rho2, L, N)
 
-    Decided on the input numbers by the certified filter (sign of
-    ``L = w.(y, x)``, then of ``rho^2 N - L^2`` with ``N = x^2 + y^2``):
-    neither L nor N is built (with algebraic directions that would cost one
-    elimination per sum)."""
-    args = (w[0], w[1], theta.x, theta.y)
-    sl = certified_sign(lambda a, b, x, y: a * y + b * x, *args)
-    if sr >= 0 and sl <= 0:
-        return 0 if sr == 0 and sl == 0 else 1
-    if sr <= 0 and sl >= 0:
-        return -1
-    s = certified_sign(lambda r2, a, b, x, y: r2 * (x * x + y * y) - (a * y + b * x) * (a * y + b * x),
-                       rho2, *args)
-    return s if sr > 0 else -s
+
+def _f_sign_ball(sr, rho2, w, theta):
+    """The sign of rho |theta| - L from arb balls (64 and 160 bits), or None."""
+    from ..numbers import to_ball
+    for prec in (64, 160):
+        r2, wx, wy = to_ball(rho2, prec), to_ball(w[0], prec), to_ball(w[1], prec)
+        tx, ty = to_ball(theta.x, prec), to_ball(theta.y, prec)
+        L = wx * ty + wy * tx
+        rn = (r2 * (tx * tx + ty * ty)).sqrt() * sr  # rho |theta|
+        v = rn - L
+        if v > 0:
+            return 1
+        if v < 0:
+            return -1
+    return None
 
 
 def _outside(nx, ny, window, prec=64) -> bool:
@@ -294,12 +305,53 @@ def orientation_between(a: Orientation, b: Orientation) -> Orientation:
     return a + (b - a).halved()
 
 
+def _single_run(sr, rho2, w, lo: Orientation, hi: Orientation):
+    """The sign of f = rho - w.n on all of [lo, hi] when it has no zero
+    there, decided without square roots, else None.
+
+    On the circle of normals f = rho - |w| cos(angle(n, w)) is unimodal: its
+    minimum rho - |w| is at n = w/|w|, its maximum rho + |w| at -w/|w|, and
+    it is monotone in between.  An arc [lo, hi] shorter than pi holds at most
+    one of the two.  If it holds neither, f is monotone there and keeps the
+    common sign of its ends; if it holds the minimum, ends of sign -1 (f
+    below them everywhere) or ends of sign +1 with rho - |w| > 0 decide it;
+    the maximum likewise.  Any other case (a possible zero at an end,
+    different end signs, an extremum of the other sign) goes to the exact
+    tangents.  Only certified ball signs and exact comparisons of
+    orientations: no algebraic number is built here."""
+    # ends by the ball filter only: an end where f may vanish (an arc ending
+    # on a tangent) goes to the exact path at once
+    s_lo = _f_sign_ball(sr, rho2, w, lo)
+    if s_lo is None:
+        return None
+    s_hi = _f_sign_ball(sr, rho2, w, hi)
+    if s_hi != s_lo:
+        return None
+    wx, wy = w
+    for o, at_min in ((Orientation(wy, wx), True), (Orientation(-wy, -wx), False)):
+        if ccw_between(lo, o, hi) and not o == lo:
+            if at_min == (s_lo < 0):
+                return s_lo  # f stays on the far side of its ends
+            # sign of the extremum rho -+ |w| must agree with the ends
+            W2 = wx * wx + wy * wy
+            c = certified_sign(lambda a, b: a - b, rho2, W2)  # sign(|rho| - |w|)
+            if at_min and sr > 0 and c > 0:
+                return 1
+            if not at_min and sr < 0 and c > 0:
+                return -1
+            return None
+    return s_lo
+
+
 def support_difference_runs(rho, sr, rho2, w, lo: Orientation, hi: Orientation):
     """Sign runs ``(s, e, sign)`` of ``f(theta) = rho - w.n(theta)`` on the
     counter-clockwise arc [lo, hi) (shorter than pi); rho has sign ``sr`` and
     square ``rho2``; ``rho()`` returns it exactly (called only for tangents)."""
     if w[0] == 0 and w[1] == 0:
         return [(lo, hi, sr)]
+    one = _single_run(sr, rho2, w, lo, hi)
+    if one is not None:
+        return [(lo, hi, one)]
     cuts = [t for t in _tangent_orientations(rho, sr, rho2, w, (lo, hi)) if ccw_between(lo, t, hi) and not t == lo]
     if len(cuts) == 2 and not ccw_between(lo, cuts[0], cuts[1]):
         cuts.reverse()
