@@ -179,27 +179,113 @@ def _f_sign_ball(sr, rho2, w, theta):
     return None
 
 
-def _tangent_orientations(rho, sr, rho2, w):
+def _outside(nx, ny, window, prec=64) -> bool:
+    """Is the direction with normal balls (nx, ny) (orientation (ny, nx))
+    certainly outside the ccw arc [lo, hi) (a certified filter; False when
+    undecided)?"""
+    import flint
+    lo, hi = window
+    two_pi = 2 * flint.arb.pi()
+
+    def norm(b):
+        if not b.is_finite():
+            return None
+        return b - two_pi * math.floor(float(b.mid()) / float(two_pi.mid()))
+    a = norm(flint.arb.atan2(nx, ny) - lo.angle_ball(prec))
+    span = norm(hi.angle_ball(prec) - lo.angle_ball(prec))
+    if a is None or span is None:
+        return False
+    return bool(a > 0 and a < two_pi and span > 0 and span < two_pi and a > span)
+
+
+def _tangent_orientations(rho, sr, rho2, w, window=None):
     """The jaw orientations where rho = w.n exactly (0, 1 or 2 of them);
-    ``rho`` is a function returning the exact rho (built only when needed)."""
+    ``rho`` is a function returning the exact rho (built only when needed).
+    With ``window = (lo, hi)`` the roots that the balls place certainly
+    outside [lo, hi) are not built (their callers drop them anyway)."""
     wx, wy = w
     W2 = wx * wx + wy * wy
     c = certified_sign(lambda a, b: a - b, W2, rho2)
     if c < 0:
         return []
+    terms = getattr(rho, "terms", None)
     if c == 0:
         # n = sign(rho) w/|w|
-        return [Orientation(sr * wy, sr * wx)] if sr != 0 else []
+        if sr == 0:
+            return []
+        o = Orientation(sr * wy, sr * wx)
+        _record(o, terms, 0, 0, w, sr)
+        return [o]
+    sgns = (1, -1)
+    if window is not None:
+        from ..numbers.real import _Prec, to_ball
+        with _Prec(96):
+            bw = (to_ball(wx, 64), to_ball(wy, 64))
+            br = sr * to_ball(rho2, 64).sqrt()
+            bq = (to_ball(W2, 64) - to_ball(rho2, 64)).sqrt()
+            sgns = tuple(g for g in sgns if not _outside(br * bw[0] - g * bq * bw[1],
+                                                         br * bw[1] + g * bq * bw[0], window))
+        if not sgns:
+            return []
     disc = W2 - rho2
     sq = Real.sqrt(disc)
     rho = rho()
     out = []
-    for sgn in (1, -1):
+    for sgn in sgns:
         # n ~ rho w + sgn sq J w, J(x, y) = (-y, x)
         nx = rho * wx - sgn * sq * wy
         ny = rho * wy + sgn * sq * wx
-        out.append(Orientation(ny, nx))
+        o = Orientation(ny, nx)
+        _record(o, terms, sgn, sq, w, sr)
+        out.append(o)
     return out
+
+
+#: how each tangent orientation was built (``id -> (orientation, info)``),
+#: so that later exact constructions at it can work in the generators
+#: (radii, one square root) instead of its two algebraic coordinates
+TANGENT_NORMALS = {}
+
+
+def _record(o, terms, sgn, sq, w, sr):
+    if terms is None:
+        return
+    if len(TANGENT_NORMALS) > 200000:
+        TANGENT_NORMALS.clear()
+    TANGENT_NORMALS[id(o)] = (o, TangentNormal(terms, sgn, sq, w, sr))
+
+
+class TangentNormal:
+    """A jaw normal built as a tangent direction: the direction vector
+    ``(nx, ny) = rho w + sgn sq J w`` (``J (x, y) = (-y, x)``) of length
+    ``|w|^2``, or, when ``sgn == 0``, ``sr w`` of length ``sr rho``;
+    ``rho = sum(k * arc.radius for k, arc in terms)``."""
+
+    __slots__ = ("terms", "sgn", "sq", "w", "sr")
+
+    def __init__(self, terms, sgn, sq, w, sr):
+        self.terms, self.sgn, self.sq, self.w, self.sr = terms, sgn, sq, w, sr
+
+
+def tangent_normal(o: Orientation):
+    """``(info, flip)`` when ``o`` (or ``o`` minus pi, flip -1) is a recorded
+    tangent orientation, else None."""
+    hit = TANGENT_NORMALS.get(id(o))
+    if hit is not None and hit[0] is o:
+        return hit[1], 1
+    op = o._pi
+    if op is not None:
+        hit = TANGENT_NORMALS.get(id(op))
+        if hit is not None and hit[0] is op:
+            return hit[1], -1
+    return None
+
+
+def _rho_fn(value, terms):
+    def rho():
+        return value
+    rho.terms = terms
+    return rho
 
 
 def orientation_between(a: Orientation, b: Orientation) -> Orientation:
@@ -266,7 +352,7 @@ def support_difference_runs(rho, sr, rho2, w, lo: Orientation, hi: Orientation):
     one = _single_run(sr, rho2, w, lo, hi)
     if one is not None:
         return [(lo, hi, one)]
-    cuts = [t for t in _tangent_orientations(rho, sr, rho2, w) if ccw_between(lo, t, hi) and not t == lo]
+    cuts = [t for t in _tangent_orientations(rho, sr, rho2, w, (lo, hi)) if ccw_between(lo, t, hi) and not t == lo]
     if len(cuts) == 2 and not ccw_between(lo, cuts[0], cuts[1]):
         cuts.reverse()
     pts = [lo] + cuts + [hi]
@@ -293,9 +379,9 @@ def _rho_w(arc: CircleArc, piece):
         if sr == 0:
             return (lambda: 0), 0, 0, w
         rho = arc.radius - f.radius
-        return (lambda: rho), sr, rho * rho, w
+        return _rho_fn(rho, ((1, arc), (-1, f))), sr, rho * rho, w
     p = f.point
-    return (lambda: arc.radius), 1, arc.r2, (p[0] - C[0], p[1] - C[1])
+    return _rho_fn(arc.radius, ((1, arc),)), 1, arc.r2, (p[0] - C[0], p[1] - C[1])
 
 
 def insert_circle(env, arc: CircleArc):
