@@ -1,7 +1,7 @@
 """The arc-chain dual (exactgrasp/duality/arcchain.py, docs/duality.md):
 every dual it returns checked against an independent 50-digit support-function
 oracle (mpmath, straight from the part file's numbers, no hull or grasp code),
-sizes that do not grow with the number of pieces, and hypothesis properties
+sizes that stay small as the number of pieces grows, and hypothesis properties
 over random step-ramp functions including the awkward cases (steps of exactly
 180 degrees, fixed points exactly 90 degrees from an end, tiny steps)."""
 import json
