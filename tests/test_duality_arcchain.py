@@ -311,3 +311,14 @@ def test_high_degree_breakpoints_refused_in_one_line():
     r = dual(g)
     assert r.feasible and not r.verified and r.part_json is None
     assert "degree" in r.reason and "out of reach" in r.reason
+
+
+def test_verification_budget_on_a_costly_curved_input():
+    """An ellipse with an extra vertex: breakpoints of degree 2 in many
+    different quadratic fields; the dual is built, but its verification is
+    out of reach in this version.  Under a CPU budget dual() says so and hands
+    out nothing (never an unverified part)."""
+    part = part_from_dict({"ellipse": {"a": "7/3", "b": "6"}, "points": [["56/15", "4/7"]]})
+    g = gamma_d_of(part, "2/5")
+    r = dual(g, verify_budget_s=2)
+    assert r.feasible and not r.verified and r.part_json is None and "budget" in r.reason

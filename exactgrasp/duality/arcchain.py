@@ -56,7 +56,7 @@ from ..numbers import Orientation, Real, certified_sign
 from ..numbers.orientation import ccw_between
 from ..numbers.real import as_real
 from .chain import ConstructionFailed
-from .closure import dot, half_turn
+from .closure import dot, half_turn, low_degree_vector
 from .stepramp import step_kind, INTERIOR, DECREASING, INCREASING
 
 __all__ = ["ArcChain", "arc_chain", "simplest_between", "pythagorean_between"]
@@ -363,28 +363,9 @@ def _pick(lo: float, hi: float) -> Fraction:
     return simplest_between(Fraction(lo + w / 4), Fraction(hi - w / 4))
 
 
-class _Vec:
-    """A direction vector ``(x, y)`` of an orientation, chosen with the
-    smallest degree: the integer vector of a rational orientation, else
-    ``(+-1, +-slope)`` (or ``(0, +-1)``).  An algebraic orientation's own
-    coordinates can each have a high degree (curved parts); its slope has
-    the degree of the angle itself, and so has ``|W|^2 = 1 + slope^2``."""
-
-    __slots__ = ("x", "y")
-
-    def __init__(self, o: Orientation):
-        if o.is_rational():
-            self.x, self.y = o.x, o.y
-            return
-        sx, k = o._key()
-        if sx == 0:
-            self.x, self.y = 0, k
-        else:
-            self.x, self.y = sx, _mul(sx, k)
-
-
 def _vecs(p):
-    return _Vec(p.start), (None if p.fixed is None else _Vec(p.fixed)), _Vec(p.end)
+    V = low_degree_vector
+    return V(p.start), (None if p.fixed is None else V(p.fixed)), V(p.end)
 
 
 def _rot(n):

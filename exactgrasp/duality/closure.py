@@ -20,12 +20,33 @@ from ..numbers import Real, certified_sign
 from ..numbers.real import as_real
 from .stepramp import step_kind, INTERIOR, DECREASING, INCREASING
 
-__all__ = ["dot", "ratio", "half_turn", "paper_defined", "paper_closes", "feasibility"]
+__all__ = ["dot", "ratio", "half_turn", "paper_defined", "paper_closes", "feasibility", "low_degree_vector"]
 
 
 def dot(a, b):
     """Dot product of two orientations' direction vectors (exact)."""
     return a.x * b.x + a.y * b.y
+
+
+class low_degree_vector:
+    """A direction vector ``(x, y)`` of an orientation with the smallest
+    degree: the integer vector of a rational orientation, else
+    ``(+-1, +-slope)`` (or ``(0, +-1)``).  An algebraic orientation's own
+    coordinates can each have a high degree (curved parts); its slope has
+    the degree of the angle itself.  Scale-invariant predicates (signs of
+    dot products, the closure product) give the same answers on it."""
+
+    __slots__ = ("x", "y")
+
+    def __init__(self, o):
+        if o.is_rational():
+            self.x, self.y = o.x, o.y
+            return
+        sx, k = o._key()
+        if sx == 0:
+            self.x, self.y = 0, k
+        else:
+            self.x, self.y = sx, (k if sx > 0 else -k)
 
 
 def ratio(a, b):
@@ -60,8 +81,9 @@ def paper_defined(g):
     for i, p in enumerate(half_turn(g)):
         if p.kind != STEP:
             continue
+        A = low_degree_vector(p.fixed)
         for end, name in ((p.start, "start"), (p.end, "end")):
-            if _sign(dot(end, p.fixed)) <= 0:
+            if _sign(dot(low_degree_vector(end), A)) <= 0:
                 return False, (f"step {i} ([{p.start.degrees():.6g}, {p.start.degrees() + p.measure_degrees():.6g}) deg) "
                                f"has its fixed point {p.fixed.degrees():.6g} deg at 90 degrees or more from its {name}: "
                                "the paper's parallelogram does not exist")
@@ -74,12 +96,15 @@ def paper_closure_product(g):
     P = prod over steps of (u.a)/(v.a), G = prod over ramps of |u|^2/|v|^2."""
     P, G = 1, 1
     half = half_turn(g)
+    V = low_degree_vector  # the condition is invariant under positive scalings of the rays
     for p in half:
+        u, v = V(p.start), V(p.end)
         if p.kind == RAMP:
-            G = G * ratio(dot(p.start, p.start), dot(p.end, p.end))
+            G = G * ratio(dot(u, u), dot(v, v))
         else:
-            P = P * ratio(dot(p.start, p.fixed), dot(p.end, p.fixed))
-    u0, um = half[0].start, half[-1].end
+            a = V(p.fixed)
+            P = P * ratio(dot(u, a), dot(v, a))
+    u0, um = V(half[0].start), V(half[-1].end)
     lam = ratio(-dot(um, u0), dot(u0, u0))
     return P, G, lam
 

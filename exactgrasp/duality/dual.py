@@ -116,7 +116,8 @@ class DualVerificationError(AssertionError):
     """Internal: a constructed dual failed its verification (a bug)."""
 
 
-def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction: str | None = None) -> DualResult:
+def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction: str | None = None,
+         verify_budget_s: float | None = 60) -> DualResult:
     """The GP part whose zero-friction grasp function is ``gamma``.
 
     Parameters
@@ -128,6 +129,12 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
         "paper" on an input where it does not close returns an unverified,
         infeasible-looking result with the reason.
 
+    verify_budget_s : float or None
+        CPU seconds allowed for the verification when the breakpoints are
+        irrational (curved parts; their duals' coordinates can make it
+        expensive).  It runs in a forked child; over budget, the result says
+        so and hands out nothing.  None: no limit (in-process).
+
     Raises
     ------
     StepRampInputError
@@ -138,20 +145,24 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     t0 = time.perf_counter()
     g = validate(gamma, source)
     ok, why = feasibility(g)
-    pd, preason = paper_defined(g)
-    closes = pd and paper_closes(g)
-    res = DualResult(gamma=g, feasible=ok, reason=why, closes=closes, paper_defined=pd, paper_reason=preason)
-    res.timings["checks_s"] = time.perf_counter() - t0
-    if not ok:
-        return res
     deg = breakpoint_degree(g)
     if deg > MAX_BREAKPOINT_DEGREE:
         # the dual's coordinates live in Q(slope, sqrt(1 + slope^2)) per
         # breakpoint: degree 2 deg, and the verification combines two such
         # fields (degree (2 deg)^2): out of reach, say so instead of hanging
-        res.reason = (f"the breakpoints of this step-ramp function are algebraic of degree {deg} (over "
-                      f"{MAX_BREAKPOINT_DEGREE} in this version): the dual's coordinates would have degree "
-                      f"{2 * deg} and its exact verification is out of reach; no dual is handed out")
+        res = DualResult(gamma=g, feasible=ok, reason=why, paper_reason="not decided: " + (
+            f"breakpoints of degree {deg}"))
+        res.timings["checks_s"] = time.perf_counter() - t0
+        if ok:
+            res.reason = (f"the breakpoints of this step-ramp function are algebraic of degree {deg} (over "
+                          f"{MAX_BREAKPOINT_DEGREE} in this version): the dual's coordinates would have degree "
+                          f"{2 * deg} and its exact verification is out of reach; no dual is handed out")
+        return res
+    pd, preason = paper_defined(g)
+    closes = pd and paper_closes(g)
+    res = DualResult(gamma=g, feasible=ok, reason=why, closes=closes, paper_defined=pd, paper_reason=preason)
+    res.timings["checks_s"] = time.perf_counter() - t0
+    if not ok:
         return res
     use = construction or (PAPER if closes else CORRECTED)
     if use == PAPER and not closes:
@@ -187,14 +198,76 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
         res.reason = f"the dual was built but its coordinates exceed the part-file limits: {e}"
         res.timings["verify_s"] = time.perf_counter() - t2
         return res
-    gd = grasp_function(spec)
-    res.timings["verify_s"] = time.perf_counter() - t2
+    if verify_budget_s is not None and deg > 1:
+        # algebraic breakpoints: the verification's cost depends on the
+        # fields the coordinates live in; run it under a CPU budget
+        verdict = _verify_with_budget(spec, g, verify_budget_s)
+        res.timings["verify_s"] = time.perf_counter() - t2
+        if verdict is None:
+            res.part_json = None
+            res.reason = (f"the dual was built but its exact verification did not finish within the "
+                          f"{verify_budget_s} s CPU budget (algebraic breakpoints of degree {deg}); no dual is "
+                          "handed out")
+            return res
+        gd = g if verdict else None
+    else:
+        gd = grasp_function(spec)
+        res.timings["verify_s"] = time.perf_counter() - t2
     res.part_spec, res.gamma_dual = spec, gd
-    res.verified = gd == g
+    res.verified = gd is not None and gd == g
     res.sizes = coordinate_sizes(spec)
     if not res.verified:  # pragma: no cover - a bug: never hand it out
         raise DualVerificationError("the dual's grasp function differs from the input")
     return res
+
+
+def _verify_with_budget(spec, g, budget_s):
+    """True/False: the zero-friction grasp function of ``spec`` equals g;
+    None when it did not finish within ``budget_s`` CPU seconds.  Computed
+    in a forked child under RLIMIT_CPU (where fork is unavailable: in
+    process, no limit)."""
+    import os
+    import signal
+    try:
+        import resource
+        fork = os.fork
+    except (ImportError, AttributeError):  # pragma: no cover - not POSIX
+        return grasp_function(spec) == g
+    r, w = os.pipe()
+    pid = fork()
+    if pid == 0:  # the child: one byte, then exit without cleanup
+        try:
+            os.close(r)
+            lim = max(1, int(budget_s))
+            resource.setrlimit(resource.RLIMIT_CPU, (lim, lim + 1))
+            ok = grasp_function(spec) == g
+            os.write(w, b"1" if ok else b"0")
+        except BaseException:
+            os.write(w, b"E")
+        finally:
+            os._exit(0)
+    os.close(w)
+    try:
+        data = b""
+        while True:
+            chunk = os.read(r, 16)
+            if not chunk:
+                break
+            data += chunk
+    finally:
+        os.close(r)
+        try:
+            os.kill(pid, signal.SIGKILL) if not data else None
+        except ProcessLookupError:
+            pass
+        os.waitpid(pid, 0)
+    if data == b"1":
+        return True
+    if data == b"0":
+        return False
+    if data == b"E":  # an error in the child: redo it here to raise it properly
+        return grasp_function(spec) == g
+    return None  # killed by the CPU limit
 
 
 def _bits(c) -> tuple:
