@@ -255,6 +255,13 @@ def test_cli_bad_input_one_line(tmp_path, capsys):
     assert code == 2 and len(e.splitlines()) == 1 and "g.json" in e and "single full ramp" in e
     code, o, e = run(capsys, "dual", str(DATA / "ellipse-3x2.json"), "--mu", "1/4", "--reading", "literal")
     assert code == 2 and len(e.splitlines()) == 1 and "literal" in e
+    # neither a part nor --from-grasp, and both: two different one-line errors
+    code, o, e = run(capsys, "dual")
+    assert code == 2
+    assert_one_line_error(e, "needs a PART")
+    code, o, e = run(capsys, "dual", str(DATA / "ellipse-3x2.json"), "--mu", "1/4", "--from-grasp", str(p))
+    assert code == 2
+    assert_one_line_error(e, "not both")
 
 
 # ------------------------------------------------------------- properties

@@ -50,7 +50,9 @@ def _text(res, source, out_path):
 def _cmd_dual(args, out):
     from ..duality import dual, gamma_d_of, load_pieces
 
-    if (args.part is None) == (args.from_grasp is None):
+    if args.part is None and args.from_grasp is None:
+        raise UsageError("dual needs a PART (with --mu) or --from-grasp PIECES.json")
+    if args.part is not None and args.from_grasp is not None:
         raise UsageError("give a PART (with --mu) or --from-grasp PIECES.json, not both")
     fmt = _check_plot_target(args.plot) if args.plot else None
     if args.output:
