@@ -380,8 +380,14 @@ def test_circle_facing_a_rational_curve_is_refused_in_one_line(tmp_path, capsys)
     p.write_text(json.dumps(part))
     code, out, err = run(capsys, "grasp", str(p))
     assert code == 0, err
-    for argv in (("frictional", str(p), "--mu", "1/4"), ("bounds", str(p)),
-                 ("grasp", str(p), "--model", "deterministic", "--mu", "1/4")):
+    cmds = [("frictional", str(p), "--mu", "1/4"), ("bounds", str(p)),
+            ("grasp", str(p), "--model", "deterministic", "--mu", "1/4")]
+    try:
+        import pymunk  # noqa: F401
+        cmds.append(("simulate", str(p), "--mu", "1/4", "--start", "10", "--quiet"))
+    except ImportError:  # pragma: no cover - the simulator is optional
+        pass
+    for argv in cmds:
         code, out, err = run(capsys, *argv)
         assert code == 2 and out == "", argv
-        assert_one_line_error(err, "circular arc faces a rational curve")
+        assert_one_line_error(err, "mix.json", "circular arc faces a rational curve")

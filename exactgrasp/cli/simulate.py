@@ -170,8 +170,9 @@ def _cmd_simulate(args, out):
                         f"stops changing)")
 
     common.progress("exact predictions and the first squeeze")
-    result = simulate(hull, gamma, mu, start, start_deg, actions, settings, tol, record=bool(args.animate),
-                      progress=progress, name=name)
+    where = getattr(spec, "source", None) or args.part
+    result = common._named(where, lambda: simulate(hull, gamma, mu, start, start_deg, actions, settings, tol,
+                                                   record=bool(args.animate), progress=progress, name=name))
     if args.json:
         report = result.to_json()
         # "start" is the exact orientation predicted from; a degree value
