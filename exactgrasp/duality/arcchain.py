@@ -33,8 +33,8 @@ direction vector of w), and joins consecutive breakpoints by:
 
 The distances only have to satisfy, per step, a ratio ``t_v / t_u`` in an
 open window (interior: ``(cos(a - u)/cos(q' - a), cos(a - q)/cos(v - a))``,
-decreasing: ``[cos(v - u), cos(v - q))``, increasing:
-``(1/cos(q' - u), 1/cos(v - u)]``) and come back to ``t_0`` after half a turn.
+decreasing: ``(cos(v - u), cos(v - q))``, increasing:
+``(1/cos(q' - u), 1/cos(v - u))``; a cosine <= 0 removes that bound) and come back to ``t_0`` after half a turn.
 The closure theorem's condition 2 is exactly that the windows' log-sum
 contains 0.  The distances are planned in floats (a point of the product of
 the windows, re-planned after every rounding), rounded to the simplest
@@ -341,9 +341,9 @@ def _plan_distances(plans, t0=Fraction(1)):
         l, h = win[j]
         x = l + lam * (h - l)
         # the rounding must leave the remaining windows room to absorb it
-        eta = min(lam, 1.0 - lam) * min(h - l, width - (h - l)) / 4
+        margin = min(lam, 1.0 - lam) * min(h - l, width - (h - l)) / 4
         tj = float(ts[-1])
-        a, b = Fraction(tj * math.exp(x - eta)), Fraction(tj * math.exp(x + eta))
+        a, b = Fraction(tj * math.exp(x - margin)), Fraction(tj * math.exp(x + margin))
         ts.append(simplest_between(a, b))
     return ts
 
@@ -397,9 +397,10 @@ def _unit(o, norm):
 
 
 def _interior(p, sp, tu, tv, feats):
-    """Falling arc about a point of ray u, corner, stable edge of normal a at
-    the rational offset eta (times |A|), corner, rising arc about a point of
-    ray v: coordinates in Q(|U|) and Q(|V|) respectively."""
+    """Falling arc about a point of ray u, corner, stable edge of normal a on
+    the line ``x . (A.y, A.x) = eta`` (eta rational: support ``h(a) = eta /
+    |A|``), corner, rising arc about a point of ray v: coordinates in Q(|U|)
+    and Q(|V|) respectively."""
     U, A, V = _vecs(p)
     nu_, nv_ = _norm(U), _norm(V)
     UA, VA = dot(U, A), dot(V, A)
@@ -544,6 +545,4 @@ def _dedupe(feats):
         if out and f[0] == "corner" and out[-1][0] == "corner" and out[-1][1] == f[1]:
             continue
         out.append(f)
-    if len(out) > 1 and out[0][0] == "corner" and out[-1][0] == "corner":
-        pass  # the second half starts with minus the first: distinct points
     return out
