@@ -13,7 +13,7 @@ import mpmath
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from exactgrasp.duality import dual, feasibility, gamma_d_of, validate
+from exactgrasp.duality import StepRampInputError, dual, feasibility, gamma_d_of, validate
 from exactgrasp.duality.arcchain import simplest_between
 from exactgrasp.mechanics.steps import Piece, StepRampFunction
 from exactgrasp.numbers import Orientation
@@ -50,6 +50,14 @@ def synthetic(rnd, k, den=2 ** 24, kinds=("int", "int", "dec", "inc", "both")):
         else:
             m1, m2 = lo + w * rnd.uniform(0.1, 0.45), lo + w * rnd.uniform(0.55, 0.9)
             half += [("step", lo, m1, m1), ("ramp", m1, m2, None), ("step", m2, hi, m2)]
+    return validate(StepRampFunction(_both_halves(half, den)))
+
+
+def _both_halves(half, den=2 ** 24):
+    """The pieces of a half turn (degrees in [0, 180]) and the same pieces
+    turned by pi.  The second half is built with Orientation.plus_pi, not
+    from float degrees plus 180: (d + 180) - 180 != d in floats, and at fine
+    roundings (den = 10**30) the two halves would then differ."""
     cache = {}
 
     def O(d):
@@ -59,13 +67,38 @@ def synthetic(rnd, k, den=2 ** 24, kinds=("int", "int", "dec", "inc", "both")):
             cache[d] = _dir(d, den)
         return cache[d]
 
-    ps = []
-    for turn in (0, 180):
-        for kind, lo, hi, f in half:
-            s, e = O(lo + turn), O(hi + turn)
-            fx = None if f is None else (s if f == lo else e if f == hi else O(f + turn))
-            ps.append(Piece(kind, s, e, fx))
-    return validate(StepRampFunction(ps))
+    first = []
+    for kind, lo, hi, f in half:
+        s, e = O(lo), O(hi)
+        fx = None if f is None else (s if f == lo else e if f == hi else O(f))
+        first.append(Piece(kind, s, e, fx))
+    turned = [Piece(p.kind, p.start.plus_pi(), p.end.plus_pi(), None if p.fixed is None else p.fixed.plus_pi())
+              for p in first]
+    return first + turned
+
+
+def expected_feasible(g) -> bool:
+    """The closure theorem's conditions read off the pieces, written out
+    here independently of exactgrasp.duality.feasibility: every decreasing
+    step (fixed point at its end) is followed by a ramp, every increasing
+    step (fixed point at its start) follows one, and there is an interior
+    step or both a decreasing and an increasing one."""
+    ps = g.pieces
+    kinds = set()
+    for i, p in enumerate(ps):
+        if p.kind != "step":
+            continue
+        if p.fixed == p.end:
+            kinds.add("dec")
+            if ps[(i + 1) % len(ps)].kind != "ramp":
+                return False
+        elif p.fixed == p.start:
+            kinds.add("inc")
+            if ps[i - 1].kind != "ramp":
+                return False
+        else:
+            kinds.add("int")
+    return "int" in kinds or {"dec", "inc"} <= kinds
 
 
 # ---------------------------------------------------- the 50-digit oracle
@@ -187,7 +220,7 @@ def test_random_synthetic_against_oracle(seed):
     rnd = random.Random(seed)
     g = synthetic(rnd, rnd.randint(2, 9))
     r = dual(g, construction="arc-chain")
-    assert r.feasible == feasibility(g)[0]
+    assert r.feasible == expected_feasible(g)
     if r.feasible:
         check_against_oracle(g, r)
         assert r.sizes["max_degree"] <= 2  # rational directions: one square root
@@ -219,21 +252,7 @@ def test_sizes_do_not_grow_with_pieces():
     [("step", 0, 170, 85), ("ramp", 170, 180, None)],  # an interior step between ramps
 ])
 def test_awkward_inputs(half):
-    cache = {}
-
-    def O(d):
-        if d >= 180:
-            return O(d - 180).plus_pi()
-        if d not in cache:
-            cache[d] = _dir(d)
-        return cache[d]
-    ps = []
-    for turn in (0, 180):
-        for kind, lo, hi, f in half:
-            s, e = O(lo + turn), O(hi + turn)
-            fx = None if f is None else (s if f == lo else e if f == hi else O(f + turn))
-            ps.append(Piece(kind, s, e, fx))
-    g = validate(StepRampFunction(ps))
+    g = validate(StepRampFunction(_both_halves(half)))
     r = dual(g, construction="arc-chain")
     assert r.feasible and r.verified, r.reason
     check_against_oracle(g, r)
@@ -245,10 +264,12 @@ def test_property_feasible_iff_theorem_and_verified(seed, k, den):
     rnd = random.Random(seed)
     try:
         g = synthetic(rnd, k + 1, den=den)
-    except Exception:  # coarse rounding merged pieces into an invalid function
+    except (ValueError, StepRampInputError):
+        # coarse rounding (den = 2**8 only) collapsed a tiny piece
+        assert den == 2 ** 8
         return
     r = dual(g, construction="arc-chain")
-    assert r.feasible == feasibility(g)[0]
+    assert r.feasible == expected_feasible(g) == feasibility(g)[0]
     if r.feasible:
         assert r.verified and r.gamma_dual == g
 
