@@ -332,3 +332,15 @@ def test_high_degree_breakpoints_refused_in_one_line():
     r = dual(g)
     assert r.feasible and not r.verified and r.part_json is None
     assert "degree" in r.reason and "out of reach" in r.reason
+
+
+def test_conic_arc_facing_a_vertex_has_breakpoints_of_degree_three():
+    """docs/duality.md, "Sizes": degree <= 2 is the ellipse's case, not every
+    conic's -- a parabola arc facing a vertex at mu = 1/10 has Gamma_d
+    breakpoints of degree 3, and dual() refuses it (nothing handed out)."""
+    from exactgrasp.duality.dual import breakpoint_degree
+    part = part_from_dict({"curves": [{"x": "t", "y": "t**2/2 - 1", "t": [-1, 1]}], "points": [[-1, -1], [0, 1]]})
+    g = gamma_d_of(part, "1/10")
+    assert breakpoint_degree(g) == 3
+    r = dual(g)
+    assert r.feasible and not r.verified and r.part_json is None and "degree 3" in r.reason

@@ -94,7 +94,8 @@ class DualResult:
 
 
 #: the largest algebraic degree of a breakpoint direction (its slope) that
-#: dual() builds and verifies; conic parts at rational mu have degree <= 2
+#: dual() builds and verifies (the ellipse at rational mu has degree <= 2;
+#: conic arcs facing a vertex can have degree 3 or 4 and are refused)
 MAX_BREAKPOINT_DEGREE = 2
 
 
