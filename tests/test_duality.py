@@ -376,3 +376,20 @@ def test_every_command_on_a_dual_part_answers_or_refuses_in_one_line(tmp_path, c
         assert code == 2
     else:
         assert code == 0 and "Traceback" not in e, e
+
+
+def test_paper_closes_filter_agrees_with_the_exact_products(monkeypatch):
+    """paper_closes decides non-closure with arb balls first; on random
+    polygons, the ellipse (closes) and a conic-with-vertex input (degree-4
+    breakpoints, where building the exact products took tens of seconds)
+    the filtered answer equals the exact one, and on the conic the balls
+    decide."""
+    from exactgrasp.duality import closure, validate
+    inputs = [gamma_d_of(_random_polygon(s, 3 + s % 4), Q(1, 10)) for s in range(6)]
+    inputs.append(gamma_d_of(part_from_dict({"ellipse": {"a": 3, "b": 2}}), "1/4"))
+    conic = gamma_d_of(part_from_dict({"ellipse": {"a": 9, "b": "3/2"}, "points": [["63/5", "1/7"]]}), "1/2")
+    assert closure._closure_ball_excludes_zero(conic)
+    fast = [closure.paper_closes(validate(g)) for g in inputs]
+    assert fast[-1] and not all(fast)
+    monkeypatch.setattr(closure, "_closure_ball_excludes_zero", lambda g: False)
+    assert [closure.paper_closes(validate(g)) for g in inputs] == fast

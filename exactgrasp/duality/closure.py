@@ -16,7 +16,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ..mechanics.steps import STEP, RAMP
-from ..numbers import Real, certified_sign
+from ..numbers import certified_sign
 from ..numbers.real import as_real
 from .stepramp import step_kind, INTERIOR, DECREASING, INCREASING
 
@@ -40,12 +40,6 @@ def ratio(a, b):
     return r
 
 
-def _sign(v) -> int:
-    if isinstance(v, Real):
-        return v.sign()
-    return (v > 0) - (v < 0)
-
-
 def half_turn(g, start: int = 0):
     """The n/2 pieces of one half turn beginning with piece ``start``."""
     ps = g.pieces
@@ -61,7 +55,9 @@ def paper_defined(g):
         if p.kind != STEP:
             continue
         for end, name in ((p.start, "start"), (p.end, "end")):
-            if _sign(dot(end, p.fixed)) <= 0:
+            # the sign of the dot product by the certified filter (the sum
+            # of two products of algebraic coordinates is never built)
+            if certified_sign(lambda ax, ay, bx, by: ax * bx + ay * by, end.x, end.y, p.fixed.x, p.fixed.y) <= 0:
                 return False, (f"step {i} ([{p.start.degrees():.6g}, {p.start.degrees() + p.measure_degrees():.6g}) deg) "
                                f"has its fixed point {p.fixed.degrees():.6g} deg at 90 degrees or more from its {name}: "
                                "the paper's parallelogram does not exist")
@@ -84,6 +80,33 @@ def paper_closure_product(g):
     return P, G, lam
 
 
+def _closure_ball_excludes_zero(g, precs=(64, 256)) -> bool:
+    """Certified filter for :func:`paper_closes`: True when an arb ball of
+    ``(P lam)^2 G - 1`` (the products of :func:`paper_closure_product`
+    evaluated on balls of the coordinates) misses 0, so the chain certainly
+    does not close; False when undecided (then the exact products decide).
+    Saves building products of algebraic dot products on curved inputs."""
+    import flint
+    from ..numbers.real import _Prec, to_ball
+    half = half_turn(g)
+    u0, um = half[0].start, half[-1].end
+    for prec in precs:
+        with _Prec(prec + 32):
+            def bdot(a, b):
+                return to_ball(a.x, prec) * to_ball(b.x, prec) + to_ball(a.y, prec) * to_ball(b.y, prec)
+            P = G = flint.arb(1)
+            for p in half:
+                if p.kind == RAMP:
+                    G = G * (bdot(p.start, p.start) / bdot(p.end, p.end))
+                else:
+                    P = P * (bdot(p.start, p.fixed) / bdot(p.end, p.fixed))
+            lam = -bdot(um, u0) / bdot(u0, u0)
+            v = (P * lam) ** 2 * G - 1
+            if v.is_finite() and not v.contains(0):
+                return True
+    return False
+
+
 def paper_closes(g) -> bool:
     """Whether the paper's chain, as written, closes after half a turn:
     prod over the steps of a half turn of cos(a - u) / cos(v - a) = 1,
@@ -91,6 +114,8 @@ def paper_closes(g) -> bool:
     False when the chain is not defined (:func:`paper_defined`)."""
     ok, _ = paper_defined(g)
     if not ok:
+        return False
+    if _closure_ball_excludes_zero(g):
         return False
     P, G, lam = paper_closure_product(g)
     return certified_sign(lambda P, G, lam: (P * lam) ** 2 * G - 1, P, G, lam) == 0
