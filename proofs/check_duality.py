@@ -36,6 +36,7 @@ import traceback
 from fractions import Fraction as Q
 
 from exactgrasp.duality import dual, gamma_d_of, CORRECTED
+from exactgrasp.duality.dual import MAX_BREAKPOINT_DEGREE, breakpoint_degree
 from exactgrasp.duality.stepramp import step_kind
 from exactgrasp.mechanics.steps import Piece, StepRampFunction
 from exactgrasp.numbers import Orientation
@@ -156,7 +157,10 @@ def check(g, label, stats, failures):
         stats["infeasible"] += 1
         return
     if not r.verified:
-        failures.append(f"{label}: not verified")
+        if r.part_json is None and breakpoint_degree(r.gamma) > MAX_BREAKPOINT_DEGREE:
+            stats["refused"] += 1  # refused in one line by design (docs/duality.md, "Sizes")
+            return
+        failures.append(f"{label}: not verified ({r.reason})")
         return
     qp = r.chain.polygon()
     if len(point_hull(qp)) != len(qp):
@@ -187,8 +191,8 @@ def main(argv=None):
     rnd = random.Random(args.seed)
     failures = []
     for fam in ("polygons", "conics", "synthetic"):
-        stats = {"closes": 0, "corrected": 0, "infeasible": 0, "disk": 0, "time": 0.0, "max_degree": 1,
-                 "max_bits": 0}
+        stats = {"closes": 0, "corrected": 0, "infeasible": 0, "disk": 0, "refused": 0, "time": 0.0,
+                 "max_degree": 1, "max_bits": 0}
         count = getattr(args, fam)
         t0 = time.perf_counter()
         for i in range(count):
@@ -213,7 +217,8 @@ def main(argv=None):
             except Exception:
                 failures.append(f"{label}: exception\n{traceback.format_exc()}")
         print(f"{fam}: {count} inputs: closes {stats['closes']}, corrected {stats['corrected']}, "
-              f"infeasible {stats['infeasible']}, identity (a disk) {stats['disk']}; dual + verification {stats['time']:.2f} s "
+              f"infeasible {stats['infeasible']}, identity (a disk) {stats['disk']}, "
+              f"refused (breakpoint degree > {MAX_BREAKPOINT_DEGREE}) {stats['refused']}; dual + verification {stats['time']:.2f} s "
               f"(total {time.perf_counter() - t0:.2f} s); max degree {stats['max_degree']}, "
               f"max bits {stats['max_bits']}", flush=True)
     for f in failures:
