@@ -159,7 +159,7 @@ def check(g, label, stats, failures):
         stats["out_of_reach"] += 1  # said so in one line (algebraic breakpoints), nothing handed out
         return
     if not r.verified:
-        failures.append(f"{label}: not verified")
+        failures.append(f"{label}: not verified ({r.reason})")
         return
     qp = r.chain.polygon()
     if len(point_hull(qp)) != len(qp):
