@@ -355,3 +355,12 @@ def test_conic_arc_facing_a_vertex_has_breakpoints_of_degree_three():
     assert breakpoint_degree(g) == 3
     r = dual(g)
     assert r.feasible and not r.verified and r.part_json is None and "degree 3" in r.reason
+
+
+def test_cli_dual_of_a_part_whose_gamma_d_is_the_identity(capsys):
+    """At mu = 100 F is the whole circle: one line naming the part and the
+    reason (not a complaint about a 'pieces' field the part file has not)."""
+    from support import run
+    code, o, e = run(capsys, "dual", "triangle", "--mu", "100")
+    assert code == 2 and o == "" and len(e.strip().splitlines()) == 1
+    assert "triangle" in e and "identity" in e and "pieces" not in e

@@ -73,6 +73,10 @@ def _cmd_dual(args, out):
         where = getattr(spec, "source", None) or args.part
         hull = _named(where, convex_hull, spec)
         g = _named(where, gamma_d_of, hull, mu, reading)
+        if len(g.pieces) == 1:
+            from ..errors import UnsupportedError
+            raise UnsupportedError(f"{where}: Gamma_d at mu = {mu} is the identity (F is the whole circle: the part "
+                                   "behaves like a disk), so there is no step to build a dual from")
         source = str(where)
         name = f"{spec.name}-dual"
     else:
