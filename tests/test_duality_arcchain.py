@@ -321,7 +321,8 @@ def test_high_degree_breakpoints_refused_in_one_line():
     """A cubic-and-circle part whose Gamma_d has breakpoints of degree 5: the
     dual's coordinates would have degree 10 and the verification is out of
     reach, so dual() says so (feasible, nothing handed out) instead of
-    hanging; the CLI exits 2 with one line and writes no file."""
+    hanging (the CLI turns that into one line, exit 2: see
+    test_construction_failure_is_reported_not_an_internal_error)."""
     import sys
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).parent))

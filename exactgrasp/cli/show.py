@@ -2,28 +2,12 @@
 from __future__ import annotations
 
 from . import common
+from ..parts.expr import format_polynomial
 from .common import (_analyse, _atomic_write, _check_plot_target, _exact, _json_text, _part_name, _table)
 
 
-def _poly_expr(coeffs) -> str:
-    """An integer polynomial (constant term first) in part-file syntax."""
-    terms = []
-    for k in range(len(coeffs) - 1, -1, -1):
-        c = int(coeffs[k])
-        if c == 0:
-            continue
-        mono = "" if k == 0 else ("t" if k == 1 else f"t**{k}")
-        a = abs(c)
-        body = str(a) if not mono else (mono if a == 1 else f"{a}*{mono}")
-        if not terms:
-            terms.append(("-" if c < 0 else "") + body)
-        else:
-            terms.append(("- " if c < 0 else "+ ") + body)
-    return " ".join(terms) if terms else "0"
-
-
 def _ratio_expr(num, den) -> str:
-    n, d = _poly_expr(num), _poly_expr(den)
+    n, d = format_polynomial(num), format_polynomial(den)
     if d == "1":
         return n
     return f"({n})/({d})"

@@ -54,7 +54,7 @@ from fractions import Fraction
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation, Real, certified_sign
 from ..numbers.orientation import ccw_between
-from ..numbers.real import as_real
+from ..numbers.real import as_real, simplify_number as _q
 from .chain import ConstructionFailed
 from .closure import dot, half_turn, low_degree_vector
 from .stepramp import step_kind, INTERIOR, DECREASING, INCREASING
@@ -65,18 +65,6 @@ NAME = "arc-chain"
 
 
 # ------------------------------------------------------------- exact helpers
-
-def _q(v):
-    """Normalise an exact number: int, Fraction or irrational Real."""
-    if isinstance(v, Real):
-        if v.is_rational():
-            v = v.to_fraction()
-        else:
-            return v
-    if isinstance(v, Fraction) and v.denominator == 1:
-        return v.numerator
-    return v
-
 
 def _rat(v) -> bool:
     return isinstance(v, (int, Fraction))
@@ -404,19 +392,26 @@ def _interior(p, sp, tu, tv, feats):
     feats += [("arc", C, PU, E1), ("corner", E1), ("corner", E2), ("arc", C2, E2, PV)]
 
 
+def _edge_frame(p, r):
+    """The step's end vectors and norms, n'(r), and the products with the
+    rational unit normal r that the end steps use: |U| cos(r - u),
+    |V| cos(v - r), |U| sin(r - u), |V| sin(v - r) (exact), and their
+    unit-length floats for planning."""
+    U, _, V = _vecs(p)
+    nu_, nv_ = _norm(U), _norm(V)
+    dr = _rot(r)
+    rU, rV = _ndot(r, U), _ndot(r, V)
+    sU, sV = -_ndot(dr, U), _ndot(dr, V)
+    fl = (float(rU) / float(nu_), float(rV) / float(nv_), float(sU) / float(nu_), float(sV) / float(nv_))
+    return U, V, nu_, nv_, dr, rU, rV, sU, sV, fl
+
+
 def _decreasing(p, sp, tu, tv, feats):
     """Arc about a point of ray u up to the rational normal r, where its
     support is the rational eta; edge of normal r to the corner E2 on the
     line of normal v at t_v; edge of normal v onto the ramp's arc."""
-    U, _, V = _vecs(p)
-    nu_, nv_ = _norm(U), _norm(V)
     r = sp.q.n
-    dr = _rot(r)
-    rU, rV = _ndot(r, U), _ndot(r, V)           # |U| cos(r - u), |V| cos(v - r)
-    sU = -_ndot(dr, U)                           # |U| sin(r - u)
-    sV = _ndot(dr, V)                            # |V| sin(v - r)
-    cru, cvr = float(rU) / float(nu_), float(rV) / float(nv_)
-    sru, svr = float(sU) / float(nu_), float(sV) / float(nv_)
+    U, V, nu_, nv_, dr, rU, rV, sU, sV, (cru, cvr, sru, svr) = _edge_frame(p, r)
     t_u, t_v = float(tu), float(tv)
     emax = (t_v / svr + t_u * sru / (1 - cru)) / (cvr / svr + sru / (1 - cru))
     eta = _pick(max(t_u * cru, t_v / cvr), min(t_u, emax))
@@ -442,15 +437,8 @@ def _increasing(p, sp, tu, tv, feats):
     """The mirror image of :func:`_decreasing`: edge of normal u from the
     ramp's arc to the corner E1, edge of normal r (rational) at the rational
     offset eta, arc about a point of ray v."""
-    U, _, V = _vecs(p)
-    nu_, nv_ = _norm(U), _norm(V)
     r = sp.q2.n
-    dr = _rot(r)
-    rU, rV = _ndot(r, U), _ndot(r, V)           # |U| cos(r - u), |V| cos(v - r)
-    sU = -_ndot(dr, U)                           # |U| sin(r - u)
-    sV = _ndot(dr, V)                            # |V| sin(v - r)
-    cru, cvr = float(rU) / float(nu_), float(rV) / float(nv_)
-    sru, svr = float(sU) / float(nu_), float(sV) / float(nv_)
+    U, V, nu_, nv_, dr, rU, rV, sU, sV, (cru, cvr, sru, svr) = _edge_frame(p, r)
     t_u, t_v = float(tu), float(tv)
     emax = (t_v * svr / (1 - cvr) + t_u / sru) / (svr / (1 - cvr) + cru / sru)
     eta = _pick(max(t_u / cru, t_v * cvr), min(t_v, emax))

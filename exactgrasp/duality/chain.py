@@ -28,7 +28,7 @@ from fractions import Fraction
 from ..mechanics.steps import RAMP, STEP
 from ..numbers import Orientation, Real
 from ..numbers.orientation import ccw_between
-from ..numbers.real import as_real
+from ..numbers.real import as_real, simplify_number as _simplify
 from .closure import dot, ratio, half_turn
 from .stepramp import step_kind, INTERIOR, DECREASING, INCREASING
 
@@ -74,14 +74,6 @@ def _mul(a, b):
         q = r.to_fraction()
         return q.numerator if q.denominator == 1 else q
     return r
-
-
-def _simplify(v):
-    if isinstance(v, Real) and v.is_rational():
-        v = v.to_fraction()
-    if isinstance(v, Fraction) and v.denominator == 1:
-        return v.numerator
-    return v
 
 
 class ChainVertex:

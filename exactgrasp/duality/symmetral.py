@@ -52,6 +52,8 @@ import flint
 from ..errors import UnsupportedError
 from ..mechanics.diameter import contact_events
 from ..numbers import Real, as_real, certified_sign
+from ..numbers.real import simplify_number as _simp
+from ..parts.expr import format_polynomial
 from ..parts.arcs import ArcGeom
 from ..parts.circles import CircleArc
 from ..parts.hull import Hull, Vertex, convex_hull, _overlap
@@ -158,14 +160,6 @@ def _kind(f) -> str:
     return "A"
 
 
-def _simp(v):
-    if isinstance(v, Real) and v.is_rational():
-        v = v.to_fraction()
-    if isinstance(v, Fraction) and v.denominator == 1:
-        return v.numerator
-    return v
-
-
 def _lin(a, b, s=1):
     """a + s b, exactly (rational when it is)."""
     if isinstance(a, (int, Fraction)) and isinstance(b, (int, Fraction)):
@@ -231,24 +225,6 @@ def _rational(v):
     return None
 
 
-def _poly_text(coeffs) -> str:
-    """A polynomial with rational coefficients (constant term first) in
-    part-file syntax, e.g. ``-3/2*t**2 + t + 1/2``."""
-    terms = []
-    for k in range(len(coeffs) - 1, -1, -1):
-        c = Fraction(coeffs[k])
-        if c == 0:
-            continue
-        mono = "" if k == 0 else ("t" if k == 1 else f"t**{k}")
-        a = abs(c)
-        body = str(a) if not mono else (mono if a == 1 else f"{a}*{mono}")
-        if not terms:
-            terms.append(("-" if c < 0 else "") + body)
-        else:
-            terms.append(("- " if c < 0 else "+ ") + body)
-    return " ".join(terms) if terms else "0"
-
-
 def _curve_item(arc: RationalArc, q, sign) -> dict:
     """The whole rational curve sign (c(t) - q)/2 as a "curves" item --
     sign +1: the curve above a lower vertex q, -1: a vertex q above the
@@ -262,8 +238,8 @@ def _curve_item(arc: RationalArc, q, sign) -> dict:
     X, Y, W = (c + [0] * (n - len(c)) for c in (X, Y, W))
     xs = [sign * (x - qx * w) * _HALF for x, w in zip(X, W)]
     ys = [sign * (y - qy * w) * _HALF for y, w in zip(Y, W)]
-    den = _poly_text(W)
-    return {"x": f"({_poly_text(xs)})/({den})", "y": f"({_poly_text(ys)})/({den})",
+    den = format_polynomial(W)
+    return {"x": f"({format_polynomial(xs)})/({den})", "y": f"({format_polynomial(ys)})/({den})",
             "t": [str(arc.t0), str(arc.t1)]}
 
 

@@ -76,6 +76,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ..numbers import Orientation, Real, as_real, certified_sign
+from ..numbers.real import simplify_number as _simplify
 from ..numbers.orientation import ccw_between
 from ..parts.circles import CircleArc, orientation_between, _f_sign, tangent_normal
 
@@ -86,14 +87,6 @@ __all__ = ["is_circle_event", "CircleEventData", "circle_data", "frictional_arcs
 def is_circle_event(e) -> bool:
     """Does the contact event have a circular-arc feature on either jaw?"""
     return e.upper.feature.__class__ is CircleArc or e.lower.feature.__class__ is CircleArc
-
-
-def _simplify(v):
-    if isinstance(v, Real) and v.is_rational():
-        v = v.to_fraction()
-    if isinstance(v, Fraction) and v.denominator == 1:
-        return v.numerator
-    return v
 
 
 def _sub(a, b):

@@ -26,13 +26,27 @@ import flint
 
 from ..algebra import poly as P
 
-__all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
+__all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "simplify_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
            "rational_between", "ball_to_float"]
 
 #: Counts of decisions taken by the ball filter and by exact fallback.
 FILTER_STATS = {"filter": 0, "exact": 0}
 
 _RATIONAL_TYPES = (int, Fraction)
+
+
+def simplify_number(v):
+    """An exact number in its simplest type: an int when integral, else a
+    Fraction when rational, else the irrational Real itself.
+
+    >>> simplify_number(Real(Fraction(4, 2))), simplify_number(Fraction(1, 3))
+    (2, Fraction(1, 3))
+    """
+    if isinstance(v, Real) and v.is_rational():
+        v = v.to_fraction()
+    if isinstance(v, Fraction) and v.denominator == 1:
+        return v.numerator
+    return v
 
 
 def is_exact_number(x) -> bool:

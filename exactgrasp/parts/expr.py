@@ -85,6 +85,7 @@ __all__ = [
     "parse_number",
     "parse_rational_function",
     "parse_orientation",
+    "format_polynomial",
     "MAX_TEXT_LENGTH",
     "MAX_LITERAL_DIGITS",
     "MAX_DECIMAL_EXPONENT",
@@ -762,3 +763,24 @@ def parse_orientation(text: str):
     except ValueError:
         raise ExprError("atan2(0, 0) is not an orientation") from None
 
+
+def format_polynomial(coeffs, var: str = "t") -> str:
+    """A polynomial with rational coefficients (constant term first) as text
+    that :func:`parse_rational_function` reads back.
+
+    >>> format_polynomial([Fraction(1, 2), 1, Fraction(-3, 2)])
+    '-3/2*t**2 + t + 1/2'
+    """
+    terms = []
+    for k in range(len(coeffs) - 1, -1, -1):
+        c = Fraction(int(coeffs[k])) if not isinstance(coeffs[k], (int, Fraction)) else Fraction(coeffs[k])
+        if c == 0:
+            continue
+        mono = "" if k == 0 else (var if k == 1 else f"{var}**{k}")
+        a = abs(c)
+        body = str(a) if not mono else (mono if a == 1 else f"{a}*{mono}")
+        if not terms:
+            terms.append(("-" if c < 0 else "") + body)
+        else:
+            terms.append(("- " if c < 0 else "+ ") + body)
+    return " ".join(terms) if terms else "0"

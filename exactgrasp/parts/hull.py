@@ -35,6 +35,7 @@ from math import gcd
 
 from ..errors import DegeneratePartError
 from ..numbers import Orientation, Real, certified_sign, rational_between
+from ..numbers.real import simplify_number as _simplify
 from ..numbers.real import as_real
 from ..numbers.orientation import ccw_between, ccw_precedes
 from .arcs import ArcGeom, convex_pieces
@@ -453,14 +454,6 @@ def _spans_area(pts) -> bool:
         return False
     o, a = pts[0], pts[1]
     return any(_cross3(o, a, b) != 0 for b in pts[2:])
-
-
-def _simplify(c):
-    if isinstance(c, Real) and c.is_rational():
-        c = c.to_fraction()
-    if isinstance(c, Fraction) and c.denominator == 1:
-        return c.numerator
-    return c
 
 
 def _arc_piece(g: ArcGeom, start, end, t_start, t_end):

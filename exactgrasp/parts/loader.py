@@ -63,6 +63,7 @@ from pathlib import Path
 
 from ..errors import DegeneratePartError, LimitExceededError, PartFileError
 from ..numbers import Real, certified_sign
+from ..numbers.real import simplify_number as _simplify
 from .expr import ExprError, ExprLimitError, parse_number, parse_rational_function
 from .circles import CircleArc, make_circle_arc
 from .model import PartSpec, RationalArc
@@ -264,14 +265,6 @@ def _point_list(ctx, value, field):
     if len(value) > MAX_POINTS:
         raise ctx.limit(f"{len(value)} points is over the limit of {MAX_POINTS}", field)
     return [_point(ctx, p, f"{field}[{i}]") for i, p in enumerate(value)]
-
-
-def _simplify(v):
-    if isinstance(v, Real) and v.is_rational():
-        v = v.to_fraction()
-    if isinstance(v, Fraction) and v.denominator == 1:
-        return v.numerator
-    return v
 
 
 # ----------------------------------------------------------------- readers
