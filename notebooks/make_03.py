@@ -76,7 +76,7 @@ from exactgrasp.parts.loader import loads_part, part_from_dict
 from exactgrasp.duality import (CORRECTED, PAPER, canonical, dual, feasibility, gamma_d_of, paper_closes,
                                 symmetral)
 from exactgrasp.duality.closure import paper_closure_product
-from exactgrasp.duality.plot import plot_dual
+from exactgrasp.plotting.duality import plot_dual
 from exactgrasp import plotting
 
 
@@ -217,7 +217,7 @@ of that function (zero friction: $\Gamma_d = \Gamma$) realises it once more.
 
 code(r"""
 t0 = time.perf_counter()
-from exactgrasp.duality.plot import plot_symmetral
+from exactgrasp.plotting.duality import plot_symmetral
 from exactgrasp.duality.symmetral import is_centrally_symmetric
 A6 = part_from_dict({"name": "cut half disk", "points": [[1, 0], [-1, 0], ["1/2", "-1/2"]], "arcs": [
     {"center": [0, 0], "from": [1, 0], "to": [0, 1]}, {"center": [0, 0], "from": [0, 1], "to": [-1, 0]}]})

@@ -40,7 +40,7 @@ from fractions import Fraction
 from exactgrasp import convex_hull, grasp_function, frictional_orientations, deterministic_map
 from exactgrasp.parts.builtin import load_builtin
 from exactgrasp.planning import plan, verify_plan
-from exactgrasp.planning.plot import plot_plan
+from exactgrasp.plotting.planning import plot_plan
 from IPython.display import Image
 """)
 md(A, r"""

@@ -118,7 +118,7 @@ def test_diameter_samples_on_arcs():
 
 
 def test_closure_flags_agree_with_closure_contains():
-    from exactgrasp.plotting import _closure_flags
+    from exactgrasp.plotting.friction import _closure_flags
 
     rng = random.Random(11)
     checked = 0

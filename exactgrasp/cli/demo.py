@@ -64,7 +64,7 @@ def _cmd_demo(args, out):
     files.append((f"{stem}.json", _json_text(grasp_report(name, gd, "deterministic", "path", mu))))
     # its friction/curvature dual (Theorem 2, Figure 8), verified
     from ..duality import dual
-    from ..duality.plot import plot_dual
+    from ..plotting.duality import plot_dual
 
     res = dual(gd, name=f"{name}-dual", source=DEMO_FRICTION_PART)
     texts.append(f"dual of {name} at mu = {_plot_mu(mu)} (Theorem 2): construction {res.construction}, "

@@ -2,6 +2,8 @@
 step-ramp function (paper, Theorem 2, section 3.1; docs/duality.md)."""
 from __future__ import annotations
 
+import os
+
 from . import common
 from .common import UsageError, _atomic_write, _check_plot_target, _check_writable, _json_text, _load, _named
 
@@ -79,21 +81,23 @@ def _cmd_dual(args, out):
                                    "behaves like a disk), so there is no step to build a dual from")
         source = str(where)
         name = f"{spec.name}-dual"
+        label = spec.name
     else:
         if args.mu is not None or args.reading is not None:
             raise UsageError("--mu and --reading apply to a PART, not to --from-grasp")
         g = load_pieces(args.from_grasp)
         source = args.from_grasp
         name = "dual"
+        label = os.path.basename(str(source))
     res = dual(g, name=name, source=source, construction=args.construction)
     if res.feasible and res.part_json is None:
         from ..errors import UnsupportedError
         raise UnsupportedError(f"{source}: no dual produced: {res.reason}")
     data = None
     if args.plot and res.feasible:
-        from ..duality.plot import plot_dual
+        from ..plotting.duality import plot_dual
         data = common._render(plot_dual, res, format=fmt, part_hull=hull,
-                              title=f"dual of {source}" + (f" at \u03bc = {mu}" if mu is not None else ""))
+                              title=f"{label}: dual" + (f" of \u0393_d at \u03bc = {mu}" if mu is not None else ""))
     if res.feasible and args.output:
         _atomic_write(args.output, res.to_part_file_json())
     if data is not None:
@@ -138,7 +142,7 @@ def _cmd_symmetral(args, out):
         raise RuntimeError("the symmetral failed its verification")
     png = None
     if args.plot:
-        from ..duality.plot import plot_symmetral
+        from ..plotting.duality import plot_symmetral
         png = common._render(plot_symmetral, hull_a, hull_b, gamma_a, format=fmt,
                              title=f"Figure 6, first step: {spec_a.name} and (A - A)/2")
     if args.output:

@@ -105,7 +105,7 @@ def _cmd_plan(args, out):
             else plan_text(name, result, model, reading, mu) + "\n")
     files = []
     if args.plot and result.feasible:
-        from ..planning.plot import plot_plan
+        from ..plotting.planning import plot_plan
 
         title = f"{name}: {result.length}-squeeze plan, {model} friction" + ("" if model == "zero" else
                                                                             f", \u03bc = {mu}, reading {reading}")

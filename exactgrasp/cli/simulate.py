@@ -183,7 +183,7 @@ def _cmd_simulate(args, out):
     else:
         text = simulate_text(result) + "\n"
     if args.animate:
-        from ..simulation.animate import animate_gif
+        from ..plotting.simulation import animate_gif
 
         common.progress("drawing the animation")
         _atomic_write(args.animate, animate_gif(result))

@@ -15,7 +15,7 @@ check of the library, never a decision of it (docs/simulation.md).
   "path" and "literal" readings, the outcome sets of Gamma_n in the "wedge"
   and "interval" readings), for a squeeze or a plan;
 * :mod:`.replay` -- a squeeze or plan, simulated and compared;
-* :mod:`.animate` -- a GIF of the trace.
+* the GIF of the trace is drawn by :mod:`exactgrasp.plotting.simulation`.
 """
 from .engine import (PYMUNK_MISSING, SqueezeSettings, SqueezeRun, ConvergedSqueeze, require_pymunk, squeeze,
                      converged_squeeze, angle_difference_deg)

@@ -15,13 +15,12 @@ from __future__ import annotations
 import io
 import math
 
+from .style import CONTACT, JAW, PART_EDGE, PART_FILL, clean
+
 __all__ = ["animate_gif"]
 
 _FRAMES_PER_STEP = 24
 _HOLD = 4          # frames repeating the end of each step
-_PART_FILL = "#dbe7f3"
-_PART_EDGE = "#1f2933"
-_JAW = "#6b7280"
 
 
 def _subsample(frames, n):
@@ -56,11 +55,11 @@ def animate_gif(result, fps: int = 12) -> bytes:
     ax.set_xlim(-2.2, 2.2)
     ax.set_ylim(-2.2, 2.2)
     ax.axis("off")
-    part = Polygon([(0, 0)] * 3, closed=True, facecolor=_PART_FILL, edgecolor=_PART_EDGE, lw=1.2)
+    part = Polygon([(0, 0)] * 3, closed=True, facecolor=PART_FILL, edgecolor=PART_EDGE, lw=1.2)
     ax.add_patch(part)
-    (jaw_hi,) = ax.plot([], [], color=_JAW, lw=4, solid_capstyle="butt")
-    (jaw_lo,) = ax.plot([], [], color=_JAW, lw=4, solid_capstyle="butt")
-    (mark,) = ax.plot([], [], color="#d1495b", lw=1.2)
+    (jaw_hi,) = ax.plot([], [], color=JAW, lw=4, solid_capstyle="butt")
+    (jaw_lo,) = ax.plot([], [], color=JAW, lw=4, solid_capstyle="butt")
+    (mark,) = ax.plot([], [], color=CONTACT, lw=1.2)
     title = fig.suptitle("", fontsize=10)
     n = len(result.steps)
     mu = result.mu
@@ -83,7 +82,7 @@ def animate_gif(result, fps: int = 12) -> bytes:
         # a mark on the part: its x-axis as drawn in the file
         mark.set_data([wx, wx + 0.6 * c], [wy, wy + 0.6 * s_])
         head = f"step {i + 1}/{n}: gripper at {s.action_deg:.2f}\u00b0, part at {math.degrees(world) % 360:.2f}\u00b0"
-        sub = f"{result.name}, \u03bc = {mu}"
+        sub = f"{clean(result.name)}, \u03bc = {mu}"
         if hold:
             ok = [r for r in s.distance if s.distance[r] <= result.tolerance_deg]
             sub += "; agrees with: " + (", ".join(ok) if ok else "none")

@@ -13,7 +13,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from ..numbers import Orientation
-from .nice import nice_direction
+from ..planning.nice import nice_direction
+from .style import PART_EDGE, PART_FILL, clean
 
 __all__ = ["plot_plan", "trace_starts"]
 
@@ -89,7 +90,7 @@ def plot_plan(hull, result, path, title=None, format=None, starts=None):
             ax.set_yticks([])
             th = seq[r].radians()
             pts = _rot(outline, th)
-            ax.fill([p[0] for p in pts], [p[1] for p in pts], color="#9ecae1", ec="#08519c", lw=1.0)
+            ax.fill([p[0] for p in pts], [p[1] for p in pts], color=PART_FILL, ec=PART_EDGE, lw=1.0)
             if r > 0:
                 phi = actions[r - 1].radians()
                 # jaws: lines at angle phi touching the part (support in the jaw normal direction)
@@ -121,5 +122,5 @@ def plot_plan(hull, result, path, title=None, format=None, starts=None):
     ax.set_xticks(range(0, 361, 45))
     ax.set_xlabel("world orientation of the part (deg): possible orientations after each squeeze "
                   "(dots: single orientations, bars: arcs)", fontsize=8)
-    fig.suptitle(title or "plan", fontsize=10)
+    fig.suptitle(clean(title or "plan"), fontsize=10, fontweight="bold")
     fig.savefig(path, dpi=DPI, format=format or "png", facecolor="white")
