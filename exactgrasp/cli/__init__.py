@@ -10,6 +10,7 @@ Sub-commands::
     exactgrasp plan PART [--model MODEL] [--mu MU] [--reading R] [--json] [--plot F.png] [--graph FILE]
     exactgrasp demo [--out DIR]
     exactgrasp simulate PART [--mu MU] --start DEG [--plan DEG,DEG,...] [--animate F.gif] [--json]
+    exactgrasp explore PART [--mu LIST] [--plan] [--reading R] -o PAGE.html
     exactgrasp parts
 
 ``PART`` is a part file (JSON, docs/conventions.md "Part files") or the name
@@ -49,7 +50,7 @@ __all__ = ["main", "build_parser", "grasp_report", "show_report", "frictional_re
            "bounds_report", "parse_theta", "MODELS", "READINGS", "COMMAND_MODULES"]
 
 #: the command-group modules, in the order their commands are listed by --help
-COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate", "dual", "demo")
+COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate", "dual", "explore", "demo")
 
 
 def build_parser():

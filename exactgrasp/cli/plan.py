@@ -47,6 +47,16 @@ def build_map(hull, gamma, model, reading, mu, where):
     return NondeterministicMap(gamma, F, reading)
 
 
+def explain_infeasible(result, model, gamma):
+    """The result, its reason said in the user's terms when friction makes
+    the map a single ramp (shared by ``plan`` and ``explore``)."""
+    if not result.feasible and model != "zero" and gamma.steps() and result.reason.startswith("the map is a single"):
+        result.reason = ("friction too high: every orientation is frictional, so the map has no step (a single "
+                         "ramp: the part wedges wherever it starts, like a disk) and no squeeze reduces the "
+                         "uncertainty")
+    return result
+
+
 def plan_report(name, result, model, reading, mu) -> dict:
     """The JSON of ``plan --json`` (fields of docs/planning.md)."""
     out = {"part": name, "model": model, "reading": reading, "mu": None if mu is None else str(mu),
@@ -97,10 +107,7 @@ def _cmd_plan(args, out):
         m = build_map(hull, gamma, model, reading, mu, where)
         result = plan(m, progress=prog)
     prog.done()
-    if not result.feasible and model != "zero" and gamma.steps() and result.reason.startswith("the map is a single"):
-        result.reason = ("friction too high: every orientation is frictional, so the map has no step (a single "
-                         "ramp: the part wedges wherever it starts, like a disk) and no squeeze reduces the "
-                         "uncertainty")
+    result = explain_infeasible(result, model, gamma)
     text = (_json_text(plan_report(name, result, model, reading, mu)) if args.json
             else plan_text(name, result, model, reading, mu) + "\n")
     files = []

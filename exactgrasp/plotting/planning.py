@@ -16,7 +16,7 @@ from ..numbers import Orientation
 from ..planning.nice import nice_direction
 from .style import PART_EDGE, PART_FILL, clean
 
-__all__ = ["plot_plan", "trace_starts"]
+__all__ = ["plot_plan", "trace_starts", "trace_orientations"]
 
 DPI = 110
 
@@ -53,7 +53,7 @@ def trace_starts(degrees=(0, 30, 60, 75, 135)):
     return out
 
 
-def _trace(amap, psi, actions):
+def trace_orientations(amap, psi, actions):
     """World orientations after each squeeze (deterministic maps; for a
     non-deterministic map the adversary's Gamma_1 = max outcome)."""
     g = amap.g if amap.deterministic else amap.nmap.upper
@@ -80,7 +80,7 @@ def plot_plan(hull, result, path, title=None, format=None, starts=None):
     outline = _outline(hull)
     R = max(math.hypot(x, y) for x, y in outline) * 1.25
     for c, psi in enumerate(starts):
-        seq = _trace(amap, psi, actions)
+        seq = trace_orientations(amap, psi, actions)
         for r in range(n + 1):
             ax = fig.add_subplot(top[r, c])
             ax.set_aspect("equal")
