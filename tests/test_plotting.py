@@ -3,7 +3,7 @@
 Checks that every figure module draws through the object-oriented API (no
 pyplot import, no back-end switch), that the documented entry points stay
 importable from ``exactgrasp.plotting``, that every figure writes a real
-image, and that the dual figure's title names the part (issue 15), not the
+image, and that the dual figure's title names the part, not the
 path it was read from.
 """
 from __future__ import annotations

@@ -443,7 +443,11 @@ function drawNmap(entry) {
 
 /* ------------------------------------------------------------- part, d */
 const OUT = G.outline;
-let RADIUS = 0; for (const p of OUT) RADIUS = Math.max(RADIUS, Math.hypot(p[0], p[1]));
+// the part's centre (the mean of its outline points) and its radius about it:
+// the stages keep the part in the middle while it turns
+const CEN = [0, 0]; for (const p of OUT) { CEN[0] += p[0] / OUT.length; CEN[1] += p[1] / OUT.length; }
+let RADIUS = 0;
+for (const p of OUT) { RADIUS = Math.max(RADIUS, Math.hypot(p[0] - CEN[0], p[1] - CEN[1])); }
 RADIUS = RADIUS || 1;
 function rot(pts, deg) {
   const t = deg * Math.PI / 180, c = Math.cos(t), s = Math.sin(t);
@@ -453,19 +457,26 @@ function poly(pts, f) { return pts.map((p) => f.X(p[0]).toFixed(2) + "," + f.Y(p
 
 function drawPart() {
   const svg = $("part"); clear(svg);
-  const R = RADIUS * 1.35;
-  const f = frame(svg, 300, 300, { l: 4, r: 4, t: 4, b: 4 }, [-R, R], [-R, R]);
-  let ymin = Infinity, ymax = -Infinity; for (const p of OUT) { ymin = Math.min(ymin, p[1]); ymax = Math.max(ymax, p[1]); }
-  const th = 0.06 * R;
-  el("rect", { x: f.X(-R), y: f.Y(ymax + th), width: f.X(R) - f.X(-R), height: f.Y(ymax) - f.Y(ymax + th), fill: C.jaw }, svg);
-  el("rect", { x: f.X(-R), y: f.Y(ymin), width: f.X(R) - f.X(-R), height: f.Y(ymin - th) - f.Y(ymin), fill: C.jaw }, svg);
+  let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
+  for (const p of OUT) { xmin = Math.min(xmin, p[0]); xmax = Math.max(xmax, p[0]); ymin = Math.min(ymin, p[1]); ymax = Math.max(ymax, p[1]); }
+  const half = Math.max(xmax - xmin, ymax - ymin) / 2 || 1, mx = (xmin + xmax) / 2, my = (ymin + ymax) / 2;
+  const R = half * 1.45, th = 0.1 * half;
+  const f = frame(svg, 300, 300, { l: 4, r: 4, t: 4, b: 4 }, [mx - R, mx + R], [my - R, my + R]);
+  const xl = mx - R * 0.92, xr = mx + R * 0.92;
+  el("rect", { x: f.X(xl), y: f.Y(ymax + th), width: f.X(xr) - f.X(xl), height: f.Y(ymax) - f.Y(ymax + th), fill: C.jaw }, svg);
+  el("rect", { x: f.X(xl), y: f.Y(ymin), width: f.X(xr) - f.X(xl), height: f.Y(ymin - th) - f.Y(ymin), fill: C.jaw }, svg);
   el("polygon", { points: poly(OUT, f), fill: C.part_fill, stroke: C.part_edge, "stroke-width": 1.4, "stroke-linejoin": "round" }, svg);
   for (const a of G.arcs) el("polyline", { points: poly(a, f), fill: "none", stroke: C.arc, "stroke-width": 2.6, "stroke-linecap": "round" }, svg);
   if (G.vertices.length <= 200) for (const v of G.vertices) el("circle", { cx: f.X(v[0]), cy: f.Y(v[1]), r: 2.6, fill: C.ink }, svg);
-  el("path", { d: `M${f.X(0) - 6},${f.Y(0)}h12M${f.X(0)},${f.Y(0) - 6}v12`, stroke: C.ink, "stroke-width": 1, opacity: 0.6 }, svg);
-  txt("text", { x: f.X(-R) + 4, y: f.Y(ymax + th) - 4, "font-size": 11, fill: C.jaw }, "jaw", svg);
-  txt("text", { x: f.X(-R) + 4, y: f.Y(ymin - th) + 13, "font-size": 11, fill: C.jaw }, "jaw", svg);
-  txt("text", { x: f.X(0), y: f.h - 2, "text-anchor": "middle", "font-size": 11, fill: "#4b5563" }, "at \u03b8 = 0\u00b0 between the jaws", svg);
+  if (Math.abs(mx) <= R && Math.abs(my) <= R)  // the part frame's origin: the centre of rotation of theta
+    el("path", { d: `M${f.X(0) - 6},${f.Y(0)}h12M${f.X(0)},${f.Y(0) - 6}v12`, stroke: C.ink, "stroke-width": 1, opacity: 0.6 }, svg);
+  txt("text", { x: f.X(xl) + 4, y: f.Y(ymax + th) - 4, "font-size": 11, fill: C.jaw }, "jaw", svg);
+  txt("text", { x: f.X(xl) + 4, y: f.Y(ymin - th) + 13, "font-size": 11, fill: C.jaw }, "jaw", svg);
+  const d = ymax - ymin, ax = f.X(xmax) + 0.1 * (f.X(xr) - f.X(xmax));
+  el("path", { d: `M${ax},${f.Y(ymax)}V${f.Y(ymin)}M${ax - 3},${f.Y(ymax) + 5}L${ax},${f.Y(ymax)}L${ax + 3},${f.Y(ymax) + 5}M${ax - 3},${f.Y(ymin) - 5}L${ax},${f.Y(ymin)}L${ax + 3},${f.Y(ymin) - 5}`, stroke: C.ink, fill: "none", "stroke-width": 0.9 }, svg);
+  const ly = (f.Y(ymax) + f.Y(ymin)) / 2;
+  txt("text", { x: ax + 13, y: ly, "font-size": 11, fill: C.ink, "text-anchor": "middle", transform: `rotate(90 ${ax + 13} ${ly})` }, "d = " + (+d.toPrecision(4)), svg);
+  txt("text", { x: f.w / 2, y: f.h - 2, "text-anchor": "middle", "font-size": 11, fill: "#4b5563" }, "at \u03b8 = 0\u00b0 between the jaws", svg);
 }
 
 function drawDiameter(entry) {
@@ -577,7 +588,8 @@ function drawStage(o, entry, step, t) {
     psi = a + delta(a, b) * ease;
     gap = t < 0.3 ? (1 - t / 0.3) : 0;
   }
-  const pts = rot(OUT, psi);
+  const c = rot([CEN], psi)[0];
+  const pts = rot(OUT, psi).map((p) => [p[0] - c[0], p[1] - c[1]]);
   const th = phi * Math.PI / 180, cx = Math.cos(th), cy = Math.sin(th), nx = -cy, ny = cx;
   const e = extent(pts, phi);
   const open = gap * 0.55 * RADIUS;
@@ -589,9 +601,9 @@ function drawStage(o, entry, step, t) {
   }
   el("polygon", { points: poly(pts, f), fill: C.part_fill, stroke: C.part_edge, "stroke-width": 1.2, "stroke-linejoin": "round" }, svg);
   // a mark: the part's own x-axis, so its orientation can be read
-  const m = rot([[0, 0], [RADIUS * 0.55, 0]], psi);
+  const m = rot([[0, 0], [RADIUS * 0.55, 0]], psi).map((p) => [p[0] - c[0], p[1] - c[1]]);
   el("line", { x1: f.X(m[0][0]), y1: f.Y(m[0][1]), x2: f.X(m[1][0]), y2: f.Y(m[1][1]), stroke: C.contact, "stroke-width": 1.6, "stroke-linecap": "round" }, svg);
-  el("circle", { cx: f.X(0), cy: f.Y(0), r: 1.8, fill: C.ink }, svg);
+  el("circle", { cx: f.X(m[0][0]), cy: f.Y(m[0][1]), r: 1.8, fill: C.ink }, svg);
   o.cap.textContent = step >= n ? `end: ${fmt(mod360(tr[n]), 2)}\u00b0` : `start ${fmt(mod360(tr[0]), 2)}\u00b0 \u2192 ${fmt(mod360(psi), 2)}\u00b0`;
 }
 function drawStates(entry, step) {
