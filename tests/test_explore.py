@@ -231,6 +231,25 @@ def test_random_polygons(browser, tmp_path, capsys, seed):
         pg.close()
 
 
+def test_disk_full_f_and_no_plan(browser, tmp_path, capsys):
+    # a disk: Gamma is one full ramp, F is the whole circle at mu = 1/4, no plan exists
+    out = write_page(capsys, tmp_path, "disk", "--mu", "0,1/4", "--plan")
+    hull = convex_hull(load_builtin("disk"))
+    gamma = grasp_function(hull)
+    pg = Page(browser, out)
+    try:
+        for i, mu in enumerate([Fraction(0), Fraction(1, 4)]):
+            pg.set_mu(i)
+            docs = expected(hull, gamma, mu)
+            assert not docs["plan"]["feasible"]
+            pg.check_tables(docs)
+        assert docs["frictional"]["full"]
+        assert pg.page.locator("#play").is_disabled()
+        assert pg.errors == [] and pg.requests == []
+    finally:
+        pg.close()
+
+
 def test_hostile_part_name_stays_text(browser, tmp_path, capsys):
     # a name with markup and the template's own marker is shown as text, never run
     name = "</script><script>window.pwned=1</script> @@JS@@ <b>x</b>"

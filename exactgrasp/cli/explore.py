@@ -59,7 +59,9 @@ def explorer_data(spec, hull, gamma, mus, reading="path", with_plan=False, where
     steps = len(gamma.steps())
     per = gamma.period_degrees()
     period = "any rotation" if per == 0.0 else f"{per:g}\u00b0"
-    data["summary"] = (f"{len(gamma.pieces)} pieces of \u0393 ({steps} steps, {len(gamma.pieces) - steps} ramps), "
+    n, ramps = len(gamma.pieces), len(gamma.pieces) - steps
+    data["summary"] = (f"{n} piece{'s' if n != 1 else ''} of \u0393 ({steps} step{'s' if steps != 1 else ''}, "
+                       f"{ramps} ramp{'s' if ramps != 1 else ''}), "
                        f"period {period}; {len(mus)} friction coefficient{'s' if len(mus) != 1 else ''} "
                        f"precomputed")
     for k, mu in enumerate(mus, 1):

@@ -55,8 +55,10 @@ def part_display(hull, gamma, samples: int = 721) -> dict:
     outline = outline[::step]
     grid = [360.0 * k / (samples - 1) for k in range(samples)]
     fixed = sorted({b.degrees() for b in gamma.fixed_points()})
-    d = diameter_samples(hull, grid)
-    dmin = diameter_samples(hull, fixed) if fixed else []
+    # arcs sampled finely: d of a disk is flat on the page, not the ripple of a 64-gon
+    fine = 512 if sum(1 for item in hull.boundary() if item[0] != "vertex") <= 200 else 64
+    d = diameter_samples(hull, grid, samples_per_arc=fine)
+    dmin = diameter_samples(hull, fixed, samples_per_arc=fine) if fixed else []
     ramps = []
     for sg in gamma_segments(gamma):
         if sg.kind == "ramp":
@@ -285,6 +287,7 @@ function el(tag, attrs, parent) {
 function txt(tag, attrs, text, parent) { const e = el(tag, attrs, parent); e.textContent = text; return e; }
 function clear(svg) { while (svg.firstChild) svg.removeChild(svg.firstChild); }
 function fmt(v, n) { return (v === null || v === undefined) ? "" : Number(v).toFixed(n === undefined ? 4 : n); }
+function period(deg) { return deg === 0 ? "any rotation" : (+deg.toFixed(4)) + "\u00b0"; }
 function mod360(x) { return ((x % 360) + 360) % 360; }
 function html(tag, text, cls) { const e = document.createElement(tag); if (text !== undefined) e.textContent = text; if (cls) e.className = cls; return e; }
 
@@ -483,7 +486,8 @@ function drawDiameter(entry) {
   const svg = $("diameter"); clear(svg);
   const th = G.d.theta, v = G.d.value;
   let lo = Math.min.apply(null, v), hi = Math.max.apply(null, v);
-  const span = Math.max(hi - lo, 1e-6 * Math.max(1, hi));
+  // a flat d (a disk) is drawn flat: the window is at least 5% of d
+  const span = Math.max(hi - lo, 0.05 * Math.abs(hi), 1e-300);
   const yr = [lo - 0.12 * span, hi + 0.15 * span];
   const f = frame(svg, 640, 280, { l: 54, r: 10, t: 8, b: 34 }, [0, 360], yr);
   bands(svg, f, G.ramps, C.ramp, 0.08);
@@ -516,7 +520,7 @@ function tables(entry) {
   const g = entry.documents.grasp;
   fillTable("pieces", g.pieces.map((p, i) => row([[i + 1, "num"], [p.kind, "kind"], [fmt(p.start_deg), "num"], [fmt(p.end_deg), "num"], [fmt(p.fixed_deg), "num"],
     [p.start, "start"], [p.end, "end"], [p.fixed === null ? "" : p.fixed, "fixed"]], p.kind)));
-  $("pieces-title").textContent = (entry.friction ? `Pieces of \u0393_d (reading \u201c${g.reading}\u201d) at \u03bc = ${g.mu}` : "Pieces of \u0393 (zero friction)") + ` \u2014 ${g.pieces.length}, period ${fmt(g.period_deg, 4).replace(/\.?0+$/, "")}\u00b0`;
+  $("pieces-title").textContent = (entry.friction ? `Pieces of \u0393_d (reading \u201c${g.reading}\u201d) at \u03bc = ${g.mu}` : "Pieces of \u0393 (zero friction)") + ` \u2014 ${g.pieces.length} piece${g.pieces.length === 1 ? "" : "s"}, period ${period(g.period_deg)}`;
   const F = entry.documents.frictional;
   if (F.full) fillTable("frictional", [row([["all", "num"], ["0", "num"], ["360", "num"], ["the whole circle", "start"], ["", "end"]], "full")]);
   else if (!F.intervals.length) fillTable("frictional", [row([["none", "num"], ["", "num"], ["", "num"], [F.mu === "0" ? "no friction: F is empty" : "F is empty", "note"], ["", ""]], "empty")]);
@@ -538,7 +542,7 @@ function stats(entry) {
   const g = entry.documents.grasp, F = entry.documents.frictional, P = entry.documents.plan;
   const steps = g.pieces.filter((p) => p.kind === "step").length;
   let meas = 0; for (const s of entry.display.F) meas += s[1] - s[0];
-  const cards = [[steps, "steps"], [g.pieces.length - steps, "ramps"], [fmt(g.period_deg, 1).replace(/\.0$/, "") + "\u00b0", "period"], [(F.full ? 100 : meas / 3.6).toFixed(1) + "%", "frictional"]];
+  const cards = [[steps, "steps"], [g.pieces.length - steps, "ramps"], [period(g.period_deg), "period"], [(F.full ? 100 : meas / 3.6).toFixed(1) + "%", "frictional"]];
   if (P) cards.push([P.feasible ? P.length : "none", "plan squeezes"]);
   if (D.bounds && D.bounds.mu1 !== undefined && D.bounds.mu1 !== null) cards.push([D.bounds.mu1, "\u03bc\u2081 (Thm 3)"]);
   if (D.bounds && D.bounds.mu2 !== undefined && D.bounds.mu2 !== null) cards.push([D.bounds.mu2, "\u03bc\u2082 (Thm 3)"]);
@@ -561,9 +565,11 @@ function setupStages(entry) {
   $("play").disabled = $("prev").disabled = $("next").disabled = !ok;
   if (!ok) {
     const p = html("p", P ? (P.feasible ? "" : "No plan at this \u03bc: " + P.reason) : "Run explore with --plan to see a plan animated here.", "note");
-    box.appendChild(p); clear($("states")); $("step-label").textContent = ""; $("plan-caption").textContent = "";
+    box.appendChild(p); clear($("states")); $("states").style.display = "none";
+    $("step-label").textContent = ""; $("plan-caption").textContent = "";
     return false;
   }
+  $("states").style.display = "";
   $("plan-caption").textContent = `${P.length} squeeze${P.length === 1 ? "" : "s"} orient every start (world frame; the jaws turn to each gripper angle and close)`;
   for (let k = 0; k < pd.traces.length; k++) {
     const fig = html("figure"); const svg = el("svg", { class: "plot", role: "img" }); fig.appendChild(svg);
