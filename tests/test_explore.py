@@ -353,3 +353,17 @@ def test_bad_part_and_bad_target(tmp_path, capsys):
     assert code == 2
     assert_one_line_error(e, "no-such-dir")
     assert list(tmp_path.iterdir()) == [bad]
+
+
+def test_embedded_json_is_strict_and_script_safe():
+    # JSON.parse refuses Infinity and NaN, and "</script>" must not end the element early
+    from exactgrasp.plotting.explore import render_page
+
+    text = render_page({"part": "a</script><b>&", "entries": [], "bounds": {"mu1_float": float("inf"),
+                                                                          "x": [float("nan"), 1.5]}})
+    m = re.search(r'<script type="application/json" id="explorer-data">(.*?)</script>', text, re.S)
+    body = m.group(1)
+    assert "<" not in body and ">" not in body and "&" not in body
+    data = json.loads(body, parse_constant=lambda c: pytest.fail(f"non-standard JSON constant {c}"))
+    assert data["part"] == "a</script><b>&" and data["bounds"] == {"mu1_float": None, "x": [None, 1.5]}
+    assert data["format"] == "exactgrasp-explorer/1"

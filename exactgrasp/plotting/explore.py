@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import html
 import json
+import math
 import re
 
 from .friction import frictional_spans
@@ -115,10 +116,22 @@ def plan_display(result, starts=None) -> dict:
     return {"traces": traces, "states": states}
 
 
+def _finite(obj):
+    """``obj`` with every non-finite float (a display field of a huge part,
+    say) as None: JSON has no infinity, and the browser's parser refuses it."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    return obj
+
+
 def _json_for_script(obj) -> str:
     """JSON that is safe inside a ``<script>`` element (no ``<``, ``>`` or
     ``&`` characters: they are written as JSON escapes)."""
-    text = json.dumps(obj, ensure_ascii=True, separators=(",", ":"), allow_nan=False)
+    text = json.dumps(_finite(obj), ensure_ascii=True, separators=(",", ":"), allow_nan=False)
     return text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
 
 
