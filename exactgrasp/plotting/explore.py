@@ -248,7 +248,7 @@ main{display:grid;grid-template-columns:1fr 1fr;gap:16px;padding:0 32px 24px;max
 .stats{grid-column:1/-1;display:flex;flex-wrap:wrap;gap:10px;margin-top:6px}
 .stat{background:#f4f6f9;border-radius:8px;padding:6px 12px;min-width:110px}
 .stat b{display:block;font-size:17px}
-.stat span{font-size:11.5px;color:#6b7280;text-transform:uppercase;letter-spacing:.05em}
+.stat span{font-size:11.5px;color:#6b7280;letter-spacing:.02em}
 svg.plot{width:100%;height:auto;display:block;overflow:visible}
 svg text{font-family:system-ui,"DejaVu Sans",sans-serif}
 .row{display:grid;grid-template-columns:minmax(220px,1fr) 2.2fr;gap:16px;align-items:center}
