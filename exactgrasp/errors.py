@@ -10,6 +10,7 @@ __all__ = [
     "DegeneratePartError",
     "UnsupportedError",
     "LimitExceededError",
+    "DrawingError",
 ]
 
 
@@ -44,3 +45,12 @@ class LimitExceededError(PartFileError):
 
 class UnsupportedError(ExactGraspError):
     """A valid request that this version does not implement (said plainly)."""
+
+
+class DrawingError(PartFileError):
+    """A CAD drawing (SVG, DXF) that cannot be imported exactly; the message
+    names the file, the element or entity, and the problem, in one line."""
+
+    def __init__(self, problem, *, file=None, where=None):
+        self.where = where
+        super().__init__(f"{where}: {problem}" if where else problem, file=file)
