@@ -10,10 +10,12 @@ Sub-commands::
     exactgrasp plan PART [--model MODEL] [--mu MU] [--reading R] [--json] [--plot F.png] [--graph FILE]
     exactgrasp demo [--out DIR]
     exactgrasp simulate PART [--mu MU] --start DEG [--plan DEG,DEG,...] [--animate F.gif] [--json]
+    exactgrasp import DRAWING -o PART.json [--outline N|largest]
     exactgrasp parts
 
-``PART`` is a part file (JSON, docs/conventions.md "Part files") or the name
-of a built-in part (``exactgrasp parts`` lists them).
+``PART`` is a part file (JSON, docs/conventions.md "Part files"), a drawing
+(``.svg`` or ``.dxf`` with one outline, docs/cad-import.md) or the name of a
+built-in part (``exactgrasp parts`` lists them).
 
 Layout: one module per command group (``grasp``, ``friction``, ``closedform``,
 ``show``, ``demo``, ...), each with a ``register(subparsers)`` that adds its
@@ -49,12 +51,12 @@ __all__ = ["main", "build_parser", "grasp_report", "show_report", "frictional_re
            "bounds_report", "parse_theta", "MODELS", "READINGS", "COMMAND_MODULES"]
 
 #: the command-group modules, in the order their commands are listed by --help
-COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate", "dual", "demo")
+COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate", "dual", "importcmd", "demo")
 
 
 def build_parser():
     p = _Parser(prog=PROG, description="Exact mechanics of parallel-jaw grasping (Rao & Goldberg 1994).",
-                epilog="PART is a part file (JSON) or a built-in part name; see 'exactgrasp parts'.")
+                epilog="PART is a part file (JSON), a drawing (.svg, .dxf) or a built-in part name; see 'exactgrasp parts'.")
     p.add_argument("--version", action="version", version=f"{PROG} {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True

@@ -100,7 +100,8 @@ _TOP_KEYS = ("name", "description") + _GEOMETRY_KEYS
 # ------------------------------------------------------------ entry points
 
 def load_part(path) -> PartSpec:
-    """Read and validate the part file at ``path``.
+    """Read and validate the part file at ``path``; a ``.svg`` or ``.dxf``
+    file is read as a drawing with one outline (:func:`exactgrasp.cad.load_drawing`).
 
     Raises
     ------
@@ -112,6 +113,9 @@ def load_part(path) -> PartSpec:
         A polygon whose points are all collinear.
     """
     source = str(path)
+    if Path(source).suffix.lower() in (".svg", ".dxf"):  # a drawing: docs/cad-import.md
+        from ..cad import load_drawing
+        return load_drawing(path)
     try:
         size = os.stat(path).st_size
         if size > MAX_FILE_BYTES:
