@@ -124,8 +124,8 @@ def test_quadratic_and_smooth_quadratic(tmp_path):
     # (0,0) (2,-4) (4,0) after the flip: x = 4 t, y = 8 t^2 - 8 t
     hand = {"points": [[0, 0], [4, 0]], "curves": [{"x": "4*t", "y": "8*t**2 - 8*t", "t": [0, 1]}]}
     same_gamma(svg(tmp_path, '<path d="M0 0 Q 2 4 4 0 Z"/>', "q.svg"), hand)
-    t = svg(tmp_path, '<path d="M0 0 Q 2 4 4 0 T 8 0 L 4 6 Z"/>', "t.svg")
-    q = svg(tmp_path, '<path d="M0 0 Q 2 4 4 0 Q 6 -4 8 0 L 4 6 Z"/>', "q2.svg")
+    t = svg(tmp_path, '<path d="M0 0 Q 2 4 4 0 T 8 0 L 4 9 Z"/>', "t.svg")
+    q = svg(tmp_path, '<path d="M0 0 Q 2 4 4 0 Q 6 -4 8 0 L 4 9 Z"/>', "q2.svg")
     assert import_drawing(t)["curves"] == import_drawing(q)["curves"]
 
 
@@ -275,3 +275,25 @@ def test_outline_choice(tmp_path):
     assert import_drawing(p, "largest")["polygon"] == [[10, 0], [18, 0], [18, -6], [10, -6]]
     with pytest.raises(DrawingError, match="has 3 outlines"):
         import_drawing(p, 4)
+
+
+def test_self_intersection_is_decided_exactly(tmp_path):
+    # the parabola y = x^2/2 - 2x (after the flip) meets the closing line y = -3x/2 at x = 1 exactly:
+    # a crossing a coarse sampling misses
+    p = svg(tmp_path, '<path id="q" d="M0 0 Q 2 4 4 0 T 8 0 L 4 6 Z"/>')
+    with pytest.raises(DrawingError, match=r'<path id="q">.*self-intersecting.*\(1, -1\.5\)'):
+        import_drawing(p)
+    # a cubic that loops
+    loop = svg(tmp_path, '<path id="l" d="M0 0 C 6 6 -2 6 4 0 L 4 -3 L 0 -3 Z"/>', "l.svg")
+    with pytest.raises(DrawingError, match=r'<path id="l">.*loops'):
+        import_drawing(loop)
+    # an inward half circle touching the opposite side at one point (tangent): a pinch
+    pinch = svg(tmp_path, '<path id="t" d="M0 0 L0 2 L4 2 L4 0 A 2 2 0 0 1 0 0 Z"/>', "t.svg")
+    with pytest.raises(DrawingError, match=r'<path id="t">.*self-intersecting.*\(2, -2\)'):
+        import_drawing(pinch)
+    # the same with radius 2.5 does not reach the side
+    fine = svg(tmp_path, '<path d="M0 0 L0 2 L4 2 L4 0 A 2.5 2.5 0 0 1 0 0 Z"/>', "f.svg")
+    assert len(import_drawing(fine)["arcs"]) == 1
+    # tangent arcs of one rounded slot are fine; so is a circle inside a square (two outlines)
+    ok = svg(tmp_path, '<path d="M0 0 L4 0 A 1 1 0 0 0 4 -2 L0 -2 A 1 1 0 0 0 0 0 Z"/>', "ok.svg")
+    assert len(import_drawing(ok)["arcs"]) == 4

@@ -327,12 +327,9 @@ def _segments_cross(a, b, c, d) -> bool:
 
 
 def check_simple(outline: Outline):
-    """Raise DrawingProblem when the outline crosses or touches itself.
-
-    Segments that are all lines are checked exactly (signs of exact cross
-    products).  With curves, the check runs on a dense float sampling of the
-    outline (a heuristic, docs/cad-import.md): the part is the hull, so this
-    only guards against drawings that are not one outline."""
+    """Raise DrawingProblem when the outline crosses or touches itself, or
+    encloses no area.  Exact: polygonal outlines by signs of exact cross
+    products here, curved ones in :mod:`exactgrasp.cad.simple`."""
     segs = outline.segments
     n = len(segs)
     if all(isinstance(s, Line) for s in segs):
@@ -354,7 +351,9 @@ def check_simple(outline: Outline):
         if sgn(_exact_area2(segs)) == 0:
             raise DrawingProblem(outline.where, "the outline encloses no area")
         return
-    _check_simple_float(outline)
+    from .simple import check_simple as exact_check
+
+    exact_check(outline, _check_simple_float)
 
 
 def _exact_area2(segs):

@@ -1,0 +1,424 @@
+"""Is an outline simple?  An exact decision (floor 3; docs/cad-import.md).
+
+An imported outline must be one closed curve that does not cross or touch
+itself.  Its pieces are lines, circular arcs (each turning by less than 180
+degrees) and rational curves (Beziers, conic pieces: the part-file forms).
+Two pieces that are not neighbours must not meet; two neighbours only at
+their common end; a cubic must not loop.
+
+The decision is exact.  A certified filter goes first: arb enclosures of
+every piece (boxes of the curve over sub-ranges of t) that are disjoint
+settle most pairs.  The rest are solved exactly: a line or a circle against
+a rational curve by the real roots of one integer polynomial in t; two
+rational curves by the roots of the two resultants (in t and in s) and an
+exact comparison of the candidate points; lines and circles with each other
+by a quadratic equation with exact (possibly algebraic) coefficients.  Only a
+curve against a line or circle with irrational data (a centre with sqrt),
+and pieces lying on one another's curve, fall back to a dense float sampling
+(said in docs/cad-import.md).
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+import flint
+
+from ..algebra import poly as P
+from ..numbers import Real, certified_sign, to_ball
+from ..parts.model import RationalArc
+from .exact import add, div, mul, neg, sq, sub
+from .outline import Bezier, Circular, Conic, DrawingProblem, Line, sgn
+
+__all__ = ["check_simple", "pieces_of"]
+
+
+class _Fallback(Exception):
+    """The exact test does not apply to this pair: use the float sampling."""
+
+
+# ---------------------------------------------------------------- pieces
+
+class _Seg:
+    kind = "line"
+
+    def __init__(self, a, b, where):
+        self.a, self.b, self.where = a, b, where
+
+    def ends(self):
+        return self.a, self.b
+
+    def rational(self):
+        return all(isinstance(v, (int, Fraction)) for p in (self.a, self.b) for v in p)
+
+
+class _Arc:
+    kind = "arc"
+
+    def __init__(self, c, f, t, where):
+        self.c, self.f, self.t, self.where = c, f, t, where
+        d = (sub(f[0], c[0]), sub(f[1], c[1]))
+        self.r2 = add(sq(d[0]), sq(d[1]))
+
+    def ends(self):
+        return self.f, self.t
+
+    def rational(self):
+        return all(isinstance(v, (int, Fraction)) for v in (self.c[0], self.c[1], self.r2))
+
+    def contains(self, p) -> bool:
+        """p (on the circle) in the closed arc (less than 180 degrees)."""
+        c = self.c
+        return (certified_sign(lambda fx, fy, px, py, cx, cy: (fx - cx) * (py - cy) - (fy - cy) * (px - cx),
+                               self.f[0], self.f[1], p[0], p[1], c[0], c[1]) >= 0
+                and certified_sign(lambda tx, ty, px, py, cx, cy: (px - cx) * (ty - cy) - (py - cy) * (tx - cx),
+                                   self.t[0], self.t[1], p[0], p[1], c[0], c[1]) >= 0)
+
+
+class _Curve:
+    kind = "curve"
+
+    def __init__(self, arc: RationalArc, where):
+        self.arc, self.where = arc, where
+
+    def ends(self):
+        return self.arc.point(self.arc.t0), self.arc.point(self.arc.t1)
+
+    def rational(self):
+        return True
+
+
+def pieces_of(outline):
+    """The outline as a cyclic list of pieces, in order."""
+    out = []
+    for s in outline.segments:
+        if isinstance(s, Line):
+            out.append(_Seg(s.start, s.end, s.where))
+        elif isinstance(s, Circular):
+            pcs = s.pieces()
+            if not s.ccw:  # keep the order of the outline
+                pcs = pcs[::-1]
+            for c, f, t in pcs:
+                out.append(_Arc(c, f, t, s.where))
+        elif isinstance(s, Conic):
+            pcs = s.pieces()
+            if not s.ccw:
+                pcs = pcs[::-1]
+            for xn, yn, den, t0, t1 in pcs:
+                out.append(_Curve(RationalArc.from_fractions(xn, den, yn, den, t0, t1), s.where))
+        elif isinstance(s, Bezier):
+            xs, ys, ws = s.polynomials()
+            out.append(_Curve(RationalArc.from_fractions(xs, ws, ys, ws, 0, 1), s.where))
+    return out
+
+
+# --------------------------------------------------------------- filter
+
+def _ball_box(pts):
+    xs = [to_ball(p[0]) for p in pts]
+    ys = [to_ball(p[1]) for p in pts]
+    return (min(float(x.lower()) for x in xs), max(float(x.upper()) for x in xs),
+            min(float(y.lower()) for y in ys), max(float(y.upper()) for y in ys))
+
+
+def _horner(coeffs, t):
+    acc = flint.arb(0)
+    for c in reversed(coeffs):
+        acc = acc * t + c
+    return acc
+
+
+def _boxes(p, k=8):
+    """Certified boxes (floats rounded outwards a little) covering the piece."""
+    if p.kind == "line":
+        return [_ball_box([p.a, p.b])]
+    if p.kind == "arc":
+        r = to_ball(p.r2).sqrt()
+        cx, cy = to_ball(p.c[0]), to_ball(p.c[1])
+        box = _ball_box([p.f, p.t])
+        # the arc lies in the box of its ends and the circle's extreme points it passes
+        lo_x, hi_x, lo_y, hi_y = box
+        for ex, ey in ((1, 0), (0, 1), (-1, 0), (0, -1)):
+            pt = (cx + ex * r, cy + ey * r)
+            lo_x = min(lo_x, float(pt[0].lower())) if ex == -1 and _passes(p, ex, ey) else lo_x
+            hi_x = max(hi_x, float(pt[0].upper())) if ex == 1 and _passes(p, ex, ey) else hi_x
+            lo_y = min(lo_y, float(pt[1].lower())) if ey == -1 and _passes(p, ex, ey) else lo_y
+            hi_y = max(hi_y, float(pt[1].upper())) if ey == 1 and _passes(p, ex, ey) else hi_y
+        return [(lo_x, hi_x, lo_y, hi_y)]
+    a = p.arc
+    out = []
+    for i in range(k):
+        lo = a.t0 + (a.t1 - a.t0) * Fraction(i, k)
+        hi = a.t0 + (a.t1 - a.t0) * Fraction(i + 1, k)
+        t = P.arb_interval(lo, hi)
+        w = _horner(a.W, t)
+        x, y = _horner(a.X, t) / w, _horner(a.Y, t) / w
+        out.append((float(x.lower()), float(x.upper()), float(y.lower()), float(y.upper())))
+    return out
+
+
+def _passes(arc, ex, ey) -> bool:
+    """Does the arc pass the circle's extreme point in direction (ex, ey)?"""
+    c = arc.c
+    return (certified_sign(lambda fx, fy, cx, cy: (fx - cx) * ey - (fy - cy) * ex, arc.f[0], arc.f[1], c[0], c[1]) >= 0
+            and certified_sign(lambda tx, ty, cx, cy: ex * (ty - cy) - ey * (tx - cx), arc.t[0], arc.t[1], c[0], c[1]) >= 0)
+
+
+def _boxes_meet(b1, b2) -> bool:
+    margin = 1e-12 * max([1.0] + [abs(v) for box in b1 + b2 for v in box])
+    for a in b1:
+        for b in b2:
+            if a[0] <= b[1] + margin and b[0] <= a[1] + margin and a[2] <= b[3] + margin and b[2] <= a[3] + margin:
+                return True
+    return False
+
+
+# ----------------------------------------------------------- exact meets
+
+def _points_equal(p, q) -> bool:
+    return sub(p[0], q[0]) == 0 and sub(p[1], q[1]) == 0
+
+
+def _meets(p, q, shared):
+    """Exact points where pieces p and q meet, other than the points in ``shared``;
+    returns one such point or None."""
+    kinds = {p.kind, q.kind}
+    if kinds == {"line"}:
+        return _line_line(p, q, shared)
+    if "curve" not in kinds:
+        if p.kind == "line":
+            return _line_arc(p, q, shared)
+        if q.kind == "line":
+            return _line_arc(q, p, shared)
+        return _arc_arc(p, q, shared)
+    if p.kind != "curve":
+        p, q = q, p
+    if q.kind == "curve":
+        return _curve_curve(p, q, shared)
+    if not q.rational():
+        raise _Fallback
+    return _curve_implicit(p, q, shared)
+
+
+def _other(pt, shared):
+    return None if any(_points_equal(pt, s) for s in shared) else pt
+
+
+def _line_line(p, q, shared):
+    from .outline import _segments_cross, cross, dot, vsub
+
+    a, b, c, d = p.a, p.b, q.a, q.b
+    if not shared:
+        return a if _segments_cross(a, b, c, d) else None
+    # neighbours: they meet beyond the common end only when collinear and overlapping
+    if sgn(cross(vsub(b, a), vsub(d, c))) != 0:
+        return None
+    for s in shared:
+        pa = b if _points_equal(a, s) else a
+        qa = d if _points_equal(c, s) else c
+        if sgn(dot(vsub(pa, s), vsub(qa, s))) > 0 and sgn(cross(vsub(pa, s), vsub(qa, s))) == 0:
+            return s
+    return None
+
+
+def _line_arc(seg, arc, shared):
+    a, b, c = seg.a, seg.b, arc.c
+    dx, dy = sub(b[0], a[0]), sub(b[1], a[1])
+    ex, ey = sub(a[0], c[0]), sub(a[1], c[1])
+    qa = add(sq(dx), sq(dy))
+    qb = mul(2, add(mul(dx, ex), mul(dy, ey)))
+    qc = sub(add(sq(ex), sq(ey)), arc.r2)
+    for s in _quadratic_roots(qa, qb, qc):
+        if sgn(s) < 0 or sgn(sub(s, 1)) > 0:
+            continue
+        pt = (add(a[0], mul(s, dx)), add(a[1], mul(s, dy)))
+        if arc.contains(pt) and _other(pt, shared) is not None:
+            return pt
+    return None
+
+
+def _quadratic_roots(a, b, c):
+    if sgn(a) == 0:
+        return [] if sgn(b) == 0 else [div(neg(c), b)]
+    disc = sub(sq(b), mul(4, mul(a, c)))
+    s = sgn(disc)
+    if s < 0:
+        return []
+    if s == 0:
+        return [div(neg(b), mul(2, a))]
+    r = Real.sqrt(disc)
+    r = r.to_fraction() if r.is_rational() else r
+    return [div(sub(neg(b), r), mul(2, a)), div(add(neg(b), r), mul(2, a))]
+
+
+def _arc_arc(p, q, shared):
+    if _points_equal(p.c, q.c):
+        if sub(p.r2, q.r2) != 0:
+            return None
+        # one circle: they overlap when an end of one lies inside the other (other than a shared end)
+        for x, y in ((p, q), (q, p)):
+            for e in x.ends():
+                if y.contains(e) and not _points_equal(e, y.f) and not _points_equal(e, y.t):
+                    return e
+        if _points_equal(p.f, q.f) and _points_equal(p.t, q.t):
+            return p.f
+        for e in p.ends():  # ends in common, other than the shared ones
+            if any(_points_equal(e, g) for g in q.ends()) and _other(e, shared) is not None:
+                return e
+        return None
+    # the radical line: 2 (c2 - c1) . x = |c2|^2 - r2^2 - |c1|^2 + r1^2
+    nx, ny = sub(q.c[0], p.c[0]), sub(q.c[1], p.c[1])
+    k = div(sub(add(sub(add(sq(q.c[0]), sq(q.c[1])), q.r2), p.r2), add(sq(p.c[0]), sq(p.c[1]))), 2)
+    n2 = add(sq(nx), sq(ny))
+    base = (div(mul(k, nx), n2), div(mul(k, ny), n2))  # a point of the line
+    a, b = base, (sub(base[0], ny), add(base[1], nx))
+    dx, dy = neg(ny), nx
+    ex, ey = sub(a[0], p.c[0]), sub(a[1], p.c[1])
+    for s in _quadratic_roots(add(sq(dx), sq(dy)), mul(2, add(mul(dx, ex), mul(dy, ey))),
+                              sub(add(sq(ex), sq(ey)), p.r2)):
+        pt = (add(a[0], mul(s, dx)), add(a[1], mul(s, dy)))
+        if p.contains(pt) and q.contains(pt) and _other(pt, shared) is not None:
+            return pt
+    del b
+    return None
+
+
+def _roots_in(f, lo, hi):
+    if f.is_zero():
+        raise _Fallback
+    if f.degree() <= 0:
+        return []
+    return [r for r in Real.roots(f) if lo <= r <= hi]
+
+
+def _curve_implicit(cv, other, shared):
+    """A rational curve against a line or circle with rational data."""
+    a = cv.arc
+    X, Y, W = a.Xp, a.Yp, a.Wp
+    if other.kind == "line":
+        (ax, ay), (bx, by) = other.a, other.b
+        f = _scaled([(bx - ax, Y), (-(by - ay), X), ((by - ay) * ax - (bx - ax) * ay, W)])
+    else:
+        cx, cy = other.c
+        U = _scaled([(1, X), (-cx, W)])
+        V = _scaled([(1, Y), (-cy, W)])
+        den_u, den_v = _den([1, cx]), _den([1, cy])
+        den = den_u * den_v
+        f = U * U * (den_v * den_v) + V * V * (den_u * den_u) - _scaled([(Fraction(other.r2) * den * den, W * W)])
+    for t in _roots_in(f, a.t0, a.t1):
+        pt = a.point(t)
+        if other.kind == "line":
+            (ax, ay), (bx, by) = other.a, other.b
+            s = certified_sign(lambda px, py: (px - ax) * (bx - ax) + (py - ay) * (by - ay), *pt)
+            e = certified_sign(lambda px, py: (px - bx) * (bx - ax) + (py - by) * (by - ay), *pt)
+            inside = s >= 0 and e <= 0
+        else:
+            inside = other.contains(pt)
+        if inside and _other(pt, shared) is not None:
+            return pt
+    return None
+
+
+def _den(coeffs):
+    from math import lcm
+    d = 1
+    for c in coeffs:
+        d = lcm(d, Fraction(c).denominator)
+    return d
+
+
+def _scaled(terms):
+    """sum c_i * f_i (rational c_i, integer polynomials f_i) times the lcm of the denominators."""
+    d = _den([c for c, _ in terms])
+    acc = flint.fmpz_poly([])
+    for c, f in terms:
+        c = Fraction(c) * d
+        acc += int(c) * f
+    return acc
+
+
+def _curve_curve(p, q, shared):
+    a, b = p.arc, q.arc
+    ta = _eliminate(a, b)  # in t, the parameter of a
+    sb = _eliminate(b, a)
+    tr = _roots_in(ta, a.t0, a.t1)
+    if not tr:
+        return None
+    sr = _roots_in(sb, b.t0, b.t1)
+    pts_b = [b.point(s) for s in sr]
+    for t in tr:
+        pt = a.point(t)
+        for qb in pts_b:
+            if _points_equal(pt, qb) and _other(pt, shared) is not None:
+                return pt
+    return None
+
+
+def _eliminate(a, b):
+    """Res_s(Xa(t) Wb(s) - Xb(s) Wa(t), Ya(t) Wb(s) - Yb(s) Wa(t)) in t."""
+    Xa, Ya, Wa = (P.to_bivariate(f, "x") for f in (a.Xp, a.Yp, a.Wp))
+    Xb, Yb, Wb = (P.to_bivariate(f, "y") for f in (b.Xp, b.Yp, b.Wp))
+    return P.resultant_y(Xa * Wb - Xb * Wa, Ya * Wb - Yb * Wa)
+
+
+def _self_loop(cv):
+    """A point where a cubic crosses itself (t != s), or None."""
+    a = cv.arc
+    if a.degree < 3:
+        return None
+    gx, gy = P.BIVARIATE.gens()
+    Xt, Yt, Wt = (P.to_bivariate(f, "x") for f in (a.Xp, a.Yp, a.Wp))
+    Xs, Ys, Ws = (P.to_bivariate(f, "y") for f in (a.Xp, a.Yp, a.Wp))
+    d = gx - gy
+    A, B = Xt * Ws - Xs * Wt, Yt * Ws - Ys * Wt
+    qa, ra = divmod(A, d)
+    qb, rb = divmod(B, d)
+    assert ra == 0 and rb == 0
+    f = P.resultant_y(qa, qb)
+    if f.is_zero():
+        raise _Fallback
+    roots = [r for r in Real.roots(f) if a.t0 <= r <= a.t1] if f.degree() > 0 else []
+    for i, t in enumerate(roots):
+        for s in roots[i + 1:]:
+            if _points_equal(a.point(t), a.point(s)):
+                return a.point(t)
+    return None
+
+
+# ------------------------------------------------------------------ check
+
+def check_simple(outline, float_check):
+    """Raise DrawingProblem when the outline meets itself (exactly decided;
+    ``float_check(outline)`` for the rare pairs the exact tests leave)."""
+    pieces = pieces_of(outline)
+    n = len(pieces)
+    boxes = [_boxes(p) for p in pieces]
+    fallback = False
+    for i, p in enumerate(pieces):
+        if p.kind == "curve":
+            try:
+                hit = _self_loop(p)
+            except _Fallback:
+                fallback, hit = True, None
+            if hit is not None:
+                raise DrawingProblem(outline.where, f"the outline is self-intersecting: {p.where} loops "
+                                     f"(crosses itself near ({float(hit[0]):.6g}, {float(hit[1]):.6g}))")
+        for j in range(i + 1, n):
+            q = pieces[j]
+            shared = []
+            if j == i + 1 or (i == 0 and j == n - 1):  # neighbours: their common end(s)
+                shared = [e for e in p.ends() if any(_points_equal(e, g) for g in q.ends())]
+            if not shared and not _boxes_meet(boxes[i], boxes[j]):
+                continue
+            if shared and n > 2 and not _boxes_meet(boxes[i], boxes[j]):
+                continue
+            try:
+                hit = _meets(p, q, shared)
+            except _Fallback:
+                fallback, hit = True, None
+            if hit is not None:
+                what = "meets" if p.where != q.where else "meets itself:"
+                raise DrawingProblem(outline.where, f"the outline is self-intersecting: {p.where} {what} "
+                                     f"{q.where if p.where != q.where else 'two of its pieces meet'} at "
+                                     f"({float(hit[0]):.6g}, {float(hit[1]):.6g})")
+    if fallback:
+        float_check(outline)
