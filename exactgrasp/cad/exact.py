@@ -10,7 +10,7 @@ inexact and the caller decides (SVG refuses it, DXF snaps end points).
 >>> decimal("1.25e-1")
 Fraction(1, 8)
 >>> cos_sin_degrees(Fraction(30))
-(Real(sqrt(3)/2), Fraction(1, 2))
+(Real('sqrt(3)/2'), Fraction(1, 2))
 >>> Affine.rotate(Fraction(90)).apply((1, 0))
 (0, 1)
 """
