@@ -309,3 +309,104 @@ def test_not_dxf(tmp_path):
     p.write_text("hello\nworld\n", encoding="utf-8")
     with pytest.raises(DrawingError):
         import_drawing(p)
+
+
+# ------------------------------------------------- seeded random families
+
+def _float_crossings(verts, bulges, k=200):
+    """Crossings of the polyline sampled from ezdxf's bulge geometry (floats)."""
+    from ezdxf.math import bulge_to_arc
+
+    pts, n = [], len(verts)
+    for i in range(n):
+        p0, p1, b = verts[i], verts[(i + 1) % n], bulges[i]
+        if b == 0:
+            pts.append(p0)
+            continue
+        c, a0, a1, r = bulge_to_arc(p0, p1, b)
+        a1 += 2 * math.pi if a1 < a0 else 0
+        pts += [(c.x + r * math.cos(a0 + (a1 - a0) * j / k), c.y + r * math.sin(a0 + (a1 - a0) * j / k))
+                for j in range(k)]
+
+    def cr(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    m, found = len(pts), 0
+    for i in range(m):
+        a, b = pts[i], pts[(i + 1) % m]
+        for j in range(i + 2, m - (i == 0)):
+            c, d = pts[j], pts[(j + 1) % m]
+            found += cr(a, b, c) * cr(a, b, d) < 0 and cr(c, d, a) * cr(c, d, b) < 0
+    return found
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_random_bulge_polylines_agree_with_ezdxf_geometry(tmp_path, seed):
+    """Random convex polygons with random decimal bulges: every exact arc
+    centre equals ezdxf's own float bulge geometry (an independent
+    derivation), the arcs' ends are the written vertices, and the imported
+    part is the one the part file lists (same Gamma)."""
+    import random
+
+    from ezdxf.math import bulge_to_arc
+
+    rnd = random.Random(seed)
+    n = rnd.randint(3, 7)
+    angles = sorted(rnd.uniform(0, 2 * math.pi) for _ in range(n))
+    scale = 10 ** rnd.randint(-3, 4)
+    verts = [(round(scale * math.cos(a) * rnd.uniform(0.8, 1.2), 6), round(scale * math.sin(a) * rnd.uniform(0.8, 1.2), 6))
+             for a in angles]
+    bulges = [round(rnd.uniform(0.05, 0.6), 3) if rnd.random() < 0.6 else 0 for _ in range(n)]
+    p = dxf(tmp_path, lambda m: m.add_lwpolyline([(x, y, 0, 0, b) for (x, y), b in zip(verts, bulges)],
+                                                 format="xyseb", close=True))
+    try:
+        spec = load_drawing(p)
+    except DrawingError as e:  # a bulge may bend an edge across another: then it must really cross
+        assert "self-intersecting" in str(e)
+        assert _float_crossings(verts, bulges) > 0, "refused, but ezdxf's own geometry does not cross"
+        return
+    exact_v = [(Q(repr(x)), Q(repr(y))) for x, y in verts]
+    ends = set(spec.points) | {q for a in spec.arcs for q in (a.frm, a.to)}
+    assert set(exact_v) <= ends  # the written vertices, exactly
+    centres = {a.center for a in spec.arcs}
+    for i, b in enumerate(bulges):
+        if b == 0:
+            continue
+        c, _, _, r = bulge_to_arc(verts[i], verts[(i + 1) % n], b)
+        (mine,) = [cc for cc in centres if math.hypot(float(cc[0]) - c.x, float(cc[1]) - c.y) <= 1e-9 * max(1, scale)]
+        assert all(isinstance(v, Q) or isinstance(v, int) for v in mine)  # rational bulge: rational centre
+    d = import_drawing(p)
+    assert grasp_function(part_from_dict(d)) == grasp_function(spec)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_random_splines_pass_through_ezdxf_points(tmp_path, seed):
+    """Random clamped and unclamped splines of degree 2 and 3: the exact
+    Bezier pieces pass through the points ezdxf's own B-spline evaluator
+    computes (floats, to 1e-9)."""
+    import random
+
+    from ezdxf.math import BSpline
+
+    rnd = random.Random(100 + seed)
+    deg = rnd.choice([2, 3])
+    k = rnd.randint(deg + 1, deg + 4)
+    ctrl = [(rnd.randint(-50, 50) / 10, rnd.randint(-50, 50) / 10) for _ in range(k)]
+    if seed % 2:
+        knots = list(range(k + deg + 1))  # unclamped, uniform
+    else:
+        inner = sorted(rnd.randint(1, 9) for _ in range(k - deg - 1))
+        knots = [0] * (deg + 1) + inner + [10] * (deg + 1)
+    pieces = bezier_pieces(deg, knots, ctrl)
+    spline = BSpline([(x, y, 0) for x, y in ctrl], order=deg + 1, knots=knots)
+    spans = sorted({u for u in knots[deg:k + 1]})
+    assert len(pieces) == len([1 for a, b in zip(spans, spans[1:]) if a < b])
+    for (pts, w), (a, b) in zip(pieces, [(a, b) for a, b in zip(spans, spans[1:]) if a < b]):
+        assert w is None
+        for j in range(5):
+            t = j / 4
+            # de Casteljau on the exact pieces
+            q = [tuple(map(float, pt)) for pt in pts]
+            while len(q) > 1:
+                q = [((1 - t) * q[i][0] + t * q[i + 1][0], (1 - t) * q[i][1] + t * q[i + 1][1]) for i in range(len(q) - 1)]
+            ref = spline.point(a + (b - a) * t)
+            assert math.hypot(q[0][0] - ref.x, q[0][1] - ref.y) < 1e-9

@@ -297,3 +297,96 @@ def test_self_intersection_is_decided_exactly(tmp_path):
     # tangent arcs of one rounded slot are fine; so is a circle inside a square (two outlines)
     ok = svg(tmp_path, '<path d="M0 0 L4 0 A 1 1 0 0 0 4 -2 L0 -2 A 1 1 0 0 0 0 0 Z"/>', "ok.svg")
     assert len(import_drawing(ok)["arcs"]) == 4
+
+
+# ------------------------------------------------- seeded random families
+
+def _random_path(rnd):
+    """A random star-shaped closed path of L, Q, C and A segments (decimal text)."""
+    import math
+
+    n = rnd.randint(3, 6)
+    angles = sorted(rnd.uniform(0, 2 * math.pi) for _ in range(n))
+    pts = [(round(10 * math.cos(a) * rnd.uniform(0.7, 1.3), 3), round(10 * math.sin(a) * rnd.uniform(0.7, 1.3), 3))
+           for a in angles]
+    d = [f"M{pts[0][0]} {pts[0][1]}"]
+    for i in range(n):
+        (x0, y0), (x1, y1) = pts[i], pts[(i + 1) % n]
+        mx, my = (x0 + x1) / 2, (y0 + y1) / 2
+        # outward: away from the origin (the points run counter-clockwise in SVG numbers)
+        ox, oy = round(mx * 1.2, 2), round(my * 1.2, 2)
+        kind = rnd.choice("LQCAE")
+        chord = math.hypot(x1 - x0, y1 - y0)
+        if kind == "L":
+            d.append(f"L{x1} {y1}")
+        elif kind == "Q":
+            d.append(f"Q{ox} {oy} {x1} {y1}")
+        elif kind == "C":
+            d.append(f"C{round(x0 * 0.3 + ox * 0.7, 2)} {round(y0 * 0.3 + oy * 0.7, 2)} "
+                     f"{round(x1 * 0.3 + ox * 0.7, 2)} {round(y1 * 0.3 + oy * 0.7, 2)} {x1} {y1}")
+        elif kind == "A":  # a circular arc bulging outwards (sweep 1 turns that way in SVG numbers)
+            r = round(chord * rnd.uniform(0.6, 2.0), 2)
+            d.append(f"A{r} {r} 0 0 0 {x1} {y1}")
+        else:  # a half ellipse on a horizontal chord (an exact centre), then a line
+            d.append(f"A{abs(round((x1 - x0) / 2, 4))} {round(rnd.uniform(0.5, 3), 2)} 0 0 {int(y0 < 0)} {x1} {y0}")
+            d.append(f"L{x1} {y1}")
+    return " ".join(d) + " Z"
+
+
+def _crossings(pts):
+    """Proper crossings of the closed float polyline pts (numpy, vectorised)."""
+    import numpy as np
+
+    P = np.array(pts)
+    Q = np.roll(P, -1, axis=0)
+    n, found = len(P), 0
+
+    def cr(o, a, b):
+        return (a[..., 0] - o[..., 0]) * (b[..., 1] - o[..., 1]) - (a[..., 1] - o[..., 1]) * (b[..., 0] - o[..., 0])
+    for i in range(n):
+        j = np.arange(i + 2, n - (i == 0))
+        if len(j):
+            a, b, c, d = P[i], Q[i], P[j], Q[j]
+            found += int(np.sum((cr(a, b, c) * cr(a, b, d) < 0) & (cr(c, d, a) * cr(c, d, b) < 0)))
+    return found
+
+
+@pytest.mark.parametrize("seed", range(16))
+def test_random_paths_agree_with_svgelements_geometry(tmp_path, seed):
+    """Random closed paths under random exact transforms: every point that
+    svgelements computes on its (float) reading of the path lies on the exact
+    outline (y flipped), and the imported part file is the same part."""
+    import random
+
+    import numpy as np
+    import svgelements
+
+    from exactgrasp.cad import read_outlines
+
+    rnd = random.Random(seed)
+    d = _random_path(rnd)
+    tf = f"translate({rnd.randint(-20, 20)} {rnd.randint(-20, 20)}) scale({rnd.choice(['1', '0.5', '3', '1.25'])}) " \
+         f"rotate({90 * rnd.randint(0, 3)})"
+    p = svg(tmp_path, f'<path d="{d}" transform="{tf}"/>', head='<svg xmlns="http://www.w3.org/2000/svg">')
+    ref, dense_ref = [], []
+    for el in svgelements.SVG.parse(str(p)).elements():
+        if isinstance(el, svgelements.Path):
+            for seg in el:
+                if not isinstance(seg, (svgelements.Move, svgelements.Close)):
+                    ref += [(seg.point(t).x, -seg.point(t).y) for t in np.linspace(0, 1, 9)]
+                    dense_ref += [(seg.point(t).x, -seg.point(t).y) for t in np.linspace(0, 1, 300)[:-1]]
+    try:
+        (outline,) = read_outlines(p)
+    except DrawingError as e:
+        assert "self-intersecting" in str(e), str(e)
+        assert _crossings(dense_ref) > 0, "refused, but svgelements' reading of the path does not cross itself"
+        return
+    dense = np.array([q for s in outline.segments for q in s.sample(400)])
+    a, b = dense, np.roll(dense, -1, axis=0)
+    ab = b - a
+    for x, y in ref:  # distance to the polyline through the dense samples
+        t = np.clip(((x - a[:, 0]) * ab[:, 0] + (y - a[:, 1]) * ab[:, 1]) / np.maximum((ab ** 2).sum(1), 1e-300), 0, 1)
+        dist = np.min(np.hypot(a[:, 0] + t * ab[:, 0] - x, a[:, 1] + t * ab[:, 1] - y))
+        assert dist < 1e-3, (x, y, dist, d, tf)
+    # the part file's exact strings read back to the same part
+    assert part_from_dict(import_drawing(p)) == load_drawing(p)

@@ -308,8 +308,10 @@ def _curve_implicit(cv, other, shared):
         pt = a.point(t)
         if other.kind == "line":
             (ax, ay), (bx, by) = other.a, other.b
-            s = certified_sign(lambda px, py: (px - ax) * (bx - ax) + (py - ay) * (by - ay), *pt)
-            e = certified_sign(lambda px, py: (px - bx) * (bx - ax) + (py - by) * (by - ay), *pt)
+            s = certified_sign(lambda px, py, ax, ay, bx, by: (px - ax) * (bx - ax) + (py - ay) * (by - ay),
+                               *pt, ax, ay, bx, by)
+            e = certified_sign(lambda px, py, ax, ay, bx, by: (px - bx) * (bx - ax) + (py - by) * (by - ay),
+                               *pt, ax, ay, bx, by)
             inside = s >= 0 and e <= 0
         else:
             inside = other.contains(pt)
