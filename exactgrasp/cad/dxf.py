@@ -410,20 +410,29 @@ def _spline(e):
 
 def _snap(protos, scale):
     tol = SNAP * scale
-    pool = []  # exact points with their floats
+    pool = {}  # exact point (simplest types) -> (point, its floats)
+    grid = {}  # float cell of side tol -> keys: points within tol are in neighbouring cells
+
+    def cell(f):
+        return (math.floor(f[0] / tol), math.floor(f[1] / tol))
 
     def near(f):
         found = []
-        for q, qf in pool:
-            if math.hypot(qf[0] - f[0], qf[1] - f[1]) <= tol:
-                found.append(q)
+        cx, cy = cell(f)
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                for k in grid.get((cx + dx, cy + dy), ()):
+                    q, qf = pool[k]
+                    if math.hypot(qf[0] - f[0], qf[1] - f[1]) <= tol:
+                        found.append(q)
         return found
 
     def add_pool(q):
-        for p, _ in pool:
-            if same_point(p, q):
-                return
-        pool.append((q, (float(q[0]), float(q[1]))))
+        k = (exact(q[0]), exact(q[1]))
+        if k not in pool:
+            qf = (float(q[0]), float(q[1]))
+            pool[k] = (q, qf)
+            grid.setdefault(cell(qf), []).append(k)
 
     count = {}
     for pr in protos:

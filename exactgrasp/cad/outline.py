@@ -328,8 +328,8 @@ def _segments_cross(a, b, c, d) -> bool:
 
 def check_simple(outline: Outline):
     """Raise DrawingProblem when the outline crosses or touches itself, or
-    encloses no area.  Exact: polygonal outlines by signs of exact cross
-    products here, curved ones in :mod:`exactgrasp.cad.simple`."""
+    encloses no area.  Exact: folds and the area of polygonal outlines here,
+    meetings of pieces in :mod:`exactgrasp.cad.simple`."""
     segs = outline.segments
     n = len(segs)
     if all(isinstance(s, Line) for s in segs):
@@ -342,18 +342,11 @@ def check_simple(outline: Outline):
             if sgn(cross(vsub(b, a), vsub(c, b))) == 0 and sgn(dot(vsub(b, a), vsub(c, b))) < 0:
                 raise DrawingProblem(outline.where, f"the outline folds back on itself at "
                                      f"({_show(b[0])}, {_show(b[1])})")
-            for j in range(i + 2, n):
-                if i == 0 and j == n - 1:
-                    continue
-                if _segments_cross(a, b, segs[j].start, segs[j].end):
-                    raise DrawingProblem(outline.where, f"the outline is self-intersecting: edge {i + 1} "
-                                         f"({segs[i].where}) meets edge {j + 1} ({segs[j].where})")
-        if sgn(_exact_area2(segs)) == 0:
-            raise DrawingProblem(outline.where, "the outline encloses no area")
-        return
     from .simple import check_simple as exact_check
 
     exact_check(outline, _check_simple_float)
+    if all(isinstance(s, Line) for s in segs) and sgn(_exact_area2(segs)) == 0:
+        raise DrawingProblem(outline.where, "the outline encloses no area")
 
 
 def _exact_area2(segs):

@@ -388,6 +388,23 @@ def _self_loop(cv):
 
 # ------------------------------------------------------------------ check
 
+def _candidate_pairs(boxes):
+    """Pairs (i, j), i < j, whose certified boxes meet: sweep and prune on x."""
+    outer = []
+    for i, bs in enumerate(boxes):
+        outer.append((min(b[0] for b in bs), max(b[1] for b in bs), min(b[2] for b in bs), max(b[3] for b in bs), i))
+    size = max([1.0] + [abs(v) for o in outer for v in o[:4]])
+    margin = 1e-12 * size
+    order = sorted(outer)
+    active = []
+    for lo_x, hi_x, lo_y, hi_y, i in order:
+        active = [a for a in active if a[1] + margin >= lo_x]
+        for a in active:
+            if a[2] <= hi_y + margin and lo_y <= a[3] + margin and _boxes_meet(boxes[a[4]], boxes[i]):
+                yield (min(a[4], i), max(a[4], i))
+        active.append((lo_x, hi_x, lo_y, hi_y, i))
+
+
 def check_simple(outline, float_check):
     """Raise DrawingProblem when the outline meets itself (exactly decided;
     ``float_check(outline)`` for the rare pairs the exact tests leave)."""
@@ -395,7 +412,7 @@ def check_simple(outline, float_check):
     n = len(pieces)
     boxes = [_boxes(p) for p in pieces]
     fallback = False
-    for i, p in enumerate(pieces):
+    for p in pieces:
         if p.kind == "curve":
             try:
                 hit = _self_loop(p)
@@ -404,23 +421,21 @@ def check_simple(outline, float_check):
             if hit is not None:
                 raise DrawingProblem(outline.where, f"the outline is self-intersecting: {p.where} loops "
                                      f"(crosses itself near ({float(hit[0]):.6g}, {float(hit[1]):.6g}))")
-        for j in range(i + 1, n):
-            q = pieces[j]
-            shared = []
-            if j == i + 1 or (i == 0 and j == n - 1):  # neighbours: their common end(s)
-                shared = [e for e in p.ends() if any(_points_equal(e, g) for g in q.ends())]
-            if not shared and not _boxes_meet(boxes[i], boxes[j]):
-                continue
-            if shared and n > 2 and not _boxes_meet(boxes[i], boxes[j]):
-                continue
-            try:
-                hit = _meets(p, q, shared)
-            except _Fallback:
-                fallback, hit = True, None
-            if hit is not None:
-                what = "meets" if p.where != q.where else "meets itself:"
-                raise DrawingProblem(outline.where, f"the outline is self-intersecting: {p.where} {what} "
-                                     f"{q.where if p.where != q.where else 'two of its pieces meet'} at "
-                                     f"({float(hit[0]):.6g}, {float(hit[1]):.6g})")
+    for i, j in sorted(_candidate_pairs(boxes)):
+        p, q = pieces[i], pieces[j]
+        shared = []
+        if j == i + 1 or (i == 0 and j == n - 1):  # neighbours: their common end(s)
+            shared = [e for e in p.ends() if any(_points_equal(e, g) for g in q.ends())]
+        try:
+            hit = _meets(p, q, shared)
+        except _Fallback:
+            fallback, hit = True, None
+        if hit is not None:
+            if p.where != q.where:
+                what = f"{p.where} meets {q.where}"
+            else:
+                what = f"{p.where} meets itself: pieces {i + 1} and {j + 1} of the outline meet"
+            raise DrawingProblem(outline.where, f"the outline is self-intersecting: {what} at "
+                                 f"({float(hit[0]):.6g}, {float(hit[1]):.6g})")
     if fallback:
         float_check(outline)
