@@ -77,8 +77,8 @@ class _Arc:
 class _Curve:
     kind = "curve"
 
-    def __init__(self, arc: RationalArc, where):
-        self.arc, self.where = arc, where
+    def __init__(self, arc: RationalArc, where, controls=None):
+        self.arc, self.where, self.controls = arc, where, controls
 
     def ends(self):
         return self.arc.point(self.arc.t0), self.arc.point(self.arc.t1)
@@ -107,7 +107,8 @@ def pieces_of(outline):
                 out.append(_Curve(RationalArc.from_fractions(xn, den, yn, den, t0, t1), s.where))
         elif isinstance(s, Bezier):
             xs, ys, ws = s.polynomials()
-            out.append(_Curve(RationalArc.from_fractions(xs, ws, ys, ws, 0, 1), s.where))
+            out.append(_Curve(RationalArc.from_fractions(xs, ws, ys, ws, 0, 1), s.where,
+                              s.controls if s.weights is None else None))
     return out
 
 
@@ -283,11 +284,18 @@ def _arc_arc(p, q, shared):
 
 
 def _roots_in(f, lo, hi):
+    """The distinct real roots of f in the closed [lo, hi] (Fractions or Reals)."""
     if f.is_zero():
         raise _Fallback
     if f.degree() <= 0:
         return []
-    return [r for r in Real.roots(f) if lo <= r <= hi]
+    out = [lo] if P.value_at(f, lo) == 0 else []
+    for it in P.real_roots_between(f, lo, hi):
+        # an isolated root: (g, a, b) with g irreducible, as Real.roots builds them
+        out.append(it if isinstance(it, Fraction) else Real._algebraic(*it))
+    if P.value_at(f, hi) == 0:
+        out.append(hi)
+    return out
 
 
 def _curve_implicit(cv, other, shared):
@@ -362,10 +370,23 @@ def _eliminate(a, b):
     return P.resultant_y(Xa * Wb - Xb * Wa, Ya * Wb - Yb * Wa)
 
 
+def _convex_controls(ctrl) -> bool:
+    """A Bezier curve whose control polygon is a strictly convex polygon is
+    convex and turns by less than 360 degrees: it does not loop."""
+    if ctrl is None:
+        return False
+    n = len(ctrl)
+    signs = set()
+    for i in range(n):
+        a, b, c = ctrl[i], ctrl[(i + 1) % n], ctrl[(i + 2) % n]
+        signs.add(sgn((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])))
+    return signs in ({1}, {-1})
+
+
 def _self_loop(cv):
     """A point where a cubic crosses itself (t != s), or None."""
     a = cv.arc
-    if a.degree < 3:
+    if a.degree < 3 or _convex_controls(cv.controls):
         return None
     gx, gy = P.BIVARIATE.gens()
     Xt, Yt, Wt = (P.to_bivariate(f, "x") for f in (a.Xp, a.Yp, a.Wp))
@@ -378,7 +399,7 @@ def _self_loop(cv):
     f = P.resultant_y(qa, qb)
     if f.is_zero():
         raise _Fallback
-    roots = [r for r in Real.roots(f) if a.t0 <= r <= a.t1] if f.degree() > 0 else []
+    roots = _roots_in(f, a.t0, a.t1)
     for i, t in enumerate(roots):
         for s in roots[i + 1:]:
             if _points_equal(a.point(t), a.point(s)):
