@@ -410,3 +410,31 @@ def test_random_splines_pass_through_ezdxf_points(tmp_path, seed):
                 q = [((1 - t) * q[i][0] + t * q[i + 1][0], (1 - t) * q[i][1] + t * q[i + 1][1]) for i in range(len(q) - 1)]
             ref = spline.point(a + (b - a) * t)
             assert math.hypot(q[0][0] - ref.x, q[0][1] - ref.y) < 1e-9
+
+
+def test_elliptic_quarter_with_float_neighbours(tmp_path):
+    # parameter pi/2 is the exact axis point (0, 1.5); ezdxf's float end point (1e-16, 1.5) written
+    # for the line moves onto it
+    def build(m):
+        e = m.add_ellipse((0, 0), (3, 0), 0.5, 0, math.pi / 2)
+        m.add_line(e.end_point, (0, 0))
+        m.add_line((0, 0), e.start_point)
+    p = dxf(tmp_path, build)
+    assert abs(ezdxf.readfile(p).modelspace()[0].end_point.x) > 0  # the file holds the float
+    spec = load_drawing(p)
+    assert set(spec.points) == {(0, 0), (3, 0), (0, Q(3, 2))}
+    same_gamma(p, {"points": [[0, 0]], "curves": [{"x": "3*(1-t**2)/(1+t**2)", "y": "3*t/(1+t**2)", "t": [0, 1]}]})
+
+
+def test_mirrored_extrusion_is_read_exactly(tmp_path):
+    # an ARC in the object coordinate system of extrusion (0, 0, -1): x is mirrored, the arc turns clockwise
+    def build(m):
+        m.add_arc((1, 0), 1, 0, 180, dxfattribs={"extrusion": (0, 0, -1)})
+        m.add_line((-2, 0), (0, 0))
+    spec = load_drawing(dxf(tmp_path, build))
+    assert {a.center for a in spec.arcs} == {(-1, 0)}
+    assert max(y for a in spec.arcs for _, y in (a.frm, a.to)) == 1
+    # ezdxf's own OCS conversion agrees
+    doc = ezdxf.readfile(tmp_path / "d.dxf")
+    arc = doc.modelspace().query("ARC")[0]
+    assert math.hypot(arc.start_point.x + 2, arc.start_point.y) < 1e-12 or math.hypot(arc.end_point.x + 2, arc.end_point.y) < 1e-12

@@ -79,8 +79,8 @@ def import_drawing(path, outline=None) -> dict:
     if outline is None:
         if n > 1:
             names = "; ".join(o.where for o in outlines[:4]) + ("; ..." if n > 4 else "")
-            raise DrawingError(f"{n} outlines ({names}): choose one with --outline N (1 to {n}) "
-                               f"or --outline largest", file=source)
+            raise DrawingError(f"{n} outlines ({names}): choose one with 'exactgrasp import --outline N' "
+                               f"(1 to {n}) or '--outline largest'", file=source)
         k = 0
     elif outline == "largest":
         areas = sorted(((outline_area_float(o), i) for i, o in enumerate(outlines)), reverse=True)

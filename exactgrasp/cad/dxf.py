@@ -130,11 +130,13 @@ class _Ent:
 # ------------------------------------------------------------- proto ends
 
 class _End:
-    """An end of an entity: exact (``value``) or to be made exact (``approx``
-    float point, with ``on_curve`` the curve it must lie on)."""
+    """An end of an entity: exact (``value``) or to be made exact (``approx``,
+    its float point, on ``curve``); ``angle`` for ends computed from an angle
+    (they may snap), ``movable`` for ELLIPSE ends (they stay on the ellipse)."""
 
-    def __init__(self, value=None, approx=None, curve=None, movable=False):
+    def __init__(self, value=None, approx=None, curve=None, movable=False, angle=False):
         self.value, self.approx, self.curve, self.movable = value, approx, curve, movable
+        self.angle = angle or value is None  # computed from an angle: may snap
 
     def float(self):
         if self.value is not None:
@@ -207,7 +209,7 @@ def _rational_unit(s, tol):
 def _angle_end(center, r, deg, curve):
     cs = cos_sin_degrees(deg)
     if cs is not None:
-        return _End(value=(add(center[0], mul(r, cs[0])), add(center[1], mul(r, cs[1]))))
+        return _End(value=(add(center[0], mul(r, cs[0])), add(center[1], mul(r, cs[1]))), curve=curve, angle=True)
     a = math.radians(float(deg))
     return _End(approx=(float(center[0]) + float(r) * math.cos(a), float(center[1]) + float(r) * math.sin(a)),
                 curve=curve)
@@ -321,7 +323,7 @@ def _ellipse(e):
         q = p / (math.pi / 2)
         if p == 0 or abs(q - round(q)) <= SNAP:
             u = ((1, 0), (0, 1), (-1, 0), (0, -1))[round(q) % 4]
-            ends.append(_End(_at(curve, u)))
+            ends.append(_End(_at(curve, u), curve=curve, movable=True, angle=True))
         else:
             cx, cy = float(c[0]), float(c[1])
             ends.append(_End(approx=(cx + float(m[0]) * math.cos(p) + float(m[1]) * math.sin(p),
@@ -444,19 +446,23 @@ def _snap(protos, scale):
     moved = {}
     for pr in protos:
         for end in pr.ends:
-            if end.value is not None and pr.kind != "arc":
-                continue
+            if not end.angle:
+                continue  # written as coordinates: exact as written
             f = end.float()
-            cands = [q for q in near(f) if end.value is None or not same_point(q, end.value)]
-            if end.value is not None:  # an exact angle end: kept when it meets a neighbour exactly
-                if count[(exact(end.value[0]), exact(end.value[1]))] > 1 or not cands:
+            if end.value is not None:  # an exact angle end
+                if count[(exact(end.value[0]), exact(end.value[1]))] > 1:
+                    continue  # it meets a neighbour exactly
+                cands = [q for q in near(f) if not same_point(q, end.value)]
+                if not cands:
                     continue
-            if end.movable:
+            else:
+                cands = near(f)
+            if end.movable:  # an ELLIPSE end: it must stay on the ellipse
                 on = [q for q in cands if end.curve.contains(q)]
                 if len(on) == 1:
                     end.value = on[0]
                     continue
-                q = end.curve.rational_point(f, tol)
+                q = end.value if end.value is not None else end.curve.rational_point(f, tol)
                 for old in cands:
                     moved[(exact(old[0]), exact(old[1]))] = q
                 end.value = q

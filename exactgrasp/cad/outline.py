@@ -125,9 +125,9 @@ class Circular:
         cut points stay in the number field of the input)."""
         a, b = (self.p0, self.p1) if self.ccw else (self.p1, self.p0)
         c = self.center
-        if self.full:  # start a whole circle on the x-direction when that point is as simple
+        if self.full:  # start a whole circle of rational radius on the x-direction
             r = sqrt(self.r2())
-            if not isinstance(r, Real) or all(isinstance(v, Real) for v in c):
+            if not isinstance(r, Real):
                 a = b = (add(c[0], r), c[1])
         out = []
         pts = [a] + [(add(c[0], d[0]), add(c[1], d[1])) for d in _turn_walk(vsub(a, c), vsub(b, c), self.full)] + [b]

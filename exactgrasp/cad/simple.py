@@ -209,7 +209,13 @@ def _line_line(p, q, shared):
 
     a, b, c, d = p.a, p.b, q.a, q.b
     if not shared:
-        return a if _segments_cross(a, b, c, d) else None
+        if not _segments_cross(a, b, c, d):
+            return None
+        den = cross(vsub(b, a), vsub(d, c))
+        if sgn(den) == 0:  # collinear and overlapping: an end of one lies on the other
+            return next(e for e in (c, d, a, b) if _on_segment(e, (a, b) if e in (c, d) else (c, d)))
+        k = div(cross(vsub(c, a), vsub(d, c)), den)
+        return (add(a[0], mul(k, sub(b[0], a[0]))), add(a[1], mul(k, sub(b[1], a[1]))))
     # neighbours: they meet beyond the common end only when collinear and overlapping
     if sgn(cross(vsub(b, a), vsub(d, c))) != 0:
         return None
@@ -219,6 +225,13 @@ def _line_line(p, q, shared):
         if sgn(dot(vsub(pa, s), vsub(qa, s))) > 0 and sgn(cross(vsub(pa, s), vsub(qa, s))) == 0:
             return s
     return None
+
+
+def _on_segment(e, seg) -> bool:
+    from .outline import cross, dot, vsub
+
+    a, b = seg
+    return sgn(cross(vsub(b, a), vsub(e, a))) == 0 and sgn(dot(vsub(e, a), vsub(e, b))) <= 0
 
 
 def _line_arc(seg, arc, shared):
