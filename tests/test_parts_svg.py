@@ -392,3 +392,36 @@ def test_random_paths_agree_with_svgelements_geometry(tmp_path, seed):
         assert dist < 1e-3, (x, y, dist, d, tf)
     # the part file's exact strings read back to the same part
     assert part_from_dict(import_drawing(p)) == load_drawing(p)
+
+
+@pytest.mark.parametrize("d, crosses", [
+    ("M0 0 A 2 2 0 0 0 2 0 C 1.5 1 0.5 -0.5 0 0 Z", True),     # an S-shaped cubic through the arc
+    ("M0 0 A 2 2 0 0 0 2 0 C 1.5 1.5 0.5 -1.5 0 0 Z", True),
+    ("M0 0 A 2 2 0 0 0 2 0 Q 1 0.4 0 0 Z", False),              # a quadratic inside the arc's lens
+    ("M0 0 A 3 3 0 1 0 2 0 C 1.5 1 0.5 -0.5 0 0 Z", False),
+])
+def test_curves_against_arcs_with_square_root_centres_exactly(tmp_path, monkeypatch, d, crosses):
+    """The arc's centre is (1, sqrt 3) (or with sqrt 8): decided by the norm
+    A^2 - D B^2 of |P(t) - c|^2 - r^2, never by the float sampling (disabled
+    here); svgelements' float reading agrees."""
+    import numpy as np
+    import svgelements
+
+    from exactgrasp.cad import outline
+
+    def no_floats(o):
+        raise AssertionError("the float sampling was used")
+    monkeypatch.setattr(outline, "_check_simple_float", no_floats)
+    p = svg(tmp_path, f'<path id="x" d="{d}"/>', head='<svg xmlns="http://www.w3.org/2000/svg">')
+    pts = []
+    for el in svgelements.SVG.parse(str(p)).elements():
+        if isinstance(el, svgelements.Path):
+            for seg in el:
+                if not isinstance(seg, (svgelements.Move, svgelements.Close)):
+                    pts += [(seg.point(t).x, seg.point(t).y) for t in np.linspace(0, 1, 400)[:-1]]
+    assert (_crossings(pts) > 0) == crosses
+    if crosses:
+        with pytest.raises(DrawingError, match="self-intersecting"):
+            import_drawing(p)
+    else:
+        assert any("sqrt" in str(a["center"]) for a in import_drawing(p)["arcs"])

@@ -12,10 +12,10 @@ settle most pairs.  The rest are solved exactly: a line or a circle against
 a rational curve by the real roots of one integer polynomial in t; two
 rational curves by the roots of the two resultants (in t and in s) and an
 exact comparison of the candidate points; lines and circles with each other
-by a quadratic equation with exact (possibly algebraic) coefficients.  Only a
-curve against a line or circle with irrational data (a centre with sqrt),
-and pieces lying on one another's curve, fall back to a dense float sampling
-(said in docs/cad-import.md).
+by a quadratic equation with exact (possibly algebraic) coefficients; a curve
+against a circle with a square-root centre by the norm of its equation.  Only
+a curve against a circle with other irrational data, and pieces lying on one
+another's curve, fall back to a dense float sampling (docs/cad-import.md).
 """
 from __future__ import annotations
 
@@ -196,6 +196,8 @@ def _meets(p, q, shared):
     if q.kind == "curve":
         return _curve_curve(p, q, shared)
     if not q.rational():
+        if q.kind == "arc":
+            return _curve_quadratic_circle(p, q, shared)
         raise _Fallback
     return _curve_implicit(p, q, shared)
 
@@ -337,6 +339,59 @@ def _curve_implicit(cv, other, shared):
         else:
             inside = other.contains(pt)
         if inside and _other(pt, shared) is not None:
+            return pt
+    return None
+
+
+def _quadratic_parts(values):
+    """``(D, [(a, b), ...])`` with each value = a + b sqrt(D) (rationals a, b),
+    when all the values lie in one field Q(sqrt D); else None."""
+    from math import isqrt
+
+    D, out = None, []
+    for v in values:
+        if isinstance(v, (int, Fraction)):
+            out.append((Fraction(v), Fraction(0)))
+            continue
+        f = v.minimal_polynomial
+        if f.degree() != 2:
+            return None
+        r, q, p = (int(c) for c in f.coeffs())
+        d = q * q - 4 * p * r  # v = -q/2p +- sqrt(d)/2|p|
+        alpha, beta = Fraction(-q, 2 * p), Fraction(1, 2 * abs(p))
+        if v < alpha:
+            beta = -beta
+        if D is None:
+            D = d
+        k = isqrt(D * d)
+        if k * k != D * d:
+            return None
+        out.append((alpha, beta * Fraction(k, D)))  # sqrt(d) = (k / D) sqrt(D)
+    return D, out
+
+
+def _curve_quadratic_circle(cv, arc, shared):
+    """A rational curve against a circle whose centre and squared radius lie
+    in one quadratic field Q(sqrt D): |P(t) - c|^2 - r^2 = A(t) + sqrt(D) B(t),
+    so every meeting is a root of the integer polynomial A^2 - D B^2, checked
+    exactly."""
+    parts = _quadratic_parts([arc.c[0], arc.c[1], arc.r2])
+    if parts is None:
+        raise _Fallback
+    D, ((a1, b1), (a2, b2), (a3, b3)) = parts
+    a = cv.arc
+    X, Y, W = (flint.fmpq_poly(list(f)) for f in (a.X, a.Y, a.W))
+    q = P.fq
+    U, V = X - W * q(a1), Y - W * q(a2)
+    A = U * U + V * V + W * W * q(b1 * b1 * D + b2 * b2 * D - a3)
+    B = W * U * q(-2 * b1) + W * V * q(-2 * b2) - W * W * q(b3)
+    f = (A * A - B * B * D).numer()
+    c = arc.c
+    for t in _roots_in(f, a.t0, a.t1):
+        pt = a.point(t)
+        on = certified_sign(lambda px, py, cx, cy, r2: (px - cx) * (px - cx) + (py - cy) * (py - cy) - r2,
+                            pt[0], pt[1], c[0], c[1], arc.r2)
+        if on == 0 and arc.contains(pt) and _other(pt, shared) is not None:
             return pt
     return None
 
