@@ -425,3 +425,16 @@ def test_curves_against_arcs_with_square_root_centres_exactly(tmp_path, monkeypa
             import_drawing(p)
     else:
         assert any("sqrt" in str(a["center"]) for a in import_drawing(p)["arcs"])
+
+
+def test_largest_outline_by_an_accurate_area(tmp_path):
+    # a disk of radius 1 (area pi) against a square of area pi - 3e-6: a sampled polygon of the
+    # circle would lose more than that and pick the square
+    p = svg(tmp_path, '<rect x="10" y="0" width="1.7724531023" height="1.7724531023"/><circle r="1"/>',
+            head='<svg xmlns="http://www.w3.org/2000/svg">')
+    assert "arcs" in import_drawing(p, "largest")
+    from exactgrasp.cad import read_outlines
+    from exactgrasp.cad.outline import outline_area
+    sq, disk = read_outlines(p)
+    assert abs(float(outline_area(disk)) - 3.141592653589793) < 1e-15
+    assert float(outline_area(sq)) == pytest.approx(1.7724531023 ** 2, rel=1e-15)

@@ -22,7 +22,7 @@ __all__ = ["DRAWING_SUFFIXES", "is_drawing", "import_drawing", "load_drawing", "
 #: file suffixes read as drawings (case-insensitive)
 DRAWING_SUFFIXES = (".svg", ".dxf")
 MAX_DRAWING_BYTES = 20 * 1024 * 1024
-#: two outlines whose float areas are this close (relative) are a tie for ``largest``
+#: two outlines whose areas are this close (relative) are a tie for ``largest``
 LARGEST_TIE = 1e-9
 
 
@@ -68,10 +68,11 @@ def import_drawing(path, outline=None) -> dict:
 
     ``outline``: None (the drawing must have exactly one outline), an int
     N >= 1 (the N-th outline in file order) or ``"largest"`` (the one of
-    largest area, by a float area with a relative tie margin of
-    ``LARGEST_TIE``; a closer tie is refused).
+    largest area, computed to 30 digits by
+    :func:`~exactgrasp.cad.outline.outline_area`; areas within a relative
+    ``LARGEST_TIE`` of each other are a tie, refused).
     """
-    from .outline import outline_area_float, part_dict
+    from .outline import outline_area, part_dict
 
     source = str(path)
     outlines = read_outlines(path)
@@ -83,7 +84,7 @@ def import_drawing(path, outline=None) -> dict:
                                f"(1 to {n}) or '--outline largest'", file=source)
         k = 0
     elif outline == "largest":
-        areas = sorted(((outline_area_float(o), i) for i, o in enumerate(outlines)), reverse=True)
+        areas = sorted(((outline_area(o), i) for i, o in enumerate(outlines)), reverse=True)
         if n > 1 and areas[0][0] - areas[1][0] <= LARGEST_TIE * areas[0][0]:
             raise DrawingError(f"--outline largest: {outlines[areas[0][1]].where} and {outlines[areas[1][1]].where} "
                                f"have the same area (to {LARGEST_TIE:g}); choose one with --outline N", file=source)

@@ -31,7 +31,7 @@ from ..numbers import Real
 from .exact import add, div, exact, mul, neg, sqrt, sub
 
 __all__ = ["Line", "Circular", "Conic", "Bezier", "Outline", "part_dict", "check_simple",
-           "outline_area_float", "DrawingProblem"]
+           "outline_area", "DrawingProblem"]
 
 
 class DrawingProblem(ValueError):
@@ -402,14 +402,81 @@ def _check_simple_float(outline):
                                  f"crosses {sk.where or 'a segment'} (near ({a[0]:.6g}, {a[1]:.6g}))")
 
 
-def outline_area_float(outline) -> float:
-    pts, _ = _polyline(outline)
-    acc = 0.0
-    for i in range(len(pts)):
-        x0, y0 = pts[i]
-        x1, y1 = pts[(i + 1) % len(pts)]
-        acc += x0 * y1 - x1 * y0
-    return abs(acc) / 2
+def _mp(v):
+    import mpmath
+
+    if isinstance(v, (int, Fraction)):
+        v = Fraction(v)
+        return mpmath.mpf(v.numerator) / v.denominator
+    from ..numbers import to_ball
+    return mpmath.mpf(to_ball(v, 160).mid().str(45, radius=False))
+
+
+def outline_area(outline):
+    """The area the outline encloses (an mpmath number at 30 digits; for
+    ranking outlines, never for the part): the sum of 1/2 (x dy - y dx) over
+    its segments, in closed form for lines, circular and elliptic arcs
+    (their sweep angles by atan2 at 30 digits), by exact integration for
+    polynomial Beziers and by mpmath quadrature for weighted ones."""
+    import mpmath
+
+    with mpmath.workdps(30):
+        acc = mpmath.mpf(0)
+        for s in outline.segments:
+            if isinstance(s, Line):
+                acc += (_mp(s.p0[0]) * _mp(s.p1[1]) - _mp(s.p1[0]) * _mp(s.p0[1])) / 2
+            elif isinstance(s, Circular):
+                c = [_mp(v) for v in s.center]
+                a = [_mp(v) - ci for v, ci in zip(s.p0, c)]
+                b = [_mp(v) - ci for v, ci in zip(s.p1, c)]
+                r2 = a[0] ** 2 + a[1] ** 2
+                sweep = mpmath.atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]) % (2 * mpmath.pi)
+                if s.full:
+                    sweep = 2 * mpmath.pi
+                elif not s.ccw:
+                    sweep = sweep - 2 * mpmath.pi if sweep > 0 else sweep
+                # 1/2 int (c + r u) x (r u') = 1/2 [c x (p1 - p0) + r^2 sweep]
+                acc += (c[0] * (b[1] - a[1]) - c[1] * (b[0] - a[0]) + r2 * sweep) / 2
+            elif isinstance(s, Conic):
+                c = [_mp(v) for v in s.center]
+                m11, m12, m21, m22 = (_mp(v) for v in s.m)
+                u0, u1 = [_mp(v) for v in s.u0], [_mp(v) for v in s.u1]
+                sweep = mpmath.atan2(u0[0] * u1[1] - u0[1] * u1[0], u0[0] * u1[0] + u0[1] * u1[1]) % (2 * mpmath.pi)
+                if s.full:
+                    sweep = 2 * mpmath.pi
+                if not s.ccw:
+                    sweep = sweep - 2 * mpmath.pi if (sweep > 0 or s.full) else sweep
+                d = (m11 * (u1[0] - u0[0]) + m12 * (u1[1] - u0[1]), m21 * (u1[0] - u0[0]) + m22 * (u1[1] - u0[1]))
+                acc += (c[0] * d[1] - c[1] * d[0] + (m11 * m22 - m12 * m21) * sweep) / 2
+            else:
+                xs, ys, ws = s.polynomials()
+                if all(w == 0 for w in ws[1:]):  # polynomial: integrate exactly
+                    w0 = ws[0]
+                    dx = [k * xs[k] for k in range(1, len(xs))]
+                    dy = [k * ys[k] for k in range(1, len(ys))]
+                    tot = Fraction(0)
+                    for i, x in enumerate(xs):
+                        for j, dyj in enumerate(dy):
+                            tot += x * dyj / (i + j + 1)
+                    for i, y in enumerate(ys):
+                        for j, dxj in enumerate(dx):
+                            tot -= y * dxj / (i + j + 1)
+                    acc += _mp(tot / (2 * w0 * w0))
+                else:
+                    def h(c, t):
+                        return sum(_mp(a) * t ** k for k, a in enumerate(c))
+
+                    def dh(c, t):
+                        return sum(k * _mp(a) * t ** (k - 1) for k, a in enumerate(c) if k)
+
+                    def integrand(t):
+                        w, dw = h(ws, t), dh(ws, t)
+                        x, y = h(xs, t) / w, h(ys, t) / w
+                        xp = (dh(xs, t) * w - h(xs, t) * dw) / (w * w)
+                        yp = (dh(ys, t) * w - h(ys, t) * dw) / (w * w)
+                        return (x * yp - y * xp) / 2
+                    acc += mpmath.quad(integrand, [0, 1])
+        return abs(acc)
 
 
 # ----------------------------------------------------------- part file
