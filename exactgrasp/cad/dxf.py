@@ -36,7 +36,7 @@ import math
 from fractions import Fraction
 
 from .exact import add, cos_sin_degrees, decimal, div, exact, mul, neg, sq, sub
-from .outline import Bezier, Circular, Conic, DrawingProblem, Line, Outline, same_point, sgn
+from .outline import Bezier, Circular, Conic, DrawingProblem, Line, Outline, same_point
 
 __all__ = ["read_dxf", "SNAP", "CENTRE_MOVE", "bezier_pieces"]
 

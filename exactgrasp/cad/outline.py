@@ -28,7 +28,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from ..numbers import Real
-from .exact import add, div, exact, mul, neg, sqrt, sub
+from .exact import add, exact, mul, neg, sqrt, sub
 
 __all__ = ["Line", "Circular", "Conic", "Bezier", "Outline", "part_dict", "check_simple",
            "outline_area", "DrawingProblem"]

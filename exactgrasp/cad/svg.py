@@ -28,7 +28,7 @@ from __future__ import annotations
 import re
 from fractions import Fraction
 
-from .exact import Affine, DECIMAL_RE, add, decimal, div, exact, mul, neg, sq, sqrt, sub, tan_degrees
+from .exact import Affine, DECIMAL_RE, add, cos_sin_degrees, decimal, div, mul, neg, sq, sqrt, sub, tan_degrees
 from .outline import Bezier, Circular, Conic, DrawingProblem, Line, Outline, same_point, sgn
 
 __all__ = ["read_svg", "parse_path", "parse_transform"]
@@ -294,7 +294,6 @@ def _arc(seg, T: Affine, where):
     circle = rx == ry
     if circle:
         phi = Fraction(0)
-    from .exact import cos_sin_degrees
     cs = cos_sin_degrees(phi)
     if cs is None:
         raise DrawingProblem(where, f"arc x-axis-rotation {phi}: only multiples of 15 degrees are read exactly")
@@ -464,8 +463,8 @@ def read_svg(path) -> list:
             elif tag == "line":
                 raise DrawingProblem(where, "open path: a line is not a closed outline")
             else:
-                raise DrawingProblem(where, f"unsupported element (read: path, polygon, polyline, rect, circle, "
-                                     f"ellipse)")
+                raise DrawingProblem(where, "unsupported element (read: path, polygon, polyline, rect, circle, "
+                                     "ellipse)")
         except DrawingProblem as e:
             if e.where is None:
                 raise DrawingProblem(where, e.problem) from None
