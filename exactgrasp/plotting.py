@@ -92,26 +92,30 @@ def part_outline(hull, samples_per_arc: int | None = None):
     ``arcs`` a list of sampled polylines, one per arc piece, ``vertices`` the
     hull vertices and ``segments`` the straight sides as point pairs.
     """
+    from .display import display_scale, scaled_arc_point, scaled_circle_points
+
     outline, arcs, vertices, ends = [], [], [], []
     items = hull.boundary()
+    scale = display_scale(hull)  # exact power of ten when the coordinates would overflow a float
     if samples_per_arc is None:
         n_arcs = sum(1 for item in items if item[0] != "vertex")
         samples_per_arc = max(8, min(120, 24000 // max(1, n_arcs)))
     for item in items:
         if item[0] == "vertex":
-            p = (float(item[1][0]), float(item[1][1]))
+            p = scale.point(item[1])
             outline.append(p)
             vertices.append(p)
             ends.append((p, p))
         elif item[0] == "circle":
-            pts = item[1].sample_float(samples_per_arc)
+            pts = scaled_circle_points(item[1], scale, samples_per_arc)
             outline.extend(pts)
             arcs.append(pts)
             ends.append((pts[0], pts[-1]))
         else:
             _, geom, t_from, t_to = item
             a, b = float(t_from), float(t_to)
-            pts = [geom.arc.point_float(a + (b - a) * k / samples_per_arc) for k in range(samples_per_arc + 1)]
+            pts = [scaled_arc_point(geom.arc, a + (b - a) * k / samples_per_arc, scale)
+                   for k in range(samples_per_arc + 1)]
             outline.extend(pts)
             arcs.append(pts)
             ends.append((pts[0], pts[-1]))
@@ -235,6 +239,9 @@ def _degree_axis(axis, major=90, minor=45):
 
 
 def _draw_part(ax, hull, title="part at \u03b8 = 0\u00b0 between the jaws", jaws=True, theta=0.0):
+    from .display import display_scale
+
+    scale = display_scale(hull)
     outline, arcs, vertices, segments = part_outline(hull)
     if theta:
         outline, vertices = _rotate(outline, theta), _rotate(vertices, theta)
@@ -273,7 +280,7 @@ def _draw_part(ax, hull, title="part at \u03b8 = 0\u00b0 between the jaws", jaws
                         markersize=4.5, color=_CONTACT, zorder=5)
         ax.annotate("", xy=(xmax + 0.6 * pad, ymax), xytext=(xmax + 0.6 * pad, ymin),
                     arrowprops=dict(arrowstyle="<->", color=_INK, linewidth=0.8, shrinkA=0, shrinkB=0))
-        ax.text(xmax + 0.75 * pad, (ymax + ymin) / 2, f"d = {ymax - ymin:.4g}", rotation=90,
+        ax.text(xmax + 0.75 * pad, (ymax + ymin) / 2, f"d = {ymax - ymin:.4g}{scale.unit()}", rotation=90,
                 va="center", ha="left", fontsize=8.5, color=_INK)
         ax.text(x0, ymax + thick * 1.3, "jaw", fontsize=8, color=_JAW, va="bottom")
         ax.text(x0, ymin - thick * 1.3, "jaw", fontsize=8, color=_JAW, va="top")
@@ -288,6 +295,8 @@ def _draw_part(ax, hull, title="part at \u03b8 = 0\u00b0 between the jaws", jaws
     for side in ("left", "bottom", "top", "right"):
         ax.spines[side].set_visible(False)
     ax.set_title(title)
+    if scale.scaled:  # drawn at an exact power-of-ten scale (exactgrasp.display)
+        ax.text(0.0, 0.99, scale.label(), transform=ax.transAxes, fontsize=8.5, color=_INK, va="top", ha="left")
     handles = []
     if segments:
         handles.append(Line2D([], [], color=_PART_EDGE, linewidth=1.4, label="segment"))
@@ -436,24 +445,20 @@ def plot_grasp(hull, gamma, path, title=None, format=None):
         _save(fig, path, format)
 
 
-def _float_or_huge(v) -> float:
-    try:
-        return float(v)
-    except OverflowError:
-        return math.copysign(math.inf, v)
-
-
-def _piece_points(piece, samples):
+def _piece_points(piece, samples, scale=None):
     """Float points of one support piece (display): the vertex, or
-    ``samples + 1`` points of the arc over the piece's parameter range."""
+    ``samples + 1`` points of the arc over the piece's parameter range, after
+    the exact display ``scale`` (:mod:`exactgrasp.display`)."""
+    from .display import DisplayScale, scaled_arc_point, scaled_circle_points
+
+    scale = scale or DisplayScale(0)
     if getattr(piece.feature, "is_circle", False):
-        return np.array(piece.feature.sample_float(samples))
+        return np.array(scaled_circle_points(piece.feature, scale, samples))
     if not piece.is_arc:
-        x, y = piece.feature.point
-        return np.array([[_float_or_huge(x), _float_or_huge(y)]])
+        return np.array([scale.point(piece.feature.point)])
     a, b = float(piece.t_start), float(piece.t_end)
     arc = piece.feature.arc
-    return np.array([arc.point_float(a + (b - a) * k / samples) for k in range(samples + 1)])
+    return np.array([scaled_arc_point(arc, a + (b - a) * k / samples, scale) for k in range(samples + 1)])
 
 
 def diameter_samples(hull, degrees, events=None, samples_per_arc: int = 64):
@@ -471,6 +476,9 @@ def diameter_samples(hull, degrees, events=None, samples_per_arc: int = 64):
         from .mechanics import contact_events
 
         events = contact_events(hull)
+    from .display import display_scale
+
+    scale = display_scale(hull)  # d is drawn in the part outline's units
     q = np.asarray(degrees, dtype=float)
     out = np.empty(len(q))
     if not len(q):
@@ -488,7 +496,7 @@ def diameter_samples(hull, degrees, events=None, samples_per_arc: int = 64):
         key = id(piece)
         got = cache.get(key)
         if got is None:
-            got = cache[key] = _piece_points(piece, samples_per_arc)
+            got = cache[key] = _piece_points(piece, samples_per_arc, scale)
         return got
 
     vals = np.empty(len(qs))
@@ -589,7 +597,10 @@ def plot_part(hull, path, gamma=None, events=None, title=None, format=None, prog
         ax.grid(True, axis="y", color=_GRID, linewidth=0.7)
         ax.set_axisbelow(True)
         ax.set_xlabel("orientation \u03b8 of the part")
-        ax.set_ylabel("jaw distance d(\u03b8)")
+        from .display import display_scale
+
+        unit = display_scale(hull)
+        ax.set_ylabel("jaw distance d(\u03b8)" + (f"  (units of $10^{{{-unit.exponent}}}$)" if unit.scaled else ""))
         ax.set_title("diameter function d (period 180\u00b0)")
         handles = [
             Line2D([], [], color=_STEP, linewidth=2.0, label="d(\u03b8)"),
@@ -669,8 +680,10 @@ def _closure_flags(F, points):
 def _mu_text(mu) -> str:
     from fractions import Fraction
 
+    from .display import display_float
+
     q = Fraction(mu)
-    return str(q) if q.denominator == 1 else f"{q} = {float(q):g}"
+    return str(q) if q.denominator == 1 else f"{q} = {display_float(q):g}"
 
 
 def _draw_f_strip(ax, F, theta_deg=None, label="F"):
@@ -917,8 +930,11 @@ def plot_friction_cones(hull, theta, mu, path, title=None, format=None, F=None):
     frictional = F.contains(theta)
     p, q = _contact_points(_event_at(contact_events(hull), theta), theta)
     th = theta.radians()
-    (px, py), (qx, qy) = _rotate([(float(p[0]), float(p[1])), (float(q[0]), float(q[1]))], th)
-    alpha = math.degrees(math.atan(float(mu)))
+    from .display import display_atan_degrees, display_scale
+
+    scale = display_scale(hull)
+    (px, py), (qx, qy) = _rotate([scale.point(p), scale.point(q)], th)
+    alpha = display_atan_degrees(mu)
     name = getattr(hull, "name", "part")
     with matplotlib.rc_context(_STYLE):
         fig = _new_figure(7.8, 7.4)

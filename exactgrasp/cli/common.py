@@ -12,6 +12,7 @@ import tempfile
 from fractions import Fraction
 from typing import NamedTuple
 
+from ..display import display_float
 from ..errors import ExactGraspError
 
 
@@ -412,7 +413,7 @@ def _table_body(rows, headers, align):
 
 
 def _mu_text(mu) -> str:
-    return str(mu) if mu.denominator == 1 else f"{mu} = {float(mu):g}"
+    return str(mu) if mu.denominator == 1 else f"{mu} = {display_float(mu):g}"
 
 
 def _model_line(model, reading=None, mu=None) -> str:
@@ -509,7 +510,7 @@ def _json_text(obj) -> str:
 
 
 def _plot_mu(mu) -> str:
-    return str(mu) if mu.denominator == 1 else f"{mu} = {float(mu):g}"
+    return str(mu) if mu.denominator == 1 else f"{mu} = {display_float(mu):g}"
 
 
 def run_interruptible(fn):

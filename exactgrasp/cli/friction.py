@@ -23,11 +23,11 @@ def bounds_report(name, bounds) -> dict:
 
 
 def frictional_text(name, F, mu) -> str:
-    import math
+    from ..display import display_atan_degrees
 
     lines = [f"part: {name}",
              f"frictional orientations at mu = {_mu_text(mu)}; friction half-angle alpha = atan(mu) = "
-             f"{math.degrees(math.atan(float(mu))):.4f} deg",
+             f"{display_atan_degrees(mu):.4f} deg",
              _f_summary(F),
              "theta is in F when the open segment joining the contacts lies strictly inside both friction "
              "cones; angles in degrees (floats, for display) and exact"]

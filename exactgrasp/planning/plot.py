@@ -21,17 +21,9 @@ DPI = 110
 
 
 def _outline(hull, samples=60):
-    pts = []
-    for item in hull.boundary():
-        if item[0] == "vertex":
-            pts.append((float(item[1][0]), float(item[1][1])))
-        elif item[0] == "circle":
-            pts += item[1].sample_float(samples)
-        else:
-            _, geom, t0, t1 = item
-            a, b = float(t0), float(t1)
-            pts += [geom.arc.point_float(a + (b - a) * k / samples) for k in range(samples + 1)]
-    return pts
+    from ..plotting import part_outline  # one float conversion for every plot (exactgrasp.display)
+
+    return part_outline(hull, samples)[0]
 
 
 def _rot(pts, th):

@@ -125,6 +125,24 @@ def _unstable_points(pred: Predictor):
     return [p.degrees() for p in pts]
 
 
+#: the largest friction coefficient handed to the physics engine: beyond it every
+#: contact sticks in the engine anyway, and larger exact mu (the grammar allows
+#: 1e400) would overflow a float
+ENGINE_MU_MAX = 1e6
+
+
+def engine_mu(mu) -> float:
+    """The engine's float friction coefficient for the exact ``mu``: its float,
+    capped at :data:`ENGINE_MU_MAX` (the exact predictions use ``mu`` itself).
+
+    >>> engine_mu(Fraction(1, 4)), engine_mu(10 ** 400)
+    (0.25, 1000000.0)
+    """
+    from ..display import display_float
+
+    return min(display_float(mu), ENGINE_MU_MAX)
+
+
 def simulate(hull, gamma, mu, start: Orientation, start_deg: float, actions=None,
              settings: SqueezeSettings = SqueezeSettings(), tolerance_deg: float = DEFAULT_TOLERANCE_DEG,
              record: bool = False, progress=None, name=None) -> SimulationResult:
@@ -162,7 +180,7 @@ def simulate(hull, gamma, mu, start: Orientation, start_deg: float, actions=None
     for i, (phi, phi_deg) in enumerate(actions):
         rel = (psi - phi_deg) % 360.0
         cb = (lambda run, i=i: progress(i, run)) if progress else None
-        sq = converged_squeeze(poly.verts, rel, float(mu), settings, record_every=10 if record else None,
+        sq = converged_squeeze(poly.verts, rel, engine_mu(mu), settings, record_every=10 if record else None,
                                progress=cb, threshold=threshold)
         if record:   # keep the frames of the run that is shown only
             sq = ConvergedSqueeze(tuple(_no_frames(r) for r in sq.runs[:-1]) + (sq.runs[-1],), sq.converged,
