@@ -8,6 +8,7 @@ Sub-commands::
     exactgrasp closedform FAMILY [--json]
     exactgrasp show PART [--plot FILE.png] [--json]
     exactgrasp plan PART [--model MODEL] [--mu MU] [--reading R] [--json] [--plot F.png] [--graph FILE]
+    exactgrasp sweep CATALOGUE... --mu LIST --tasks LIST -o OUT.parquet [--workers N | --scheduler ADDR]
     exactgrasp demo [--out DIR]
     exactgrasp simulate PART [--mu MU] --start DEG [--plan DEG,DEG,...] [--animate F.gif] [--json]
     exactgrasp parts
@@ -49,7 +50,7 @@ __all__ = ["main", "build_parser", "grasp_report", "show_report", "frictional_re
            "bounds_report", "parse_theta", "MODELS", "READINGS", "COMMAND_MODULES"]
 
 #: the command-group modules, in the order their commands are listed by --help
-COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate", "dual", "demo")
+COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate", "dual", "sweep", "demo")
 
 
 def build_parser():
@@ -144,10 +145,12 @@ def main(argv=None) -> int:
         def work():
             with Progress(err) as common.PROGRESS:
                 try:
-                    return args.func(args, _SafeText(sys.stdout))
+                    return args.func(args, common.OutputAfterProgress(_SafeText(sys.stdout), common.PROGRESS))
                 finally:
                     common.PROGRESS = None
-        if argv is None:  # the real command line: Ctrl-C must work inside flint too
+        if argv is None and not getattr(args, "in_process", False):
+            # the real command line: Ctrl-C must work inside flint too (a command
+            # whose work runs elsewhere, like sweep, stays in process to clean up)
             return common.run_interruptible(lambda: _guarded(work, err))
         return work()
 

@@ -14,7 +14,7 @@ from ..errors import PartFileError
 from .loader import load_part, loads_part
 from .model import PartSpec
 
-__all__ = ["builtin_names", "load_builtin", "resolve_part"]
+__all__ = ["builtin_names", "builtin_bytes", "load_builtin", "resolve_part"]
 
 _SUFFIX = ".json"
 
@@ -27,6 +27,13 @@ def builtin_names() -> list:
     """Sorted names of the built-in parts (file stems in ``exactgrasp/data``)."""
     return sorted(entry.name[: -len(_SUFFIX)] for entry in _data_dir().iterdir()
                   if entry.name.endswith(_SUFFIX) and entry.is_file())
+
+
+def builtin_bytes(name: str) -> bytes:
+    """The part file of the built-in part ``name``, as shipped (its bytes)."""
+    if name not in builtin_names():
+        raise PartFileError(f"not a built-in part (built-ins: {', '.join(builtin_names())})", file=name)
+    return _data_dir().joinpath(name + _SUFFIX).read_bytes()
 
 
 def load_builtin(name: str) -> PartSpec:
