@@ -264,3 +264,18 @@ def test_run_forked_timeout_and_dead_child():
     assert got["status"] == "ok" and len(got["result"]) == 300000
     got = run_forked(lambda: 1 / 0, timeout=5)
     assert got["status"] == "error" and "ZeroDivisionError" in got["error"]
+
+
+def test_proofs_script_runs_its_family_on_the_cluster():
+    """proofs/check_theorem3.py --workers: the same lines as the serial run."""
+    script = os.path.join(ROOT, "proofs", "check_theorem3.py")
+    serial = subprocess.run([sys.executable, script, "--count", "2"], capture_output=True, text=True, env=_env(),
+                            timeout=120)
+    dask = subprocess.run([sys.executable, script, "--count", "2", "--workers", "1"], capture_output=True, text=True,
+                          env=_env(), timeout=120)
+    assert serial.returncode == 0 and dask.returncode == 0, dask.stderr
+
+    def strip(text):  # the timing at the end of the summary lines differs
+        return [line.split(" [seed")[0] for line in text.splitlines()]
+    assert strip(serial.stdout) == strip(dask.stdout)
+    assert len(strip(dask.stdout)) == 6

@@ -23,7 +23,7 @@ from .catalogue import Entry
 from .store import ResultStore
 from .tasks import MU_INDEPENDENT, Status, Unit, run_unit, task_key
 
-__all__ = ["plan_units", "run_sweep", "SweepSummary", "FLUSH_ROWS", "FLUSH_SECONDS"]
+__all__ = ["plan_units", "run_sweep", "map_on_cluster", "SweepSummary", "FLUSH_ROWS", "FLUSH_SECONDS"]
 
 #: a batch is written when it has this many rows ...
 FLUSH_ROWS = 200
@@ -154,3 +154,41 @@ def run_sweep(entries, mus, tasks, out, workers=None, scheduler=None, timeout=No
             cluster.close()
     summary.seconds = time.monotonic() - t0
     return summary
+
+
+def _call_forked(fn, item, timeout):
+    from .tasks import run_forked, warm_up
+
+    warm_up()
+    return run_forked(lambda: {"status": Status.OK.value, "value": fn(item), "error": ""}, timeout)
+
+
+def map_on_cluster(fn, items, workers=None, scheduler=None, timeout=None):
+    """``fn(item)`` for every item on a Dask cluster, each in a forked child
+    under ``timeout`` seconds; yields ``(index, status, value_or_error)`` as
+    they finish (status a :class:`~exactgrasp.sweep.tasks.Status` value).
+
+    For the scripts of proofs/ (``--workers N``): ``fn`` must be picklable by
+    cloudpickle (a module-level function of the script is) and its result
+    picklable."""
+    from distributed import as_completed
+
+    items = list(items)
+    client, cluster = _client(workers, scheduler)
+    try:
+        futures = [client.submit(_call_forked, fn, item, timeout, pure=False) for item in items]
+        index = {f.key: i for i, f in enumerate(futures)}
+        for fut in as_completed(futures):
+            try:
+                got = fut.result()
+            except Exception as e:  # the cluster lost it
+                got = {"status": Status.ERROR.value, "error": f"the cluster could not run it ({type(e).__name__}: {e})"}
+            fut.release()
+            if got["status"] == Status.OK.value:
+                yield index[fut.key], got["status"], got["value"]
+            else:
+                yield index[fut.key], got["status"], got.get("error", "")
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()

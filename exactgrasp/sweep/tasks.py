@@ -27,8 +27,8 @@ from __future__ import annotations
 
 import hashlib
 import io
-import json
 import os
+import pickle
 import select
 import shutil
 import signal
@@ -119,7 +119,7 @@ def _cli_json(argv) -> dict:
 
 
 def run_forked(fn, timeout=None) -> dict:
-    """``fn()`` (returning a JSON-able dict) in a forked child; its dict plus
+    """``fn()`` (returning a picklable dict) in a forked child; its dict plus
     ``seconds``.  Past ``timeout`` seconds the child is killed and the status is
     ``timeout``; a child that dies without an answer gives an ``error``."""
     r, w = os.pipe()
@@ -136,7 +136,11 @@ def run_forked(fn, timeout=None) -> dict:
             except BaseException as e:  # noqa: BLE001 - every failure becomes an error row
                 payload = {"status": Status.ERROR.value, "result": "",
                            "error": _one_line(f"internal error: {type(e).__name__}: {e}")}
-            data = json.dumps(payload).encode()
+            try:
+                data = pickle.dumps(payload)
+            except Exception as e:  # noqa: BLE001 - an answer that cannot be sent back is an error
+                data = pickle.dumps({"status": Status.ERROR.value, "result": "",
+                                     "error": _one_line(f"internal error: the answer cannot be sent: {e}")})
             view = memoryview(data)
             while view:
                 n = os.write(w, view)
@@ -169,8 +173,8 @@ def run_forked(fn, timeout=None) -> dict:
         return {"status": Status.TIMEOUT.value, "result": "", "seconds": seconds,
                 "error": f"over the time limit of {timeout:g} s (the task's process was killed)"}
     try:
-        payload = json.loads(b"".join(chunks))
-    except ValueError:
+        payload = pickle.loads(b"".join(chunks))
+    except Exception:  # noqa: BLE001 - nothing (or half an answer) came back
         why = (f"killed by signal {os.WTERMSIG(st)}" if os.WIFSIGNALED(st) else f"exit status {os.WEXITSTATUS(st)}")
         payload = {"status": Status.ERROR.value, "result": "",
                    "error": f"the task's process died without an answer ({why})"}
