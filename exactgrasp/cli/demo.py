@@ -92,7 +92,26 @@ def _builtin_names():
 
 
 def _cmd_parts(args, out):
-    out.write("".join(f"{n}\n" for n in sorted(_builtin_names())))
+    if args.dump is None:
+        if args.output is not None:
+            raise UsageError("-o applies to --dump NAME")
+        out.write("".join(f"{n}\n" for n in sorted(_builtin_names())))
+        return 0
+    from ..parts.builtin import builtin_bytes
+
+    name = args.dump
+    if name not in _builtin_names():
+        raise UsageError(f"--dump {name}: not a built-in part (built-ins: {', '.join(sorted(_builtin_names()))})")
+    data = builtin_bytes(name)
+    if args.output == "-":
+        out.write(data.decode("utf-8"))
+        return 0
+    path = args.output or f"{name}.json"
+    if args.output is None and os.path.exists(path):
+        raise UsageError(f"{path}: exists; give -o FILE to write the part elsewhere (or -o {path} to replace it)")
+    common._check_writable(path)
+    _atomic_write(path, data)
+    out.write(f"part file written to {path}\n")
     return 0
 
 
@@ -103,5 +122,9 @@ def register(sub):
     d.add_argument("--out", metavar="DIR", default=DEFAULT_DEMO_DIR,
                    help=f"output directory (default: ./{DEFAULT_DEMO_DIR}; created if missing)")
     d.set_defaults(func=_cmd_demo)
-    p = sub.add_parser("parts", help="list the built-in part names", description="List the built-in part names.")
+    p = sub.add_parser("parts", help="list the built-in part names, or write one as a part file (--dump NAME)",
+                       description="List the built-in part names; with --dump NAME, write that built-in part as a "
+                                   "part file to edit (docs/part-files.md).")
+    p.add_argument("--dump", metavar="NAME", help="write the built-in part NAME as a part file (default ./NAME.json)")
+    p.add_argument("-o", "--output", metavar="FILE", help="where --dump writes ('-' for standard output)")
     p.set_defaults(func=_cmd_parts)
