@@ -235,7 +235,8 @@ def test_distance_to_points_and_wrapping_arcs():
 
 # ----------------------------------------------------------------- CLI
 @needs_pymunk
-def test_cli_json(capsys):
+def test_cli_json(capsys, monkeypatch):
+    monkeypatch.setenv("EXACTGRASP_PROGRESS", "30")  # the run lines are progress: on, but no stage lines
     code, out, err = run(capsys, "simulate", "triangle", "--mu", "1/4", "--start", "40", "--json",
                          "--halvings", "1")
     assert code == 0, err
@@ -248,7 +249,7 @@ def test_cli_json(capsys):
     assert s["speed_convergence"]["converged"] and j["converged"]
     assert len(s["speed_convergence"]["runs"]) == 2
     assert j["polygon"] == {"vertices": 3, "kind": "part", "sampled": False, "facet_deg": None}
-    assert "simulate: step 1/1: jaw speed 0.02 R/s" in err          # progress on stderr
+    assert "exactgrasp: simulate: step 1/1: jaw speed 0.02 R/s" in err   # progress on stderr (the shared Progress)
 
 
 @needs_pymunk

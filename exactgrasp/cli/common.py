@@ -325,6 +325,15 @@ class Progress:
                 self._said = now
             self._say(line)
 
+    def note(self, text):
+        """Print one progress line now (a finished step worth reporting, such
+        as one simulation run); ``EXACTGRASP_PROGRESS=off`` silences it too."""
+        if not self.enabled:
+            return
+        with self._lock:
+            self._end_line()
+        self._say(text)
+
     def finish(self):
         """No stage is running any more: end a live line (output follows)."""
         with self._lock:
@@ -372,6 +381,17 @@ def progress(text):
     """Name the next stage of the running command (see :class:`Progress`)."""
     if PROGRESS is not None:
         PROGRESS.stage(text)
+
+
+def progress_note(text):
+    """Print one progress line of the running command now (see :meth:`Progress.note`)."""
+    if PROGRESS is not None:
+        PROGRESS.note(text)
+
+
+def written_line(what, path) -> str:
+    """The one wording of every command for a file it wrote: ``"<what> written to <path>"``."""
+    return f"{what} written to {path}"
 
 
 def progress_update(detail, fraction=None):

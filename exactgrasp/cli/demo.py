@@ -81,7 +81,8 @@ def _cmd_demo(args, out):
         _atomic_write(path, data)
         paths.append(path)
     sep = "\n\n" + "=" * 72 + "\n\n"
-    out.write(sep.join(texts) + "\n\nwrote:\n" + "".join(f"  {p}\n" for p in paths))
+    out.write(sep.join(texts) + "\n\n" + common.written_line(f"{len(paths)} files", outdir) + ":\n"
+              + "".join(f"  {p}\n" for p in paths))
     return 0
 
 
@@ -111,7 +112,7 @@ def _cmd_parts(args, out):
         raise UsageError(f"{path}: exists; give -o FILE to write the part elsewhere (or -o {path} to replace it)")
     common._check_writable(path)
     _atomic_write(path, data)
-    out.write(f"part file written to {path}\n")
+    out.write(common.written_line("part file", path) + "\n")
     return 0
 
 

@@ -2,6 +2,8 @@
 step-ramp function (paper, Theorem 2, section 3.1; docs/duality.md)."""
 from __future__ import annotations
 
+import os
+
 from . import common
 from .common import UsageError, _atomic_write, _check_plot_target, _check_writable, _json_text, _load, _named
 
@@ -43,7 +45,7 @@ def _text(res, source, out_path):
     lines.append(f"dual: {s['points']} points, {s['arcs']} arcs; coordinates: max degree {s['max_degree']}, "
                  f"max {s['max_bits']} bits")
     if out_path:
-        lines.append(f"dual part written to {out_path}")
+        lines.append(common.written_line("dual part", out_path))
     return "\n".join(lines) + "\n"
 
 
@@ -69,9 +71,12 @@ def _cmd_dual(args, out):
         except (ValueError, TypeError) as e:
             raise UsageError(f"--mu {args.mu}: {e}") from None
         reading = args.reading or "path"
+        common.progress(f"reading {args.part}")
         spec = _load(args.part)
         where = getattr(spec, "source", None) or args.part
+        common.progress("convex hull")
         hull = _named(where, convex_hull, spec)
+        common.progress(f"Gamma_d at mu = {mu} (reading {reading})")
         g = _named(where, gamma_d_of, hull, mu, reading)
         if len(g.pieces) == 1:
             from ..errors import UnsupportedError
@@ -79,12 +84,16 @@ def _cmd_dual(args, out):
                                    "behaves like a disk), so there is no step to build a dual from")
         source = str(where)
         name = f"{spec.name}-dual"
+        shown = spec.name
     else:
         if args.mu is not None or args.reading is not None:
             raise UsageError("--mu and --reading apply to a PART, not to --from-grasp")
+        common.progress(f"reading {args.from_grasp}")
         g = load_pieces(args.from_grasp)
         source = args.from_grasp
         name = "dual"
+        shown = os.path.basename(str(source))
+    common.progress(f"the dual of {len(g.pieces)} pieces: construction and exact verification")
     res = dual(g, name=name, source=source, construction=args.construction)
     if res.feasible and res.part_json is None:
         from ..errors import UnsupportedError
@@ -93,7 +102,7 @@ def _cmd_dual(args, out):
     if args.plot and res.feasible:
         from ..duality.plot import plot_dual
         data = common._render(plot_dual, res, format=fmt, part_hull=hull,
-                              title=f"dual of {source}" + (f" at \u03bc = {mu}" if mu is not None else ""))
+                              title=f"dual of {shown}" + (f" at \u03bc = {mu}" if mu is not None else ""))
     if res.feasible and args.output:
         _atomic_write(args.output, res.to_part_file_json())
     if data is not None:
@@ -101,7 +110,8 @@ def _cmd_dual(args, out):
     if args.json:
         out.write(_json_text(dual_report(res, source, mu, reading)))
     else:
-        out.write(_text(res, source, args.output if res.feasible else None))
+        out.write(_text(res, source, args.output if res.feasible else None)
+                  + (common.written_line("plot", args.plot) + "\n" if data is not None else ""))
     return 0
 
 
@@ -153,7 +163,8 @@ def _cmd_symmetral(args, out):
                   f"{len(spec_b.arcs)} circular arcs listed; hull of {len(hull_b.pieces)} pieces\n"
                   f"verified: B is centrally symmetric about the origin and its zero-friction grasp function "
                   f"equals A's exactly ({len(gamma_a.pieces)} pieces)\n"
-                  + (f"written to {args.output}\n" if args.output else ""))
+                  + (common.written_line("symmetral part", args.output) + "\n" if args.output else "")
+                  + (common.written_line("plot", args.plot) + "\n" if png is not None else ""))
     return 0
 
 

@@ -115,7 +115,7 @@ def _cmd_frictional(args, out):
     if data is not None:
         _atomic_write(args.plot, data)
         if not args.json:
-            text += f"\nplot written to {args.plot}\n"
+            text += f"\n{common.written_line('plot', args.plot)}\n"
     out.write(_json_text(report) if args.json else text)
     return 0
 

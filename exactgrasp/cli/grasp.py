@@ -89,7 +89,7 @@ def _cmd_grasp(args, out):
     if data is not None:
         _atomic_write(args.plot, data)
         if not args.json:
-            text += f"\nplot written to {args.plot}\n"
+            text += f"\n{common.written_line('plot', args.plot)}\n"
     out.write(text)
     return 0
 

@@ -5,34 +5,46 @@ world orientation psi to phi + Gamma(psi - phi) (docs/planning.md).
 """
 from __future__ import annotations
 
-import sys
-import time
-
 from . import common
 from .common import (MODELS, READINGS, UsageError, _MU_HELP, _analyse, _atomic_write, _check_model,
                      _check_plot_target, _check_writable, _friction, _json_text, _model_line, _named, _part_name)
 
 
-class _Progress:
-    """A progress line on stderr for searches that take a while (> 0.5 s)."""
+def _search_progress(level, nodes):
+    """The planner's progress callback: the shared progress display (exactgrasp.cli.common.Progress)."""
+    common.progress_update(f"level {level}, {nodes} states")
 
-    def __init__(self, stream=None):
-        self.stream = stream or sys.stderr
-        self.t0 = time.monotonic()
-        self.shown = False
 
-    def __call__(self, level, nodes):
-        if time.monotonic() - self.t0 < 0.5:
-            return
-        bar = "#" * min(level, 40)
-        self.stream.write(f"\rplanning: [{bar:<40}] level {level}, {nodes} states")
-        self.stream.flush()
-        self.shown = True
+#: --graph formats by file extension (networkx writers; exact labels as text)
+GRAPH_FORMATS = {".graphml": "GraphML", ".gexf": "GEXF", ".gml": "GML", ".json": "node-link JSON"}
 
-    def done(self):
-        if self.shown:
-            self.stream.write("\n")
-            self.stream.flush()
+
+def _graph_format(path):
+    import os
+
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in GRAPH_FORMATS:
+        raise UsageError(f"{path}: unsupported graph format '{ext or '(no extension)'}' (use one of "
+                         + ", ".join(f"{e} ({n})" for e, n in GRAPH_FORMATS.items()) + ")")
+    return ext
+
+
+def _graph_bytes(graph, ext) -> bytes:
+    import io
+    import json
+
+    import networkx as nx
+
+    if ext == ".json":
+        return (json.dumps(nx.node_link_data(graph, edges="edges"), indent=1, default=str) + "\n").encode()
+    if ext == ".gml":  # GML keeps "label" for the node id: the state's exact label goes to "state"
+        graph = graph.copy()
+        for _, d in graph.nodes(data=True):
+            if "label" in d:
+                d["state"] = d.pop("label")
+    buf = io.BytesIO()
+    {".graphml": nx.write_graphml, ".gexf": nx.write_gexf, ".gml": nx.write_gml}[ext](graph, buf)
+    return buf.getvalue()
 
 
 def build_map(hull, gamma, model, reading, mu, where):
@@ -82,21 +94,22 @@ def plan_text(name, result, model, reading, mu) -> str:
 def _cmd_plan(args, out):
     model, reading, mu = _check_model(args)
     fmt = _check_plot_target(args.plot) if args.plot else None
+    gfmt = None
     if args.graph:
+        gfmt = _graph_format(args.graph)
         _check_writable(args.graph)
     spec, hull, gamma = _analyse(args.part)
     name = _part_name(spec, hull)
     where = getattr(spec, "source", None) or args.part
     from ..planning import plan
 
-    prog = _Progress()
+    prog = _search_progress
     common.progress("plan search")
     if args.via_dual:
         result, m = _via_dual(hull, gamma, model, reading, mu, where, prog)
     else:
         m = build_map(hull, gamma, model, reading, mu, where)
         result = plan(m, progress=prog)
-    prog.done()
     if not result.feasible and model != "zero" and gamma.steps() and result.reason.startswith("the map is a single"):
         result.reason = ("friction too high: every orientation is frictional, so the map has no step (a single "
                          "ramp: the part wedges wherever it starts, like a disk) and no squeeze reduces the "
@@ -109,18 +122,13 @@ def _cmd_plan(args, out):
 
         title = f"{name}: {result.length}-squeeze plan, {model} friction" + ("" if model == "zero" else
                                                                             f", \u03bc = {mu}, reading {reading}")
-        files.append((args.plot, common._render(plot_plan, hull, result, format=fmt, title=title)))
+        files.append((args.plot, common._render(plot_plan, hull, result, format=fmt, title=title), "plot"))
     if args.graph:
-        import io
-
-        import networkx as nx
-        buf = io.BytesIO()
-        nx.write_graphml(result.graph, buf)
-        files.append((args.graph, buf.getvalue()))
-    for path, data in files:
+        files.append((args.graph, _graph_bytes(result.graph, gfmt), "plan-search graph"))
+    for path, data, what in files:
         _atomic_write(path, data)
         if not args.json:
-            text += f"written: {path}\n"
+            text += common.written_line(what, path) + "\n"
     if args.plot and not result.feasible and not args.json:
         text += "no plot: there is no plan to draw\n"
     out.write(text)
@@ -164,5 +172,6 @@ def register(sub):
                    help="plan on the dual part under zero friction (deterministic model; needs exactgrasp.duality)")
     g.add_argument("--json", action="store_true", help="print JSON instead of text")
     g.add_argument("--plot", metavar="FILE", help="write the plan's traces and shrinking states (e.g. plan.png)")
-    g.add_argument("--graph", metavar="FILE", help="write the plan-search graph as GraphML (exact labels)")
+    g.add_argument("--graph", metavar="FILE", help="write the plan-search graph (exact labels), format by extension: "
+                                                   + ", ".join(f"{e} ({n})" for e, n in GRAPH_FORMATS.items()))
     g.set_defaults(func=_cmd_plan)

@@ -121,7 +121,7 @@ def _cmd_show(args, out):
         data = common._render(plot_part, hull, format=fmt, gamma=gamma, events=events)
         _atomic_write(args.plot, data)
         if not args.json:
-            text += f"\nplot written to {args.plot}\n"
+            text += f"\n{common.written_line('plot', args.plot)}\n"
     out.write(text)
     return 0
 

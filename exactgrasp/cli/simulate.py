@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import sys
 
 from . import common
 from .common import (UsageError, _analyse, _atomic_write, _check_writable, _json_text, _part_name, _parse_mu,
@@ -163,9 +162,8 @@ def _cmd_simulate(args, out):
 
     def progress(i, run):
         if not args.quiet:
-            sys.stderr.write(f"simulate: step {i + 1}/{n}: jaw speed {run.speed:g} R/s -> {run.final_deg:.4f} deg "
-                             f"({run.steps} steps)\n")
-            sys.stderr.flush()
+            common.progress_note(f"simulate: step {i + 1}/{n}: jaw speed {run.speed:g} R/s -> {run.final_deg:.4f} deg "
+                                 f"({run.steps} steps)")
         common.progress(f"simulating step {i + 1}/{n} (the jaws close ever more slowly until the result "
                         f"stops changing)")
 
@@ -188,7 +186,7 @@ def _cmd_simulate(args, out):
         common.progress("drawing the animation")
         _atomic_write(args.animate, animate_gif(result))
         if not args.json:
-            text += f"\nanimation written to {args.animate}\n"
+            text += f"\n{common.written_line('animation', args.animate)}\n"
     out.write(text)
     return 0
 

@@ -69,7 +69,7 @@ def sweep_text(rep) -> str:
         return "\n".join(lines)
     lines.append(f"ran {rep['ran']} rows in {rep['seconds']:.1f} s: {st['ok']} ok, {st['error']} error, "
                  f"{st['timeout']} timeout")
-    lines.append(f"rows written to {rep['output']} ({rep['files']} new file{'s' if rep['files'] != 1 else ''})")
+    lines.append(common.written_line("rows", rep["output"]) + f" ({rep['files']} new file{'s' if rep['files'] != 1 else ''})")
     return "\n".join(lines)
 
 
@@ -112,7 +112,7 @@ def _cmd_sweep(args, out):
                    format=fmt)
         common._atomic_write(args.plot, buf.getvalue())
         rep["plot"] = args.plot
-        text += f"plot written to {args.plot}\n"
+        text += common.written_line("plot", args.plot) + "\n"
     out.write(_json_text(rep) if args.json else text)
     return 0
 
