@@ -80,7 +80,12 @@ def _client(workers=None, scheduler=None):
     from distributed import Client, LocalCluster
 
     if scheduler:
-        return Client(scheduler, timeout="20s"), None
+        try:
+            return Client(scheduler, timeout="20s"), None
+        except (OSError, ValueError) as e:
+            from ..errors import ExactGraspError
+
+            raise ExactGraspError(f"--scheduler {scheduler}: cannot connect to the Dask scheduler ({e})") from None
     n = workers or os.cpu_count() or 1
     cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
                            silence_logs=logging.ERROR)
