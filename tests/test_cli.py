@@ -173,7 +173,7 @@ def test_failure_while_plotting_writes_nothing(tmp_path, capsys, monkeypatch):
     def boom(*a, **k):
         raise ExactGraspError("plotting failed")
 
-    monkeypatch.setattr(cli.common, "_render", boom)
+    monkeypatch.setattr(cli.output, "render", boom)
     target = tmp_path / "out.png"
     code, out, err = run(capsys, "grasp", "rectangle-2x1", "--plot", str(target))
     assert code == 2
@@ -266,7 +266,7 @@ def test_keyboard_interrupt_is_quiet(capsys, monkeypatch):
     def interrupted(part):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(cli.common, "_load", interrupted)
+    monkeypatch.setattr(cli.analysis, "load", interrupted)
     code, out, err = run(capsys, "grasp", "rectangle-2x1")
     assert code == 130
     assert out == "" and err == ""

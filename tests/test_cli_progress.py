@@ -1,4 +1,4 @@
-"""One progress mechanism for every command (exactgrasp/cli/common.py, Progress).
+"""One progress mechanism for every command (exactgrasp/cli/progress.py, Progress).
 
 * ``update`` on a terminal draws one live line with a bar, redrawn in place
   and ended with a newline before the command's output (output never runs
@@ -19,8 +19,8 @@ import xml.dom.minidom
 import networkx as nx
 import pytest
 
-from exactgrasp.cli import common
-from exactgrasp.cli.common import OutputAfterProgress, Progress
+from exactgrasp.cli import progress
+from exactgrasp.cli.progress import OutputAfterProgress, Progress
 
 from support import assert_one_line_error, run
 
@@ -74,7 +74,7 @@ def test_plan_progress_goes_through_the_shared_display(capsys, monkeypatch):
     code, out, err = run(capsys, "plan", "hexagon", "--model", "deterministic", "--mu", "1/10")
     assert code == 0 and err == ""
     seen = []
-    monkeypatch.setattr(common, "progress_update", lambda detail, fraction=None: seen.append(detail))
+    monkeypatch.setattr(progress, "update", lambda detail, fraction=None: seen.append(detail))
     from exactgrasp.cli.plan import _search_progress
     _search_progress(2, 17)
     assert seen == ["level 2, 17 states"]

@@ -21,7 +21,8 @@ from fractions import Fraction
 import pytest
 
 from exactgrasp import Orientation, PartSpec, convex_hull, grasp_function
-from exactgrasp.cli.common import _analyse, _near_orientation
+from exactgrasp.cli.analysis import analyse as _analyse
+from exactgrasp.cli.options import near_orientation as _near_orientation
 from exactgrasp.simulation import (PYMUNK_MISSING, SqueezeSettings, converged_squeeze, distance_deg, simulate,
                                    simulation_polygon, squeeze)
 from exactgrasp.simulation.engine import angle_difference_deg

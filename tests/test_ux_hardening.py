@@ -301,7 +301,7 @@ def test_progress_reports_only_long_stages(monkeypatch):
 
     monkeypatch.delenv("EXACTGRASP_PROGRESS", raising=False)
 
-    from exactgrasp.cli.common import Progress
+    from exactgrasp.cli.progress import Progress
 
     buf = io.StringIO()
     with Progress(buf, delay=0.3, every=0.5) as p:

@@ -18,8 +18,10 @@ of a built-in part (``exactgrasp parts`` lists them).
 
 Layout: one module per command group (``grasp``, ``friction``, ``closedform``,
 ``show``, ``demo``, ...), each with a ``register(subparsers)`` that adds its
-sub-commands and sets ``func``; the shared option checks and output helpers
-are in :mod:`exactgrasp.cli.common`.  A new command group is a new module
+sub-commands and sets ``func``; the shared pieces are public modules:
+:mod:`.options` (the parser and option checks), :mod:`.progress` (the one
+progress display), :mod:`.analysis` (reading and analysing the named part),
+:mod:`.output` (tables, JSON, plots, atomic files) and :mod:`.interrupt`.  A new command group is a new module
 listed in :data:`COMMAND_MODULES`.
 
 Errors a user can cause (every :class:`~exactgrasp.errors.ExactGraspError`,
@@ -41,7 +43,7 @@ import sys
 
 from .. import __version__
 from ..errors import ExactGraspError
-from .common import MODELS, PROG, READINGS, Progress, UsageError, _ArgError, _Parser, parse_theta  # noqa: F401
+from .options import ArgError, MODELS, PROG, Parser, READINGS, UsageError, parse_theta  # noqa: F401
 from .friction import bounds_report, frictional_report
 from .grasp import grasp_report, nondeterministic_report
 from .show import show_report
@@ -54,7 +56,7 @@ COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate"
 
 
 def build_parser():
-    p = _Parser(prog=PROG, description="Exact mechanics of parallel-jaw grasping (Rao & Goldberg 1994).",
+    p = Parser(prog=PROG, description="Exact mechanics of parallel-jaw grasping (Rao & Goldberg 1994).",
                 epilog="PART is a part file (JSON) or a built-in part name; see 'exactgrasp parts'.")
     p.add_argument("--version", action="version", version=f"{PROG} {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -95,7 +97,7 @@ class _SafeText:
 
 def _guarded(work, err) -> int:
     """``work()`` with main()'s error handling (used in the worker process of
-    :func:`exactgrasp.cli.common.run_interruptible`, where exceptions must
+    :func:`exactgrasp.cli.interrupt.run_interruptible`, where exceptions must
     become an exit status and one line, not a traceback)."""
     try:
         return work()
@@ -134,24 +136,24 @@ def main(argv=None) -> int:
     def run():
         try:
             args = parser.parse_args(argv)
-        except _ArgError as e:
+        except ArgError as e:
             e.parser.print_usage(err)
             err.write(f"{PROG}: error: {_one_line(e)}\n")
             return 2
         except SystemExit as e:  # --help, --version
             return int(e.code or 0) if not isinstance(e.code, str) else 2
-        from . import common
+        from . import interrupt, progress
 
         def work():
-            with Progress(err) as common.PROGRESS:
+            with progress.Progress(err) as progress.PROGRESS:
                 try:
-                    return args.func(args, common.OutputAfterProgress(_SafeText(sys.stdout), common.PROGRESS))
+                    return args.func(args, progress.OutputAfterProgress(_SafeText(sys.stdout), progress.PROGRESS))
                 finally:
-                    common.PROGRESS = None
+                    progress.PROGRESS = None
         if argv is None and not getattr(args, "in_process", False):
             # the real command line: Ctrl-C must work inside flint too (a command
             # whose work runs elsewhere, like sweep, stays in process to clean up)
-            return common.run_interruptible(lambda: _guarded(work, err))
+            return interrupt.run_interruptible(lambda: _guarded(work, err))
         return work()
 
     return _guarded(run, err)

@@ -3,7 +3,8 @@ from __future__ import annotations
 
 import json
 
-from .common import UsageError, progress
+from .options import UsageError
+from . import progress
 
 #: the families of :mod:`exactgrasp.closedforms` with a line each for ``-h``
 #: (listed here so that building the parser does not import sympy; a test
@@ -34,8 +35,8 @@ def _cmd_closedform(args, out):
     names = [str(f) for f in families]
     if args.family not in names:
         raise UsageError(f"unknown family {args.family!r} (choose from {', '.join(names)})")
-    progress(f"deriving the closed forms of the {args.family} family (symbolic elimination, then exact checks "
-             f"against the library at rational instances)")
+    progress.stage(f"deriving the closed forms of the {args.family} family (symbolic elimination, then exact checks "
+                   f"against the library at rational instances)")
     result = derive(args.family)
     report = {"family": args.family}
     if isinstance(result, dict):  # "_" fields (sympy objects) are internal

@@ -3,10 +3,12 @@ from __future__ import annotations
 
 import os
 
-from . import common
+from . import options, output
 from .grasp import grasp_report, grasp_text
 from .show import show_report
-from .common import (UsageError, _analyse, _atomic_write, _friction, _json_text, _part_name, _plot_mu)
+from .options import UsageError
+from .analysis import analyse, friction_set, part_name
+from .output import atomic_write, json_text, plot_mu
 
 
 DEMO_PARTS = ("pie-40", "rectangle-2x1")
@@ -29,9 +31,9 @@ def _cmd_demo(args, out):
     files = []  # (path, data), written only when everything is computed
     texts = []
     for part in DEMO_PARTS:
-        spec, hull, gamma = _analyse(part)
+        spec, hull, gamma = analyse(part)
         events = contact_events(hull)
-        name = _part_name(spec, hull)
+        name = part_name(spec, hull)
         texts.append(grasp_text(name, gamma))
         if part == DEMO_PLAN_PART:  # a sensorless plan (section 3.2, Figure 9)
             from ..planning import plan
@@ -39,49 +41,49 @@ def _cmd_demo(args, out):
 
             result = plan(gamma)
             texts.append(plan_text(name, result, "zero", None, None))
-            files.append((f"{part}-plan.json", _json_text(plan_report(name, result, "zero", None, None))))
-        files.append((f"{part}-grasp.png", common._render(plot_grasp, hull, gamma)))
-        files.append((f"{part}-show.png", common._render(plot_part, hull, gamma=gamma, events=events)))
-        files.append((f"{part}-grasp.json", _json_text(grasp_report(name, gamma))))
-        files.append((f"{part}-show.json", _json_text(show_report(name, hull, gamma, events))))
+            files.append((f"{part}-plan.json", json_text(plan_report(name, result, "zero", None, None))))
+        files.append((f"{part}-grasp.png", output.render(plot_grasp, hull, gamma)))
+        files.append((f"{part}-show.png", output.render(plot_part, hull, gamma=gamma, events=events)))
+        files.append((f"{part}-grasp.json", json_text(grasp_report(name, gamma))))
+        files.append((f"{part}-show.json", json_text(show_report(name, hull, gamma, events))))
     # friction: the paper's Figure 8, the ellipse under deterministic friction
     from fractions import Fraction
 
     from ..mechanics import deterministic_map
     from ..plotting import plot_friction_map
 
-    spec, hull, gamma = _analyse(DEMO_FRICTION_PART)
-    name = _part_name(spec, hull)
+    spec, hull, gamma = analyse(DEMO_FRICTION_PART)
+    name = part_name(spec, hull)
     mu = Fraction(1, 4)
-    F = _friction(hull, mu, DEMO_FRICTION_PART)
+    F = friction_set(hull, mu, DEMO_FRICTION_PART)
     gd = deterministic_map(gamma, F, "path")
     texts.append(grasp_text(name, gd, "deterministic", "path", mu))
     stem = f"{DEMO_FRICTION_PART}-deterministic-mu-1_4"
-    title = f"{name}: deterministic friction, \u03bc = {_plot_mu(mu)}, reading \u201cpath\u201d (Figure 8)"
-    files.append((f"{stem}.png", common._render(plot_friction_map, hull, gamma, F, {"$\\Gamma_d$ (path)": gd},
-                                         title=title,
+    title = f"{name}: deterministic friction, \u03bc = {plot_mu(mu)}, reading \u201cpath\u201d (Figure 8)"
+    files.append((f"{stem}.png", output.render(plot_friction_map, hull, gamma, F, {"$\\Gamma_d$ (path)": gd},
+                                               title=title,
                                          map_title="$\\Gamma_d$: grasp map under deterministic friction")))
-    files.append((f"{stem}.json", _json_text(grasp_report(name, gd, "deterministic", "path", mu))))
+    files.append((f"{stem}.json", json_text(grasp_report(name, gd, "deterministic", "path", mu))))
     # its friction/curvature dual (Theorem 2, Figure 8), verified
     from ..duality import dual
     from ..duality.plot import plot_dual
 
     res = dual(gd, name=f"{name}-dual", source=DEMO_FRICTION_PART)
-    texts.append(f"dual of {name} at mu = {_plot_mu(mu)} (Theorem 2): construction {res.construction}, "
+    texts.append(f"dual of {name} at mu = {plot_mu(mu)} (Theorem 2): construction {res.construction}, "
                  f"paper's chain closes: {res.closes}, verified: {res.verified} (the dual's zero-friction "
                  f"grasp function equals Gamma_d exactly); {res.sizes.get('points')} points, "
                  f"{res.sizes.get('arcs')} circular arcs")
     files.append((f"{stem}-dual.json", res.to_part_file_json()))
-    files.append((f"{stem}-dual.png", common._render(plot_dual, res, part_hull=hull,
-                                                     title=f"{name} at \u03bc = {_plot_mu(mu)} and its dual")))
+    files.append((f"{stem}-dual.png", output.render(plot_dual, res, part_hull=hull,
+                                                    title=f"{name} at \u03bc = {plot_mu(mu)} and its dual")))
     os.makedirs(outdir, exist_ok=True)
     paths = []
     for fname, data in files:
         path = os.path.join(outdir, fname)
-        _atomic_write(path, data)
+        atomic_write(path, data)
         paths.append(path)
     sep = "\n\n" + "=" * 72 + "\n\n"
-    out.write(sep.join(texts) + "\n\n" + common.written_line(f"{len(paths)} files", outdir) + ":\n"
+    out.write(sep.join(texts) + "\n\n" + output.written_line(f"{len(paths)} files", outdir) + ":\n"
               + "".join(f"  {p}\n" for p in paths))
     return 0
 
@@ -110,9 +112,9 @@ def _cmd_parts(args, out):
     path = args.output or f"{name}.json"
     if args.output is None and os.path.exists(path):
         raise UsageError(f"{path}: exists; give -o FILE to write the part elsewhere (or -o {path} to replace it)")
-    common._check_writable(path)
-    _atomic_write(path, data)
-    out.write(common.written_line("part file", path) + "\n")
+    options.check_writable(path)
+    atomic_write(path, data)
+    out.write(output.written_line("part file", path) + "\n")
     return 0
 
 

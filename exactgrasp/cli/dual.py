@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import os
 
-from . import common
-from .common import UsageError, _atomic_write, _check_plot_target, _check_writable, _json_text, _load, _named
+from . import analysis, output, progress
+from .options import UsageError, check_plot_target, check_writable
+from .analysis import load, named
+from .output import atomic_write, json_text
 
 
 def dual_report(res, source, mu=None, reading=None) -> dict:
@@ -45,7 +47,7 @@ def _text(res, source, out_path):
     lines.append(f"dual: {s['points']} points, {s['arcs']} arcs; coordinates: max degree {s['max_degree']}, "
                  f"max {s['max_bits']} bits")
     if out_path:
-        lines.append(common.written_line("dual part", out_path))
+        lines.append(output.written_line("dual part", out_path))
     return "\n".join(lines) + "\n"
 
 
@@ -56,9 +58,9 @@ def _cmd_dual(args, out):
         raise UsageError("dual needs a PART (with --mu) or --from-grasp PIECES.json")
     if args.part is not None and args.from_grasp is not None:
         raise UsageError("give a PART (with --mu) or --from-grasp PIECES.json, not both")
-    fmt = _check_plot_target(args.plot) if args.plot else None
+    fmt = check_plot_target(args.plot) if args.plot else None
     if args.output:
-        _check_writable(args.output)
+        check_writable(args.output)
     hull = None
     mu = reading = None
     if args.part is not None:
@@ -71,13 +73,13 @@ def _cmd_dual(args, out):
         except (ValueError, TypeError) as e:
             raise UsageError(f"--mu {args.mu}: {e}") from None
         reading = args.reading or "path"
-        common.progress(f"reading {args.part}")
-        spec = _load(args.part)
+        progress.stage(f"reading {args.part}")
+        spec = load(args.part)
         where = getattr(spec, "source", None) or args.part
-        common.progress("convex hull")
-        hull = _named(where, convex_hull, spec)
-        common.progress(f"Gamma_d at mu = {mu} (reading {reading})")
-        g = _named(where, gamma_d_of, hull, mu, reading)
+        progress.stage("convex hull")
+        hull = named(where, convex_hull, spec)
+        progress.stage(f"Gamma_d at mu = {mu} (reading {reading})")
+        g = named(where, gamma_d_of, hull, mu, reading)
         if len(g.pieces) == 1:
             from ..errors import UnsupportedError
             raise UnsupportedError(f"{where}: Gamma_d at mu = {mu} is the identity (F is the whole circle: the part "
@@ -88,12 +90,12 @@ def _cmd_dual(args, out):
     else:
         if args.mu is not None or args.reading is not None:
             raise UsageError("--mu and --reading apply to a PART, not to --from-grasp")
-        common.progress(f"reading {args.from_grasp}")
+        progress.stage(f"reading {args.from_grasp}")
         g = load_pieces(args.from_grasp)
         source = args.from_grasp
         name = "dual"
         shown = os.path.basename(str(source))
-    common.progress(f"the dual of {len(g.pieces)} pieces: construction and exact verification")
+    progress.stage(f"the dual of {len(g.pieces)} pieces: construction and exact verification")
     res = dual(g, name=name, source=source, construction=args.construction)
     if res.feasible and res.part_json is None:
         from ..errors import UnsupportedError
@@ -101,17 +103,17 @@ def _cmd_dual(args, out):
     data = None
     if args.plot and res.feasible:
         from ..duality.plot import plot_dual
-        data = common._render(plot_dual, res, format=fmt, part_hull=hull,
-                              title=f"dual of {shown}" + (f" at \u03bc = {mu}" if mu is not None else ""))
+        data = output.render(plot_dual, res, format=fmt, part_hull=hull,
+                             title=f"dual of {shown}" + (f" at \u03bc = {mu}" if mu is not None else ""))
     if res.feasible and args.output:
-        _atomic_write(args.output, res.to_part_file_json())
+        atomic_write(args.output, res.to_part_file_json())
     if data is not None:
-        _atomic_write(args.plot, data)
+        atomic_write(args.plot, data)
     if args.json:
-        out.write(_json_text(dual_report(res, source, mu, reading)))
+        out.write(json_text(dual_report(res, source, mu, reading)))
     else:
         out.write(_text(res, source, args.output if res.feasible else None)
-                  + (common.written_line("plot", args.plot) + "\n" if data is not None else ""))
+                  + (output.written_line("plot", args.plot) + "\n" if data is not None else ""))
     return 0
 
 
@@ -129,19 +131,19 @@ def _cmd_symmetral(args, out):
     from ..mechanics.grasp import grasp_function
     from ..parts.hull import convex_hull
 
-    fmt = _check_plot_target(args.plot) if args.plot else None
+    fmt = check_plot_target(args.plot) if args.plot else None
     if args.output:
-        _check_writable(args.output)
-    spec_a, hull_a, gamma_a = common._analyse(args.part)
+        check_writable(args.output)
+    spec_a, hull_a, gamma_a = analysis.analyse(args.part)
     where = getattr(spec_a, "source", None) or args.part
-    common.progress("symmetral (A - A)/2")
+    progress.stage("symmetral (A - A)/2")
     from ..duality.symmetral import symmetral_dict
     from ..parts.loader import loads_part
     import json
-    data_b = _named(where, symmetral_dict, hull_a)
+    data_b = named(where, symmetral_dict, hull_a)
     spec_b = loads_part(json.dumps(data_b), source=f"<symmetral of {where}>")
     hull_b = convex_hull(spec_b)
-    common.progress("grasp function of B")
+    progress.stage("grasp function of B")
     gamma_b = grasp_function(hull_b)
     symmetric = is_centrally_symmetric(hull_b)
     if gamma_a != gamma_b or not symmetric:  # pragma: no cover - a bug: never hand it out
@@ -149,22 +151,22 @@ def _cmd_symmetral(args, out):
     png = None
     if args.plot:
         from ..duality.plot import plot_symmetral
-        png = common._render(plot_symmetral, hull_a, hull_b, gamma_a, format=fmt,
-                             title=f"Figure 6, first step: {spec_a.name} and (A - A)/2")
+        png = output.render(plot_symmetral, hull_a, hull_b, gamma_a, format=fmt,
+                            title=f"Figure 6, first step: {spec_a.name} and (A - A)/2")
     if args.output:
-        _atomic_write(args.output, json.dumps(data_b, indent=1) + "\n")
+        atomic_write(args.output, json.dumps(data_b, indent=1) + "\n")
     if png is not None:
-        _atomic_write(args.plot, png)
+        atomic_write(args.plot, png)
     if args.json:
-        out.write(_json_text(symmetral_report(str(where), spec_b, hull_b, gamma_a, gamma_b, symmetric)))
+        out.write(json_text(symmetral_report(str(where), spec_b, hull_b, gamma_a, gamma_b, symmetric)))
     else:
         out.write(f"input: {where}\n"
                   f"symmetral B = (A - A)/2: {len(spec_b.points)} points, {len(spec_b.curves)} curves, "
                   f"{len(spec_b.arcs)} circular arcs listed; hull of {len(hull_b.pieces)} pieces\n"
                   f"verified: B is centrally symmetric about the origin and its zero-friction grasp function "
                   f"equals A's exactly ({len(gamma_a.pieces)} pieces)\n"
-                  + (common.written_line("symmetral part", args.output) + "\n" if args.output else "")
-                  + (common.written_line("plot", args.plot) + "\n" if png is not None else ""))
+                  + (output.written_line("symmetral part", args.output) + "\n" if args.output else "")
+                  + (output.written_line("plot", args.plot) + "\n" if png is not None else ""))
     return 0
 
 

@@ -1,10 +1,10 @@
 """``exactgrasp frictional`` and ``exactgrasp bounds``: F (section 2) and the Theorem 3 bounds (section 3.3)."""
 from __future__ import annotations
 
-from . import common
-from .common import (_MU_HELP, _analyse, _atomic_write, _check_cones_robust, _check_plot_target, _f_summary,
-                     _friction, _intervals_table, _json_text, _mu_text, _named, _parse_mu, _part_name,
-                     _plot_mu, _sorted_intervals, parse_theta)
+from . import output
+from .options import MU_HELP, check_cones_robust, check_plot_target, parse_mu_option, parse_theta
+from .analysis import analyse, friction_set, named, part_name
+from .output import atomic_write, f_summary, intervals_table, json_text, mu_text, plot_mu, sorted_intervals
 
 
 def frictional_report(name, F, mu) -> dict:
@@ -12,7 +12,7 @@ def frictional_report(name, F, mu) -> dict:
     (F is all of S^1) and "intervals": the open arcs of F in increasing
     "start_deg", each with "start_deg", "end_deg" (= start_deg + measure, so
     it may pass 360) and the exact "start", "end"."""
-    return {"part": name, "mu": str(mu), "model": "frictional", "full": F.full, "intervals": _sorted_intervals(F)}
+    return {"part": name, "mu": str(mu), "model": "frictional", "full": F.full, "intervals": sorted_intervals(F)}
 
 
 def bounds_report(name, bounds) -> dict:
@@ -26,13 +26,13 @@ def frictional_text(name, F, mu) -> str:
     from ..display import display_atan_degrees
 
     lines = [f"part: {name}",
-             f"frictional orientations at mu = {_mu_text(mu)}; friction half-angle alpha = atan(mu) = "
+             f"frictional orientations at mu = {mu_text(mu)}; friction half-angle alpha = atan(mu) = "
              f"{display_atan_degrees(mu):.4f} deg",
-             _f_summary(F),
+             f_summary(F),
              "theta is in F when the open segment joining the contacts lies strictly inside both friction "
              "cones; angles in degrees (floats, for display) and exact"]
     if F.intervals and not F.full:
-        lines += ["", _intervals_table(F)]
+        lines += ["", intervals_table(F)]
     return "\n".join(lines)
 
 
@@ -71,13 +71,13 @@ def bounds_text(report) -> str:
 
 
 def _cmd_frictional(args, out):
-    mu = _parse_mu(args.mu)
+    mu = parse_mu_option(args.mu)
     cones = parse_theta(args.cones) if args.cones is not None else None
-    fmt = _check_plot_target(args.plot) if args.plot else None
-    spec, hull, gamma = _analyse(args.part)
-    name = _part_name(spec, hull)
+    fmt = check_plot_target(args.plot) if args.plot else None
+    spec, hull, gamma = analyse(args.part)
+    name = part_name(spec, hull)
     where = getattr(spec, "source", None) or args.part
-    F = _friction(hull, mu, where)
+    F = friction_set(hull, mu, where)
     report = frictional_report(name, F, mu)
     text = frictional_text(name, F, mu) + "\n"
     if getattr(args, "check", False):
@@ -94,7 +94,7 @@ def _cmd_frictional(args, out):
     if cones is not None:
         theta, exact, note, asked_deg = cones
         if not exact:
-            _check_cones_robust(args.cones, asked_deg, F)
+            check_cones_robust(args.cones, asked_deg, F)
         frictional = F.contains(theta)
         report["cones"] = {"input": args.cones, "theta": str(theta), "theta_deg": theta.degrees(),
                            "exact_input": exact, "frictional": frictional}
@@ -108,26 +108,26 @@ def _cmd_frictional(args, out):
         from ..plotting import plot_friction_cones, plot_friction_map
 
         if cones is not None:
-            data = common._render(plot_friction_cones, hull, cones[0], mu, format=fmt, F=F)
+            data = output.render(plot_friction_cones, hull, cones[0], mu, format=fmt, F=F)
         else:
-            data = common._render(plot_friction_map, hull, gamma, F, {}, format=fmt,
-                           title=f"{name}: frictional orientations F at \u03bc = {_plot_mu(mu)}")
+            data = output.render(plot_friction_map, hull, gamma, F, {}, format=fmt,
+                                 title=f"{name}: frictional orientations F at \u03bc = {plot_mu(mu)}")
     if data is not None:
-        _atomic_write(args.plot, data)
+        atomic_write(args.plot, data)
         if not args.json:
-            text += f"\n{common.written_line('plot', args.plot)}\n"
-    out.write(_json_text(report) if args.json else text)
+            text += f"\n{output.written_line('plot', args.plot)}\n"
+    out.write(json_text(report) if args.json else text)
     return 0
 
 
 def _cmd_bounds(args, out):
     from ..mechanics import theorem3_bounds
 
-    spec, hull, gamma = _analyse(args.part)
-    name = _part_name(spec, hull)
+    spec, hull, gamma = analyse(args.part)
+    name = part_name(spec, hull)
     where = getattr(spec, "source", None) or args.part
-    report = bounds_report(name, _named(where, theorem3_bounds, hull, gamma))
-    out.write(_json_text(report) if args.json else bounds_text(report) + "\n")
+    report = bounds_report(name, named(where, theorem3_bounds, hull, gamma))
+    out.write(json_text(report) if args.json else bounds_text(report) + "\n")
     return 0
 
 
@@ -138,7 +138,7 @@ def register(sub):
                                    "cones of half-angle atan(mu) (the paper's equations (3) and (4)). F is a "
                                    "union of open intervals.")
     f.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
-    f.add_argument("--mu", metavar="MU", required=True, help=f"friction coefficient, {_MU_HELP}")
+    f.add_argument("--mu", metavar="MU", required=True, help=f"friction coefficient, {MU_HELP}")
     f.add_argument("--json", action="store_true", help="print JSON (docs/conventions.md fields) instead of a table")
     f.add_argument("--cones", metavar="THETA",
                    help="also decide one orientation: exactly as atan2(Y, X), or in degrees (a number; exact "

@@ -1,10 +1,11 @@
 """``exactgrasp grasp``: the grasp function under each friction model (section 1.1, 3.3)."""
 from __future__ import annotations
 
-from . import common
-from .common import (MODELS, READINGS, _MU_HELP, _PIECES_NOTE, _analyse, _atomic_write, _check_model,
-                     _check_plot_target, _counts, _f_summary, _friction, _intervals_table, _json_text,
-                     _model_line, _named, _part_name, _pieces_table, _plot_mu, _sorted_intervals)
+from . import output, progress
+from .options import MODELS, MU_HELP, READINGS, check_model, check_plot_target
+from .analysis import analyse, friction_set, named, part_name
+from .output import (PIECES_NOTE, atomic_write, counts_text, f_summary, intervals_table, json_text,
+                     model_line, pieces_table, plot_mu, sorted_intervals)
 
 
 def grasp_report(name, gamma, model="zero", reading=None, mu=None) -> dict:
@@ -26,70 +27,70 @@ def nondeterministic_report(name, nmap, reading, mu) -> dict:
     each with "period_deg" and "pieces"."""
     out = {"part": name, "model": "nondeterministic", "reading": reading, "mu": str(mu)}
     out.update(nmap.to_json())
-    out["frictional"] = _sorted_intervals(nmap.F)
+    out["frictional"] = sorted_intervals(nmap.F)
     return out
 
 
 def grasp_text(name, gamma, model="zero", reading=None, mu=None) -> str:
-    head = [f"part: {name}", _model_line(model, reading, mu), _counts(gamma), _PIECES_NOTE]
-    return "\n".join(head) + "\n\n" + _pieces_table(gamma)
+    head = [f"part: {name}", model_line(model, reading, mu), counts_text(gamma), PIECES_NOTE]
+    return "\n".join(head) + "\n\n" + pieces_table(gamma)
 
 
 def nondeterministic_text(name, nmap, reading, mu) -> str:
     F = nmap.F
-    parts = [f"part: {name}", _model_line("nondeterministic", reading, mu), _PIECES_NOTE, "",
-             "frictional orientations " + _f_summary(F)]
+    parts = [f"part: {name}", model_line("nondeterministic", reading, mu), PIECES_NOTE, "",
+             "frictional orientations " + f_summary(F)]
     if F.intervals and not F.full:
-        parts += ["", _intervals_table(F)]
+        parts += ["", intervals_table(F)]
     for label, fn in (("Gamma_1 = max of the outcomes (upper)", nmap.upper),
                       ("Gamma_2 = min of the outcomes (lower)", nmap.lower)):
-        parts += ["", f"{label}: {_counts(fn)}", "", _pieces_table(fn)]
+        parts += ["", f"{label}: {counts_text(fn)}", "", pieces_table(fn)]
     return "\n".join(parts)
 
 
 def _cmd_grasp(args, out):
-    model, reading, mu = _check_model(args)
-    fmt = _check_plot_target(args.plot) if args.plot else None
-    spec, hull, gamma = _analyse(args.part)
-    name = _part_name(spec, hull)
+    model, reading, mu = check_model(args)
+    fmt = check_plot_target(args.plot) if args.plot else None
+    spec, hull, gamma = analyse(args.part)
+    name = part_name(spec, hull)
     where = getattr(spec, "source", None) or args.part
     data = None
     if model == "zero":
-        common.progress("formatting the output")
-        text = _json_text(grasp_report(name, gamma)) if args.json else grasp_text(name, gamma) + "\n"
+        progress.stage("formatting the output")
+        text = json_text(grasp_report(name, gamma)) if args.json else grasp_text(name, gamma) + "\n"
         if args.plot:
             from ..plotting import plot_grasp
 
-            data = common._render(plot_grasp, hull, gamma, format=fmt)
+            data = output.render(plot_grasp, hull, gamma, format=fmt)
     else:
         from ..mechanics import NondeterministicMap, deterministic_map
 
-        F = _friction(hull, mu, where)
-        common.progress(f"the {model} grasp map (reading {reading})")
+        F = friction_set(hull, mu, where)
+        progress.stage(f"the {model} grasp map (reading {reading})")
         if model == "deterministic":
-            gd = _named(where, deterministic_map, gamma, F, reading)
-            common.progress("formatting the output")
-            text = (_json_text(grasp_report(name, gd, model, reading, mu)) if args.json
+            gd = named(where, deterministic_map, gamma, F, reading)
+            progress.stage("formatting the output")
+            text = (json_text(grasp_report(name, gd, model, reading, mu)) if args.json
                     else grasp_text(name, gd, model, reading, mu) + "\n")
             maps = {f"$\\Gamma_d$ ({reading})": gd}
             map_title = "$\\Gamma_d$: grasp map under deterministic friction"
         else:
             nmap = NondeterministicMap(gamma, F, reading)
-            upper, lower = _named(where, lambda: nmap.upper), _named(where, lambda: nmap.lower)
-            common.progress("formatting the output")
-            text = (_json_text(nondeterministic_report(name, nmap, reading, mu)) if args.json
+            upper, lower = named(where, lambda: nmap.upper), named(where, lambda: nmap.lower)
+            progress.stage("formatting the output")
+            text = (json_text(nondeterministic_report(name, nmap, reading, mu)) if args.json
                     else nondeterministic_text(name, nmap, reading, mu) + "\n")
             maps = {"\u0393\u2081 = max of the outcomes": upper, "\u0393\u2082 = min of the outcomes": lower}
             map_title = "\u0393\u2099: non-deterministic friction, as \u0393\u2081 and \u0393\u2082"
         if args.plot:
             from ..plotting import plot_friction_map
 
-            title = f"{name}: {model} friction, \u03bc = {_plot_mu(mu)}, reading \u201c{reading}\u201d"
-            data = common._render(plot_friction_map, hull, gamma, F, maps, format=fmt, title=title, map_title=map_title)
+            title = f"{name}: {model} friction, \u03bc = {plot_mu(mu)}, reading \u201c{reading}\u201d"
+            data = output.render(plot_friction_map, hull, gamma, F, maps, format=fmt, title=title, map_title=map_title)
     if data is not None:
-        _atomic_write(args.plot, data)
+        atomic_write(args.plot, data)
         if not args.json:
-            text += f"\n{common.written_line('plot', args.plot)}\n"
+            text += f"\n{output.written_line('plot', args.plot)}\n"
     out.write(text)
     return 0
 
@@ -105,7 +106,7 @@ def register(sub):
                                                   "format from the extension, e.g. .png")
     g.add_argument("--model", choices=MODELS, default="zero",
                    help="friction model (default: zero); deterministic and nondeterministic need --mu")
-    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {_MU_HELP}; needed by the deterministic and nondeterministic "
+    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {MU_HELP}; needed by the deterministic and nondeterministic "
                         f"models, refused by the zero model (which has no friction)")
     g.add_argument("--reading", choices=sorted({r for rs in READINGS.values() for r in rs}),
                    help="reading of the friction model: deterministic: path (default) or literal; "

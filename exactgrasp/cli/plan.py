@@ -5,14 +5,15 @@ world orientation psi to phi + Gamma(psi - phi) (docs/planning.md).
 """
 from __future__ import annotations
 
-from . import common
-from .common import (MODELS, READINGS, UsageError, _MU_HELP, _analyse, _atomic_write, _check_model,
-                     _check_plot_target, _check_writable, _friction, _json_text, _model_line, _named, _part_name)
+from . import output, progress
+from .options import MODELS, MU_HELP, READINGS, UsageError, check_model, check_plot_target, check_writable
+from .analysis import analyse, friction_set, named, part_name
+from .output import atomic_write, json_text, model_line
 
 
 def _search_progress(level, nodes):
-    """The planner's progress callback: the shared progress display (exactgrasp.cli.common.Progress)."""
-    common.progress_update(f"level {level}, {nodes} states")
+    """The planner's progress callback: the shared progress display (exactgrasp.cli.progress.Progress)."""
+    progress.update(f"level {level}, {nodes} states")
 
 
 #: --graph formats by file extension (networkx writers; exact labels as text)
@@ -53,9 +54,9 @@ def build_map(hull, gamma, model, reading, mu, where):
         return gamma
     from ..mechanics import NondeterministicMap, deterministic_map
 
-    F = _friction(hull, mu, where)
+    F = friction_set(hull, mu, where)
     if model == "deterministic":
-        return _named(where, deterministic_map, gamma, F, reading)
+        return named(where, deterministic_map, gamma, F, reading)
     return NondeterministicMap(gamma, F, reading)
 
 
@@ -76,7 +77,7 @@ def plan_report(name, result, model, reading, mu) -> dict:
 
 
 def plan_text(name, result, model, reading, mu) -> str:
-    lines = [f"part: {name}", _model_line(model, reading, mu), f"search: {result.algorithm}"]
+    lines = [f"part: {name}", model_line(model, reading, mu), f"search: {result.algorithm}"]
     if not result.feasible:
         lines.append(f"no plan: {result.reason}")
         return "\n".join(lines)
@@ -92,19 +93,19 @@ def plan_text(name, result, model, reading, mu) -> str:
 
 
 def _cmd_plan(args, out):
-    model, reading, mu = _check_model(args)
-    fmt = _check_plot_target(args.plot) if args.plot else None
+    model, reading, mu = check_model(args)
+    fmt = check_plot_target(args.plot) if args.plot else None
     gfmt = None
     if args.graph:
         gfmt = _graph_format(args.graph)
-        _check_writable(args.graph)
-    spec, hull, gamma = _analyse(args.part)
-    name = _part_name(spec, hull)
+        check_writable(args.graph)
+    spec, hull, gamma = analyse(args.part)
+    name = part_name(spec, hull)
     where = getattr(spec, "source", None) or args.part
     from ..planning import plan
 
     prog = _search_progress
-    common.progress("plan search")
+    progress.stage("plan search")
     if args.via_dual:
         result, m = _via_dual(hull, gamma, model, reading, mu, where, prog)
     else:
@@ -114,7 +115,7 @@ def _cmd_plan(args, out):
         result.reason = ("friction too high: every orientation is frictional, so the map has no step (a single "
                          "ramp: the part wedges wherever it starts, like a disk) and no squeeze reduces the "
                          "uncertainty")
-    text = (_json_text(plan_report(name, result, model, reading, mu)) if args.json
+    text = (json_text(plan_report(name, result, model, reading, mu)) if args.json
             else plan_text(name, result, model, reading, mu) + "\n")
     files = []
     if args.plot and result.feasible:
@@ -122,13 +123,13 @@ def _cmd_plan(args, out):
 
         title = f"{name}: {result.length}-squeeze plan, {model} friction" + ("" if model == "zero" else
                                                                             f", \u03bc = {mu}, reading {reading}")
-        files.append((args.plot, common._render(plot_plan, hull, result, format=fmt, title=title), "plot"))
+        files.append((args.plot, output.render(plot_plan, hull, result, format=fmt, title=title), "plot"))
     if args.graph:
         files.append((args.graph, _graph_bytes(result.graph, gfmt), "plan-search graph"))
     for path, data, what in files:
-        _atomic_write(path, data)
+        atomic_write(path, data)
         if not args.json:
-            text += common.written_line(what, path) + "\n"
+            text += output.written_line(what, path) + "\n"
     if args.plot and not result.feasible and not args.json:
         text += "no plot: there is no plan to draw\n"
     out.write(text)
@@ -147,7 +148,7 @@ def _via_dual(hull, gamma, model, reading, mu, where, prog):
     dual = dual_part(hull, mu, reading)
     g_dual = grasp_function(convex_hull(dual))
     r = plan(g_dual, progress=prog)
-    gd = deterministic_map(gamma, _friction(hull, mu, where), reading)
+    gd = deterministic_map(gamma, friction_set(hull, mu, where), reading)
     if r.feasible:
         # the dual part's plan must orient the original part under friction too
         from ..planning import verify_plan
@@ -165,7 +166,7 @@ def register(sub):
                                    "start (up to its symmetry), and verify it exactly.")
     g.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
     g.add_argument("--model", choices=MODELS, default="zero", help="friction model (default: zero)")
-    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {_MU_HELP}")
+    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {MU_HELP}")
     g.add_argument("--reading", choices=sorted({r for rs in READINGS.values() for r in rs}),
                    help="deterministic: path (default) or literal; nondeterministic: wedge (default) or interval")
     g.add_argument("--via-dual", action="store_true",

@@ -1,9 +1,11 @@
 """``exactgrasp show``: the exact hull, contact events and diameter function of a part."""
 from __future__ import annotations
 
-from . import common
+from . import output
 from ..parts.expr import format_polynomial
-from .common import (_analyse, _atomic_write, _check_plot_target, _exact, _json_text, _part_name, _table)
+from .options import check_plot_target
+from .analysis import analyse, part_name
+from .output import atomic_write, exact_text, json_text, table
 
 
 def _ratio_expr(num, den) -> str:
@@ -31,11 +33,11 @@ def show_report(name, hull, gamma, events) -> dict:
     for item in hull.boundary():
         if item[0] == "vertex":
             x, y = item[1]
-            vertices.append({"x": _exact(x), "y": _exact(y), "x_float": _float_or_none(x), "y_float": _float_or_none(y)})
+            vertices.append({"x": exact_text(x), "y": exact_text(y), "x_float": _float_or_none(x), "y_float": _float_or_none(y)})
         elif item[0] == "circle":
             c = item[1]
-            circles.append({"center": [_exact(v) for v in c.center], "from": [_exact(v) for v in c.frm],
-                            "to": [_exact(v) for v in c.to], "radius_squared": _exact(c.r2),
+            circles.append({"center": [exact_text(v) for v in c.center], "from": [exact_text(v) for v in c.frm],
+                            "to": [exact_text(v) for v in c.to], "radius_squared": exact_text(c.r2),
                             "from_float": [_float_or_none(v) for v in c.frm],
                             "to_float": [_float_or_none(v) for v in c.to]})
         else:
@@ -43,7 +45,7 @@ def show_report(name, hull, gamma, events) -> dict:
             a = geom.arc
             arcs.append({
                 "x": _ratio_expr(a.X, a.W), "y": _ratio_expr(a.Y, a.W),
-                "t_from": _exact(t_from), "t_to": _exact(t_to),
+                "t_from": exact_text(t_from), "t_to": exact_text(t_to),
                 "from": list(a.point_float(float(t_from))), "to": list(a.point_float(float(t_to))),
             })
     evs = []
@@ -73,7 +75,7 @@ def show_text(report) -> str:
                  + (f", {nc} circular arc{'s' if nc != 1 else ''}" if nc else "") + " (counter-clockwise)")
     if v:
         lines.append("")
-        lines.append(_table([[str(i), _g(p['x_float']), _g(p['y_float']), p["x"], p["y"]]
+        lines.append(table([[str(i), _g(p['x_float']), _g(p['y_float']), p["x"], p["y"]]
                              for i, p in enumerate(v, 1)],
                             ["vertex", "x", "y", "x (exact)", "y (exact)"], [">", ">", ">", "<", "<"],
                             exact_columns=(3, 4)))
@@ -83,7 +85,7 @@ def show_text(report) -> str:
         for i, a in enumerate(report["arcs"], 1):
             rows.append([str(i), f"({a['from'][0]:.4g}, {a['from'][1]:.4g})", f"({a['to'][0]:.4g}, {a['to'][1]:.4g})",
                          f"[{a['t_from']}, {a['t_to']}]", f"x = {a['x']},  y = {a['y']}"])
-        lines.append(_table(rows, ["arc", "from", "to", "t range", "curve"], [">", "<", "<", "<", "<"],
+        lines.append(table(rows, ["arc", "from", "to", "t range", "curve"], [">", "<", "<", "<", "<"],
                             exact_columns=(3,)))
     if report.get("circles"):
         lines.append("")
@@ -91,12 +93,12 @@ def show_text(report) -> str:
                  f"({_g(c['to_float'][0])}, {_g(c['to_float'][1])})",
                  f"({c['center'][0]}, {c['center'][1]})", c["radius_squared"]]
                 for i, c in enumerate(report["circles"], 1)]
-        lines.append(_table(rows, ["circle arc", "from", "to", "centre (exact)", "radius^2 (exact)"],
+        lines.append(table(rows, ["circle arc", "from", "to", "centre (exact)", "radius^2 (exact)"],
                             [">", "<", "<", "<", "<"], exact_columns=(3, 4)))
     ev = report["contact_events"]
     lines.append("")
     lines.append(f"contact events: {len(ev)} (upper jaw feature - lower jaw feature)")
-    lines.append(_table([[str(i), e["kind"], f"{e['start_deg']:.4f}", f"{e['end_deg']:.4f}", e["start"]]
+    lines.append(table([[str(i), e["kind"], f"{e['start_deg']:.4f}", f"{e['end_deg']:.4f}", e["start"]]
                          for i, e in enumerate(ev, 1)],
                         ["#", "kind", "start deg", "end deg", "start (exact)"], [">", "<", ">", ">", "<"],
                         exact_columns=(4,)))
@@ -109,19 +111,19 @@ def show_text(report) -> str:
 def _cmd_show(args, out):
     from ..mechanics import contact_events
 
-    fmt = _check_plot_target(args.plot) if args.plot else None
-    spec, hull, gamma = _analyse(args.part)
+    fmt = check_plot_target(args.plot) if args.plot else None
+    spec, hull, gamma = analyse(args.part)
     events = contact_events(hull)
-    name = _part_name(spec, hull)
+    name = part_name(spec, hull)
     report = show_report(name, hull, gamma, events)
-    text = _json_text(report) if args.json else show_text(report) + "\n"
+    text = json_text(report) if args.json else show_text(report) + "\n"
     if args.plot:
         from ..plotting import plot_part
 
-        data = common._render(plot_part, hull, format=fmt, gamma=gamma, events=events)
-        _atomic_write(args.plot, data)
+        data = output.render(plot_part, hull, format=fmt, gamma=gamma, events=events)
+        atomic_write(args.plot, data)
         if not args.json:
-            text += f"\n{common.written_line('plot', args.plot)}\n"
+            text += f"\n{output.written_line('plot', args.plot)}\n"
     out.write(text)
     return 0
 

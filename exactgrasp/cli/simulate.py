@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import os
 
-from . import common
-from .common import (UsageError, _analyse, _atomic_write, _check_writable, _json_text, _part_name, _parse_mu,
-                     _table, parse_theta)
+from . import analysis, output, progress
+from .options import UsageError, check_writable, parse_mu_option, parse_theta
+from .analysis import analyse, part_name
+from .output import atomic_write, json_text, table
 
 _DESCRIPTION = (
     "Squeeze the part between two jaws in a 2D physics engine (pymunk; pip install 'exactgrasp[simulate]'), "
@@ -21,7 +22,7 @@ _DESCRIPTION = (
 def _theta(flag, text):
     """(exact Orientation, degrees, exact?) for an angle option: a degree
     value that is not a multiple of 45 stands for a rational direction
-    within 1e-10 degrees of it (cli.common.parse_theta)."""
+    within 1e-10 degrees of it (cli.options.parse_theta)."""
     try:
         t = parse_theta(text)
     except UsageError as e:
@@ -108,7 +109,7 @@ def simulate_text(result) -> str:
                      f"outcome there is sensitive)" if s.start_margin_deg < tol else "")]
         rows = [[f"{r.speed:g}", f"{r.final_deg:.4f}", f"{r.time:.1f}", str(r.steps),
                  "stalled" if r.stalled else ("ESCAPED" if r.escaped else "time limit")] for r in s.squeeze.runs]
-        lines.append(_table(rows, ["jaw speed (R/s)", "final rel. deg", "sim. s", "steps", "end"],
+        lines.append(table(rows, ["jaw speed (R/s)", "final rel. deg", "sim. s", "steps", "end"],
                             [">", ">", ">", ">", "<"]))
         ch = s.squeeze.change_deg
         lines.append(("converged in closing speed: " if s.squeeze.converged else "NOT converged in closing speed: ")
@@ -126,7 +127,7 @@ def simulate_text(result) -> str:
         heads = ["reading", "predicted (deg, world)", "distance", "agrees"]
         if s.polygon_distance is not None:
             heads.append("distance to the simulated polygon's own prediction")
-        lines += ["", _table(rows, heads, ["<", "<", ">", "<", ">"][:len(heads)])]
+        lines += ["", table(rows, heads, ["<", "<", ">", "<", ">"][:len(heads)])]
     ok = result.agreeing()
     lines += ["", f"final orientation: {result.final_deg:.4f} deg (world)",
               "the simulation agrees with: " + (", ".join(ok) if ok else "no reading")
@@ -135,7 +136,7 @@ def simulate_text(result) -> str:
 
 
 def _cmd_simulate(args, out):
-    mu = _parse_mu(args.mu) if args.mu is not None else _parse_mu("0")
+    mu = parse_mu_option(args.mu) if args.mu is not None else parse_mu_option("0")
     start, start_deg, start_exact = _theta("--start", args.start)
     actions = None
     if args.plan is not None:
@@ -148,45 +149,45 @@ def _cmd_simulate(args, out):
     if args.animate:
         if os.path.splitext(args.animate)[1].lower() != ".gif":
             raise UsageError(f"{args.animate}: --animate writes a GIF: give a file name ending in .gif")
-        _check_writable(args.animate)
+        check_writable(args.animate)
     from ..simulation.engine import require_pymunk
 
     require_pymunk()
-    if args.quiet and common.PROGRESS is not None:
-        common.PROGRESS.close()          # no stage reports either
-    spec, hull, gamma = _analyse(args.part)
-    name = _part_name(spec, hull)
+    if args.quiet and progress.PROGRESS is not None:
+        progress.PROGRESS.close()          # no stage reports either
+    spec, hull, gamma = analyse(args.part)
+    name = part_name(spec, hull)
     from ..simulation import simulate
 
     n = len(actions) if actions else 1
 
-    def progress(i, run):
+    def on_run(i, run):
         if not args.quiet:
-            common.progress_note(f"simulate: step {i + 1}/{n}: jaw speed {run.speed:g} R/s -> {run.final_deg:.4f} deg "
-                                 f"({run.steps} steps)")
-        common.progress(f"simulating step {i + 1}/{n} (the jaws close ever more slowly until the result "
-                        f"stops changing)")
+            progress.note(f"simulate: step {i + 1}/{n}: jaw speed {run.speed:g} R/s -> {run.final_deg:.4f} deg "
+                          f"({run.steps} steps)")
+        progress.stage(f"simulating step {i + 1}/{n} (the jaws close ever more slowly until the result "
+                       f"stops changing)")
 
-    common.progress("exact predictions and the first squeeze")
+    progress.stage("exact predictions and the first squeeze")
     where = getattr(spec, "source", None) or args.part
-    result = common._named(where, lambda: simulate(hull, gamma, mu, start, start_deg, actions, settings, tol,
-                                                   record=bool(args.animate), progress=progress, name=name))
+    result = analysis.named(where, lambda: simulate(hull, gamma, mu, start, start_deg, actions, settings, tol,
+                            record=bool(args.animate), progress=on_run, name=name))
     if args.json:
         report = result.to_json()
         # "start" is the exact orientation predicted from; a degree value
         # that is not a multiple of 45 has an irrational tangent, and a
         # rational direction within 1e-10 degrees stands in for it
         report["start_is_exact"] = start_exact
-        text = _json_text(report)
+        text = json_text(report)
     else:
         text = simulate_text(result) + "\n"
     if args.animate:
         from ..simulation.animate import animate_gif
 
-        common.progress("drawing the animation")
-        _atomic_write(args.animate, animate_gif(result))
+        progress.stage("drawing the animation")
+        atomic_write(args.animate, animate_gif(result))
         if not args.json:
-            text += f"\n{common.written_line('animation', args.animate)}\n"
+            text += f"\n{output.written_line('animation', args.animate)}\n"
     out.write(text)
     return 0
 

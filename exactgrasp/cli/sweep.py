@@ -1,8 +1,9 @@
 """``exactgrasp sweep``: CLI tasks over a catalogue of parts on a Dask cluster (docs/sweep.md)."""
 from __future__ import annotations
 
-from . import common
-from .common import UsageError, _check_plot_target, _json_text, _parse_mu
+from . import output, progress
+from .options import UsageError, check_plot_target, parse_mu_option
+from .output import json_text
 
 #: the time limit of one task when --timeout is not given (seconds)
 DEFAULT_TIMEOUT = 300.0
@@ -28,7 +29,7 @@ def _parse_tasks(text):
 def _parse_mus(text):
     mus = []
     for item in _parse_list(text, "mu"):
-        mu = _parse_mu(item)
+        mu = parse_mu_option(item)
         if mu not in mus:
             mus.append(mu)
     return mus
@@ -69,7 +70,8 @@ def sweep_text(rep) -> str:
         return "\n".join(lines)
     lines.append(f"ran {rep['ran']} rows in {rep['seconds']:.1f} s: {st['ok']} ok, {st['error']} error, "
                  f"{st['timeout']} timeout")
-    lines.append(common.written_line("rows", rep["output"]) + f" ({rep['files']} new file{'s' if rep['files'] != 1 else ''})")
+    files = f"{rep['files']} new file{'s' if rep['files'] != 1 else ''}"
+    lines.append(output.written_line("rows", rep["output"]) + f" ({files})")
     return "\n".join(lines)
 
 
@@ -80,21 +82,21 @@ def _cmd_sweep(args, out):
         raise UsageError(f"--timeout {args.timeout:g}: must be a positive number of seconds")
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers {args.workers}: must be at least 1")
-    fmt = _check_plot_target(args.plot) if args.plot else None
+    fmt = check_plot_target(args.plot) if args.plot else None
     _need_extra()
     from ..sweep.catalogue import resolve_catalogue
     from ..sweep.runner import run_sweep
     from ..sweep.store import ResultStore
 
     ResultStore(args.output)  # refuse a bad output path before any work
-    common.progress("reading the catalogue")
+    progress.stage("reading the catalogue")
     entries = resolve_catalogue(args.catalogue)
-    common.progress("sweep")
+    progress.stage("sweep")
 
     def on_progress(s):
         done = s.done
-        common.progress_update(f"{done}/{s.total} rows ({s.written['error']} error, {s.written['timeout']} timeout)",
-                               done / s.total if s.total else 1.0)
+        progress.update(f"{done}/{s.total} rows ({s.written['error']} error, {s.written['timeout']} timeout)",
+                        done / s.total if s.total else 1.0)
 
     timeout = DEFAULT_TIMEOUT if args.timeout is None else args.timeout
     summary = run_sweep(entries, mus, tasks, args.output, workers=args.workers, scheduler=args.scheduler,
@@ -105,15 +107,15 @@ def _cmd_sweep(args, out):
         from ..sweep.plot import plot_sweep
         from ..sweep.store import read_rows
 
-        common.progress("plotting")
+        progress.stage("plotting")
         import io
         buf = io.BytesIO()
-        plot_sweep(read_rows(args.output), buf, title=f"sweep: {rep['parts']} parts, \u03bc in {{{', '.join(rep['mu'])}}}",
-                   format=fmt)
-        common._atomic_write(args.plot, buf.getvalue())
+        title = f"sweep: {rep['parts']} parts, \u03bc in {{{', '.join(rep['mu'])}}}"
+        plot_sweep(read_rows(args.output), buf, title=title, format=fmt)
+        output.atomic_write(args.plot, buf.getvalue())
         rep["plot"] = args.plot
-        text += common.written_line("plot", args.plot) + "\n"
-    out.write(_json_text(rep) if args.json else text)
+        text += output.written_line("plot", args.plot) + "\n"
+    out.write(json_text(rep) if args.json else text)
     return 0
 
 
