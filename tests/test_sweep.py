@@ -279,3 +279,31 @@ def test_proofs_script_runs_its_family_on_the_cluster():
         return [line.split(" [seed")[0] for line in text.splitlines()]
     assert strip(serial.stdout) == strip(dask.stdout)
     assert len(strip(dask.stdout)) == 6
+
+
+def test_timeout_kills_what_the_task_started(tmp_path):
+    """A task over its limit is killed with its whole process group (a
+    subprocess it started too)."""
+    pidfile = tmp_path / "grandchild.pid"
+
+    def task():
+        p = subprocess.Popen(["sleep", "60"])
+        pidfile.write_text(str(p.pid))
+        time.sleep(60)
+        return {}
+    got = run_forked(task, timeout=1.0)
+    assert got["status"] == "timeout"
+    pid = int(pidfile.read_text())
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < 5:
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                state = f.read().rsplit(")", 1)[1].split()[0]
+        except FileNotFoundError:
+            break
+        if state in ("Z", "X"):
+            break
+        time.sleep(0.05)
+    else:
+        os.kill(pid, signal.SIGKILL)
+        pytest.fail("the task's subprocess outlived the timeout")

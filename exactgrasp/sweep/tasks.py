@@ -118,17 +118,53 @@ def _cli_json(argv) -> dict:
     return {"status": Status.ERROR.value, "error": _one_line(msg), "result": ""}
 
 
+def _own_group_dying_with_parent(parent):
+    """In a task's child: lead a process group of its own (so that a timeout
+    kills whatever the task started, too) and, on Linux, die with the worker
+    that forked it (a killed worker leaves no task running)."""
+    try:
+        os.setpgid(0, 0)
+    except OSError:
+        pass
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent:  # the worker died before the line above
+        os._exit(1)
+
+
+def _kill_group(pid, reaped=False):
+    """SIGKILL the task's process group; before the child is reaped (its pid
+    cannot be reused yet) the child itself when it has no group of its own."""
+    try:
+        os.killpg(pid, signal.SIGKILL)
+        return
+    except OSError:
+        pass
+    if not reaped:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
+
+
 def run_forked(fn, timeout=None) -> dict:
     """``fn()`` (returning a picklable dict) in a forked child; its dict plus
     ``seconds``.  Past ``timeout`` seconds the child is killed and the status is
     ``timeout``; a child that dies without an answer gives an ``error``."""
     r, w = os.pipe()
     t0 = time.monotonic()
+    parent = os.getpid()
     pid = os.fork()
     if pid == 0:  # the child
         status = 0
         try:
             os.close(r)
+            _own_group_dying_with_parent(parent)
             signal.signal(signal.SIGINT, signal.SIG_DFL)
             signal.signal(signal.SIGTERM, signal.SIG_DFL)
             try:
@@ -156,7 +192,7 @@ def run_forked(fn, timeout=None) -> dict:
             remaining = None if timeout is None else timeout - (time.monotonic() - t0)
             if remaining is not None and remaining <= 0:
                 killed = True
-                os.kill(pid, signal.SIGKILL)
+                _kill_group(pid)
                 break
             ready, _, _ = select.select([r], [], [], remaining)
             if not ready:
@@ -168,6 +204,7 @@ def run_forked(fn, timeout=None) -> dict:
     finally:
         os.close(r)
         _, st = os.waitpid(pid, 0)
+        _kill_group(pid, reaped=True)  # anything the task started and left behind
     seconds = time.monotonic() - t0
     if killed:
         return {"status": Status.TIMEOUT.value, "result": "", "seconds": seconds,
