@@ -307,3 +307,27 @@ def test_timeout_kills_what_the_task_started(tmp_path):
     else:
         os.kill(pid, signal.SIGKILL)
         pytest.fail("the task's subprocess outlived the timeout")
+
+
+def test_sweep_statistics_from_rows(capsys):
+    """The numbers the summary plot draws, from rows made by the CLI itself:
+    the triangle's plan at mu = 0 and the Theorem 3 bounds of two parts (the
+    rectangle's mu2 is "none": alpha2 >= 90 degrees)."""
+    from exactgrasp.sweep.plot import sweep_statistics
+
+    def row(part, task, mu, argv):
+        code, out, err = run(capsys, *argv)
+        assert code == 0, err
+        return {"part": part, "task": task, "mu": mu, "status": "ok", "result": out}
+    rows = [row("triangle", "plan", "0", ["plan", "triangle", "--json"]),
+            row("pie", "plan", "0", ["plan", "pie-40", "--json"]),
+            row("triangle", "bounds", "0", ["bounds", "triangle", "--json"]),
+            row("triangle", "bounds", "1/4", ["bounds", "triangle", "--json"]),
+            row("rect", "bounds", "0", ["bounds", "rectangle-2x1", "--json"]),
+            {"part": "bad", "task": "plan", "mu": "0", "status": "error", "result": ""}]
+    st = sweep_statistics(rows)
+    # pie-40: 3 squeezes (Figure 9); the triangle's shortest plan has 3 too
+    assert st["lengths"] == {"0": Counter({3: 2})}
+    assert st["pairs"] == [(7 / 16, 16 / 7)]          # the triangle, once although it has two bounds rows
+    assert st["no_mu2"] == [0.5]                      # the 2 x 1 rectangle: mu1 = 1/2, mu2 none
+    assert st["no_pair"] == 0 and st["infeasible"] == {}

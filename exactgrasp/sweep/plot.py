@@ -27,9 +27,11 @@ def _frac_key(mu: str):
 
 def sweep_statistics(rows) -> dict:
     """Plan lengths by mu ({mu: Counter(length)}), infeasible counts by mu,
-    and the (mu1, mu2) float pairs of the bounds rows (one per part; parts without finite positive mu1 and mu2 are counted in "no_pair")."""
+    the (mu1, mu2) float pairs of the bounds rows (one per part), the mu1 of
+    parts whose mu2 is "none" (alpha2 >= 90 deg), and the number of parts
+    without a finite positive mu1 ("no_pair")."""
     lengths, none = {}, Counter()
-    pairs, seen, no_pair = [], set(), 0
+    pairs, seen, no_pair, no_mu2 = [], set(), 0, []
     for r in rows:
         if r["status"] != "ok":
             continue
@@ -42,11 +44,13 @@ def sweep_statistics(rows) -> dict:
         elif r["task"] == "bounds" and r["part"] not in seen:
             seen.add(r["part"])
             m1, m2 = doc.get("mu1_float"), doc.get("mu2_float")
-            if m1 is None or m2 is None or m1 <= 0 or m2 <= 0:
+            if m1 is not None and m1 > 0 and doc.get("mu2") == "none":
+                no_mu2.append(m1)  # alpha2 >= 90 deg: statement 2 of Theorem 3 never applies
+            elif m1 is None or m2 is None or m1 <= 0 or m2 <= 0:
                 no_pair += 1
             else:
                 pairs.append((m1, m2))
-    return {"lengths": lengths, "infeasible": dict(none), "pairs": pairs, "no_pair": no_pair}
+    return {"lengths": lengths, "infeasible": dict(none), "pairs": pairs, "no_mu2": no_mu2, "no_pair": no_pair}
 
 
 def plot_sweep(rows, path, title="sweep", format=None):
@@ -75,11 +79,17 @@ def plot_sweep(rows, path, title="sweep", format=None):
     ax.set_xlabel("plan length (squeezes)")
     ax.set_ylabel("parts")
     ax.set_title("plan lengths (zero friction at \u03bc = 0, deterministic \u201cpath\u201d otherwise)", fontsize=10)
-    if st["pairs"]:
-        xs, ys = zip(*st["pairs"])
-        bx.scatter(xs, ys, s=14, color=_COLORS[0], alpha=0.7, edgecolors="none", label="one part")
-        pos = [v for v in xs + ys if v > 0]
+    if st["pairs"] or st["no_mu2"]:
+        xs, ys = zip(*st["pairs"]) if st["pairs"] else ((), ())
+        pos = [v for v in tuple(xs) + tuple(ys) + tuple(st["no_mu2"]) if v > 0]
         lo, hi = (min(pos) / 1.5, max(pos) * 1.5) if pos else (0.1, 10.0)
+        if xs:
+            bx.scatter(xs, ys, s=14, color=_COLORS[0], alpha=0.7, edgecolors="none", label="one part")
+        if st["no_mu2"]:  # no finite mu2: drawn on the top edge
+            hi *= 1.6
+            bx.scatter(st["no_mu2"], [hi / 1.15] * len(st["no_mu2"]), s=22, marker="^", facecolors="none",
+                       edgecolors=_COLORS[1], linewidths=0.9,
+                       label=f"\u03bc\u2082 none (\u03b1\u2082 \u2265 90\u00b0): {len(st['no_mu2'])} parts, at the top")
         bx.plot([lo, hi], [lo, hi], linestyle=":", color=_INK, linewidth=1, label="\u03bc\u2081 = \u03bc\u2082")
         bx.set_xscale("log")
         bx.set_yscale("log")
@@ -89,7 +99,7 @@ def plot_sweep(rows, path, title="sweep", format=None):
     else:
         bx.text(0.5, 0.5, "no bounds rows with finite \u03bc\u2081, \u03bc\u2082", ha="center", va="center",
                 transform=bx.transAxes, color=_INK)
-    note = f" ({st['no_pair']} parts without finite \u03bc\u2081 and \u03bc\u2082 left out)" if st["no_pair"] else ""
+    note = f" ({st['no_pair']} parts without a finite positive \u03bc\u2081 left out)" if st["no_pair"] else ""
     bx.set_xlabel("\u03bc\u2081 = tan \u03b1\u2081 (a plan exists below it, Theorem 3)")
     bx.set_ylabel("\u03bc\u2082 = tan \u03b1\u2082 (no plan at or above it)")
     bx.set_title("Theorem 3 bounds per part" + note, fontsize=10)
