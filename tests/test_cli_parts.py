@@ -61,3 +61,5 @@ def test_extras_declared():
         extras = tomllib.load(f)["project"]["optional-dependencies"]
     assert any(d.startswith("jupyter") for d in extras["notebooks"])
     assert {d.split(">")[0] for d in extras["sweep"]} == {"dask", "distributed", "pyarrow"}
+    # the sweep tests run on CI (which installs the test extra) on a real cluster
+    assert {"dask", "distributed", "pyarrow"} <= {d.split(">")[0] for d in extras["test"]}

@@ -9,9 +9,11 @@ Sub-commands::
     exactgrasp show PART [--plot FILE.png] [--json]
     exactgrasp plan PART [--model MODEL] [--mu MU] [--reading R] [--json] [--plot F.png] [--graph FILE]
     exactgrasp sweep CATALOGUE... --mu LIST --tasks LIST -o OUT.parquet [--workers N | --scheduler ADDR]
+    exactgrasp symmetral PART [-o B.json] [--plot F.png] [--json]
+    exactgrasp dual PART --mu MU [-o DUAL.json] [--plot F.png] [--json]
     exactgrasp demo [--out DIR]
     exactgrasp simulate PART [--mu MU] --start DEG [--plan DEG,DEG,...] [--animate F.gif] [--json]
-    exactgrasp parts
+    exactgrasp parts [--dump NAME [-o FILE]]
 
 ``PART`` is a part file (JSON, docs/conventions.md "Part files") or the name
 of a built-in part (``exactgrasp parts`` lists them).
