@@ -121,3 +121,22 @@ def test_simulate_mu_1e400(capsys):
     assert code == 0, err
     doc = json.loads(out)
     assert doc["mu"] == str(10 ** 400)
+
+
+@pytest.mark.parametrize("exp", ["e400", "e-400"])
+def test_simulate_huge_and_tiny_parts_like_the_unit_part(capsys, tmp_path, exp):
+    """simulate scales a huge or tiny part exactly before the engine sees it:
+    the 10**±400 triangle squeezes exactly like the unit one (same floats)."""
+    pytest.importorskip("pymunk")
+    results = []
+    for name, pts in (("unit", [[0, 0], [3, 0], [1, 2]]),
+                      ("scaled", [[0, 0], [f"3{exp}", 0], [f"1{exp}", f"2{exp}"]])):
+        p = tmp_path / f"{name}.json"
+        p.write_text(json.dumps({"name": "t", "polygon": pts}))
+        code, out, err = run(capsys, "simulate", str(p), "--mu", "1/4", "--start", "40", "--json", "--halvings", "1")
+        assert code == 0, err
+        results.append(json.loads(out))
+    a, b = results
+    assert a["final_deg"] == b["final_deg"]
+    assert a["agrees"] == b["agrees"]
+    assert a["steps"][0]["predicted"] == b["steps"][0]["predicted"]

@@ -36,7 +36,9 @@ class SimPolygon:
     ``hull`` is its exact hull (the part's own hull when ``is_part``), and
     ``verts`` its counter-clockwise float vertices centred at the centroid
     and divided by ``radius`` (the largest centroid-vertex distance), as the
-    engine takes them.  ``is_part`` says the polygon is the part itself (a
+    engine takes them; ``centroid`` and ``radius`` are in the units of the
+    part's display scale (:func:`exactgrasp.display.display_scale`: the
+    part's own units unless its coordinates pass 1e100 or 1e-100).  ``is_part`` says the polygon is the part itself (a
     polygon with rational vertices), so no sampling error arises; ``kind``
     is "part", "rounded" (a polygon whose irrational vertices were rounded to
     rationals within about 1e-9) or "sampled" (a curved hull).
@@ -136,7 +138,12 @@ def simulation_polygon(hull: Hull, facet_deg: float = 0.25) -> SimPolygon:
                 _, geom, t_from, t_to = item
                 pts += [(_rational(x), _rational(y)) for x, y in _arc_samples(geom, t_from, t_to, facet_deg)]
         poly = convex_hull(PartSpec(f"{hull.name} (sampled)", points=tuple(dict.fromkeys(pts))))
-    fl = [(float(x), float(y)) for x, y in poly.vertices()]
+    # display-grade floats at an exact power-of-ten scale when the coordinates
+    # are huge or tiny (exactgrasp.display; the engine divides by the radius anyway)
+    from ..display import display_scale
+
+    scale = display_scale(poly)
+    fl = [scale.point(v) for v in poly.vertices()]
     cx, cy = _centroid(fl)
     radius = max(math.hypot(x - cx, y - cy) for x, y in fl)
     verts = tuple(((x - cx) / radius, (y - cy) / radius) for x, y in fl)
