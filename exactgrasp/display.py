@@ -51,14 +51,21 @@ def display_atan_degrees(mu) -> float:
 
 
 def _log10_abs(v) -> float | None:
-    """An estimate of log10 |v| (within about one), or None for zero."""
+    """floor(log10 |v|) for a rational (exactly), an estimate within one for
+    an irrational number; None for zero."""
     if v == 0:
         return None
     if isinstance(v, int):
         v = Fraction(v)
     if isinstance(v, Fraction):
-        n, d = abs(v.numerator), v.denominator
-        return (n.bit_length() - d.bit_length()) * math.log10(2)
+        # floor(log10 |v|) exactly: an estimate from the bit lengths, corrected
+        q = abs(v)
+        e = math.floor((q.numerator.bit_length() - q.denominator.bit_length()) * math.log10(2))
+        while Fraction(10) ** e > q:
+            e -= 1
+        while Fraction(10) ** (e + 1) <= q:
+            e += 1
+        return float(e)
     f = abs(display_float(v))
     if f == 0.0:  # an algebraic number below the float range
         return -400.0

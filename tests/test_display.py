@@ -11,7 +11,8 @@ for display.  Checked here:
 * the scaled outline of a 10**400 triangle is the outline of the same
   triangle at size 1 (the scaling is exact, so the floats agree to rounding);
 * every command with ``--plot`` on such parts, and ``frictional`` and
-  ``simulate`` at ``--mu 1e400``, exit 0 and write a PNG.
+  ``simulate`` at ``--mu 1e400``, exit 0 and write a PNG; ``simulate``
+  squeezes a 10**±400 triangle exactly like the unit one.
 """
 from __future__ import annotations
 
@@ -93,7 +94,9 @@ def huge_part(tmp_path):
 @pytest.mark.parametrize("argv", [
     ["grasp", "{part}"], ["grasp", "{part}", "--model", "deterministic", "--mu", "1/3"],
     ["show", "{part}"], ["frictional", "{part}", "--mu", "1/4"],
-    ["frictional", "{part}", "--mu", "1/4", "--cones", "10"], ["plan", "{part}"]])
+    ["frictional", "{part}", "--mu", "1/4", "--cones", "10"], ["plan", "{part}"],
+    ["plan", "{part}", "--model", "nondeterministic", "--mu", "1/10"], ["symmetral", "{part}"],
+    ["dual", "{part}", "--mu", "1/4"]])
 def test_plots_of_huge_parts(capsys, tmp_path, huge_part, argv):
     out = tmp_path / "p.png"
     code, stdout, err = run(capsys, *[a.format(part=huge_part) for a in argv], "--plot", str(out))

@@ -8,12 +8,28 @@ import math
 __all__ = ["plot_dual", "plot_symmetral"]
 
 
+def _circle_xy(c, th, scale):
+    """The contact point of circle arc ``c`` at jaw orientation ``th``
+    (radians), after the exact display ``scale`` (exactgrasp.display)."""
+    if not scale.scaled:
+        return c.point_float(th)
+    from ..display import display_float
+
+    cx, cy = scale.point(c.center)
+    r = math.sqrt(display_float(c.r2 * scale.factor * scale.factor))
+    return cx + r * math.sin(th), cy + r * math.cos(th)
+
+
 def _boundary_xy(hull, k=48):
+    from ..display import display_scale, scaled_arc_point
+
+    scale = display_scale(hull)  # huge or tiny parts: drawn at an exact power-of-ten scale
     xs, ys = [], []
     for item in hull.boundary():
         if item[0] == "vertex":
-            xs.append(float(item[1][0]))
-            ys.append(float(item[1][1]))
+            x, y = scale.point(item[1])
+            xs.append(x)
+            ys.append(y)
         elif item[0] == "circle":
             c = item[1]
             # the piece's theta range [start, end) runs clockwise: sample it
@@ -21,14 +37,14 @@ def _boundary_xy(hull, k=48):
             span = (b - a) % (2 * math.pi)
             for i in range(k, -1, -1):
                 th = a + span * i / k
-                x, y = c.point_float(th)
+                x, y = _circle_xy(c, th, scale)
                 xs.append(x)
                 ys.append(y)
         else:
             _, g, ta, tb = item
             a, b = float(ta), float(tb)
             for i in range(k + 1):
-                x, y = g.arc.point_float(a + (b - a) * i / k)
+                x, y = scaled_arc_point(g.arc, a + (b - a) * i / k, scale)
                 xs.append(x)
                 ys.append(y)
     return xs + xs[:1], ys + ys[:1]
@@ -70,7 +86,10 @@ def plot_dual(result, out, format="png", part_hull=None, title=None):
         x, y = _boundary_xy(part_hull)
         ax.fill(x, y, color="0.85")
         ax.plot(x, y, color="k", lw=1)
-        ax.set_title(f"part: {part_hull.name}")
+        from ..display import display_scale
+
+        unit = display_scale(part_hull)
+        ax.set_title(f"part: {part_hull.name}" + (f"\n({unit.label()})" if unit.scaled else ""))
         ax.set_aspect("equal")
         col += 1
     ax = fig.add_subplot(gs[0, col])
@@ -131,17 +150,20 @@ def plot_symmetral(hull_a, hull_b, gamma, out, format="png", title=None):
         x, y = _boundary_xy(hull)
         ax.fill(x, y, color="0.88")
         ax.plot(x, y, color="k", lw=1)
+        from ..display import display_scale
+
+        scale = display_scale(hull)
         for item in hull.boundary():
             if item[0] == "circle":
                 c = item[1]
                 a, b = item[2].radians(), item[3].radians()
                 span = (b - a) % (2 * math.pi)
-                pts = [c.point_float(a + span * i / 32) for i in range(33)]
+                pts = [_circle_xy(c, a + span * i / 32, scale) for i in range(33)]
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], "k-", lw=3)
         if col == 1:
             ax.plot([0], [0], "r+", ms=10)
             ax.annotate("O", (0, 0), textcoords="offset points", xytext=(4, 4), color="r")
-        ax.set_title(label)
+        ax.set_title(label + (f" ({scale.label()})" if scale.scaled else ""))
         ax.set_aspect("equal")
     ax = fig.add_subplot(gs[1, :])
     x, y = _steps_xy(gamma)
