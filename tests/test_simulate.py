@@ -21,7 +21,8 @@ from fractions import Fraction
 import pytest
 
 from exactgrasp import Orientation, PartSpec, convex_hull, grasp_function
-from exactgrasp.cli.common import _analyse, _near_orientation
+from exactgrasp.cli.analysis import analyse as _analyse
+from exactgrasp.cli.options import near_orientation as _near_orientation
 from exactgrasp.simulation import (PYMUNK_MISSING, SqueezeSettings, converged_squeeze, distance_deg, simulate,
                                    simulation_polygon, squeeze)
 from exactgrasp.simulation.engine import angle_difference_deg
@@ -235,7 +236,8 @@ def test_distance_to_points_and_wrapping_arcs():
 
 # ----------------------------------------------------------------- CLI
 @needs_pymunk
-def test_cli_json(capsys):
+def test_cli_json(capsys, monkeypatch):
+    monkeypatch.setenv("EXACTGRASP_PROGRESS", "30")  # the run lines are progress: on, but no stage lines
     code, out, err = run(capsys, "simulate", "triangle", "--mu", "1/4", "--start", "40", "--json",
                          "--halvings", "1")
     assert code == 0, err
@@ -248,7 +250,7 @@ def test_cli_json(capsys):
     assert s["speed_convergence"]["converged"] and j["converged"]
     assert len(s["speed_convergence"]["runs"]) == 2
     assert j["polygon"] == {"vertices": 3, "kind": "part", "sampled": False, "facet_deg": None}
-    assert "simulate: step 1/1: jaw speed 0.02 R/s" in err          # progress on stderr
+    assert "exactgrasp: simulate: step 1/1: jaw speed 0.02 R/s" in err   # progress on stderr (the shared Progress)
 
 
 @needs_pymunk

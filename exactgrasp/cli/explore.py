@@ -15,8 +15,10 @@ import os
 from fractions import Fraction
 
 from ..errors import ExactGraspError
-from . import common
-from .common import READINGS, UsageError, _analyse, _atomic_write, _check_writable, _friction, _named, _parse_mu, _part_name
+from . import progress
+from .analysis import analyse, friction_set, named, part_name
+from .options import MU_HELP, READINGS, UsageError, check_writable, parse_mu_option
+from .output import atomic_write
 
 #: the friction coefficients of the slider when --mu is not given
 DEFAULT_MUS = "0,1/20,1/10,1/5,1/4,1/3,1/2,1"
@@ -32,7 +34,7 @@ def parse_mu_list(text) -> list:
     for t in items:
         if not t:
             raise UsageError(f"--mu {text}: an empty item in the list (two commas in a row, or a comma at an end)")
-        mus.add(_parse_mu(t))
+        mus.add(parse_mu_option(t))
     if len(mus) > 64:
         raise UsageError(f"--mu {text}: at most 64 friction coefficients (the page precomputes every one)")
     return sorted(mus)
@@ -46,14 +48,14 @@ def explorer_data(spec, hull, gamma, mus, reading="path", with_plan=False, where
     from .friction import bounds_report, frictional_report
     from .grasp import grasp_report, nondeterministic_report
 
-    name = _part_name(spec, hull)
+    name = part_name(spec, hull)
     where = where or name
-    common.progress("Theorem 3 bounds")
+    progress.stage("Theorem 3 bounds")
     try:
-        bounds = bounds_report(name, _named(where, theorem3_bounds, hull, gamma))
+        bounds = bounds_report(name, named(where, theorem3_bounds, hull, gamma))
     except ExactGraspError:  # the bounds are an extra on the page (shown when they exist)
         bounds = None
-    common.progress("display geometry of the part")
+    progress.stage("display geometry of the part")
     data = {"part": name, "reading": reading, "nreading": nreading, "geometry": page.part_display(hull, gamma),
             "gamma0": page.map_display(gamma), "bounds": bounds, "entries": []}
     steps = len(gamma.steps())
@@ -66,20 +68,20 @@ def explorer_data(spec, hull, gamma, mus, reading="path", with_plan=False, where
                        f"precomputed")
     for k, mu in enumerate(mus, 1):
         label = f"mu = {mu} ({k}/{len(mus)})"
-        F = _friction(hull, mu, where)
+        F = friction_set(hull, mu, where)
         docs = {"frictional": frictional_report(name, F, mu)}
         display = {"F": page.f_display(F)}
         if mu == 0:
             fn, model, map_reading = gamma, "zero", None
             docs["grasp"] = grasp_report(name, gamma)
         else:
-            common.progress(f"{label}: Gamma_d (reading {reading})")
-            fn = _named(where, deterministic_map, gamma, F, reading)
+            progress.stage(f"{label}: Gamma_d (reading {reading})")
+            fn = named(where, deterministic_map, gamma, F, reading)
             model, map_reading = "deterministic", reading
             docs["grasp"] = grasp_report(name, fn, model, reading, mu)
-            common.progress(f"{label}: Gamma_n (reading {nreading})")
+            progress.stage(f"{label}: Gamma_n (reading {nreading})")
             nmap = NondeterministicMap(gamma, F, nreading)
-            upper, lower = _named(where, lambda: nmap.upper), _named(where, lambda: nmap.lower)
+            upper, lower = named(where, lambda: nmap.upper), named(where, lambda: nmap.lower)
             docs["nondeterministic"] = nondeterministic_report(name, nmap, nreading, mu)
             display["nmap"] = {"upper": page.map_display(upper), "lower": page.map_display(lower)}
         display["map"] = page.map_display(fn)
@@ -87,10 +89,10 @@ def explorer_data(spec, hull, gamma, mus, reading="path", with_plan=False, where
             from ..planning import plan
             from .plan import explain_infeasible, plan_report
 
-            common.progress(f"{label}: plan search")
+            progress.stage(f"{label}: plan search")
             result = explain_infeasible(plan(fn), model, gamma)
             docs["plan"] = plan_report(name, result, model, map_reading, None if mu == 0 else mu)
-            common.progress(f"{label}: plan traces")
+            progress.stage(f"{label}: plan traces")
             display["plan"] = page.plan_display(result)
         data["entries"].append({"mu": str(mu), "mu_float": float(mu), "friction": mu != 0,
                                 "documents": docs, "display": display})
@@ -102,14 +104,14 @@ def _cmd_explore(args, out):
     reading = args.reading or READINGS["deterministic"][0]
     if os.path.splitext(args.output)[1].lower() not in (".html", ".htm"):
         raise UsageError(f"{args.output}: explore writes an HTML page: give a file name ending in .html")
-    _check_writable(args.output)
-    spec, hull, gamma = _analyse(args.part)
+    check_writable(args.output)
+    spec, hull, gamma = analyse(args.part)
     where = getattr(spec, "source", None) or args.part
     data = explorer_data(spec, hull, gamma, mus, reading, with_plan=args.plan, where=where)
     from ..plotting.explore import render_page
 
-    common.progress("writing the page")
-    _atomic_write(args.output, render_page(data))
+    progress.stage("writing the page")
+    atomic_write(args.output, render_page(data))
     mus_text = ", ".join(str(Fraction(m)) for m in mus)
     out.write(f"page written to {args.output} (mu = {mus_text}{'; with plans' if args.plan else ''})\n")
     return 0
@@ -123,7 +125,7 @@ def register(sub):
                                    "exact values (the documents grasp/frictional/plan --json print).")
     e.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
     e.add_argument("--mu", metavar="LIST", help=f"comma-separated friction coefficients for the slider, each "
-                                                f"{common._MU_HELP} (default {DEFAULT_MUS})")
+                                                f"{MU_HELP} (default {DEFAULT_MUS})")
     e.add_argument("--plan", action="store_true", help="also compute a plan at every mu and animate it")
     e.add_argument("--reading", choices=READINGS["deterministic"],
                    help="reading of the deterministic model Gamma_d (default: path)")

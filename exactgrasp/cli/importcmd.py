@@ -6,7 +6,9 @@ PART (the drawing must have one outline there; ``import --outline`` picks one
 of several)."""
 from __future__ import annotations
 
-from .common import UsageError, _atomic_write, _check_writable, _json_text
+from . import progress
+from .options import UsageError, check_writable
+from .output import atomic_write, json_text
 
 
 def _outline_arg(text):
@@ -24,17 +26,16 @@ def _outline_arg(text):
 def _cmd_import(args, out):
     from ..cad import import_drawing, is_drawing
     from ..parts.loader import part_from_dict
-    from . import common
 
     outline = _outline_arg(args.outline)
     if not is_drawing(args.drawing):
         raise UsageError(f"{args.drawing}: not a drawing (import reads .svg and .dxf files)")
-    _check_writable(args.output)
-    common.progress(f"reading {args.drawing}")
+    check_writable(args.output)
+    progress.stage(f"reading {args.drawing}")
     part = import_drawing(args.drawing, outline)
-    common.progress("checking the part")
+    progress.stage("checking the part")
     part_from_dict(part, source=args.drawing)  # the file written is a valid part
-    _atomic_write(args.output, _json_text(part))
+    atomic_write(args.output, json_text(part))
     counts = [f"{len(part.get('polygon', part.get('points', [])))} vertices"]
     if "arcs" in part:
         counts.append(f"{len(part['arcs'])} circular arcs")

@@ -310,8 +310,11 @@ def plot_friction_cones(hull, theta, mu, path, title=None, format=None, F=None):
     frictional = F.contains(theta)
     p, q = _contact_points(_event_at(contact_events(hull), theta), theta)
     th = theta.radians()
-    (px, py), (qx, qy) = rotate_points([(float(p[0]), float(p[1])), (float(q[0]), float(q[1]))], th)
-    alpha = math.degrees(math.atan(float(mu)))
+    from ..display import display_atan_degrees, display_scale
+
+    scale = display_scale(hull)
+    (px, py), (qx, qy) = rotate_points([scale.point(p), scale.point(q)], th)
+    alpha = display_atan_degrees(mu)
     name = getattr(hull, "name", "part")
     with matplotlib.rc_context(STYLE):
         fig = new_figure(7.8, 7.4)

@@ -119,8 +119,10 @@ def mu_text(mu) -> str:
     """An exact friction coefficient for a title: ``1/4 = 0.25``."""
     from fractions import Fraction
 
+    from ..display import display_float
+
     q = Fraction(mu)
-    return str(q) if q.denominator == 1 else f"{q} = {float(q):g}"
+    return str(q) if q.denominator == 1 else f"{q} = {display_float(q):g}"
 
 
 #: the palette by role (the explorer page writes it into its style sheet)
