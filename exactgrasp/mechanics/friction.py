@@ -35,6 +35,7 @@ from ..numbers.orientation import ccw_between, ccw_precedes, arc_intersection, d
 from ..parts.hull import Hull
 from .diameter import contact_events, ContactEvent, _sorted, arc_event_runs
 from . import circle_friction as _circ
+from . import curve_friction as _curve
 
 __all__ = ["FrictionalSet", "frictional_orientations", "parse_mu", "contact_points"]
 
@@ -156,6 +157,9 @@ def _end_before(s, b1, b2):
 
 
 def _event_frictional(e: ContactEvent, mu: Fraction, alpha: Orientation, counts=None):
+    if _curve.is_curve_partner_event(e):
+        minus, plus = _curve.frictional_arcs(e, mu, counts)
+        return _intersect_lists(minus, plus, e.start)
     if _circ.is_circle_event(e):
         minus, plus = _circ.frictional_arcs(e, mu, counts)
         return _intersect_lists(minus, plus, e.start)
@@ -172,6 +176,8 @@ def _event_frictional(e: ContactEvent, mu: Fraction, alpha: Orientation, counts=
 
 def contact_points(e: ContactEvent, theta: Orientation):
     """Exact upper and lower contact points of the event at theta."""
+    if _curve.is_curve_partner_event(e):
+        return _curve.contact_points(e, theta)
     if _circ.is_circle_event(e):
         return _circ.contact_points(e, theta)
 
@@ -185,6 +191,8 @@ def contact_points(e: ContactEvent, theta: Orientation):
 
 def _strict(e: ContactEvent, theta: Orientation, mu: Fraction) -> bool:
     """Is the event's configuration at theta strictly frictional (|D| < mu d)?"""
+    if _curve.is_curve_partner_event(e):
+        return _curve.strictly_frictional(e, theta, mu)
     if _circ.is_circle_event(e):
         return _circ.strictly_frictional(e, theta, mu)
     (px, py), (qx, qy) = contact_points(e, theta)

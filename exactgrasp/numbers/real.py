@@ -1176,3 +1176,39 @@ def ball_to_float(ball_at, max_prec: int = 1 << 16) -> float:
             if lo == hi or prec >= max_prec:
                 return lo if lo == hi else float(m)
         prec *= 2
+
+
+def root_of(R, ball_of_value) -> Real:
+    """The root of the non-zero integer polynomial ``R`` (an ``fmpz_poly``)
+    that the enclosures ``ball_of_value(prec)`` (arb balls of a value known
+    to be a root of R, at increasing precision) single out: the public face
+    of :meth:`Real._from_candidates`, for values given by an eliminant
+    (:func:`exactgrasp.algebra.norms.eliminant`).
+
+    >>> from exactgrasp.algebra.norms import eliminant
+    >>> R = eliminant(lambda z, a: z * z - a, [[-2, 0, 1]])   # z^4 = 2
+    >>> v = root_of(R, lambda prec: to_ball(Real.sqrt(2), prec).sqrt())
+    >>> v * v == Real.sqrt(2)
+    True
+    """
+    return Real._from_candidates(R, ball_of_value)
+
+
+def roots_between(f, lo, hi):
+    """The distinct real roots of the non-zero integer polynomial ``f`` (an
+    ``fmpz_poly``) strictly between the exact numbers lo < hi, increasing, as
+    Reals: isolated in a rational interval around [lo, hi] only, then
+    compared with lo and hi exactly.
+
+    >>> roots_between(P.fmpz_poly([-2, 0, 1]), 0, 2) == [Real.sqrt(2)]
+    True
+    """
+    lo, hi = as_real(lo), as_real(hi)
+    qlo = lo._q if lo._q is not None else lo.isolating_interval()[0]
+    qhi = hi._q if hi._q is not None else hi.isolating_interval()[1]
+    out = []
+    for it in P.real_roots_between(f, qlo, qhi):
+        r = Real(it) if isinstance(it, Fraction) else Real._algebraic(*it)
+        if lo < r < hi:
+            out.append(r)
+    return out
