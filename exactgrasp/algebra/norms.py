@@ -57,6 +57,13 @@ def _content_free_of_z(E, ctx):
     return q
 
 
+def _degree(m) -> int:
+    cs = [int(c) for c in (m.coeffs() if hasattr(m, "coeffs") else m)]
+    while cs and cs[-1] == 0:
+        cs.pop()
+    return len(cs) - 1
+
+
 def eliminant(build, minpolys) -> flint.fmpz_poly:
     """The integer polynomial R(z) of the module docstring.
 
@@ -77,7 +84,11 @@ def eliminant(build, minpolys) -> flint.fmpz_poly:
     E = build(*gens)
     if not isinstance(E, flint.fmpz_mpoly):
         E = ctx.from_dict({(0,) * len(names): int(E)}) if E else ctx.from_dict({})
-    for i, m in enumerate(minpolys):
+    # rational values first (linear minimal polynomials: a substitution),
+    # then by increasing degree: the big resultants see fewer variables
+    order = sorted(range(k), key=lambda i: _degree(minpolys[i]))
+    for i in order:
+        m = minpolys[i]
         mp = _univariate_in(ctx, m, i + 1)
         R = E.resultant(mp, names[i + 1])
         if R.is_zero() and not E.is_zero():

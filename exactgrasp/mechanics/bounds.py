@@ -47,6 +47,7 @@ from ..parts.hull import Hull
 from .diameter import contact_events, _sorted
 from .friction import contact_points, frictional_orientations
 from . import circle_friction as _circ
+from . import curve_friction as _curve
 from .grasp import grasp_function
 from .steps import StepRampFunction
 
@@ -120,6 +121,8 @@ def slope_ratio(event, theta: Orientation):
     pair of parameters for two arcs), not by arithmetic on the contact
     coordinates (whose minimal polynomials would multiply)."""
     u, l = event.upper, event.lower
+    if _curve.is_curve_partner_event(event):
+        return _curve.slope_ratio(event, theta)
     if _circ.is_circle_event(event):
         r = _circ.slope_ratio(event, theta)
         return Fraction(r) if isinstance(r, int) else r
@@ -175,7 +178,7 @@ _RATIOS = {}
 def _ratio_ball(e, theta, prec):
     """An arb ball of the slope ratio, or None where only the exact value is
     cheap to get (vertex pairs with rational data; rational-curve arcs)."""
-    if _circ.is_circle_event(e):
+    if _circ.is_circle_event(e) and not _curve.is_curve_partner_event(e):
         return _circ.slope_ratio_ball(e, theta, prec)
     return None
 
@@ -316,6 +319,8 @@ def _interior_candidates(e):
     arc event (a superset: the binary search below keeps the true one)."""
     u, l = e.upper, e.lower
     out = []
+    if _curve.is_curve_partner_event(e):
+        return _curve.critical_ratios(e)
     if u.is_arc and l.is_arc:
         A, B = u.feature, l.feature
         partner = branch.ArcPartner(B, l.t_start, l.t_end, same_direction=False, kind="dprime")
@@ -407,7 +412,7 @@ def mu_disk(hull: Hull, events=None):
         cands.add(as_real(_ratio(e, e.start)))
         # the limit at the event's end, with this event's contacts
         cands.add(as_real(_ratio(e, e.end)))
-        if _circ.is_circle_event(e):
+        if _circ.is_circle_event(e) and not _curve.is_curve_partner_event(e):
             # the exact interior extremum, only when it lies in the window
             cands.update(as_real(c) for c in _circ.critical_ratios(e))
         elif e.upper.is_arc or e.lower.is_arc:
