@@ -178,7 +178,9 @@ _RATIOS = {}
 def _ratio_ball(e, theta, prec):
     """An arb ball of the slope ratio, or None where only the exact value is
     cheap to get (vertex pairs with rational data; rational-curve arcs)."""
-    if _circ.is_circle_event(e) and not _curve.is_curve_partner_event(e):
+    if _curve.is_curve_partner_event(e):
+        return _curve.slope_ratio_ball(e, theta, prec)
+    if _circ.is_circle_event(e):
         return _circ.slope_ratio_ball(e, theta, prec)
     return None
 
@@ -407,20 +409,41 @@ def mu_disk(hull: Hull, events=None):
             if c > best:
                 best = c
         return best.to_fraction() if best.is_rational() else best
+    # events whose candidates are values (or one-sided limits) of |D| / d on
+    # the event: vertex pairs, circle events, a curve facing a circle or an
+    # algebraic vertex; their largest candidate is chosen by balls and built
+    # alone.  The other curve events add every candidate (a superset from
+    # eliminations) and the search below finds the supremum among them.
     cands = set()
+    pairs, exact, crit = [], [], []
     for e in half:
-        cands.add(as_real(_ratio(e, e.start)))
-        # the limit at the event's end, with this event's contacts
-        cands.add(as_real(_ratio(e, e.end)))
-        if _circ.is_circle_event(e) and not _curve.is_curve_partner_event(e):
-            # the exact interior extremum, only when it lies in the window
-            cands.update(as_real(c) for c in _circ.critical_ratios(e))
+        if _curve.is_curve_partner_event(e):
+            pairs += [(e, e.start), (e, e.end)]
+            A, _, _, _, _, _, f = _curve._window(e)
+            crit += [(A, f, t) for t in _curve.critical_params(e)]
         elif e.upper.is_arc or e.lower.is_arc:
+            cands.add(as_real(_ratio(e, e.start)))
+            # the limit at the event's end, with this event's contacts
+            cands.add(as_real(_ratio(e, e.end)))
             cands.update(as_real(c) for c in _interior_candidates(e))
+        else:
+            pairs += [(e, e.start), (e, e.end)]
+            if _circ.is_circle_event(e):
+                # the exact interior extremum, only when it lies in the window
+                exact += [as_real(c) for c in _circ.critical_ratios(e)]
+    if pairs or exact or crit:
+        best = as_real(_extreme_ratio(pairs, largest=True)) if pairs else None
+        for c in exact:
+            if best is None or c > best:
+                best = c
+        if crit:
+            c = _curve.max_ratio(crit, floor=best)
+            if c is not None and (best is None or as_real(c) > best):
+                best = as_real(c)
+        if not cands:
+            return best.to_fraction() if best.is_rational() else best
+        cands.add(best)
     cs = sorted(cands)
-    if all(not (e.upper.is_arc or e.lower.is_arc) for e in events):
-        best = cs[-1]
-        return best.to_fraction() if best.is_rational() else best
 
     def full_above(i):
         if i + 1 < len(cs):

@@ -70,7 +70,8 @@ from ..parts import branch
 from ..parts.circles import CircleArc
 
 __all__ = ["is_curve_partner_event", "CurveContact", "event_runs", "frictional_arcs", "strictly_frictional",
-           "contact_points", "slope_ratio", "critical_ratios", "partner_of"]
+           "contact_points", "slope_ratio", "slope_ratio_ball", "critical_ratios", "critical_params", "max_ratio",
+           "partner_of"]
 
 
 # ------------------------------------------------------------ small helpers
@@ -365,15 +366,69 @@ def _ratio_at_param(A, f, t):
     return v.to_fraction() if v.is_rational() else v
 
 
+def _ratio_ball(A, f, t, prec):
+    """An arb ball of |D| / d at the curve parameter t (a certified filter)."""
+    center, r2 = _partner_data(f)
+    Dt, dt = _Dd(A)
+    tb, xb, yb = to_ball(t, prec), to_ball(center[0], prec), to_ball(center[1], prec)
+    den = _aff(dt, tb, xb, yb)
+    if not r2 == 0:
+        W, Tx, Ty = _ints(A.W), _ints(A.Tx), _ints(A.Ty)
+        H = _mul(_mul(W, W), [a + b for a, b in _pad(_mul(Tx, Tx), _mul(Ty, Ty))])
+        den = den + (to_ball(r2, prec) * _horner(H, tb)).sqrt()
+    return abs(_aff(Dt, tb, xb, yb)) / den
+
+
 def slope_ratio(e, theta: Orientation):
     """|d'| / d = |D| / d of the event's configuration at theta (exact)."""
     A, t, f = _param(e, theta)
     return _ratio_at_param(A, f, t)
 
 
+def slope_ratio_ball(e, theta: Orientation, prec: int):
+    """An arb enclosure of :func:`slope_ratio` (the exact value is built only
+    for the candidates the balls cannot exclude)."""
+    A, t, f = _param(e, theta)
+    return _ratio_ball(A, f, t, prec)
+
+
+def max_ratio(cands, floor=None):
+    """The exact largest |D| / d over candidates ``(A, partner, t)``, or None
+    when every candidate is certainly below the exact ``floor``: balls at
+    64, 256 and 1024 bits drop every candidate certainly below another (or
+    below the floor); only the survivors (one, unless values tie) are built
+    exactly."""
+    alive = list(cands)
+    for prec in (64, 256, 1024):
+        if not alive or (len(alive) == 1 and floor is None):
+            break
+        balls = [_ratio_ball(A, f, t, prec) for A, f, t in alive]
+        fin = [b for b in balls if b.is_finite()]
+        if floor is not None:
+            fin.append(to_ball(floor, prec))
+        if not fin:
+            continue
+        bar = max(fin, key=lambda b: float(b.lower()))
+        alive = [c for c, b in zip(alive, balls) if not (b.is_finite() and b.upper() < bar.lower())]
+    vals = [_ratio_at_param(A, f, t) for A, f, t in alive]
+    return max(vals, key=as_real) if vals else None
+
+
 def critical_ratios(e):
-    """|D| / d at the interior critical parameters of D / d on the event (a
-    superset of the interior extrema; every value is attained)."""
+    """[the largest |D| / d at the interior critical parameters of D / d on
+    the event] (or []): every candidate is a value attained on the event, so
+    only their maximum can be the supremum; balls pick it
+    (:func:`max_ratio`) and only it is built exactly."""
+    ts = critical_params(e)
+    if not ts:
+        return []
+    A, _, _, _, _, _, f = _window(e)
+    return [max_ratio([(A, f, t) for t in ts])]
+
+
+def critical_params(e):
+    """The curve parameters of the interior critical points of D / d on the
+    event (a superset: roots of the norm of the critical polynomial)."""
     A, t_from, t_to, _, _, _, f = _window(e)
     center, r2 = _partner_data(f)
     cx, cy = center
@@ -398,4 +453,4 @@ def critical_ratios(e):
     if R.is_zero():
         return []
     a, b = (t_from, t_to) if t_from < t_to else (t_to, t_from)
-    return [_ratio_at_param(A, f, t) for t in roots_between(R, a, b)]
+    return roots_between(R, a, b)
