@@ -367,27 +367,36 @@ def test_hypothesis_gp_parts_F_against_the_oracle(seed, n, p_arc, num, den):
         assert gd(t) == t
 
 
-def test_circle_facing_a_rational_curve_is_refused_in_one_line(tmp_path, capsys):
+def test_circle_facing_a_rational_curve_is_computed_and_equals_its_twin(tmp_path, capsys):
     # the upper half of the ellipse (3 cos, 2 sin) faces the lower half of the
-    # circle of radius 2: F there is not computed (the zero-friction grasp
-    # function is)
-    from support import assert_one_line_error
+    # circle of radius 2 (mechanics/curve_friction.py); the same circle as a
+    # rational curve goes through the arc-arc eliminations: equal exactly
     part = {"name": "mix", "curves": [{"x": "3*(1-t**2)/(1+t**2)", "y": "4*t/(1+t**2)", "t": [0, 1]},
                                       {"x": "-3*(1-t**2)/(1+t**2)", "y": "4*t/(1+t**2)", "t": [0, 1]}],
             "arcs": [{"center": [0, 0], "from": [-2, 0], "to": [0, -2]},
                      {"center": [0, 0], "from": [0, -2], "to": [2, 0]}]}
-    p = tmp_path / "mix.json"
+    twin = {"name": "mix", "curves": part["curves"] + [
+        {"x": "2*(1-t**2)/(1+t**2)", "y": "-4*t/(1+t**2)", "t": [0, 1]},
+        {"x": "-2*(1-t**2)/(1+t**2)", "y": "-4*t/(1+t**2)", "t": [0, 1]}]}
+    p, q = tmp_path / "mix.json", tmp_path / "twin.json"
     p.write_text(json.dumps(part))
-    code, out, err = run(capsys, "grasp", str(p))
-    assert code == 0, err
-    cmds = [("frictional", str(p), "--mu", "1/4"), ("bounds", str(p)),
-            ("grasp", str(p), "--model", "deterministic", "--mu", "1/4")]
-    try:
-        import pymunk  # noqa: F401
-        cmds.append(("simulate", str(p), "--mu", "1/4", "--start", "10", "--quiet"))
-    except ImportError:  # pragma: no cover - the simulator is optional
-        pass
-    for argv in cmds:
-        code, out, err = run(capsys, *argv)
-        assert code == 2 and out == "", argv
-        assert_one_line_error(err, "mix.json", "circular arc faces a rational curve")
+    q.write_text(json.dumps(twin))
+    for argv in (("frictional", "--mu", "1/4", "--json"), ("bounds", "--json"),
+                 ("grasp", "--model", "deterministic", "--mu", "1/4", "--json")):
+        code, out, err = run(capsys, argv[0], str(p), *argv[1:])
+        assert code == 0, err
+        code, out2, err = run(capsys, argv[0], str(q), *argv[1:])
+        assert code == 0, err
+        a, b = json.loads(out), json.loads(out2)
+        if argv[0] == "bounds":
+            for k in ("mu1", "mu2", "mu_disk", "mu_critical", "mu_critical_interior"):
+                assert (a[k] in (None, "none", "inf")) == (b[k] in (None, "none", "inf")), k
+                if a[k] not in (None, "none", "inf"):
+                    assert a[k + "_float"] == b[k + "_float"], k
+        else:
+            key = "intervals" if argv[0] == "frictional" else "pieces"
+            assert len(a[key]) == len(b[key]) and a[key] and all(
+                abs(x["start_deg"] - y["start_deg"]) < 1e-12 for x, y in zip(a[key], b[key]))
+    ha, hb = _hull(part), _hull(twin)
+    Fa, Fb = frictional_orientations(ha, "1/4"), frictional_orientations(hb, "1/4")
+    assert [(a, b) for a, b in Fa] == [(a, b) for a, b in Fb]
