@@ -352,7 +352,7 @@ def _interior_candidates(e):
             for (_i, _j, k), c in R.to_dict().items():
                 coeffs[k] = coeffs.get(k, 0) + int(c)
             deg = max(coeffs, default=-1)
-            poly = branch.flint.fmpz_poly([coeffs.get(k, 0) for k in range(deg + 1)])
+            poly = P.fmpz_poly([coeffs.get(k, 0) for k in range(deg + 1)])
             if not poly.is_zero() and poly.degree() > 0:
                 out += [abs(r) for r in Real.roots(poly)]
         return out

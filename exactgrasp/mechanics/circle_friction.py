@@ -47,10 +47,11 @@ direction (the radii and one square root, recorded by
 :mod:`exactgrasp.parts.circles`) rather than from its two algebraic
 coordinates.
 
-Where a circle arc faces a rational "curves" arc in one event (the hull
-allows the combination), ``b D -+ a d`` carries the irrational radius next
-to a rational function of the curve's parameter; those events are refused
-in one line (:class:`~exactgrasp.errors.UnsupportedError`), not solved.
+Where a circle arc faces a rational "curves" arc in one event, ``b D -+ a
+d`` carries the radius next to a rational function of the curve's
+parameter: those events are solved in the curve's parameter by
+:mod:`exactgrasp.mechanics.curve_friction` (the callers dispatch there
+first); the functions here take circle-circle and circle-vertex events.
 
 The stadium (semicircles of radius 1 about (+-1, 0)): on the semicircle pair
 |D| / d = tan(|theta - 90 deg| / 2), so F = (90 - 2 atan mu, 90 + 2 atan mu)
@@ -76,7 +77,8 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ..numbers import Orientation, Real, as_real, certified_sign
-from ..numbers.real import simplify_number as _simplify
+from ..numbers.real import simplify_number as _simplify, minimal_polynomial_coefficients, root_of
+from ..algebra.norms import eliminant
 from ..numbers.orientation import ccw_between
 from ..parts.circles import CircleArc, orientation_between, _f_sign, tangent_normal
 
@@ -118,15 +120,12 @@ class CircleEventData:
 
 _DATA = {}
 
-MIXED = ("F, Gamma_d/Gamma_n and the Theorem 3 bounds are not computed where a circular arc faces a rational "
-         "curve in one contact event (the zero-friction grasp function is); give the curve as circular arcs or "
-         "the circle as a rational curve")
-
-
 def _refuse_mixed(e):
+    """Events with a rational curve belong to :mod:`.curve_friction` (a
+    programming error here, not a user error)."""
     if e.upper.is_arc or e.lower.is_arc:
-        from ..errors import UnsupportedError
-        raise UnsupportedError(MIXED)
+        raise TypeError("circle_friction takes circle-circle and circle-vertex events; a circle facing a "
+                        "rational curve is solved by mechanics.curve_friction")
 
 
 def circle_data(e) -> CircleEventData:
@@ -237,6 +236,10 @@ def slope_ratio(e, theta: Orientation):
     info = tangent_normal(theta) if not theta.is_rational() else None
     if info is not None:
         return _tangent_slope_ratio(data, info[0], info[1], sD)
+    if not theta.is_rational():
+        sx = certified_sign(lambda v: v, x)
+        if sx != 0:
+            return _slope_ratio_by_slope(e, data, theta, sx, sD)
     N = _simplify(as_real(x * x + y * y)) if not (isinstance(x, int) and isinstance(y, int)) else x * x + y * y
     sqN = _simplify(Real.sqrt(N))
     R = data.R
@@ -244,6 +247,25 @@ def slope_ratio(e, theta: Orientation):
     den = lambda wx, wy, x, y, R, s: wx * y + wy * x + R * s  # noqa: E731
     v = Real.from_expression(num, (wx, wy, x, y, R, sqN), den=den)
     return _simplify(v)
+
+
+def _slope_ratio_by_slope(e, data, theta, sx, sD):
+    """slope_ratio at an algebraic orientation, in one elimination over its
+    slope ``s = y / x`` (one algebraic number instead of the two coordinates
+    and the length ``sqrt(x^2 + y^2)``): with ``u = x (1, s)``, ``|D| / d =
+    z`` is a root of ``(sD sx (wx - wy s) - z sx (wx s + wy))^2 - z^2 R^2 (1
+    + s^2)``, picked by balls."""
+    s = _simplify(as_real(theta.y) / as_real(theta.x))
+    wx, wy = data.w
+
+    def build(z, s, wx, wy, R2):
+        u = sD * sx * (wx - wy * s) - z * sx * (wx * s + wy)
+        return u * u - z * z * R2 * (1 + s * s)
+    R = eliminant(build, [minimal_polynomial_coefficients(v) for v in (s, wx, wy, data.R2)])
+
+    def ball(prec):
+        return slope_ratio_ball(e, theta, prec)
+    return _simplify(root_of(R, ball))
 
 
 def _tangent_slope_ratio(data, t, flip, sD):
@@ -316,10 +338,9 @@ def contact_points(e, theta: Orientation):
 def slope_ratio_ball(e, theta: Orientation, prec: int):
     """An arb enclosure of :func:`slope_ratio` (a certified filter: the exact
     value is built only for the candidates the balls cannot exclude)."""
-    import flint
     from ..numbers import to_ball
     data = circle_data(e)
     wx, wy = (to_ball(v, prec) for v in data.w)
     x, y = to_ball(theta.x, prec), to_ball(theta.y, prec)
-    R = sum((to_ball(f.r2, prec).sqrt() for f in data._radii), flint.arb(0))
+    R = sum((to_ball(f.r2, prec).sqrt() for f in data._radii), to_ball(0, prec))
     return abs(wx * x - wy * y) / (wx * y + wy * x + R * (x * x + y * y).sqrt())

@@ -50,9 +50,12 @@ itself for a vertex), whose values are candidates for ``mu_disk``.
 >>> D = {"arcs": [{"center": [0, 0], "from": [0, -1], "to": [1, 0]},
 ...               {"center": [0, 0], "from": [1, 0], "to": [0, 1]}],
 ...      "curves": [{"x": "t**2 - 1", "y": "t", "t": [-1, 1]}]}
->>> F = frictional_orientations(convex_hull(part_from_dict(D)), "1/4")
->>> len(F.intervals)
+>>> h = convex_hull(part_from_dict(D))
+>>> len(frictional_orientations(h, "1/7").intervals)
 4
+>>> from exactgrasp.mechanics import theorem3_bounds
+>>> str(theorem3_bounds(h).mu_disk)     # 1 / (2 + sqrt(5)), at the parabola's ends
+'-2 + sqrt(5)'
 
 References
 ----------
@@ -65,7 +68,7 @@ from fractions import Fraction
 
 from ..algebra.norms import eliminant
 from ..numbers import Orientation, Real, as_real, certified_sign, rational_between, to_ball
-from ..numbers.real import root_of, roots_between, simplify_number
+from ..numbers.real import minimal_polynomial_coefficients, root_of, roots_between, simplify_number
 from ..parts import branch
 from ..parts.circles import CircleArc
 
@@ -80,13 +83,7 @@ def _is_rat(v) -> bool:
     return not isinstance(v, Real) or v.is_rational()
 
 
-def _minpoly(v):
-    """The minimal polynomial of an exact number as an integer coefficient
-    list (constant first): ``[-p, q]`` for a rational p/q."""
-    if _is_rat(v):
-        q = v.to_fraction() if isinstance(v, Real) else Fraction(v)
-        return [-q.numerator, q.denominator]
-    return [int(c) for c in v.minimal_polynomial.coeffs()]
+_minpoly = minimal_polynomial_coefficients
 
 
 def _ints(f):

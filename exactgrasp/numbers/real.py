@@ -1212,3 +1212,17 @@ def roots_between(f, lo, hi):
         if lo < r < hi:
             out.append(r)
     return out
+
+
+def minimal_polynomial_coefficients(v):
+    """The primitive minimal polynomial of the exact number v as integer
+    coefficients, constant term first: ``[-p, q]`` for a rational p/q (the
+    input form of :func:`exactgrasp.algebra.norms.eliminant`).
+
+    >>> minimal_polynomial_coefficients(Fraction(-2, 3)), minimal_polynomial_coefficients(Real.sqrt(2))
+    ([2, 3], [-2, 0, 1])
+    """
+    v = as_real(v)
+    if v._q is not None:
+        return [-v._q.numerator, v._q.denominator]
+    return [int(c) for c in v._f.coeffs()]
