@@ -18,9 +18,13 @@ value removed by keeping the sign of each side: no squaring).
 * arc-arc: roots of Res_s(F_branch, b D -+ a d), F_branch the factor of the
   parallel-tangent equation (2) holding the contact pairs
   (:mod:`exactgrasp.parts.branch`, one elimination per event pair, cached);
-* events with a circular arc (the "arcs" part-file form): one quadratic per
-  boundary system in the direction vector, exact square roots
-  (:mod:`exactgrasp.mechanics.circle_friction`).
+* events with a circular arc (the "arcs" part-file form) and a vertex or
+  another arc: one quadratic per boundary system in the direction vector,
+  exact square roots (:mod:`exactgrasp.mechanics.circle_friction`);
+* a rational curve facing a circular arc or a vertex of irrational
+  coordinates: one polynomial in the curve parameter per boundary system,
+  the norm of ``f -+ a r sqrt(H)`` over the algebraic data
+  (:mod:`exactgrasp.mechanics.curve_friction`; docs/friction.md).
 
 Only the O(n) contact events are solved (Lemma 2).  F is open; intervals that
 abut at an event boundary are joined (the boundary configuration is then
