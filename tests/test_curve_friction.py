@@ -491,3 +491,43 @@ def test_cli_commands_run_and_are_fast(name, tmp_path, capsys):
         assert code == 0, err
         assert json.loads(out)
         assert dt < 10.0, (argv, dt)
+
+
+# ------------------------------------------------------------ more circles
+
+def test_disk_of_a_circle_half_and_a_curve_half():
+    """Half the unit circle as arcs, the other half as a rational curve: D = 0
+    on every event (the contacts are diametrically opposite), so F is the
+    whole circle for every mu > 0 and mu_disk = 0; the contact function's
+    norm is identically 0 here (f = -+ a r sqrt(H) exactly), and its sign is
+    still decided."""
+    d = {"arcs": QUARTERS, "curves": [{"x": "-(1-t**2)/(1+t**2)", "y": "-2*t/(1+t**2)", "t": [-1, 1]}]}
+    h = _hull(d)
+    assert {"circle-arc", "arc-circle"} <= {e.kind for e in contact_events(h)}
+    for mu in ("1/1000", "1/3", "5"):
+        assert frictional_orientations(h, mu).full
+    assert theorem3_bounds(h).mu_disk == 0
+
+
+@pytest.mark.parametrize("name", ["algebraic-circle-polygon", "algebraic-circle-parabola"])
+def test_circle_slope_ratios_at_algebraic_orientations_against_the_oracle(name):
+    """|D| / d on circle events at the (algebraic) event ends, built exactly
+    (mechanics/circle_friction.py: one elimination over the slope), equals
+    the oracle's ratio just inside the event to 30 digits."""
+    from exactgrasp.mechanics.bounds import slope_ratio
+    d = NAMED[name]
+    h = _hull(d)
+    orc = Oracle(d)
+    n = 0
+    for e in contact_events(h):
+        if "circle" not in e.kind or is_curve_partner_event(e):
+            continue
+        for th, side in ((e.start, 1), (e.end, -1)):
+            if th.is_rational():
+                continue
+            v = as_real(slope_ratio(e, th))
+            with mpmath.workdps(80):
+                got = orc.ratio(_angle(th) + side * mpmath.mpf(10) ** -50)
+                assert abs(_mp(v) - got) < mpmath.mpf(10) ** -30, (e, th)
+            n += 1
+    assert n >= 2
