@@ -435,12 +435,22 @@ def test_cli_commands_do_not_crash(tmp_path, capsys, part):
     for argv in (["grasp", str(path)], ["grasp", str(path), "--json"],
                  ["frictional", str(path), "--mu", "1/4"], ["show", str(path)], ["bounds", str(path)]):
         code, out, err = run(capsys, *argv)
-        if part is CUSP_SQRT2 and argv[0] == "bounds":
-            assert code == 2
-            assert_one_line_error(err, "rational vertex coordinates")
-            continue
         assert code == 0, (argv, err)
         assert out
+
+
+def test_bounds_with_an_irrational_cusp_vertex():
+    """The cusp at (-4 sqrt(2)/3, -1) is a vertex of irrational coordinates
+    next to the curve's pieces (mechanics/curve_friction.py): mu_disk is
+    exact, F is the whole circle just above it and not just below."""
+    from exactgrasp.mechanics import frictional_orientations, theorem3_bounds
+    from exactgrasp.numbers import as_real, rational_between
+    from exactgrasp.parts.loader import part_from_dict
+    h = convex_hull(part_from_dict(CUSP_SQRT2))
+    md = as_real(theorem3_bounds(h).mu_disk)
+    assert md.degree == 2  # in Q(sqrt(2)), as the cusp
+    assert frictional_orientations(h, rational_between(md, md + F(1, 10 ** 8))).full
+    assert not frictional_orientations(h, rational_between(md - F(1, 10 ** 8), md)).full
 
 
 def test_irrational_point_with_a_curve():
