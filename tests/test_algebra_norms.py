@@ -67,3 +67,28 @@ def test_roots_between_is_strict_and_exact():
     assert roots_between(f, -2, 2) == [-s2, s2]
     assert roots_between(f, s2, 2) == []
     assert roots_between(f, -s2, s2) == []
+
+
+def test_interpolation_equals_the_bivariate_resultant():
+    """The last resultant by evaluation and interpolation (generators of
+    degree >= 6) equals flint's bivariate resultant up to a constant."""
+    import exactgrasp.algebra.norms as N
+    rnd = random.Random(3)
+    old = N._INTERPOLATE_FROM
+    try:
+        for _ in range(20):
+            m = [rnd.randint(-5, 5) for _ in range(rnd.randint(7, 10))]
+            m[-1] = rnd.randint(1, 4)
+            c0, c1, c2 = ([rnd.randint(-9, 9) for _ in range(4)] for _ in range(3))
+
+            def build(z, g):
+                return (c0[0] + c0[1] * g + c0[3] * g ** 3 + z * (c1[0] + c1[1] * g * g)
+                        + z * z * (c2[0] + c2[2] * g))
+            N._INTERPOLATE_FROM = 1000
+            R1 = N.eliminant(build, [m])
+            N._INTERPOLATE_FROM = 6
+            R2 = N.eliminant(build, [m])
+            a, b = int(R1.coeffs()[-1]), int(R2.coeffs()[-1])
+            assert (R1 * b - R2 * a).is_zero()
+    finally:
+        N._INTERPOLATE_FROM = old

@@ -70,7 +70,15 @@ ALG_CIRCLE_POLYGON = {"arcs": [{"center": list(_C), "from": ["sqrt(2)", "1/3 - s
 ALG_CIRCLE_PARABOLA = {"arcs": ALG_CIRCLE_POLYGON["arcs"],
                        "curves": [{"x": "2*t**2 - 2", "y": "1/3 + 2*t", "t": [-1, 1]}]}
 
-NAMED = {"d-shape": D_SHAPE, "bezier-circle": BEZIER_CIRCLE, "sqrt-polygon-parabola": SQRT_POLYGON_PARABOLA,
+# a quartic bowl x = t^4 + t^2 - 2 facing a circle of centre (sqrt(3)/7, 1/5), radius sqrt(5)/2
+_C3 = ("sqrt(3)/7", "1/5")
+QUARTIC_ALG_CIRCLE = {"arcs": [{"center": list(_C3), "from": ["sqrt(3)/7", "1/5 - sqrt(5)/2"],
+                                "to": ["sqrt(3)/7 + sqrt(5)/2", "1/5"]},
+                               {"center": list(_C3), "from": ["sqrt(3)/7 + sqrt(5)/2", "1/5"],
+                                "to": ["sqrt(3)/7", "1/5 + sqrt(5)/2"]}],
+                      "curves": [{"x": "t**4 + t**2 - 2", "y": "1/5 + 6*t/5", "t": [-1, 1]}]}
+
+NAMED = {"d-shape": D_SHAPE, "quartic-algebraic-circle": QUARTIC_ALG_CIRCLE, "bezier-circle": BEZIER_CIRCLE, "sqrt-polygon-parabola": SQRT_POLYGON_PARABOLA,
          "algebraic-circle-polygon": ALG_CIRCLE_POLYGON, "algebraic-circle-parabola": ALG_CIRCLE_PARABOLA}
 
 
@@ -332,7 +340,8 @@ def test_bounds_equal_their_rational_curves_exactly(part, twin):
 ORACLE_CASES = [("d-shape", "1/20"), ("d-shape", "1/7"), ("bezier-circle", "1/20"), ("bezier-circle", "1/10"),
                 ("sqrt-polygon-parabola", "1/4"), ("sqrt-polygon-parabola", "1/10"),
                 ("algebraic-circle-polygon", "1/4"), ("algebraic-circle-polygon", "1/10"),
-                ("algebraic-circle-parabola", "1/4"), ("algebraic-circle-parabola", "1/10")]
+                ("algebraic-circle-parabola", "1/4"), ("algebraic-circle-parabola", "1/10"),
+                ("quartic-algebraic-circle", "1/10"), ("quartic-algebraic-circle", "1/4")]
 
 
 @pytest.mark.parametrize("name,mu", ORACLE_CASES)

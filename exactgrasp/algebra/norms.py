@@ -64,6 +64,75 @@ def _degree(m) -> int:
     return len(cs) - 1
 
 
+#: minimal-polynomial degree from which the last resultant is computed by
+#: evaluation and interpolation in z (univariate resultants) instead of one
+#: bivariate resultant (measured: 4.7 s against 0.1 s for a degree-26
+#: generator and a quadratic in z)
+_INTERPOLATE_FROM = 6
+
+
+def _last_by_interpolation(E, gi, m, ctx):
+    """Res_g(E(z, g), m(g)) for E in z and the one generator g (index gi):
+    ``N(z) = lc(m)^deg_g(E) prod_i E(z, alpha_i)`` (the roots alpha_i of m),
+    evaluated at deg_z(E) deg(m) + 1 integers by univariate resultants and
+    interpolated exactly (Newton's divided differences).  None when the
+    interpolated polynomial is 0 (the caller then divides out the content)."""
+    rows = {}
+    for exps, c in E.to_dict().items():
+        rows.setdefault(int(exps[0]), {})[int(exps[gi])] = int(c)
+    degz = max(rows)
+    degg = max(max(r) for r in rows.values())
+    mp = flint.fmpz_poly([int(c) for c in (m.coeffs() if hasattr(m, "coeffs") else m)])
+    lc = int(mp.coeffs()[-1])
+    D = degz * mp.degree()
+    polys = [(a, flint.fmpz_poly([r.get(j, 0) for j in range(max(r) + 1)])) for a, r in rows.items()]
+    xs, ys = [], []
+    for j in range(D + 1):
+        z = j - D // 2
+        fp = flint.fmpz_poly([])
+        for a, pa in polys:
+            fp += pa * (z ** a)
+        if fp.is_zero():
+            v = 0
+        else:
+            v = int(mp.resultant(fp)) * lc ** (degg - fp.degree())
+        xs.append(z)
+        ys.append(int(v))
+    out = _newton_interpolate(xs, ys)
+    if all(c == 0 for c in out):
+        return None
+    return flint.fmpz_poly(out)
+
+
+def _newton_interpolate(xs, ys):
+    """The integer coefficients (constant first) of the polynomial of degree
+    <= len(xs) - 1 through the points (exact; the values come from an
+    integer polynomial, so the result is integral)."""
+    Fraction = flint.fmpq
+    n = len(xs)
+    dd = [Fraction(y) for y in ys]
+    for lvl in range(1, n):
+        for i in range(n - 1, lvl - 1, -1):
+            dd[i] = (dd[i] - dd[i - 1]) / (xs[i] - xs[i - lvl])
+    # expand sum dd[i] prod_{j < i} (z - x_j) by Horner from the top
+    poly = [dd[n - 1]]
+    for i in range(n - 2, -1, -1):
+        # poly = poly * (z - x_i) + dd[i]
+        nxt = [Fraction(0)] * (len(poly) + 1)
+        for k, c in enumerate(poly):
+            nxt[k + 1] += c
+            nxt[k] -= c * xs[i]
+        nxt[0] += dd[i]
+        poly = nxt
+    out = []
+    for c in poly:
+        assert c.q == 1
+        out.append(int(c.p))
+    while len(out) > 1 and out[-1] == 0:
+        out.pop()
+    return out
+
+
 def eliminant(build, minpolys) -> flint.fmpz_poly:
     """The integer polynomial R(z) of the module docstring.
 
@@ -87,8 +156,12 @@ def eliminant(build, minpolys) -> flint.fmpz_poly:
     # rational values first (linear minimal polynomials: a substitution),
     # then by increasing degree: the big resultants see fewer variables
     order = sorted(range(k), key=lambda i: _degree(minpolys[i]))
-    for i in order:
+    for n_done, i in enumerate(order):
         m = minpolys[i]
+        if n_done == k - 1 and _degree(m) >= _INTERPOLATE_FROM and not E.is_zero():
+            R = _last_by_interpolation(E, i + 1, m, ctx)
+            if R is not None:
+                return R
         mp = _univariate_in(ctx, m, i + 1)
         R = E.resultant(mp, names[i + 1])
         if R.is_zero() and not E.is_zero():
