@@ -123,6 +123,22 @@ def random_mixed(seed):
     return d
 
 
+def scaled(d, S):
+    """The part d scaled by the rational S (every coordinate and curve
+    expression multiplied, as part-file strings)."""
+    def num(v):
+        return f"{S}*({v})"
+    out = {}
+    if "arcs" in d:
+        out["arcs"] = [{k: [num(a["center"][0]), num(a["center"][1])] if k == "center" else [num(a[k][0]), num(a[k][1])]
+                        for k in ("center", "from", "to")} for a in d["arcs"]]
+    if "curves" in d:
+        out["curves"] = [{"x": num(c["x"]), "y": num(c["y"]), "t": c["t"]} for c in d["curves"]]
+    if "points" in d:
+        out["points"] = [[num(x), num(y)] for x, y in d["points"]]
+    return out
+
+
 # ------------------------------------------------------------ the oracle
 
 def _mp(v, bits=400):
@@ -444,6 +460,28 @@ def test_random_mixed_parts_against_the_oracle(seed):
     md = as_real(theorem3_bounds(h).mu_disk)
     assert frictional_orientations(h, rational_between(md, md + Q(1, 10 ** 8))).full
     assert not frictional_orientations(h, rational_between(md - Q(1, 10 ** 8), md)).full
+
+
+@pytest.mark.parametrize("seed,S", [(0, Q(10 ** 6)), (1, Q(1, 10 ** 6)), (2, Q(10 ** 6)), (4, Q(1, 10 ** 6))])
+def test_huge_and_tiny_mixed_parts(seed, S):
+    """|D| / d is invariant under scaling: the ends of F of the part scaled by
+    10^6 or 10^-6 agree with those of the part itself to 60 digits, its
+    mu_disk is the same exact number, and the scaled F matches the oracle.
+    (The ends are compared as 60-digit angles: exact equality of two
+    algebraic orientations built from different data is decided by the
+    number layer, and it is slow at these degrees.)"""
+    d = random_mixed(seed)
+    h, hs = _hull(d), _hull(scaled(d, S))
+    mu = Q(1, 20)
+    F, Fs = frictional_orientations(h, mu), frictional_orientations(hs, mu)
+    assert len(F.intervals) == len(Fs.intervals) and F.full == Fs.full
+    with mpmath.workdps(70):
+        for (a, b), (c, e) in zip(F.intervals, Fs.intervals):
+            assert abs(_angle(a) - _angle(c)) < mpmath.mpf(10) ** -60
+            assert abs(_angle(b) - _angle(e)) < mpmath.mpf(10) ** -60
+    assert as_real(theorem3_bounds(h).mu_disk) == as_real(theorem3_bounds(hs).mu_disk)
+    if not Fs.full:
+        assert_F_matches_oracle(scaled(d, S), Fs, mu, grid=120)
 
 
 # ------------------------------------------------------------ the contact function
