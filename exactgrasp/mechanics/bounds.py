@@ -419,8 +419,7 @@ def mu_disk(hull: Hull, events=None):
     for e in half:
         if _curve.is_curve_partner_event(e):
             pairs += [(e, e.start), (e, e.end)]
-            A, _, _, _, _, _, f = _curve._window(e)
-            crit += [(A, f, t) for t in _curve.critical_params(e)]
+            crit += _curve.critical_candidates(e)
         elif e.upper.is_arc or e.lower.is_arc:
             cands.add(as_real(_ratio(e, e.start)))
             # the limit at the event's end, with this event's contacts

@@ -73,7 +73,7 @@ from ..parts import branch
 from ..parts.circles import CircleArc
 
 __all__ = ["is_curve_partner_event", "CurveContact", "event_runs", "frictional_arcs", "strictly_frictional",
-           "contact_points", "slope_ratio", "slope_ratio_ball", "critical_ratios", "critical_params", "max_ratio",
+           "contact_points", "slope_ratio", "slope_ratio_ball", "critical_ratios", "critical_params", "critical_candidates", "max_ratio",
            "partner_of"]
 
 
@@ -421,6 +421,13 @@ def critical_ratios(e):
         return []
     A, _, _, _, _, _, f = _window(e)
     return [max_ratio([(A, f, t) for t in ts])]
+
+
+def critical_candidates(e):
+    """``(A, partner, t)`` for each interior critical parameter t of D / d on
+    the event (the input of :func:`max_ratio`)."""
+    A, _, _, _, _, _, f = _window(e)
+    return [(A, f, t) for t in critical_params(e)]
 
 
 def critical_params(e):
