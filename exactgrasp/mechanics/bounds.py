@@ -47,6 +47,7 @@ from ..parts.hull import Hull
 from .diameter import contact_events, _sorted
 from .friction import contact_points, frictional_orientations
 from . import circle_friction as _circ
+from . import curve_friction as _curve
 from .grasp import grasp_function
 from .steps import StepRampFunction
 
@@ -120,6 +121,8 @@ def slope_ratio(event, theta: Orientation):
     pair of parameters for two arcs), not by arithmetic on the contact
     coordinates (whose minimal polynomials would multiply)."""
     u, l = event.upper, event.lower
+    if _curve.is_curve_partner_event(event):
+        return _curve.slope_ratio(event, theta)
     if _circ.is_circle_event(event):
         r = _circ.slope_ratio(event, theta)
         return Fraction(r) if isinstance(r, int) else r
@@ -175,6 +178,8 @@ _RATIOS = {}
 def _ratio_ball(e, theta, prec):
     """An arb ball of the slope ratio, or None where only the exact value is
     cheap to get (vertex pairs with rational data; rational-curve arcs)."""
+    if _curve.is_curve_partner_event(e):
+        return _curve.slope_ratio_ball(e, theta, prec)
     if _circ.is_circle_event(e):
         return _circ.slope_ratio_ball(e, theta, prec)
     return None
@@ -316,6 +321,8 @@ def _interior_candidates(e):
     arc event (a superset: the binary search below keeps the true one)."""
     u, l = e.upper, e.lower
     out = []
+    if _curve.is_curve_partner_event(e):
+        return _curve.critical_ratios(e)
     if u.is_arc and l.is_arc:
         A, B = u.feature, l.feature
         partner = branch.ArcPartner(B, l.t_start, l.t_end, same_direction=False, kind="dprime")
@@ -345,7 +352,7 @@ def _interior_candidates(e):
             for (_i, _j, k), c in R.to_dict().items():
                 coeffs[k] = coeffs.get(k, 0) + int(c)
             deg = max(coeffs, default=-1)
-            poly = branch.flint.fmpz_poly([coeffs.get(k, 0) for k in range(deg + 1)])
+            poly = P.fmpz_poly([coeffs.get(k, 0) for k in range(deg + 1)])
             if not poly.is_zero() and poly.degree() > 0:
                 out += [abs(r) for r in Real.roots(poly)]
         return out
@@ -402,20 +409,40 @@ def mu_disk(hull: Hull, events=None):
             if c > best:
                 best = c
         return best.to_fraction() if best.is_rational() else best
+    # events whose candidates are values (or one-sided limits) of |D| / d on
+    # the event: vertex pairs, circle events, a curve facing a circle or an
+    # algebraic vertex; their largest candidate is chosen by balls and built
+    # alone.  The other curve events add every candidate (a superset from
+    # eliminations) and the search below finds the supremum among them.
     cands = set()
+    pairs, exact, crit = [], [], []
     for e in half:
-        cands.add(as_real(_ratio(e, e.start)))
-        # the limit at the event's end, with this event's contacts
-        cands.add(as_real(_ratio(e, e.end)))
-        if _circ.is_circle_event(e):
-            # the exact interior extremum, only when it lies in the window
-            cands.update(as_real(c) for c in _circ.critical_ratios(e))
+        if _curve.is_curve_partner_event(e):
+            pairs += [(e, e.start), (e, e.end)]
+            crit += _curve.critical_candidates(e)
         elif e.upper.is_arc or e.lower.is_arc:
+            cands.add(as_real(_ratio(e, e.start)))
+            # the limit at the event's end, with this event's contacts
+            cands.add(as_real(_ratio(e, e.end)))
             cands.update(as_real(c) for c in _interior_candidates(e))
+        else:
+            pairs += [(e, e.start), (e, e.end)]
+            if _circ.is_circle_event(e):
+                # the exact interior extremum, only when it lies in the window
+                exact += [as_real(c) for c in _circ.critical_ratios(e)]
+    if pairs or exact or crit:
+        best = as_real(_extreme_ratio(pairs, largest=True)) if pairs else None
+        for c in exact:
+            if best is None or c > best:
+                best = c
+        if crit:
+            c = _curve.max_ratio(crit, floor=best)
+            if c is not None and (best is None or as_real(c) > best):
+                best = as_real(c)
+        if not cands:
+            return best.to_fraction() if best.is_rational() else best
+        cands.add(best)
     cs = sorted(cands)
-    if all(not (e.upper.is_arc or e.lower.is_arc) for e in events):
-        best = cs[-1]
-        return best.to_fraction() if best.is_rational() else best
 
     def full_above(i):
         if i + 1 < len(cs):
