@@ -1,0 +1,461 @@
+"""The converse of Theorem 2 for polygons: which step-ramp functions are the
+deterministic-friction grasp map Gamma_d(P, mu) of a polygon P at some
+mu > 0 (paper, section 3.3 and the Discussion's open problems; proof in
+docs/realise.md).
+
+For a polygon, on each vertex-vertex contact event the angle psi between the
+contact chord and the jaw normal is theta - theta*, theta* the orientation
+where the chord is vertical; where an edge lies flush psi jumps down.  The
+width is d = L cos psi (d'/d = -tan psi), F = {|psi| < alpha}, alpha =
+atan(mu), and the part turns counter-clockwise where psi > 0.  From this
+(docs/realise.md):
+
+* N1: Gamma_d has a ramp (every local maximum of d has psi = 0, inside F);
+* N2: ramps and steps alternate (each component of the complement of F is
+  one step);
+* N3: with mu given, a ramp whose both ends are smooth (the step before it
+  is not "decreasing" and the step after it not "increasing") measures at
+  least 2 alpha;
+* N4: when no step has a part turning counter-clockwise (every step is
+  "increasing", its fixed point its start), or none turning clockwise
+  (every step "decreasing"), the ramps measure more than the steps in
+  total (the width must return after half a turn: the integral of tan psi
+  over a half turn is 0).
+
+These are necessary; for inputs whose breakpoints are rational directions
+they are sufficient for the construction of :func:`realise` in the cases
+docs/realise.md lists, which builds a centrally symmetric polygon with small
+rational vertices from a designed psi profile and verifies it by computing
+Gamma_d from the written part file (the general machinery, independent of
+the construction).
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+from fractions import Fraction
+
+from ..mechanics.steps import STEP, RAMP, StepRampFunction
+from ..numbers import Orientation
+from ..numbers.orientation import measure_cmp
+from .stepramp import DECREASING, INCREASING, INTERIOR, step_kind, validate
+
+__all__ = ["Condition", "RealiseResult", "realise", "check_conditions", "structure", "SMALLEST_COUNTEREXAMPLE"]
+
+HALF_PI = Orientation(0, 1)
+
+
+class Condition(Enum):
+    """The necessary conditions of docs/realise.md (and the scope limit)."""
+    N1_HAS_RAMP = "N1"
+    N2_ALTERNATE = "N2"
+    N3_SMOOTH_RAMP_WIDTH = "N3"
+    N4_WIDTH_RETURNS = "N4"
+    SCOPE_RATIONAL = "scope"
+
+
+@dataclass
+class RealiseResult:
+    gamma: StepRampFunction
+    feasible: bool | None           # None: conditions hold but no witness was found (searched)
+    reason: str | None = None
+    condition: Condition | None = None
+    pieces: tuple = ()              # indices of the pieces named by the reason
+    mu: Fraction | None = None
+    polygon: list | None = None     # [[x, y], ...] exact Fractions
+    verified: bool = False
+    literal_too: bool = False       # the witness's literal-reading Gamma_d equals the input too
+    tries: int = 0
+    timings: dict = field(default_factory=dict)
+
+    def part_json(self, name="realised") -> str:
+        pts = [[_q(x), _q(y)] for x, y in self.polygon]
+        return json.dumps({"name": name, "polygon": pts}, indent=1) + "\n"
+
+
+def _q(v: Fraction) -> str:
+    return str(v.numerator) if v.denominator == 1 else f"{v.numerator}/{v.denominator}"
+
+
+# ------------------------------------------------------------ structure
+
+def structure(g: StepRampFunction):
+    """(pieces, kinds): the canonical pieces and, per step, its kind
+    (interior / decreasing / increasing)."""
+    ps = list(g.pieces)
+    return ps, [step_kind(p) if p.kind == STEP else None for p in ps]
+
+
+def _fail(g, cond, reason, pieces=()):
+    return RealiseResult(g, False, reason, cond, tuple(pieces))
+
+
+def _deg(p):
+    return f"[{p.start.degrees():.6g}, {p.start.degrees() + p.measure_degrees():.6g}) deg"
+
+
+def check_conditions(g: StepRampFunction, mu: Fraction | None = None):
+    """The first violated necessary condition as a failed :class:`RealiseResult`,
+    or None when N1-N4 hold (exact comparisons only)."""
+    ps, kinds = structure(g)
+    n = len(ps)
+    ramps = [i for i, p in enumerate(ps) if p.kind == RAMP]
+    if not ramps:
+        return _fail(g, Condition.N1_HAS_RAMP,
+                     "N1: no ramp; at mu > 0 the Gamma_d of a polygon has a ramp around every orientation where "
+                     "its width is locally largest (psi = 0 there, inside F)", range(n))
+    for i in range(n):
+        j = (i + 1) % n
+        if ps[i].kind == ps[j].kind:
+            what = "steps" if ps[i].kind == STEP else "ramps"
+            return _fail(g, Condition.N2_ALTERNATE,
+                         f"N2: pieces {i} and {j} are adjacent {what} ({_deg(ps[i])}, {_deg(ps[j])}); for a polygon "
+                         "at mu > 0 ramps and steps alternate (each component of the complement of F is one step)",
+                         (i, j))
+    if mu is not None:
+        alpha = Orientation.atan(mu)
+        two_alpha = alpha + alpha
+        for i in ramps:
+            before, after = kinds[(i - 1) % n], kinds[(i + 1) % n]
+            if before != DECREASING and after != INCREASING:
+                p = ps[i]
+                # measure(p) < 2 alpha ?
+                if measure_cmp(p.start, p.end, Orientation(1, 0), two_alpha) < 0:
+                    return _fail(g, Condition.N3_SMOOTH_RAMP_WIDTH,
+                                 f"N3: ramp {i} {_deg(p)} has smooth ends (psi = -alpha to +alpha) but measures less "
+                                 f"than 2 atan(mu) = {2 * math.degrees(math.atan(mu)):.6g} deg", (i,))
+    step_kinds = [k for k in kinds if k is not None]
+    if all(k == INCREASING for k in step_kinds) or all(k == DECREASING for k in step_kinds):
+        side = "increasing (fixed point at its start)" if step_kinds[0] == INCREASING else \
+            "decreasing (fixed point at its end)"
+        # total ramp measure > total step measure, i.e. ramp measure > pi per full turn
+        tot = _total_ramp_degrees(ps)
+        c = _compare_total(ps)
+        if c <= 0:
+            return _fail(g, Condition.N4_WIDTH_RETURNS,
+                         f"N4: every step is {side}, so the width can return after half a turn only if the ramps "
+                         f"measure more than the steps; they measure {tot:.6g} deg of 360", ramps)
+    return None
+
+
+def _total_ramp_degrees(ps):
+    return sum(p.measure_degrees() for p in ps if p.kind == RAMP)
+
+
+def _compare_total(ps):
+    """sign(ramp measure - step measure) over a full turn, exactly: the ramps'
+    measure minus pi, as a sum of exact angles (rational directions only,
+    else certified by measure_cmp on the half-turn sum)."""
+    acc = Orientation(1, 0)
+    ramps = [p for p in ps if p.kind == RAMP]
+    half = ramps[: len(ramps) // 2]
+    for p in half:
+        acc = acc + (p.end - p.start)
+    # half-turn ramp measure R/2 in [0, pi): compare with pi/2  (R > S iff R/2 > pi/2 per half turn)
+    # acc is R/2 modulo 2 pi; R/2 < pi since the half turn also holds steps
+    return measure_cmp(Orientation(1, 0), acc, Orientation(1, 0), HALF_PI) if not acc == HALF_PI else 0
+
+
+# ------------------------------------------------------------ construction
+#
+# A centrally symmetric polygon is built from a psi profile over one half turn:
+# events k with flush c_k (where the event starts) and post-jump value l_k
+# (psi just after c_k); theta*_k = c_k - l_k.  Vertex k lies at angle
+# pi/2 - theta*_k; the edge from vertex k-1 to vertex k has outward normal at
+# angle pi/2 - c_k.  Breakpoints of the input are kept exactly: a smooth ramp
+# end u (start) or v (end) fixes theta* = u + alpha or v - alpha (the vertex on
+# an exact ray), a flush end or a fixed point fixes an edge normal exactly.
+
+@dataclass
+class _Ev:
+    c: float                 # flush position (radians, unwrapped)
+    l: float                 # psi just after c
+    exact_c: Orientation | None = None
+    exact_T: Orientation | None = None
+
+
+class _Walk(Exception):
+    pass
+
+
+def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin):
+    """Events for one band segment [x0, x1) (floats), psi kept in [lo, hi].
+    entry: ("cont", p0) (the previous event continues) or ("flush", C) (an
+    exact flush at x0, post value chosen here); exit_: ("cont", q1, T) (psi
+    reaches q1 at x1 on an event with exact theta* T) or ("free",)."""
+    length = x1 - x0
+    for N in range(1, 400):
+        L = length / N
+        if entry[0] == "cont":
+            p0 = entry[1]
+            if p0 + L > hi - (0 if (N == 1 and exit_[0] == "cont") else margin):
+                continue
+        if N == 1:
+            if exit_[0] == "cont":
+                if entry[0] == "cont":
+                    if abs(p0 + L - exit_[1]) < 1e-12:
+                        return
+                    continue
+                p = exit_[1] - L
+                if p < lo + margin:
+                    continue
+                out.append(_Ev(x0, p, entry[1], exit_[2]))
+                return
+            if entry[0] == "flush":
+                if hi - margin - L < lo + margin:
+                    continue
+                p = lo + margin + lam * (hi - margin - L - lo - margin)
+                out.append(_Ev(x0, p, entry[1], None))
+            return
+        # N >= 2: posts p_first (flush entry), m for the middle, last
+        q_last = exit_[1] - L if exit_[0] == "cont" else None
+        m_hi = hi - margin - L
+        m_lo = lo + margin
+        if entry[0] == "cont":
+            m_hi = min(m_hi, p0 + L - margin)
+        if q_last is not None:
+            m_lo = max(m_lo, q_last - L + margin)
+            if q_last < lo + margin:
+                continue
+            if N == 2 and entry[0] == "cont" and not q_last < p0 + L - margin:
+                continue
+        if N > 2 or q_last is None or entry[0] == "flush":
+            if m_hi < m_lo:
+                continue
+        m = m_lo + lam * (m_hi - m_lo)
+        posts = [m] * N
+        if q_last is not None:
+            posts[-1] = q_last
+        start = 0
+        if entry[0] == "flush":
+            out.append(_Ev(x0, posts[0], entry[1], None))
+        for i in range(1, N):
+            out.append(_Ev(x0 + i * L, posts[i], None, exit_[2] if (i == N - 1 and q_last is not None) else None))
+        del start
+        return
+    raise _Walk("no subdivision fits")
+
+
+def _design(ps, kinds, alpha_o, lams, start_index):
+    """The float psi profile over one half turn starting at the ramp
+    ps[start_index]; returns the events (cyclic)."""
+    n = len(ps)
+    m = n // 2
+    a = math.atan2(alpha_o.y, alpha_o.x)
+    base = ps[start_index].start.radians()
+
+    def pos(o, ref):
+        """o as an angle >= ref - tiny (unwrapped)."""
+        x = o.radians()
+        while x < ref - 1e-9:
+            x += 2 * math.pi
+        return x
+
+    evs = []
+    x = base
+    margin = min(a, 0.3) * 0.08
+    top = math.pi / 2 - 0.05
+    for k in range(m):
+        i = (start_index + k) % n
+        p = ps[i]
+        u, v = p.start, p.end
+        xu, xv = x, pos(v, x)
+        if p.kind == RAMP:
+            before, after = kinds[(i - 1) % n], kinds[(i + 1) % n]
+            entry = ("flush", u) if before == DECREASING else ("cont", -a)
+            exit_ = ("free",) if after == INCREASING else ("cont", a, v - alpha_o)
+            lo, hi = -a, a
+            _walk(xu, xv, lo, hi, entry, exit_, lams[2], evs, margin)
+        else:
+            kind = kinds[i]
+            b = p.fixed
+            xb = pos(b, xu) if kind == INTERIOR else (xu if kind == INCREASING else xv)
+            nxt = ps[(i + 1) % n]
+            if kind in (INTERIOR, DECREASING):       # + region [u, b)
+                _walk(xu, xb, a, top, ("cont", a), ("free",), lams[0], evs, margin)
+            if kind in (INTERIOR, INCREASING):       # - region [b, v)
+                _walk(xb, xv, -top, -a, ("flush", b), ("cont", -a, nxt.start + alpha_o), lams[1], evs, margin)
+        x = xv
+    return evs
+
+
+def _log_mismatch(evs):
+    """log of the width ratio after half a turn (0 when the polygon closes)."""
+    s = 0.0
+    n = len(evs)
+    for k in range(n):
+        e, f = evs[k], evs[(k + 1) % n]
+        cf = f.c if k + 1 < n else f.c + math.pi
+        r = cf - (e.c - e.l)
+        s += math.log(math.cos(r) / math.cos(f.l))
+    return s
+
+
+def _balance(ps, kinds, alpha_o, start_index):
+    """Levels (plus, minus, ramp) in (0, 1) that make the float profile close."""
+    def f(lams):
+        return _log_mismatch(_design(ps, kinds, alpha_o, lams, start_index))
+
+    mid = [0.5, 0.5, 0.5]
+    for which in (0, 1, 2):
+        for others in (0.5, 0.05, 0.95):
+            lo, hi = [others] * 3, [others] * 3
+            lo[which], hi[which] = 0.01, 0.99
+            try:
+                flo, fhi = f(lo), f(hi)
+            except (_Walk, ValueError):
+                continue
+            if flo == fhi or (flo > 0) == (fhi > 0):
+                continue
+            for _ in range(80):
+                c = list(lo)
+                c[which] = (lo[which] + hi[which]) / 2
+                fc = f(c)
+                if (fc > 0) == (flo > 0):
+                    lo, flo = c, fc
+                else:
+                    hi = c
+            return lo
+    return mid
+
+
+def _nice(v: float, den: int) -> Fraction:
+    return Fraction(round(v * den), den)
+
+
+def _dir(o: Orientation):
+    return Fraction(o.x), Fraction(o.y)
+
+
+def _polygon(evs, den):
+    """Exact vertices for the float profile (half turn), then their negatives."""
+    n = len(evs)
+    # float radii by the recurrence r_{k+1} = r_k cos(r_k) / cos(l_{k+1})
+    rad = [1.0]
+    for k in range(n - 1):
+        e, f = evs[k], evs[k + 1]
+        r = f.c - (e.c - e.l)
+        rad.append(rad[-1] * math.cos(r) / math.cos(f.l))
+    pts = []
+    for k, e in enumerate(evs):
+        th = e.c - e.l
+        phi = math.pi / 2 - th
+        fx, fy = rad[k] * math.cos(phi), rad[k] * math.sin(phi)
+        if e.exact_T is not None:
+            wx, wy = _dir(HALF_PI - e.exact_T)
+        if e.exact_c is not None and k > 0:
+            nx, ny = _dir(HALF_PI - e.exact_c)
+            px, py = pts[-1]
+            if e.exact_T is not None:          # line through p_{k-1} with normal n, meets the ray t w
+                t = (px * nx + py * ny) / (wx * nx + wy * ny)
+                pts.append((t * wx, t * wy))
+            else:                               # along the edge direction (n rotated by -90 deg)
+                dx, dy = ny, -nx
+                s = _nice(((fx - float(px)) * float(dx) + (fy - float(py)) * float(dy)) /
+                          (float(dx) ** 2 + float(dy) ** 2), den)
+                pts.append((px + s * dx, py + s * dy))
+        elif e.exact_T is not None:
+            t = _nice((fx * float(wx) + fy * float(wy)) / (float(wx) ** 2 + float(wy) ** 2), den)
+            pts.append((t * wx, t * wy))
+        else:
+            pts.append((_nice(fx, den), _nice(fy, den)))
+    return pts + [(-x, -y) for x, y in pts]
+
+
+def _choose_mu(ps, kinds):
+    """A rational mu with 2 atan(mu) below every smooth ramp and, for N4's
+    one-sided case, below (R - S) / (2 k) (docs/realise.md)."""
+    n = len(ps)
+    bound = math.pi / 4
+    for i, p in enumerate(ps):
+        if p.kind == RAMP and kinds[(i - 1) % n] != DECREASING and kinds[(i + 1) % n] != INCREASING:
+            bound = min(bound, math.radians(p.measure_degrees()) / 2)
+    sk = [k for k in kinds if k is not None]
+    if all(k == INCREASING for k in sk) or all(k == DECREASING for k in sk):
+        R = math.radians(_total_ramp_degrees(ps))
+        S = 2 * math.pi - R
+        bound = min(bound, (R - S) / (2 * len([p for p in ps if p.kind == RAMP])))
+    t = math.tan(bound * 0.6)
+    for den in (1, 2, 4, 5, 8, 10, 16, 20, 32, 50, 100, 1000, 10 ** 4, 10 ** 6):
+        q = Fraction(math.floor(t * den), den)
+        if q > 0 and float(q) > t * 0.5:
+            return q
+    return Fraction(max(1, math.floor(t * 10 ** 9)), 10 ** 9)
+
+
+def realise(g: StepRampFunction, mu=None, source=None, progress=None) -> RealiseResult:
+    """Decide the necessary conditions exactly, then construct and verify a
+    witness polygon (docs/realise.md)."""
+    import time
+    from ..parts.loader import loads_part
+    from ..parts.hull import convex_hull
+    from .stepramp import gamma_d_of
+
+    t0 = time.perf_counter()
+    g = validate(g, source)
+    mu = None if mu is None else Fraction(mu)
+    if mu is not None and mu <= 0:
+        raise ValueError("mu must be > 0 (mu = 0 is the zero-friction case, see 'dual')")
+    bad = check_conditions(g, mu)
+    if bad is not None:
+        bad.mu = mu
+        bad.timings = {"conditions": time.perf_counter() - t0}
+        return bad
+    ps, kinds = structure(g)
+    irr = [i for i, p in enumerate(ps) if not (p.start.is_rational() and (p.fixed is None or p.fixed.is_rational()))]
+    if irr:
+        return RealiseResult(g, None, f"piece {irr[0]} has an algebraic (not rational-direction) breakpoint: "
+                                      "outside the construction's scope (docs/realise.md)",
+                             Condition.SCOPE_RATIONAL, (irr[0],), mu)
+    mus = [mu] if mu is not None else [_choose_mu(ps, kinds)]
+    if mu is None:
+        mus += [mus[0] / 2, mus[0] / 4]
+    t1 = time.perf_counter()
+    tries = 0
+    ramp_starts = [i for i, p in enumerate(ps) if p.kind == RAMP][: len(ps) // 4 + 1]
+    for m in mus:
+        alpha_o = Orientation.atan(m)
+        for si in ramp_starts:
+            try:
+                lams = _balance(ps, kinds, alpha_o, si)
+                evs = _design(ps, kinds, alpha_o, lams, si)
+            except _Walk:
+                continue
+            # the closing edge must not be an exact flush: rotate to a free one
+            free = [k for k, e in enumerate(evs) if e.exact_c is None]
+            if not free:
+                continue
+            k0 = free[0]
+            evs = evs[k0:] + [_Ev(e.c + math.pi, e.l, e.exact_c and e.exact_c.plus_pi(),
+                                  e.exact_T and e.exact_T.plus_pi()) for e in evs[:k0]]
+            for den in (10 ** 3, 10 ** 5, 10 ** 8):
+                tries += 1
+                if progress:
+                    progress(f"realise: try {tries} (mu = {m}, {len(evs)} vertices per half turn, 1/{den} grid)")
+                pts = _polygon(evs, den)
+                res = RealiseResult(g, True, mu=m, polygon=pts, tries=tries)
+                try:
+                    hull = convex_hull(loads_part(res.part_json(), source="<witness>"))
+                    ok = gamma_d_of(hull, m, "path") == g
+                except Exception:  # a degenerate candidate (collinear or repeated vertices): try the next
+                    ok = False
+                if ok:
+                    try:
+                        res.literal_too = gamma_d_of(hull, m, "literal") == g
+                    except Exception:
+                        res.literal_too = False
+                    res.verified = True
+                    res.timings = {"conditions": t1 - t0, "construction_and_verification": time.perf_counter() - t1}
+                    return res
+    return RealiseResult(g, None, "the necessary conditions N1-N4 hold but the construction found no verified "
+                                  f"witness in {tries} tries (searched, not decided)", None, (), mu, tries=tries,
+                         timings={"conditions": t1 - t0, "search": time.perf_counter() - t1})
+
+
+#: the smallest zero-friction grasp function that is Gamma_d of no polygon at
+#: any mu > 0: one step per half turn (an ellipse's Gamma), refused by N1
+SMALLEST_COUNTEREXAMPLE = {"pieces": [
+    {"kind": "step", "start": "atan2(0, 1)", "end": "atan2(0, -1)", "fixed": "atan2(1, 0)"},
+    {"kind": "step", "start": "atan2(0, -1)", "end": "atan2(0, 1)", "fixed": "atan2(-1, 0)"}]}
