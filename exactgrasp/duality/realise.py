@@ -180,13 +180,15 @@ class _Walk(Exception):
     pass
 
 
-def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin):
+def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1):
     """Events for one band segment [x0, x1) (floats), psi kept in [lo, hi].
     entry: ("cont", p0) (the previous event continues) or ("flush", C) (an
     exact flush at x0, post value chosen here); exit_: ("cont", q1, T) (psi
     reaches q1 at x1 on an event with exact theta* T) or ("free",)."""
     length = x1 - x0
-    for N in range(1, 400):
+    if tight:      # a smooth ramp of exactly 2 alpha (decided exactly by the caller): one event, no flush
+        return
+    for N in list(range(nmin, 400)) + list(range(1, nmin)):
         L = length / N
         if entry[0] == "cont":
             p0 = entry[1]
@@ -195,8 +197,6 @@ def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin):
         if N == 1:
             if exit_[0] == "cont":
                 if entry[0] == "cont":
-                    if abs(p0 + L - exit_[1]) < 1e-12:
-                        return
                     continue
                 p = exit_[1] - L
                 if p < lo + margin:
@@ -267,16 +267,18 @@ def _design(ps, kinds, alpha_o, lams, start_index):
             entry = ("flush", u) if before == DECREASING else ("cont", -a)
             exit_ = ("free",) if after == INCREASING else ("cont", a, v - alpha_o)
             lo, hi = -a, a
-            _walk(xu, xv, lo, hi, entry, exit_, lams[2], evs, margin)
+            tight = entry[0] == "cont" and exit_[0] == "cont" and \
+                measure_cmp(u, v, Orientation(1, 0), alpha_o + alpha_o) == 0
+            _walk(xu, xv, lo, hi, entry, exit_, lams[2], evs, margin, tight)
         else:
             kind = kinds[i]
             b = p.fixed
             xb = pos(b, xu) if kind == INTERIOR else (xu if kind == INCREASING else xv)
             nxt = ps[(i + 1) % n]
             if kind in (INTERIOR, DECREASING):       # + region [u, b)
-                _walk(xu, xb, a, top, ("cont", a), ("free",), lams[0], evs, margin)
+                _walk(xu, xb, a, top, ("cont", a), ("free",), lams[0], evs, margin, nmin=2)
             if kind in (INTERIOR, INCREASING):       # - region [b, v)
-                _walk(xb, xv, -top, -a, ("flush", b), ("cont", -a, nxt.start + alpha_o), lams[1], evs, margin)
+                _walk(xb, xv, -top, -a, ("flush", b), ("cont", -a, nxt.start + alpha_o), lams[1], evs, margin, nmin=2)
         x = xv
     return evs
 
