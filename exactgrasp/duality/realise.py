@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from fractions import Fraction
 
+from ..errors import ExactGraspError
 from ..mechanics.steps import STEP, RAMP, StepRampFunction
 from ..numbers import Orientation
 from ..numbers.orientation import measure_cmp
@@ -180,7 +181,7 @@ class _Walk(Exception):
     pass
 
 
-def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1):
+def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1, lmax=None):
     """Events for one band segment [x0, x1) (floats), psi kept in [lo, hi].
     entry: ("cont", p0) (the previous event continues) or ("flush", C) (an
     exact flush at x0, post value chosen here); exit_: ("cont", q1, T) (psi
@@ -188,6 +189,8 @@ def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1):
     length = x1 - x0
     if tight:      # a smooth ramp of exactly 2 alpha (decided exactly by the caller): one event, no flush
         return
+    if lmax is not None:
+        nmin = max(nmin, math.ceil(length / lmax))
     for N in list(range(nmin, 400)) + list(range(1, nmin)):
         L = length / N
         if entry[0] == "cont":
@@ -238,7 +241,7 @@ def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1):
     raise _Walk("no subdivision fits")
 
 
-def _design(ps, kinds, alpha_o, lams, start_index):
+def _design(ps, kinds, alpha_o, lams, start_index, fine=None):
     """The float psi profile over one half turn starting at the ramp
     ps[start_index]; returns the events (cyclic)."""
     n = len(ps)
@@ -256,6 +259,7 @@ def _design(ps, kinds, alpha_o, lams, start_index):
     evs = []
     x = base
     margin = min(a, 0.3) * 0.08
+    lmax = None if fine is None else fine * a
     top = math.pi / 2 - 0.05
     for k in range(m):
         i = (start_index + k) % n
@@ -269,16 +273,16 @@ def _design(ps, kinds, alpha_o, lams, start_index):
             lo, hi = -a, a
             tight = entry[0] == "cont" and exit_[0] == "cont" and \
                 measure_cmp(u, v, Orientation(1, 0), alpha_o + alpha_o) == 0
-            _walk(xu, xv, lo, hi, entry, exit_, lams[2], evs, margin, tight)
+            _walk(xu, xv, lo, hi, entry, exit_, lams[2], evs, margin, tight, lmax=lmax)
         else:
             kind = kinds[i]
             b = p.fixed
             xb = pos(b, xu) if kind == INTERIOR else (xu if kind == INCREASING else xv)
             nxt = ps[(i + 1) % n]
             if kind in (INTERIOR, DECREASING):       # + region [u, b)
-                _walk(xu, xb, a, top, ("cont", a), ("free",), lams[0], evs, margin, nmin=2)
+                _walk(xu, xb, a, top, ("cont", a), ("free",), lams[0], evs, margin, nmin=2, lmax=lmax)
             if kind in (INTERIOR, INCREASING):       # - region [b, v)
-                _walk(xb, xv, -top, -a, ("flush", b), ("cont", -a, nxt.start + alpha_o), lams[1], evs, margin, nmin=2)
+                _walk(xb, xv, -top, -a, ("flush", b), ("cont", -a, nxt.start + alpha_o), lams[1], evs, margin, nmin=2, lmax=lmax)
         x = xv
     return evs
 
@@ -295,10 +299,11 @@ def _log_mismatch(evs):
     return s
 
 
-def _balance(ps, kinds, alpha_o, start_index):
-    """Levels (plus, minus, ramp) in (0, 1) that make the float profile close."""
+def _balance(ps, kinds, alpha_o, start_index, fine=None):
+    """Levels (plus, minus, ramp) in (0, 1) that make the float profile close
+    (None when no bisection brackets a root)."""
     def f(lams):
-        return _log_mismatch(_design(ps, kinds, alpha_o, lams, start_index))
+        return _log_mismatch(_design(ps, kinds, alpha_o, lams, start_index, fine))
 
     mid = [0.5, 0.5, 0.5]
     for which in (0, 1, 2):
@@ -320,7 +325,7 @@ def _balance(ps, kinds, alpha_o, start_index):
                 else:
                     hi = c
             return lo
-    return mid
+    return None
 
 
 def _nice(v: float, den: int) -> Fraction:
@@ -420,37 +425,40 @@ def realise(g: StepRampFunction, mu=None, source=None, progress=None) -> Realise
     for m in mus:
         alpha_o = Orientation.atan(m)
         for si in ramp_starts:
-            try:
-                lams = _balance(ps, kinds, alpha_o, si)
-                evs = _design(ps, kinds, alpha_o, lams, si)
-            except _Walk:
-                continue
-            # the closing edge must not be an exact flush: rotate to a free one
-            free = [k for k, e in enumerate(evs) if e.exact_c is None]
-            if not free:
-                continue
-            k0 = free[0]
-            evs = evs[k0:] + [_Ev(e.c + math.pi, e.l, e.exact_c and e.exact_c.plus_pi(),
-                                  e.exact_T and e.exact_T.plus_pi()) for e in evs[:k0]]
-            for den in (10 ** 3, 10 ** 5, 10 ** 8):
-                tries += 1
-                if progress:
-                    progress(f"realise: try {tries} (mu = {m}, {len(evs)} vertices per half turn, 1/{den} grid)")
-                pts = _polygon(evs, den)
-                res = RealiseResult(g, True, mu=m, polygon=pts, tries=tries)
+            for fine in (None, 1.0, 0.5, 0.25):
                 try:
-                    hull = convex_hull(loads_part(res.part_json(), source="<witness>"))
-                    ok = gamma_d_of(hull, m, "path") == g
-                except Exception:  # a degenerate candidate (collinear or repeated vertices): try the next
-                    ok = False
-                if ok:
+                    lams = _balance(ps, kinds, alpha_o, si, fine)
+                    if lams is None:
+                        continue
+                    evs = _design(ps, kinds, alpha_o, lams, si, fine)
+                except _Walk:
+                    continue
+                # the closing edge must not be an exact flush: rotate to a free one
+                free = [k for k, e in enumerate(evs) if e.exact_c is None]
+                if not free:
+                    continue
+                k0 = free[0]
+                evs = evs[k0:] + [_Ev(e.c + math.pi, e.l, e.exact_c and e.exact_c.plus_pi(),
+                                      e.exact_T and e.exact_T.plus_pi()) for e in evs[:k0]]
+                for den in (10 ** 3, 10 ** 5, 10 ** 8):
+                    tries += 1
+                    if progress:
+                        progress(f"realise: try {tries} (mu = {m}, {len(evs)} vertices per half turn, 1/{den} grid)")
+                    pts = _polygon(evs, den)
+                    res = RealiseResult(g, True, mu=m, polygon=pts, tries=tries)
                     try:
-                        res.literal_too = gamma_d_of(hull, m, "literal") == g
-                    except Exception:
-                        res.literal_too = False
-                    res.verified = True
-                    res.timings = {"conditions": t1 - t0, "construction_and_verification": time.perf_counter() - t1}
-                    return res
+                        hull = convex_hull(loads_part(res.part_json(), source="<witness>"))
+                        ok = gamma_d_of(hull, m, "path") == g
+                    except (ExactGraspError, ValueError):  # a degenerate candidate (collinear or repeated vertices): try the next
+                        ok = False
+                    if ok:
+                        try:
+                            res.literal_too = gamma_d_of(hull, m, "literal") == g
+                        except (ExactGraspError, ValueError):
+                            res.literal_too = False
+                        res.verified = True
+                        res.timings = {"conditions": t1 - t0, "construction_and_verification": time.perf_counter() - t1}
+                        return res
     return RealiseResult(g, None, "the necessary conditions N1-N4 hold but the construction found no verified "
                                   f"witness in {tries} tries (searched, not decided)", None, (), mu, tries=tries,
                          timings={"conditions": t1 - t0, "search": time.perf_counter() - t1})
