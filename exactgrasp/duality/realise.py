@@ -212,31 +212,35 @@ def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1, l
                 p = lo + margin + lam * (hi - margin - L - lo - margin)
                 out.append(_Ev(x0, p, entry[1], None))
             return
-        # N >= 2: posts p_first (flush entry), m for the middle, last
-        q_last = exit_[1] - L if exit_[0] == "cont" else None
-        m_hi = hi - margin - L
+        # N >= 2: a first sub-arc of length L0 (from a smooth entry psi rises
+        # from p0 to the hovering top m + L before the first flush), then N - 1
+        # of length L with post value m, the last one q1 - L on a smooth exit
         m_lo = lo + margin
         if entry[0] == "cont":
-            m_hi = min(m_hi, p0 + L - margin)
-        if q_last is not None:
-            m_lo = max(m_lo, q_last - L + margin)
-            if q_last < lo + margin:
-                continue
-            if N == 2 and entry[0] == "cont" and not q_last < p0 + L - margin:
-                continue
-        if N > 2 or q_last is None or entry[0] == "flush":
-            if m_hi < m_lo:
-                continue
+            m_hi = (N * (hi - margin) - length - p0) / (N - 1)
+        else:
+            m_hi = hi - margin - L
+        if m_hi < m_lo:
+            continue
         m = m_lo + lam * (m_hi - m_lo)
+        if entry[0] == "cont":
+            L = (length - m + p0) / N
+            L0 = m - p0 + L
+        else:
+            L0 = L
+        if L < margin / 2 or L0 < margin / 2 or m + L > hi - margin * 0.99:
+            continue
         posts = [m] * N
-        if q_last is not None:
+        if exit_[0] == "cont":
+            q_last = exit_[1] - L
+            if q_last < lo + margin or not q_last < m + L - margin:
+                continue
             posts[-1] = q_last
-        start = 0
         if entry[0] == "flush":
             out.append(_Ev(x0, posts[0], entry[1], None))
         for i in range(1, N):
-            out.append(_Ev(x0 + i * L, posts[i], None, exit_[2] if (i == N - 1 and q_last is not None) else None))
-        del start
+            last = i == N - 1 and exit_[0] == "cont"
+            out.append(_Ev(x0 + L0 + (i - 1) * L, posts[i], None, exit_[2] if last else None))
         return
     raise _Walk("no subdivision fits")
 
