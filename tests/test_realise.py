@@ -137,6 +137,12 @@ def test_n4_one_sided_steps():
     assert not dual(long).feasible
 
 
+def test_four_pieces_with_an_interior_step_realised():
+    g = _pieces([("ramp", "atan2(0, 1)", "atan2(1, 2)", None), ("step", "atan2(1, 2)", "atan2(0, -1)", "atan2(1, 0)")])
+    for mu in (None, Fraction(1, 10)):
+        _independent_check(realise(g, mu), g)
+
+
 def test_scope_algebraic_breakpoints_are_not_searched():
     g = gamma_d_of(convex_hull(builtin_part("hexagon")), Fraction(1, 5))
     res = realise(g)
