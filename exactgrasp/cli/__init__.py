@@ -49,7 +49,7 @@ __all__ = ["main", "build_parser", "grasp_report", "show_report", "frictional_re
            "bounds_report", "parse_theta", "MODELS", "READINGS", "COMMAND_MODULES"]
 
 #: the command-group modules, in the order their commands are listed by --help
-COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate", "dual", "realise", "demo")
+COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate", "dual", "realise", "critical", "demo")
 
 
 def build_parser():

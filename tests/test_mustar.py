@@ -1,0 +1,66 @@
+"""exactgrasp.planning.mustar and ``exactgrasp critical``: the exact
+critical friction mu*, checked against hand-derived closed forms and the
+planner's ladder (verified plans below, proven non-existence at mu*)."""
+from __future__ import annotations
+
+import json
+import random
+from fractions import Fraction
+
+import pytest
+
+from exactgrasp.cli import main
+from exactgrasp.parts.hull import convex_hull
+from exactgrasp.parts.builtin import load_builtin
+from exactgrasp.parts.loader import loads_part
+from exactgrasp.planning.mustar import exact_critical_friction, to_json
+
+
+def _hull(spec):
+    spec = dict(spec, name="x")
+    return convex_hull(loads_part(json.dumps(spec)))
+
+
+def _q(v):
+    return str(v)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_rectangle_family_mu_star_is_the_aspect_ratio(seed):
+    # a x b rectangle, a > b: the contact chord is a diagonal; |d'|/d = tan psi is largest, a/b, just
+    # before and after the long edge lies flush (the diagonal at atan(a/b) from the jaw normal), so
+    # mu_disk = a/b; below it Gamma_d keeps a step (Algorithm A'), at and above it it is the identity
+    rng = random.Random(seed)
+    b = Fraction(rng.randint(1, 9), rng.randint(1, 9))
+    a = b * Fraction(rng.randint(11, 30), 10)
+    res = exact_critical_friction(_hull({"polygon": [[0, 0], [_q(a), 0], [_q(a), _q(b)], [0, _q(b)]]}))
+    assert res.mu_star == a / b and res.side == "no plan"
+    found = [(mu, ok) for mu, ok, _, _ in res.ladder[:-1]]
+    assert all(ok for _, ok in found)                       # verified plans below mu*
+    assert res.ladder[-1][0] == a / b and res.ladder[-1][1] is False and res.ladder[-1][2] is True
+
+
+def test_ellipse_mu_star_closed_form():
+    # d = 2 sqrt(a^2 sin^2 + b^2 cos^2): |d'|/d = (a^2 - b^2) t / (a^2 t^2 + b^2), t = tan theta, largest at
+    # t = b/a: (a^2 - b^2) / (2 a b); for the 3 x 2 ellipse 5/12
+    res = exact_critical_friction(_hull({"ellipse": {"a": 3, "b": 2}}), ladder=(Fraction(1, 2),))
+    assert Fraction(res.mu_star) == Fraction(5, 12) and res.side == "no plan"
+    assert res.ladder[0][1]
+
+
+def test_builtin_triangle_and_interval_reading():
+    h = convex_hull(load_builtin("triangle"))
+    res = exact_critical_friction(h, "deterministic", "path", ladder=(Fraction(1, 2),))
+    assert res.mu_star == Fraction(5, 6) and res.mu1 == Fraction(7, 16)
+    res = exact_critical_friction(h, "nondeterministic", "interval")
+    assert res.mu_star == 0 and res.side == "plan"
+    assert all((not ok) and proven for _, ok, proven, _ in res.ladder)
+
+
+def test_cli_critical_json(capsys):
+    rc = main(["critical", "rectangle-2x1", "--model", "deterministic", "--json"])
+    rep = json.loads(capsys.readouterr().out)
+    assert rc == 0 and rep["mu_star"] == "2" and rep["mu_star_float"] == 2.0 and rep["mu1"] == "1/2"
+    assert rep["mu_star_side"] == "no plan" and set(rep["proof"]) == {"below", "above", "at"}
+    rc = main(["critical", "rectangle-2x1", "--model", "deterministic", "--reading", "wedge"])
+    assert rc == 2 and capsys.readouterr().err.count("\n") == 1
