@@ -8,6 +8,8 @@ Sub-commands::
     exactgrasp closedform FAMILY [--json]
     exactgrasp show PART [--plot FILE.png] [--json]
     exactgrasp plan PART [--model MODEL] [--mu MU] [--reading R] [--json] [--plot F.png] [--graph FILE]
+    exactgrasp realise PIECES.json [--mu MU] [-o P.json] [--json]
+    exactgrasp critical PART --model deterministic|nondeterministic [--reading R] [--json]
     exactgrasp demo [--out DIR]
     exactgrasp simulate PART [--mu MU] --start DEG [--plan DEG,DEG,...] [--animate F.gif] [--json]
     exactgrasp parts
