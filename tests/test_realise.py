@@ -8,6 +8,7 @@ the input exactly, piece by piece."""
 from __future__ import annotations
 
 import json
+import math
 import random
 from fractions import Fraction
 
@@ -15,7 +16,8 @@ import pytest
 
 from exactgrasp.cli import main
 from exactgrasp.duality import dual, from_pieces_json
-from exactgrasp.duality.realise import Condition, SMALLEST_COUNTEREXAMPLE, check_conditions, realise
+from exactgrasp.duality.realise import (Condition, SMALLEST_COUNTEREXAMPLE, balance_range, check_conditions, realise,
+                                        structure)
 from exactgrasp.duality.stepramp import gamma_d_of
 from exactgrasp.parts.builtin import load_builtin as builtin_part
 from exactgrasp.parts.hull import convex_hull
@@ -63,6 +65,8 @@ def test_gamma_d_of_random_polygons_is_realised_and_verified(seed):
             if len(g.pieces) == 1:
                 continue
             assert check_conditions(g, mu) is None     # a real polygon's Gamma_d meets N1-N4
+            lo, hi = balance_range(*structure(g), math.atan(mu))
+            assert lo < 0 < hi                         # and N5 (its width does return)
             res = realise(g, mu)
             tried += 1
             if res.feasible:
@@ -141,6 +145,12 @@ def test_four_pieces_with_an_interior_step_realised():
     g = _pieces([("ramp", "atan2(0, 1)", "atan2(1, 2)", None), ("step", "atan2(1, 2)", "atan2(0, -1)", "atan2(1, 0)")])
     for mu in (None, Fraction(1, 10)):
         _independent_check(realise(g, mu), g)
+
+
+def test_one_sided_decreasing_realised():
+    # every step decreasing, ramps 270 of 360 deg (N4 holds): the mirror image of the increasing case
+    g = _pieces([("ramp", "atan2(0, 1)", "atan2(1, -1)", None), ("step", "atan2(1, -1)", "atan2(0, -1)", "atan2(0, -1)")])
+    _independent_check(realise(g), g)
 
 
 def test_scope_algebraic_breakpoints_are_not_searched():

@@ -22,6 +22,10 @@ atan(mu), and the part turns counter-clockwise where psi > 0.  From this
   total (the width must return after half a turn: the integral of tan psi
   over a half turn is 0).
 
+and, at a given mu, N5: the pieces' least and largest shares of that
+integral (:func:`balance_range`) straddle 0 (evaluated in floats, only to
+choose mu for the search; never used to refuse).
+
 These are necessary; for inputs whose breakpoints are rational directions
 they are sufficient for the construction of :func:`realise` in the cases
 docs/realise.md lists, which builds a centrally symmetric polygon with small
@@ -43,7 +47,8 @@ from ..numbers import Orientation
 from ..numbers.orientation import measure_cmp
 from .stepramp import DECREASING, INCREASING, INTERIOR, step_kind, validate
 
-__all__ = ["Condition", "RealiseResult", "realise", "check_conditions", "structure", "SMALLEST_COUNTEREXAMPLE"]
+__all__ = ["Condition", "RealiseResult", "realise", "check_conditions", "structure", "balance_range",
+           "SMALLEST_COUNTEREXAMPLE"]
 
 HALF_PI = Orientation(0, 1)
 
@@ -181,66 +186,70 @@ class _Walk(Exception):
     pass
 
 
+def _interval(constraints):
+    """The m with A + B m <= 0 for every (A, B), as (lo, hi) (maybe empty)."""
+    lo, hi = -math.inf, math.inf
+    for A, B in constraints:
+        if B > 0:
+            hi = min(hi, -A / B)
+        elif B < 0:
+            lo = max(lo, -A / B)
+        elif A > 0:
+            return 1.0, 0.0
+    return lo, hi
+
+
 def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1, lmax=None):
     """Events for one band segment [x0, x1) (floats), psi kept in [lo, hi].
-    entry: ("cont", p0) (the previous event continues) or ("flush", C) (an
-    exact flush at x0, post value chosen here); exit_: ("cont", q1, T) (psi
-    reaches q1 at x1 on an event with exact theta* T) or ("free",)."""
+
+    entry: ("cont", p0) (the previous event continues, psi = p0 at x0) or
+    ("flush", C) (an exact flush at x0); exit_: ("cont", q1, T) (psi reaches
+    q1 at x1 on an event with exact theta* T) or ("free",).  The segment is
+    a rise from p0 to the hovering top m + L (smooth entry), K blocks of
+    length L with post-jump value m, and a rise from m to q1 (smooth exit),
+    so psi hovers in [m, m + L]; m is placed at ``lam`` in its feasible range."""
     length = x1 - x0
+    margin = min(margin, length / 8)
     if tight:      # a smooth ramp of exactly 2 alpha (decided exactly by the caller): one event, no flush
         return
-    if lmax is not None:
-        nmin = max(nmin, math.ceil(length / lmax))
-    for N in list(range(nmin, 400)) + list(range(1, nmin)):
-        L = length / N
-        if entry[0] == "cont":
-            p0 = entry[1]
-            if p0 + L > hi - (0 if (N == 1 and exit_[0] == "cont") else margin):
-                continue
-        if N == 1:
-            if exit_[0] == "cont":
-                if entry[0] == "cont":
-                    continue
-                p = exit_[1] - L
-                if p < lo + margin:
-                    continue
-                out.append(_Ev(x0, p, entry[1], exit_[2]))
-                return
-            if entry[0] == "flush":
-                if hi - margin - L < lo + margin:
-                    continue
-                p = lo + margin + lam * (hi - margin - L - lo - margin)
-                out.append(_Ev(x0, p, entry[1], None))
+    E, X = entry[0] == "cont", exit_[0] == "cont"
+    p0 = entry[1] if E else None
+    q1 = exit_[1] if X else None
+    if not E and X:  # one event from the exact flush to the smooth end, when it fits
+        m = q1 - length
+        if nmin <= 1 and lo + margin <= m:
+            out.append(_Ev(x0, m, entry[1], exit_[2]))
             return
-        # N >= 2: a first sub-arc of length L0 (from a smooth entry psi rises
-        # from p0 to the hovering top m + L before the first flush), then N - 1
-        # of length L with post value m, the last one q1 - L on a smooth exit
-        m_lo = lo + margin
-        if entry[0] == "cont":
-            m_hi = (N * (hi - margin) - length - p0) / (N - 1)
-        else:
-            m_hi = hi - margin - L
-        if m_hi < m_lo:
+    kmin = max(1, nmin - 1)
+    if lmax is not None:
+        kmin = max(kmin, math.ceil(length / lmax))
+    for K in range(kmin, 400):
+        # L(m) = (length - [E](m - p0) - [X](q1 - m)) / K = (L_A + L_B m)
+        L_A = (length + (p0 if E else 0.0) - (q1 if X else 0.0)) / K
+        L_B = ((-1.0 if E else 0.0) + (1.0 if X else 0.0)) / K
+        cons = [(lo + margin, -1.0),                                   # m >= lo + margin
+                (L_A - (hi - margin), 1.0 + L_B),                      # m + L <= hi - margin
+                (margin / 2 - L_A, -L_B)]                              # L >= margin / 2
+        if X:
+            cons.append((margin / 2 - q1, 1.0))                        # q1 - m >= margin / 2
+        if E:
+            cons.append((margin / 2 + p0 - L_A, -1.0 - L_B))           # m - p0 + L >= margin / 2
+        m_lo, m_hi = _interval(cons)
+        if not m_lo <= m_hi:
             continue
         m = m_lo + lam * (m_hi - m_lo)
-        if entry[0] == "cont":
-            L = (length - m + p0) / N
-            L0 = m - p0 + L
+        L = L_A + L_B * m
+        pos = x0
+        if E:
+            pos += m - p0 + L
         else:
-            L0 = L
-        if L < margin / 2 or L0 < margin / 2 or m + L > hi - margin * 0.99:
-            continue
-        posts = [m] * N
-        if exit_[0] == "cont":
-            q_last = exit_[1] - L
-            if q_last < lo + margin or not q_last < m + L - margin:
-                continue
-            posts[-1] = q_last
-        if entry[0] == "flush":
-            out.append(_Ev(x0, posts[0], entry[1], None))
-        for i in range(1, N):
-            last = i == N - 1 and exit_[0] == "cont"
-            out.append(_Ev(x0 + L0 + (i - 1) * L, posts[i], None, exit_[2] if last else None))
+            out.append(_Ev(x0, m, entry[1], None))
+            pos += L
+        for _ in range(K - 1):
+            out.append(_Ev(pos, m, None, None))
+            pos += L
+        if X:
+            out.append(_Ev(pos, m, None, exit_[2]))
         return
     raise _Walk("no subdivision fits")
 
@@ -375,20 +384,65 @@ def _polygon(evs, den):
     return pts + [(-x, -y) for x, y in pts]
 
 
+def balance_range(ps, kinds, a):
+    """(inf, sup) of the integral of tan psi over half a turn over all psi
+    profiles obeying the pieces at alpha = a (floats; docs/realise.md, "N5"):
+    a polygon closes only if inf < 0 < sup."""
+    n = len(ps)
+    t = math.tan(a)
+
+    def P(ell):  # the most a K+ part of measure ell can give: psi rising from alpha without a jump
+        return math.inf if a + ell >= math.pi / 2 else math.log(math.cos(a) / math.cos(a + ell))
+
+    lo = hi = 0.0
+    for i in range(n // 2):
+        p = ps[i]
+        ell = math.radians(p.measure_degrees())
+        if p.kind == STEP:
+            k = kinds[i]
+            if k == INTERIOR:
+                lp = math.radians((p.fixed - p.start).degrees() % 360.0)
+                parts = [(lp, 1), (ell - lp, -1)]
+            else:
+                parts = [(ell, 1 if k == DECREASING else -1)]
+            for e, sgn in parts:
+                if sgn > 0:
+                    lo, hi = lo + t * e, hi + P(e)
+                else:
+                    lo, hi = lo - P(e), hi - t * e
+            continue
+        smooth_in = kinds[(i - 1) % n] != DECREASING
+        smooth_out = kinds[(i + 1) % n] != INCREASING
+        rise = max(ell - 2 * a, 0.0)
+        if smooth_in and smooth_out:
+            lo, hi = lo - t * rise, hi + t * rise
+        elif smooth_out:      # flush entry, psi must reach +alpha at the end
+            lo += -t * rise if ell >= 2 * a else math.log(math.cos(a - ell) / math.cos(a))
+            hi += t * ell
+        elif smooth_in:       # starts at -alpha, flush exit
+            lo -= t * ell
+            hi += t * rise if ell >= 2 * a else math.log(math.cos(a) / math.cos(ell - a))
+        else:
+            lo, hi = lo - t * ell, hi + t * ell
+    return lo, hi
+
+
 def _choose_mu(ps, kinds):
-    """A rational mu with 2 atan(mu) below every smooth ramp and, for N4's
-    one-sided case, below (R - S) / (2 k) (docs/realise.md)."""
+    """A rational mu with 2 atan(mu) below every smooth ramp (N3) at which
+    the width can balance (N5, float estimate): the search's choice only,
+    the witness is verified exactly."""
     n = len(ps)
     bound = math.pi / 4
     for i, p in enumerate(ps):
         if p.kind == RAMP and kinds[(i - 1) % n] != DECREASING and kinds[(i + 1) % n] != INCREASING:
             bound = min(bound, math.radians(p.measure_degrees()) / 2)
-    sk = [k for k in kinds if k is not None]
-    if all(k == INCREASING for k in sk) or all(k == DECREASING for k in sk):
-        R = math.radians(_total_ramp_degrees(ps))
-        S = 2 * math.pi - R
-        bound = min(bound, (R - S) / (2 * len([p for p in ps if p.kind == RAMP])))
-    t = math.tan(bound * 0.6)
+    a = bound * 0.6
+    for _ in range(60):
+        lo, hi = balance_range(ps, kinds, a)
+        if lo < 0 < hi and min(-lo, hi) > 1e-3 * (hi - lo if math.isfinite(hi - lo) else 1.0):
+            break
+        a *= 0.7
+    t = math.tan(a * 0.7)
     for den in (1, 2, 4, 5, 8, 10, 16, 20, 32, 50, 100, 1000, 10 ** 4, 10 ** 6):
         q = Fraction(math.floor(t * den), den)
         if q > 0 and float(q) > t * 0.5:

@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""Time ``realise`` on the Gamma_d of a polygon with many vertices (about 50
+pieces) and ``exact_critical_friction`` on a 20-gon.
+
+Usage: PYTHONPATH=. python benchmarks/bench_realise.py"""
+from __future__ import annotations
+
+import json
+import math
+import time
+from fractions import Fraction
+
+from exactgrasp.duality.realise import realise
+from exactgrasp.duality.stepramp import gamma_d_of
+from exactgrasp.parts.hull import convex_hull
+from exactgrasp.parts.loader import loads_part
+from exactgrasp.planning.mustar import exact_critical_friction
+
+
+def polygon(n, seed=1):
+    import random
+    rng = random.Random(seed)
+    pts = []
+    for k in range(n):
+        t = 2 * math.pi * (k + rng.random() * 0.5) / n
+        r = 1 + 0.3 * rng.random()
+        pts.append([str(Fraction(round(1000 * r * math.cos(t)), 1000)), str(Fraction(round(1000 * r * math.sin(t)), 1000))])
+    return convex_hull(loads_part(json.dumps({"name": f"{n}-gon", "polygon": pts})))
+
+
+def main():
+    for n, mu in ((25, Fraction(1, 20)), (40, Fraction(1, 40))):
+        h = polygon(n)
+        g = gamma_d_of(h, mu)
+        t = time.perf_counter()
+        r = realise(g, mu)
+        print(f"realise: {n}-gon at mu = {mu}: {len(g.pieces)} pieces, feasible {r.feasible}, "
+              f"{len(r.polygon or [])} vertices, {time.perf_counter() - t:.2f} s")
+    h = polygon(20)
+    t = time.perf_counter()
+    c = exact_critical_friction(h)
+    print(f"critical: 20-gon deterministic: mu* = {float(c.mu_star):.6g}, {time.perf_counter() - t:.2f} s")
+
+
+if __name__ == "__main__":
+    main()
