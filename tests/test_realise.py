@@ -201,3 +201,18 @@ def test_cli_realise_refusal_and_bad_input(tmp_path, run):
     assert rc == 2 and err.count("\n") == 1
     rc, _, err = run(["realise", str(ce), "--mu", "0"])
     assert rc == 2 and "mu > 0" in err
+
+
+def test_cli_realise_plot(tmp_path, run):
+    pieces = tmp_path / "g.json"
+    rc, text, _ = run(["grasp", "rectangle-2x1", "--model", "deterministic", "--mu", "1/2", "--json"])
+    pieces.write_text(text)
+    png = tmp_path / "w.png"
+    rc, _, err = run(["realise", str(pieces), "--plot", str(png)])
+    assert rc == 0, err
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    ce = tmp_path / "ce.json"
+    ce.write_text(json.dumps(SMALLEST_COUNTEREXAMPLE))
+    never = tmp_path / "never.png"
+    rc, _, _ = run(["realise", str(ce), "--plot", str(never)])
+    assert rc == 0 and not never.exists()                 # nothing drawn for a refusal

@@ -5,7 +5,7 @@ step-ramp function, or the first necessary condition it violates
 from __future__ import annotations
 
 from . import common
-from .common import UsageError, _atomic_write, _check_writable, _json_text, _parse_mu
+from .common import UsageError, _atomic_write, _check_plot_target, _check_writable, _json_text, _parse_mu
 
 
 def realise_report(res, source) -> dict:
@@ -34,6 +34,7 @@ def _cmd_realise(args, out):
     from ..duality import load_pieces
     from ..duality.realise import realise
 
+    fmt = _check_plot_target(args.plot) if args.plot else None
     if args.output:
         _check_writable(args.output)
     mu = _parse_mu(args.mu)
@@ -41,8 +42,20 @@ def _cmd_realise(args, out):
         raise UsageError("--mu 0: realise asks for mu > 0 (at mu = 0 use 'exactgrasp dual --from-grasp')")
     g = load_pieces(args.pieces)
     res = realise(g, mu, source=args.pieces, progress=common.progress)
+    png = None
+    if args.plot and res.feasible:
+        from ..parts.hull import convex_hull
+        from ..parts.loader import loads_part
+        from ..mechanics import frictional_orientations, grasp_function
+        from ..plotting import plot_friction_map
+        hull = convex_hull(loads_part(res.part_json(name="realised"), source="<witness>"))
+        png = common._render(plot_friction_map, hull, grasp_function(hull), frictional_orientations(hull, res.mu),
+                             {"\u0393_d": res.gamma}, format=fmt,
+                             title=f"realised: the witness's \u0393_d at \u03bc = {res.mu} is the input")
     if res.feasible and args.output:
         _atomic_write(args.output, res.part_json(name="realised"))
+    if png is not None:
+        _atomic_write(args.plot, png)
     if args.json:
         out.write(_json_text(realise_report(res, args.pieces)))
         return 0
@@ -71,5 +84,6 @@ def register(sub):
     r.add_argument("pieces", metavar="PIECES.json", help="a step-ramp function as 'exactgrasp grasp --json' writes it")
     r.add_argument("--mu", metavar="MU", help="the friction coefficient to realise it at (default: chosen)")
     r.add_argument("-o", "--output", metavar="P.json", help="write the witness polygon here")
+    r.add_argument("--plot", metavar="FILE", help="draw the witness polygon with its Gamma_d (the input)")
     r.add_argument("--json", action="store_true", help="print a JSON report")
     r.set_defaults(func=_cmd_realise)
