@@ -11,6 +11,8 @@ Sub-commands::
     exactgrasp sweep CATALOGUE... --mu LIST --tasks LIST -o OUT.parquet [--workers N | --scheduler ADDR]
     exactgrasp symmetral PART [-o B.json] [--plot F.png] [--json]
     exactgrasp dual PART --mu MU [-o DUAL.json] [--plot F.png] [--json]
+    exactgrasp realise PIECES.json [--mu MU] [-o P.json] [--json]
+    exactgrasp critical PART --model deterministic|nondeterministic [--reading R] [--json]
     exactgrasp demo [--out DIR]
     exactgrasp simulate PART [--mu MU] --start DEG [--plan DEG,DEG,...] [--animate F.gif] [--json]
     exactgrasp explore PART [--mu LIST] [--plan] [--reading R] -o PAGE.html
@@ -57,8 +59,8 @@ __all__ = ["main", "build_parser", "grasp_report", "show_report", "frictional_re
            "bounds_report", "parse_theta", "MODELS", "READINGS", "COMMAND_MODULES"]
 
 #: the command-group modules, in the order their commands are listed by --help
-COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate", "dual", "explore", "importcmd",
-                   "sweep", "demo")
+COMMAND_MODULES = ("grasp", "friction", "closedform", "show", "plan", "simulate", "dual", "realise", "critical",
+                   "explore", "importcmd", "sweep", "demo")
 
 
 def build_parser():
