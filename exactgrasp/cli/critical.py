@@ -2,8 +2,10 @@
 (:mod:`exactgrasp.planning.mustar`)."""
 from __future__ import annotations
 
-from . import common
-from .common import UsageError, _json_text
+from . import progress
+from .analysis import analyse, named, part_name
+from .options import UsageError
+from .output import json_text
 
 _READINGS = {"deterministic": ("path", "literal"), "nondeterministic": ("wedge", "interval")}
 
@@ -15,13 +17,13 @@ def _cmd_critical(args, out):
     if reading not in _READINGS[args.model]:
         raise UsageError(f"--reading {reading} is not a reading of the {args.model} model "
                          f"({', '.join(_READINGS[args.model])})")
-    spec, hull, gamma = common._analyse(args.part)
+    spec, hull, gamma = analyse(args.part)
     where = getattr(spec, "source", None) or args.part
-    common.progress("critical friction")
-    res = common._named(where, exact_critical_friction, hull, args.model, reading)
-    rep = to_json(res, common._part_name(spec, hull))
+    progress.stage("critical friction")
+    res = named(where, exact_critical_friction, hull, args.model, reading)
+    rep = to_json(res, part_name(spec, hull))
     if args.json:
-        out.write(_json_text(rep))
+        out.write(json_text(rep))
         return 0
     lines = [f"part: {rep['part']}; model {args.model}, reading {reading}"]
     if rep["exact"]:

@@ -4,8 +4,9 @@ step-ramp function, or the first necessary condition it violates
 (docs/realise.md)."""
 from __future__ import annotations
 
-from . import common
-from .common import UsageError, _atomic_write, _check_plot_target, _check_writable, _json_text, _parse_mu
+from . import output, progress
+from .options import UsageError, check_plot_target, check_writable, parse_mu_option
+from .output import atomic_write, json_text
 
 
 def realise_report(res, source) -> dict:
@@ -34,14 +35,14 @@ def _cmd_realise(args, out):
     from ..duality import load_pieces
     from ..duality.realise import realise
 
-    fmt = _check_plot_target(args.plot) if args.plot else None
+    fmt = check_plot_target(args.plot) if args.plot else None
     if args.output:
-        _check_writable(args.output)
-    mu = _parse_mu(args.mu)
+        check_writable(args.output)
+    mu = parse_mu_option(args.mu)
     if mu is not None and mu == 0:
         raise UsageError("--mu 0: realise asks for mu > 0 (at mu = 0 use 'exactgrasp dual --from-grasp')")
     g = load_pieces(args.pieces)
-    res = realise(g, mu, source=args.pieces, progress=common.progress)
+    res = realise(g, mu, source=args.pieces, progress=progress.stage)
     png = None
     if args.plot and res.feasible:
         from ..parts.hull import convex_hull
@@ -49,15 +50,15 @@ def _cmd_realise(args, out):
         from ..mechanics import frictional_orientations, grasp_function
         from ..plotting import plot_friction_map
         hull = convex_hull(loads_part(res.part_json(name="realised"), source="<witness>"))
-        png = common._render(plot_friction_map, hull, grasp_function(hull), frictional_orientations(hull, res.mu),
+        png = output.render(plot_friction_map, hull, grasp_function(hull), frictional_orientations(hull, res.mu),
                              {"\u0393_d": res.gamma}, format=fmt,
                              title=f"realised: the witness's \u0393_d at \u03bc = {res.mu} is the input")
     if res.feasible and args.output:
-        _atomic_write(args.output, res.part_json(name="realised"))
+        atomic_write(args.output, res.part_json(name="realised"))
     if png is not None:
-        _atomic_write(args.plot, png)
+        atomic_write(args.plot, png)
     if args.json:
-        out.write(_json_text(realise_report(res, args.pieces)))
+        out.write(json_text(realise_report(res, args.pieces)))
         return 0
     lines = [f"input: {args.pieces}: {len(res.gamma.pieces)} pieces ({len(res.gamma.steps())} steps, "
              f"{len(res.gamma.ramps())} ramps)"]
