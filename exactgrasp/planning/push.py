@@ -1,0 +1,300 @@
+"""Sensorless plans mixing squeezes and push-grasps (docs/push-grasp.md).
+
+The paper (Fig. 9) notes that squeezes orient the pie only up to 180
+degrees (Gamma(theta + pi) = Gamma(theta) + pi: a squeeze cannot tell the
+two jaws apart) and that push-grasps resolve it (section 3, assumption 5;
+Goldberg 1993, Brost 1988).  A push-grasp at gripper angle phi takes world
+orientation psi to ``phi + P(psi - phi)``, P the push function
+(:mod:`~exactgrasp.mechanics.push`); a squeeze, ``phi + Gamma(psi - phi)``.
+Over a full turn a squeeze map is its own lift (its pieces already cover 360
+degrees; its period pi is one of its symmetries, not the plan's).
+
+A mixed plan orients the part modulo the symmetries common to both maps:
+``copies = gcd(copies of Gamma, copies of P)`` (1 for a part without
+rotational symmetry, so 360 degrees).  The goal is a state of ``copies``
+point masses that the rotation by 360/copies maps onto itself, checked
+exactly.
+
+Search: breadth first over exact states (:class:`~exactgrasp.planning.state.State`
+up to rotation), with, at every node, one action per open action class of
+each kind (:func:`~exactgrasp.planning.search.action_classes`: boundaries are
+where a feature of the state crosses a breakpoint of the map).  Open classes
+only: a plan never acts on a class boundary (a knife edge).  A push function
+whose maxima are transcendental (the pie: the centre of mass involves
+atan(3/17)) is applied exactly all the same: each bracketed maximum is
+refined against the orientations the state presents (certified signs,
+:meth:`~exactgrasp.mechanics.push.CriticalPoint.refine`) and replaced by an
+exact proxy on the same side of each of them, so the image is the exact
+image.  Every plan returned is verified by :func:`verify_mixed_plan`, exact
+propagation from the whole circle, independent of the search.
+"""
+from __future__ import annotations
+
+import enum
+from collections import deque
+from dataclasses import dataclass, field
+from math import gcd
+
+from ..errors import ExactGraspError
+from ..mechanics.push import PushFunction
+from ..numbers import Orientation
+from ..numbers.orientation import maybe_multiple_of_2pi, sums_equal
+from .maps import DeterministicAction, period_of
+from .nice import nice_direction
+from .search import action_classes
+from .state import FULL, State, image, image_full
+from .verify import as_action_map
+
+__all__ = ["ActionKind", "PushGraspAction", "MixedPlanResult", "plan_push_grasp", "verify_mixed_plan",
+           "MixedVerification", "push_period"]
+
+_ZERO = Orientation(1, 0)
+
+
+class ActionKind(enum.Enum):
+    """What one action of a mixed plan does (JSON: ``action_kinds``)."""
+
+    SQUEEZE = "squeeze"
+    PUSH_GRASP = "push-grasp"
+
+
+class PushGraspAction:
+    """A push function seen through the planner's map interface: ``image``
+    of a state at gripper angle phi, exact."""
+
+    deterministic = True
+    has_ramps = False
+
+    def __init__(self, pf: PushFunction):
+        if pf.identity:
+            raise ExactGraspError("push-grasp: the radius function is constant (a disk about its centre of "
+                                  "mass): a push never turns the part")
+        if not pf.fixed_exact:
+            raise ExactGraspError("push-grasp: a local minimum of the radius function is transcendental; "
+                                  "planning needs exact fixed points")
+        self.pf = pf
+        self._default = [None if m.exact is not None else nice_direction(m.lo, m.hi) for m in pf.maxima]
+        self.starts = [m.exact if m.exact is not None else p for m, p in zip(pf.maxima, self._default)]
+
+    def map_for(self, xs):
+        """The exact step function equal to P on every orientation of xs
+        (bracketed maxima replaced by refined proxies)."""
+        proxies = []
+        for m in self.pf.maxima:
+            if m.exact is not None:
+                proxies.append(None)
+                continue
+            r = m.refine(xs)
+            proxies.append(r if isinstance(r, Orientation) else nice_direction(*r))
+        return self.pf.step_ramp(proxies)
+
+    def image(self, state: State, phi: Orientation) -> State:
+        if state.full:
+            return image_full(self.pf.step_ramp(self._default), phi)
+        xs = [f - phi for f in state.feature_angles()]
+        return image(state, self.map_for(xs), phi)
+
+    def image_full(self) -> State:
+        return image_full(self.pf.step_ramp(self._default))
+
+    def single(self, psi: Orientation, phi: Orientation) -> Orientation:
+        x = psi - phi
+        return self.map_for([x])(x) + phi
+
+
+def push_period(pf: PushFunction):
+    """(T, copies) of the push function: exact from the step function when
+    its maxima are exact; otherwise the symmetries of its exact fixed points
+    that certified balls on the maxima do not refute (the goal test of a plan
+    is exact in any case)."""
+    if pf.exact:
+        return period_of(pf.step_ramp())
+    fx = pf.fixed_points()
+    n = len(fx)
+    for s in range(1, n + 1):
+        if n % s:
+            continue
+        if s == n:
+            return _ZERO, 1
+        ok = all(sums_equal(fx[(i + s) % n], fx[0], fx[s], fx[i]) for i in range(n))
+        if ok:
+            base = fx[s].angle_ball(128) - fx[0].angle_ball(128)
+            ok = all(maybe_multiple_of_2pi(pf.maxima[(i + s) % n].angle_ball(128) - pf.maxima[i].angle_ball(128)
+                                           - base) for i in range(n))
+        if ok:
+            return fx[s] - fx[0], n // s
+    return _ZERO, 1  # pragma: no cover
+
+
+@dataclass(frozen=True)
+class MixedVerification:
+    ok: bool
+    final: Orientation | None
+    states: tuple
+    reason: str = ""
+
+
+def _is_goal(s: State, k: int, T: Orientation) -> bool:
+    if not s.is_points() or len(s.points) != k:
+        return False
+    if k == 1:
+        return True
+    pts = sorted(s.points)
+    return all((pts[i] + T) == pts[(i + 1) % k] for i in range(k))
+
+
+def _mixed_period(sq, pa: PushGraspAction):
+    Ts, ks = sq.period, sq.copies
+    Tp, kp = push_period(pa.pf)
+    if Ts is None:
+        return Tp, kp
+    k = gcd(ks, kp)
+    if k == 1:
+        return _ZERO, 1
+    if k == ks:
+        return Ts, k
+    if k == kp:
+        return Tp, k
+    return Ts.times(ks // k), k
+
+
+def verify_mixed_plan(squeeze_map, push, actions, kinds, start: State = FULL) -> MixedVerification:
+    """Push every start through the mixed plan exactly; ``ok`` when the final
+    state is one orientation modulo the common period."""
+    sq = as_action_map(squeeze_map)
+    pa = push if isinstance(push, PushGraspAction) else PushGraspAction(push)
+    T, k = _mixed_period(sq, pa)
+    s = start
+    states = []
+    for a, kind in zip(actions, kinds):
+        m = sq if ActionKind(kind) is ActionKind.SQUEEZE else pa
+        s = m.image(s, a)
+        states.append(s)
+    if _is_goal(s, k, T):
+        return MixedVerification(True, min(s.points), tuple(states))
+    why = ("every orientation is still possible" if s.full else
+           f"{len(s.arcs)} arc(s) remain" if s.arcs else f"{len(s.points)} orientations remain ({k} copies)")
+    return MixedVerification(False, None, tuple(states), why)
+
+
+@dataclass
+class MixedPlanResult:
+    """A mixed plan and how exact it is (fields as PlanResult's, plus kinds)."""
+
+    feasible: bool
+    actions: list = field(default_factory=list)
+    kinds: list = field(default_factory=list)
+    final: Orientation | None = None
+    period: Orientation | None = None
+    period_deg: float = 360.0
+    copies: int = 1
+    optimal: bool = False
+    verified: bool = False
+    algorithm: str = ""
+    optimality: str = ""
+    reason: str = ""
+    proven: bool = False
+    states: tuple = ()
+    nodes: int = 0
+
+    @property
+    def length(self) -> int:
+        return len(self.actions) if self.feasible else 0
+
+    @property
+    def actions_deg(self):
+        return [a.degrees() for a in self.actions]
+
+    @property
+    def action_kinds(self):
+        return [k.value for k in self.kinds]
+
+
+def _open_reps(state, starts, T, k):
+    return [c[3] for c in action_classes(state.feature_angles(), starts, T, k) if c[0] == "open"]
+
+
+def plan_push_grasp(squeeze_map, push, max_nodes: int = 4000, max_levels: int = 12, progress=None,
+                    allow_squeeze: bool = True) -> MixedPlanResult:
+    """A shortest plan (breadth first over exact states and open action
+    classes of both kinds) that orients the part modulo its rotational
+    symmetry with squeezes and push-grasps; verified exactly."""
+    sq = as_action_map(squeeze_map)
+    pa = push if isinstance(push, PushGraspAction) else PushGraspAction(push)
+    T, k = _mixed_period(sq, pa)
+    base = dict(period=T, period_deg=360.0 / k, copies=k)
+    kinds_maps = [(ActionKind.PUSH_GRASP, pa, pa.starts)]
+    if allow_squeeze:
+        kinds_maps.insert(0, (ActionKind.SQUEEZE, sq, sq.starts))
+    exact_classes = pa.pf.exact and all(not getattr(m, "has_ramps", False) and m.deterministic
+                                        for _, m, _ in kinds_maps)
+    ids = {}
+    parent = {}
+    queue = deque()
+    found = None
+
+    def add(state, depth, src, kind, phi):
+        nonlocal found
+        key = state.key()
+        if key in ids:
+            return
+        nid = len(ids)
+        ids[key] = nid
+        parent[nid] = (src, kind, phi)
+        if _is_goal(state, k, T):
+            found = nid
+            return
+        queue.append((nid, state, depth))
+    ids[FULL.key()] = 0
+    parent[0] = None
+    for kind, m, _ in kinds_maps:
+        add(m.image(FULL, _ZERO), 1, 0, kind, _ZERO)
+        if found is not None:
+            break
+    while found is None and queue:
+        nid, s, depth = queue.popleft()
+        if depth >= max_levels:
+            continue
+        if progress is not None:
+            progress(depth, len(ids))
+        for kind, m, starts in kinds_maps:
+            for phi in _open_reps(s, starts, T, k):
+                add(m.image(s, phi), depth + 1, nid, kind, phi)
+                if found is not None:
+                    break
+            if found is not None:
+                break
+        if len(ids) > max_nodes:
+            break
+    algorithm = ("breadth-first search over exact states, one action per open class of each kind "
+                 "(squeezes and push-grasps)" if allow_squeeze else
+                 "breadth-first search over exact states, push-grasps only")
+    if found is None:
+        exhausted = not queue and len(ids) <= max_nodes
+        return MixedPlanResult(False, algorithm=algorithm, proven=exhausted and exact_classes,
+                               reason=("no plan exists among actions inside open classes (every reachable state "
+                                       "searched exactly)" if exhausted and exact_classes else
+                                       "no plan found within the search budget (not a proof)"), nodes=len(ids),
+                               **base)
+    acts, kinds = [], []
+    nid = found
+    while parent[nid] is not None:
+        src, kind, phi = parent[nid]
+        acts.append(phi)
+        kinds.append(kind)
+        nid = src
+    acts.reverse()
+    kinds.reverse()
+    ver = verify_mixed_plan(sq, pa, acts, kinds)
+    if not ver.ok:  # pragma: no cover - never hand out an unverified plan
+        raise ExactGraspError(f"internal error: the mixed plan does not verify ({ver.reason})")
+    if len(acts) == 1:
+        optimal, why = True, "proven: one action (no action leaves every orientation possible)"
+    elif exact_classes:
+        optimal, why = True, ("proven among plans acting inside open classes: breadth-first search over every "
+                              "open class of both kinds (complete for step functions)")
+    else:
+        optimal, why = False, ("not proven optimal: shortest found over one action per open class (a map with "
+                               "ramps, or push maxima known by certified brackets, makes the classes approximate)")
+    return MixedPlanResult(True, actions=acts, kinds=kinds, final=ver.final, optimal=optimal, verified=True,
+                           algorithm=algorithm, optimality=why, states=ver.states, nodes=len(ids), **base)
