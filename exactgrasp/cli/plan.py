@@ -90,6 +90,10 @@ def _cmd_plan(args, out):
     from ..planning import plan
 
     prog = _Progress()
+    if getattr(args, "push_grasp", False):  # push-grasps mixed with squeezes (cli/push.py, docs/push-grasp.md)
+        from .push import run_push_plan
+        return run_push_plan(args, out, spec, hull, build_map(hull, gamma, model, reading, mu, where), name, model,
+                             reading, mu, progress=prog)
     common.progress("plan search")
     if args.via_dual:
         result, m = _via_dual(hull, gamma, model, reading, mu, where, prog)
@@ -162,6 +166,9 @@ def register(sub):
                    help="deterministic: path (default) or literal; nondeterministic: wedge (default) or interval")
     g.add_argument("--via-dual", action="store_true",
                    help="plan on the dual part under zero friction (deterministic model; needs exactgrasp.duality)")
+    g.add_argument("--push-grasp", action="store_true",
+                   help="mix push-grasps with squeezes: orient modulo the part's rotational symmetry (360 deg "
+                        "when it has none); docs/push-grasp.md")
     g.add_argument("--json", action="store_true", help="print JSON instead of text")
     g.add_argument("--plot", metavar="FILE", help="write the plan's traces and shrinking states (e.g. plan.png)")
     g.add_argument("--graph", metavar="FILE", help="write the plan-search graph as GraphML (exact labels)")

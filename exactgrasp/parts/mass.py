@@ -555,7 +555,16 @@ def centre_of_mass(hull) -> CentreOfMass:
 
 
 def _quotient(num: LinearForm, den: LinearForm, name) -> LinearForm:
+    """num / den for a transcendental den: exact when num is an exact
+    multiple q * den (an offset ellipse: moment = centre * area), else a
+    ball-only form."""
     if num.is_exact() and _is_zero(num.const):
         return LinearForm(0)
+    k = next(iter(den.terms))
+    if k in num.terms:
+        q = _div(num.terms[k][0], den.terms[k][0])
+        rest = num - den.scale(q)
+        if rest.is_exact() and _is_zero(rest.const):
+            return LinearForm(q)
     tau = Transcendental(("quotient", name, id(num)), lambda prec: num.ball(prec) / den.ball(prec), name)
     return LinearForm(0, {tau.key: (1, tau)})

@@ -1,0 +1,83 @@
+"""``exactgrasp plan PART --push-grasp``: plans mixing squeezes and push-grasps
+(docs/push-grasp.md).  Called from :mod:`exactgrasp.cli.plan`; kept apart so
+that the squeeze planner's command stays as it is."""
+from __future__ import annotations
+
+from .common import _json_text, _model_line
+
+
+def push_plan_report(name, result, model, reading, mu, pf) -> dict:
+    """The JSON of ``plan --push-grasp --json``: the fields of ``plan --json``
+    plus ``action_kinds`` and the push function used."""
+    out = {"part": name, "model": model, "reading": reading, "mu": None if mu is None else str(mu),
+           "push_grasp": True, "pushing_jaw": "upper",
+           "feasible": result.feasible, "length": result.length,
+           "actions_deg": result.actions_deg, "actions": [str(a) for a in result.actions],
+           "action_kinds": result.action_kinds,
+           "final_deg": None if result.final is None else result.final.degrees(),
+           "final": None if result.final is None else str(result.final),
+           "period_deg": result.period_deg, "optimal": result.optimal, "verified": result.verified,
+           "algorithm": result.algorithm, "optimality": result.optimality,
+           "centre_of_mass": _com_json(pf.com),
+           "push_function": pf.to_json()}
+    if not result.feasible:
+        out["reason"] = result.reason
+        out["proven"] = result.proven
+    return out
+
+
+def _com_json(com):
+    ex = com.exact
+    x, y = com.floats()
+    return {"x": x, "y": y, "exact": None if ex is None else [str(ex[0]), str(ex[1])],
+            "certified": ex is None}
+
+
+def push_plan_text(name, result, model, reading, mu, pf) -> str:
+    x, y = pf.com.floats()
+    ex = pf.com.exact
+    com = f"({ex[0]}, {ex[1]})" if ex is not None else f"({x:.12g}, {y:.12g}) (certified ball: not algebraic)"
+    lines = [f"part: {name}", _model_line(model, reading, mu) + " (squeezes)",
+             "push-grasp: the upper jaw pushes; the part turns about its centre of mass to a local minimum "
+             "of the radius function (Mason's rule), then the lower jaw closes without turning it",
+             f"centre of mass: {com}", f"search: {result.algorithm}"]
+    if not result.feasible:
+        lines.append(f"no plan: {result.reason}")
+        return "\n".join(lines)
+    n_push = sum(1 for k in result.action_kinds if k == "push-grasp")
+    lines.append(f"plan: {result.length} action{'s' if result.length != 1 else ''} ({n_push} push-grasp"
+                 f"{'s' if n_push != 1 else ''}), "
+                 f"{'optimal: ' + result.optimality if result.optimal else result.optimality}")
+    lines.append("verified: every start (up to measure zero) ends at "
+                 f"{result.final.degrees():.4f} deg = {result.final} modulo {result.period_deg:g} deg")
+    lines.append("")
+    lines.append("actions (world frame; the first may be at any angle):")
+    for i, (a, k) in enumerate(zip(result.actions, result.action_kinds), 1):
+        lines.append(f"  {i:>3}  {k:<10}  {a.degrees():10.4f} deg   {a}")
+    return "\n".join(lines)
+
+
+def run_push_plan(args, out, spec, hull, m, name, model, reading, mu, progress=None) -> int:
+    """Plan with squeezes (on the map ``m``) and push-grasps; print; return 0."""
+    from ..mechanics.push import push_function
+    from ..planning.push import plan_push_grasp
+    from . import common
+
+    common.progress("centre of mass and push function")
+    pf = push_function(hull)
+    common.progress("mixed plan search")
+    result = plan_push_grasp(m, pf, progress=progress)
+    if progress is not None:
+        progress.done()
+    text = (_json_text(push_plan_report(name, result, model, reading, mu, pf)) if args.json
+            else push_plan_text(name, result, model, reading, mu, pf) + "\n")
+    if getattr(args, "plot", None) and result.feasible:
+        from ..planning.push_plot import plot_push_plan
+        from .common import _atomic_write, _render, _check_plot_target
+        fmt = _check_plot_target(args.plot)
+        _atomic_write(args.plot, _render(plot_push_plan, hull, pf, result, format=fmt,
+                                         title=f"{name}: {result.length}-action plan with push-grasps"))
+        if not args.json:
+            text += f"written: {args.plot}\n"
+    out.write(text)
+    return 0
