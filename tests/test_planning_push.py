@@ -1,0 +1,200 @@
+"""Plans mixing squeezes and push-grasps (exactgrasp/planning/push.py): the pie
+of Figure 9 oriented modulo 360 degrees (squeezes alone orient it only up to
+180), random asymmetric polygons oriented modulo 360, each plan verified by
+exact propagation and replayed on a grid of starts by an independent float
+model (descents of the diameter and radius functions on the outline)."""
+import json
+import math
+import random
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+from exactgrasp import Orientation, PartSpec, convex_hull, grasp_function
+from exactgrasp.mechanics.push import push_function
+from exactgrasp.parts.builtin import load_builtin
+from exactgrasp.planning import plan
+from exactgrasp.planning.push import ActionKind, PushGraspAction, plan_push_grasp, verify_mixed_plan
+from exactgrasp.planning.state import State
+
+
+def outline(hull, per_arc=2000):
+    pts = []
+    for item in hull.boundary():
+        if item[0] == "vertex":
+            pts.append((float(item[1][0]), float(item[1][1])))
+        else:
+            _, g, t0, t1 = item
+            a, b = float(t0), float(t1)
+            pts += [g.arc.point_float(a + (b - a) * k / per_arc) for k in range(per_arc + 1)]
+    return pts
+
+
+def float_model(hull):
+    """Independent float squeeze (descent of the diameter d) and push
+    (descent of the radius r about the float centroid) on outline samples."""
+    pts = outline(hull)
+    A = cx = cy = 0.0
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:] + pts[:1]):
+        w = x0 * y1 - x1 * y0
+        A += w / 2
+        cx += (x0 + x1) * w / 6
+        cy += (y0 + y1) * w / 6
+    cx, cy = cx / A, cy / A
+    X = np.array([x - cx for x, _ in pts])
+    Y = np.array([y - cy for _, y in pts])
+
+    def r(t):
+        return float(np.max(X * math.sin(t) + Y * math.cos(t)))
+
+    def d(t):
+        ys = X * math.sin(t) + Y * math.cos(t)
+        return float(ys.max() - ys.min())
+
+    def descend(f, th):
+        """Monotone descent with steps of at most 0.005 rad (it cannot jump a
+        basin unless it starts within that of a maximum), down to 1e-8 rad."""
+        h = 1e-6
+        f0 = f(th)
+        if f(th + h) < f0:
+            sgn = 1
+        elif f(th - h) < f0:
+            sgn = -1
+        else:
+            return th
+        step, cur = h, f0
+        while step > 1e-8:
+            nxt = th + sgn * step
+            v = f(nxt)
+            if v < cur:
+                th, cur = nxt, v
+                step = min(step * 2, 0.005)
+            else:
+                step /= 2
+        return th
+
+    def run(psi_deg, actions, kinds):
+        psi = math.radians(psi_deg)
+        for phi, k in zip(actions, kinds):
+            f = d if k == "squeeze" else r
+            psi = math.radians(phi) + descend(f, psi - math.radians(phi))
+        return math.degrees(psi) % 360.0
+    return run
+
+
+def _dist(a, b):
+    x = (a - b) % 360.0
+    return min(x, 360.0 - x)
+
+
+def _grid_check(hull, result, step=5, tol=0.2):
+    run = float_model(hull)
+    acts = result.actions_deg
+    final = result.final.degrees()
+    bad = [psi for psi in range(0, 360, step)
+           if _dist(run(psi + 0.37, acts, result.action_kinds), final) > tol]
+    return bad
+
+
+def _exact_grid(sq, pa, result, step=5):
+    """Single starts through the exact maps (rational directions near the grid)."""
+    out = []
+    for k in range(0, 360, step):
+        a = math.radians(k + 0.37)
+        psi = Orientation(Fraction(math.cos(a)).limit_denominator(10 ** 9), Fraction(math.sin(a)).limit_denominator(10 ** 9))
+        for phi, kind in zip(result.actions, result.kinds):
+            psi = (sq.g(psi - phi) + phi) if kind is ActionKind.SQUEEZE else pa.single(psi, phi)
+        out.append(psi)
+    return out
+
+
+def test_pie_oriented_modulo_360():
+    h = convex_hull(load_builtin("pie-40"))
+    g = grasp_function(h)
+    # squeezes alone: period 180, as the paper's Figure 9 says
+    r_sq = plan(g)
+    assert r_sq.feasible and r_sq.period_deg == 180.0
+    pf = push_function(h)
+    res = plan_push_grasp(g, pf)
+    assert res.feasible and res.verified and res.period_deg == 360.0 and res.copies == 1
+    assert ActionKind.PUSH_GRASP in res.kinds
+    assert len(res.action_kinds) == res.length
+    ver = verify_mixed_plan(g, pf, res.actions, res.kinds)
+    assert ver.ok and ver.final == res.final
+    # exact single starts, a grid of them, all end at the one final orientation
+    from exactgrasp.planning.verify import as_action_map
+    ends = _exact_grid(as_action_map(g), PushGraspAction(pf), res)
+    assert all(e == res.final for e in ends)
+    # the independent float model agrees on every grid start
+    assert _grid_check(h, res) == []
+
+
+def test_squeezes_alone_leave_the_pie_two_orientations():
+    h = convex_hull(load_builtin("pie-40"))
+    g = grasp_function(h)
+    r_sq = plan(g)
+    # the squeeze plan, read modulo 360, leaves psi and psi + 180 apart
+    ver = verify_mixed_plan(g, push_function(h), r_sq.actions, [ActionKind.SQUEEZE] * r_sq.length)
+    assert not ver.ok and len(ver.states[-1].points) == 2
+
+
+def test_push_grasps_alone_orient_a_triangle():
+    h = convex_hull(PartSpec("t", points=((0, 0), (4, 0), (1, 3))))
+    res = plan_push_grasp(grasp_function(h), push_function(h), allow_squeeze=False)
+    assert res.feasible and set(res.kinds) == {ActionKind.PUSH_GRASP} and res.period_deg == 360.0
+    assert _grid_check(h, res) == []
+
+
+def _random_polygon(seed, n):
+    rnd = random.Random(seed)
+    pts = []
+    for k in range(n):
+        a = 2 * math.pi * (k + rnd.random() * 0.8) / n
+        rr = rnd.uniform(0.5, 1.5)
+        pts.append((Fraction(round(rr * math.cos(a) * 1000), 1000), Fraction(round(rr * math.sin(a) * 1000), 1000)))
+    return convex_hull(PartSpec(f"r{seed}", points=tuple(pts)))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_random_asymmetric_polygons_modulo_360(seed):
+    h = _random_polygon(seed, 5 + seed % 3)
+    g = grasp_function(h)
+    pf = push_function(h)
+    res = plan_push_grasp(g, pf)
+    assert res.feasible and res.verified and res.period_deg == 360.0
+    assert res.optimal       # step functions with exact classes: the search is complete over open classes
+    from exactgrasp.planning.verify import as_action_map
+    assert all(e == res.final for e in _exact_grid(as_action_map(g), PushGraspAction(pf), res))
+    assert len(_grid_check(h, res)) <= 1     # float descents next to a breakpoint may go either way
+
+
+def test_square_keeps_its_symmetry():
+    h = convex_hull(PartSpec("sq", points=((0, 0), (1, 0), (1, 1), (0, 1))))
+    res = plan_push_grasp(grasp_function(h), push_function(h))
+    assert res.feasible and res.copies == 4 and res.period_deg == 90.0
+
+
+def test_disk_is_refused():
+    from exactgrasp.errors import ExactGraspError
+    h = convex_hull(load_builtin("disk"))
+    with pytest.raises(ExactGraspError):
+        plan_push_grasp(grasp_function(h), push_function(h))
+
+
+def test_cli_push_grasp_json(capsys):
+    from exactgrasp.cli import main
+    assert main(["plan", "pie-40", "--push-grasp", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["period_deg"] == 360.0 and out["verified"] and out["feasible"]
+    assert len(out["action_kinds"]) == out["length"] == len(out["actions"])
+    assert set(out["action_kinds"]) <= {"squeeze", "push-grasp"} and "push-grasp" in out["action_kinds"]
+    assert out["pushing_jaw"] == "upper"
+    assert out["centre_of_mass"]["exact"] is None and out["centre_of_mass"]["certified"]
+
+
+def test_cli_push_grasp_text(capsys):
+    from exactgrasp.cli import main
+    assert main(["plan", "triangle", "--push-grasp"]) == 0
+    text = capsys.readouterr().out
+    assert "push-grasp" in text and "modulo 360 deg" in text and "centre of mass: (11/6, 1)" in text
