@@ -146,6 +146,11 @@ def _cmd_simulate(args, out):
         actions = [_theta("--plan", t)[:2] for t in texts]
     settings = _settings(args)
     tol = 0.5 if args.tolerance is None else _positive("--tolerance", args.tolerance)
+    if args.kinds is not None:  # a plan with push-grasps (cli/simulate_push.py)
+        if actions is None:
+            raise UsageError("--kinds needs --plan (one kind per action)")
+        from .simulate_push import run_mixed
+        return run_mixed(args, out, mu, start_deg, actions, settings, tol)
     if args.animate:
         if os.path.splitext(args.animate)[1].lower() != ".gif":
             raise UsageError(f"{args.animate}: --animate writes a GIF: give a file name ending in .gif")
@@ -205,6 +210,9 @@ def register(sub):
     s.add_argument("--plan", metavar="DEG,DEG,...",
                    help="gripper angles in the world frame, in degrees or exactly as atan2(Y, X) (as in the "
                         "\"actions\" of 'plan --json'), separated by commas: squeeze once per angle")
+    s.add_argument("--kinds", metavar="KIND,KIND,...",
+                   help="one action kind per --plan angle, squeeze or push-grasp (as \"action_kinds\" of "
+                        "'plan --push-grasp --json'); zero friction")
     s.add_argument("--animate", metavar="FILE.gif", help="write a GIF of the trace (the part between the jaws)")
     s.add_argument("--json", action="store_true", help="print JSON instead of tables")
     s.add_argument("--tolerance", metavar="DEG", help="agreement tolerance in degrees (default 0.5)")

@@ -55,7 +55,7 @@ from ..numbers.real import rational_between
 from ..parts.mass import CentreOfMass, LinearForm, centre_of_mass
 from .steps import Piece, StepRampFunction, STEP, RAMP
 
-__all__ = ["CriticalPoint", "PushFunction", "push_function", "radius_ball", "radius_float"]
+__all__ = ["CriticalPoint", "PushFunction", "push_function", "radius_ball", "radius_float", "outline_float"]
 
 
 def _inside(lo, x, hi):
@@ -445,10 +445,24 @@ def _piece_at(hull, theta):
     return ps[-1]
 
 
-def radius_float(hull, com: CentreOfMass, thetas_rad):
-    """r at float angles (radians), by dense sampling of the boundary: for plots only."""
-    from ..simulation.outline import outline_points
-    pts = outline_points(hull)
+def outline_float(hull, samples: int = 400):
+    """Float boundary points (vertices, and samples along arc pieces), for plots."""
+    pts = []
+    for item in hull.boundary():
+        if item[0] == "vertex":
+            pts.append((float(item[1][0]), float(item[1][1])))
+        elif item[0] == "circle":
+            pts += item[1].sample_float(samples)
+        else:
+            _, geom, t0, t1 = item
+            a, b = float(t0), float(t1)
+            pts += [geom.arc.point_float(a + (b - a) * k / samples) for k in range(samples + 1)]
+    return pts
+
+
+def radius_float(hull, com: CentreOfMass, thetas_rad, samples: int = 400):
+    """r at float angles (radians) from sampled boundary points: for plots only."""
+    pts = outline_float(hull, samples)
     cx, cy = com.floats()
     out = []
     for th in thetas_rad:
