@@ -64,12 +64,13 @@ def float_model(hull):
         else:
             return th
         step, cur = h, f0
-        while step > 1e-8:
-            nxt = th + sgn * step
-            v = f(nxt)
-            if v < cur:
-                th, cur = nxt, v
-                step = min(step * 2, 0.005)
+        while step > 1e-9:
+            for d in (sgn, -sgn):          # an overshoot past the minimum comes back
+                v = f(th + d * step)
+                if v < cur:
+                    th, cur, sgn = th + d * step, v, d
+                    step = min(step * 2, 0.005)
+                    break
             else:
                 step /= 2
         return th
@@ -166,7 +167,7 @@ def test_random_asymmetric_polygons_modulo_360(seed):
     assert res.optimal       # step functions with exact classes: the search is complete over open classes
     from exactgrasp.planning.verify import as_action_map
     assert all(e == res.final for e in _exact_grid(as_action_map(g), PushGraspAction(pf), res))
-    assert len(_grid_check(h, res)) <= 1     # float descents next to a breakpoint may go either way
+    assert _grid_check(h, res) == []
 
 
 def test_square_keeps_its_symmetry():
@@ -198,3 +199,19 @@ def test_cli_push_grasp_text(capsys):
     assert main(["plan", "triangle", "--push-grasp"]) == 0
     text = capsys.readouterr().out
     assert "push-grasp" in text and "modulo 360 deg" in text and "centre of mass: (11/6, 1)" in text
+
+
+def test_beam_fallback_finds_a_verified_plan():
+    # a near-regular 10-gon: long plans; a tiny exact budget forces the beam search
+    rnd = random.Random(10)
+    pts = []
+    for k in range(10):
+        a = 2 * math.pi * (k + rnd.random() * 0.8) / 10
+        rr = 1 + 0.05 * rnd.random()
+        pts.append((Fraction(round(rr * math.cos(a) * 10 ** 6), 10 ** 6), Fraction(round(rr * math.sin(a) * 10 ** 6), 10 ** 6)))
+    h = convex_hull(PartSpec("p10", points=tuple(pts)))
+    g, pf = grasp_function(h), push_function(h)
+    res = plan_push_grasp(g, pf, max_nodes=30)
+    assert res.feasible and res.verified and not res.optimal and "beam" in res.algorithm
+    assert verify_mixed_plan(g, pf, res.actions, res.kinds).ok
+    assert _grid_check(h, res) == []

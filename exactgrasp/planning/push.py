@@ -214,11 +214,17 @@ def _open_reps(state, starts, T, k):
     return [c[3] for c in action_classes(state.feature_angles(), starts, T, k) if c[0] == "open"]
 
 
-def plan_push_grasp(squeeze_map, push, max_nodes: int = 4000, max_levels: int = 12, progress=None,
-                    allow_squeeze: bool = True) -> MixedPlanResult:
+def plan_push_grasp(squeeze_map, push, max_nodes: int = 1500, max_levels: int = 12, progress=None,
+                    allow_squeeze: bool = True, beam_width: int = 6, beam_levels: int = 60) -> MixedPlanResult:
     """A shortest plan (breadth first over exact states and open action
     classes of both kinds) that orients the part modulo its rotational
-    symmetry with squeezes and push-grasps; verified exactly."""
+    symmetry with squeezes and push-grasps; verified exactly.
+
+    When the breadth-first search passes ``max_nodes`` states, a beam search
+    (``beam_width`` states per level, ranked by the float measure of the
+    smallest arc holding them: a heuristic that only orders the search) looks
+    for some plan; its plan is verified exactly like any other and reported
+    as not proven optimal."""
     sq = as_action_map(squeeze_map)
     pa = push if isinstance(push, PushGraspAction) else PushGraspAction(push)
     T, k = _mixed_period(sq, pa)
@@ -269,7 +275,13 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 4000, max_levels: int = 
     algorithm = ("breadth-first search over exact states, one action per open class of each kind "
                  "(squeezes and push-grasps)" if allow_squeeze else
                  "breadth-first search over exact states, push-grasps only")
-    if found is None:
+    beam_path = None
+    if found is None and len(ids) > max_nodes and beam_width:
+        beam_path = _beam_search(kinds_maps, T, k, beam_width, beam_levels, progress)
+        if beam_path is not None:
+            algorithm += (f"; over budget ({max_nodes} states): beam search (width {beam_width}, states ranked by "
+                          f"the float measure of their hull, a heuristic only)")
+    if found is None and beam_path is None:
         exhausted = not queue and len(ids) <= max_nodes
         return MixedPlanResult(False, algorithm=algorithm, proven=exhausted and exact_classes,
                                reason=("no plan exists among actions inside open classes (every reachable state "
@@ -277,19 +289,25 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 4000, max_levels: int = 
                                        "no plan found within the search budget (not a proof)"), nodes=len(ids),
                                **base)
     acts, kinds = [], []
-    nid = found
-    while parent[nid] is not None:
-        src, kind, phi = parent[nid]
-        acts.append(phi)
-        kinds.append(kind)
-        nid = src
-    acts.reverse()
-    kinds.reverse()
+    if beam_path is not None:
+        kinds = [kd for kd, _ in beam_path]
+        acts = [phi for _, phi in beam_path]
+    else:
+        nid = found
+        while parent[nid] is not None:
+            src, kind, phi = parent[nid]
+            acts.append(phi)
+            kinds.append(kind)
+            nid = src
+        acts.reverse()
+        kinds.reverse()
     ver = verify_mixed_plan(sq, pa, acts, kinds)
     if not ver.ok:  # pragma: no cover - never hand out an unverified plan
         raise ExactGraspError(f"internal error: the mixed plan does not verify ({ver.reason})")
     if len(acts) == 1:
         optimal, why = True, "proven: one action (no action leaves every orientation possible)"
+    elif beam_path is not None:
+        optimal, why = False, "not proven optimal: found by the beam search after the exact search ran over budget"
     elif exact_classes:
         optimal, why = True, ("proven among plans acting inside open classes: breadth-first search over every "
                               "open class of both kinds (complete for step functions)")
@@ -298,3 +316,47 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 4000, max_levels: int = 
                                "ramps, or push maxima known by certified brackets, makes the classes approximate)")
     return MixedPlanResult(True, actions=acts, kinds=kinds, final=ver.final, optimal=optimal, verified=True,
                            algorithm=algorithm, optimality=why, states=ver.states, nodes=len(ids), **base)
+
+
+def _hull_measure(state: State, T: Orientation, k: int) -> float:
+    """Float measure (degrees) of the smallest arc holding one period's copy
+    of the state, plus a small count of features: for ranking only."""
+    if state.full:
+        return 1e9
+    per = 360.0 / k
+    xs = sorted({round(f.degrees() % per, 9) for f in state.feature_angles()})
+    if not xs:
+        return 1e9
+    gaps = [b - a for a, b in zip(xs, xs[1:])] + [xs[0] + per - xs[-1]]
+    arcs = sum(1 for _ in state.arcs)
+    return per - max(gaps) + 1e-3 * (len(state.points) + 10 * arcs)
+
+
+def _beam_search(kinds_maps, T, k, width, levels, progress):
+    level = []
+    for kind, m, _ in kinds_maps:
+        s = m.image(FULL, _ZERO)
+        if _is_goal(s, k, T):
+            return [(kind, _ZERO)]
+        level.append((_hull_measure(s, T, k), s, [(kind, _ZERO)]))
+    seen = {s.key() for _, s, _ in level}
+    for depth in range(2, levels + 1):
+        cand = []
+        for _, s, path in level:
+            for kind, m, starts in kinds_maps:
+                for phi in _open_reps(s, starts, T, k):
+                    t = m.image(s, phi)
+                    if _is_goal(t, k, T):
+                        return path + [(kind, phi)]
+                    key = t.key()
+                    if key in seen:
+                        continue
+                    seen.add(key)
+                    cand.append((_hull_measure(t, T, k), t, path + [(kind, phi)]))
+        if progress is not None:
+            progress(depth, len(seen))
+        if not cand:
+            return None
+        cand.sort(key=lambda c: c[0])
+        level = cand[:width]
+    return None
