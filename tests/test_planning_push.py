@@ -215,3 +215,44 @@ def test_beam_fallback_finds_a_verified_plan():
     assert res.feasible and res.verified and not res.optimal and "beam" in res.algorithm
     assert verify_mixed_plan(g, pf, res.actions, res.kinds).ok
     assert _grid_check(h, res) == []
+
+
+def _perturbed(actions, eps_deg, rnd):
+    out = []
+    for a in actions:
+        t = a.radians() + math.radians(rnd.uniform(-eps_deg, eps_deg))
+        out.append(Orientation(Fraction(math.cos(t)).limit_denominator(10 ** 12),
+                               Fraction(math.sin(t)).limit_denominator(10 ** 12)))
+    return out
+
+
+@pytest.mark.parametrize("part", ["pie-40", "triangle", "rectangle-2x1"])
+def test_certified_margin_survives_perturbations(part):
+    h = convex_hull(load_builtin(part))
+    g, pf = grasp_function(h), push_function(h)
+    res = plan_push_grasp(g, pf)
+    assert res.margin is not None and res.margin > 0
+    eps = float(res.margin) * (1 - 1e-6)
+    rnd = random.Random(7)
+    for _ in range(25):
+        acts = _perturbed(res.actions, eps, rnd)
+        assert verify_mixed_plan(g, pf, acts, res.kinds).ok
+
+
+def test_margin_in_json(capsys):
+    from exactgrasp.cli import main
+    assert main(["plan", "pie-40", "--push-grasp", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["margin_kind"] == "certified lower bound" and Fraction(out["margin"]) > 0
+    assert abs(float(Fraction(out["margin"])) - out["margin_deg"]) < 1e-12
+
+
+def test_knife_edge_action_has_no_margin():
+    from exactgrasp.planning.push import certified_margin
+    h = convex_hull(PartSpec("t", points=((0, 0), (4, 0), (1, 3))))
+    g, pf = grasp_function(h), push_function(h)
+    res = plan_push_grasp(g, pf)
+    p = res.states[0].points[0]
+    edge = p - pf.maxima[0].exact           # a point of the first state lands exactly on a breakpoint
+    cert = certified_margin(g, pf, [res.actions[0], edge], [ActionKind.PUSH_GRASP, ActionKind.PUSH_GRASP])
+    assert cert.lower_deg == 0

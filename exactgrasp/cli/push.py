@@ -3,6 +3,7 @@
 that the squeeze planner's command stays as it is."""
 from __future__ import annotations
 
+from ..planning.push import decimal_string
 from .common import _json_text, _model_line
 
 
@@ -18,6 +19,10 @@ def push_plan_report(name, result, model, reading, mu, pf) -> dict:
            "final": None if result.final is None else str(result.final),
            "period_deg": result.period_deg, "optimal": result.optimal, "verified": result.verified,
            "algorithm": result.algorithm, "optimality": result.optimality,
+           "margin": None if result.margin is None else decimal_string(result.margin),
+           "margin_deg": None if result.margin is None else float(result.margin),
+           "margin_kind": None if result.margin is None else "certified lower bound",
+           "margin_reason": result.margin_reason or None,
            "centre_of_mass": _com_json(pf.com),
            "push_function": pf.to_json()}
     if not result.feasible:
@@ -50,10 +55,17 @@ def push_plan_text(name, result, model, reading, mu, pf) -> str:
                  f"{'optimal: ' + result.optimality if result.optimal else result.optimality}")
     lines.append("verified: every start (up to measure zero) ends at "
                  f"{result.final.degrees():.4f} deg = {result.final} modulo {result.period_deg:g} deg")
+    if result.margin is not None:
+        lines.append(f"margin: >= {decimal_string(result.margin)} deg (certified lower bound: every execution with each action "
+                     f"off by at most this much orients the part)")
+    else:
+        lines.append(f"margin: not certified ({result.margin_reason})")
     lines.append("")
     lines.append("actions (world frame; the first may be at any angle):")
+    per = list(result.margin_per_action_deg) + [None] * result.length
     for i, (a, k) in enumerate(zip(result.actions, result.action_kinds), 1):
-        lines.append(f"  {i:>3}  {k:<10}  {a.degrees():10.4f} deg   {a}")
+        room = "" if per[i - 1] is None else f"   (its windows allow {per[i - 1]:.4f} deg)"
+        lines.append(f"  {i:>3}  {k:<10}  {a.degrees():10.4f} deg   {a}{room}")
     return "\n".join(lines)
 
 

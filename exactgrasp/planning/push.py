@@ -31,6 +31,8 @@ propagation from the whole circle, independent of the search.
 from __future__ import annotations
 
 import enum
+import math
+from fractions import Fraction
 from collections import deque
 from dataclasses import dataclass, field
 from math import gcd
@@ -46,7 +48,7 @@ from .state import FULL, State, image, image_full
 from .verify import as_action_map
 
 __all__ = ["ActionKind", "PushGraspAction", "MixedPlanResult", "plan_push_grasp", "verify_mixed_plan",
-           "MixedVerification", "push_period"]
+           "MixedVerification", "push_period", "certified_margin", "MarginCertificate"]
 
 _ZERO = Orientation(1, 0)
 
@@ -196,6 +198,9 @@ class MixedPlanResult:
     proven: bool = False
     states: tuple = ()
     nodes: int = 0
+    margin: Fraction | None = None        # certified lower bound on the margin, degrees (exact rational)
+    margin_reason: str = ""
+    margin_per_action_deg: tuple = ()
 
     @property
     def length(self) -> int:
@@ -314,8 +319,11 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 1500, max_levels: int = 
     else:
         optimal, why = False, ("not proven optimal: shortest found over one action per open class (a map with "
                                "ramps, or push maxima known by certified brackets, makes the classes approximate)")
+    cert = certified_margin(sq, pa, acts, kinds)
     return MixedPlanResult(True, actions=acts, kinds=kinds, final=ver.final, optimal=optimal, verified=True,
-                           algorithm=algorithm, optimality=why, states=ver.states, nodes=len(ids), **base)
+                           algorithm=algorithm, optimality=why, states=ver.states, nodes=len(ids),
+                           margin=cert.lower_deg, margin_reason=cert.reason,
+                           margin_per_action_deg=cert.per_action_deg, **base)
 
 
 def _hull_measure(state: State, T: Orientation, k: int) -> float:
@@ -360,3 +368,126 @@ def _beam_search(kinds_maps, T, k, width, levels, progress):
         cand.sort(key=lambda c: c[0])
         level = cand[:width]
     return None
+
+
+# ----------------------------------------------------------------- margins
+
+@dataclass(frozen=True)
+class MarginCertificate:
+    """A certified lower bound on the margin of a mixed plan (docs/push-grasp.md,
+    section 8): ``lower_deg`` (an exact rational number of degrees, or None
+    with ``reason``) and the bound each action allows (``per_action_deg``,
+    floats, the first action None: any error of it only rotates everything)."""
+
+    lower_deg: Fraction | None
+    per_action_deg: tuple = ()
+    reason: str = ""
+
+
+def _ball_deg(x):
+    import flint
+    return x * 180 / flint.arb.pi()
+
+
+def _ccw_ball(a_ball, b_ball):
+    """(b - a) reduced into [0, 2 pi) as a ball (a, b: angle balls, radians)."""
+    import flint
+    two_pi = 2 * flint.arb.pi()
+    v = b_ball - a_ball
+    k = math.floor(float(v.mid()) / float(two_pi.mid()))
+    return v - k * two_pi
+
+
+def _breakpoint_ball(x, prec):
+    return x.angle_ball(prec)
+
+
+def certified_margin(squeeze_map, push, actions, kinds, prec: int = 128) -> MarginCertificate:
+    """A certified lower bound eps on the margin: every execution with
+    |d_i| <= eps orients the part (docs/push-grasp.md, section 8).
+
+    Sufficient condition, checked along the exact propagation.  After the
+    first action the state is its exact points, each carried with the index
+    j of the last action that moved it (its perturbed position is the exact
+    one plus d_j).  At action i a point's relative orientation is then off by
+    d_j - d_i, within 2 eps: if it lies inside its piece at a certified
+    distance > 2 eps from both ends, it stays in that piece.  On a step it
+    goes to the fixed point, carried by i; on a ramp it stays, still carried
+    by j.  Two points that meet must be carried by the same index (otherwise
+    an error would pull them apart).  The first action's error only rotates
+    everything."""
+    sq = as_action_map(squeeze_map)
+    pa = push if isinstance(push, PushGraspAction) else PushGraspAction(push)
+    if not sq.deterministic:
+        return MarginCertificate(None, (), "a non-deterministic squeeze map: not certified by this argument")
+    if not actions:
+        return MarginCertificate(None, (), "no action")
+    k0 = ActionKind(kinds[0])
+    s1 = (sq if k0 is ActionKind.SQUEEZE else pa).image(FULL, actions[0])
+    if s1.full or s1.arcs:
+        return MarginCertificate(None, (None,), "the first action leaves arcs: not certified by this argument")
+    pts = {p: 0 for p in s1.points}
+    per = [None]
+    best = None
+    for i in range(1, len(actions)):
+        phi, kind = actions[i], ActionKind(kinds[i])
+        low = None
+        nxt = []
+        for p, tag in pts.items():
+            rel = p - phi
+            if kind is ActionKind.SQUEEZE:
+                piece = sq.g.piece_at(rel)
+                if piece.full:
+                    nxt.append((p if piece.kind == "ramp" else piece.fixed + phi, tag if piece.kind == "ramp" else i))
+                    continue
+                lo_b, hi_b = piece.start.angle_ball(prec), piece.end.angle_ball(prec)
+                out = (p, tag) if piece.kind == "ramp" else (piece.fixed + phi, i)
+            else:
+                mx = pa.pf.maxima
+                proxies = _starts_of(pa, rel)
+                piece = pa.pf.step_ramp([None if m.exact is not None else pr
+                                         for m, pr in zip(mx, proxies)]).piece_at(rel)
+                t = next(t for t, pr in enumerate(proxies) if pr == piece.start)
+                lo_b, hi_b = mx[t].angle_ball(prec), mx[(t + 1) % len(mx)].angle_ball(prec)
+                out = (piece.fixed + phi, i)
+            r_ball = rel.angle_ball(prec)
+            d = min(float(_ccw_ball(lo_b, r_ball).lower()), float(_ccw_ball(r_ball, hi_b).lower()))
+            low = d if low is None else min(low, d)
+            nxt.append(out)
+        pts = {}
+        for p, tag in nxt:
+            hit = next((q for q in pts if q == p), None)
+            if hit is None:
+                pts[p] = tag
+            elif pts[hit] != tag:
+                return MarginCertificate(None, tuple(per), f"action {i + 1} merges points moved by different "
+                                                           f"errors: not certified by this argument")
+        eps = max(0.0, low) / 2 if low is not None else None
+        per.append(None if eps is None else math.degrees(eps))
+        if eps is not None:
+            best = eps if best is None else min(best, eps)
+    if best is None:
+        return MarginCertificate(None, tuple(per), "a single action: any error only rotates the result")
+    deg = math.degrees(best)
+    # a short rational below the certified bound (a ball's lower end, in floats rounded down)
+    q = Fraction(math.floor(deg * 1e6 * (1 - 1e-9)), 10 ** 6)
+    return MarginCertificate(max(q, Fraction(0)), tuple(per))
+
+
+def decimal_string(q: Fraction) -> str:
+    """A rational with a power-of-ten denominator as a short decimal string
+    (the part-file grammar reads it back as the same rational)."""
+    from decimal import Decimal
+    return format(Decimal(q.numerator) / Decimal(q.denominator), "f")
+
+
+def _starts_of(pa, rel):
+    """Exact breakpoints standing for the maxima, each on the true maximum's side of rel."""
+    out = []
+    for m in pa.pf.maxima:
+        if m.exact is not None:
+            out.append(m.exact)
+        else:
+            r = m.refine([rel])
+            out.append(r if isinstance(r, Orientation) else nice_direction(*r))
+    return out
