@@ -319,7 +319,11 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 1500, max_levels: int = 
     else:
         optimal, why = False, ("not proven optimal: shortest found over one action per open class (a map with "
                                "ramps, or push maxima known by certified brackets, makes the classes approximate)")
-    cert = certified_margin(sq, pa, acts, kinds)
+    # the actions towards the centres of their windows (same length, larger certified margin)
+    acts, cert = centred_plan(sq, pa, acts, kinds)
+    ver = verify_mixed_plan(sq, pa, acts, kinds)
+    if not ver.ok:  # pragma: no cover - centred_plan keeps verified plans only
+        raise ExactGraspError(f"internal error: the centred plan does not verify ({ver.reason})")
     return MixedPlanResult(True, actions=acts, kinds=kinds, final=ver.final, optimal=optimal, verified=True,
                            algorithm=algorithm, optimality=why, states=ver.states, nodes=len(ids),
                            margin=cert.lower_deg, margin_reason=cert.reason,
@@ -491,3 +495,65 @@ def _starts_of(pa, rel):
             r = m.refine([rel])
             out.append(r if isinstance(r, Orientation) else nice_direction(*r))
     return out
+
+
+def _direction_near(rad: float, half_width: float) -> Orientation:
+    """The simplest rational direction within half_width (radians) of rad."""
+    def o(t):
+        return Orientation(Fraction(math.cos(t)).limit_denominator(10 ** 12), Fraction(math.sin(t)).limit_denominator(10 ** 12))
+    return nice_direction(o(rad - half_width), o(rad + half_width))
+
+
+def centred_plan(squeeze_map, push, actions, kinds):
+    """Move the actions towards the centres of their windows (docs/push-grasp.md,
+    section 8): action i moves by delta inside the window that keeps every
+    point in its piece, and every later action moves with it (a step map
+    commutes with rotations, so the later states only rotate).  Each move is
+    kept only when the plan still verifies and its certified margin grows.
+    Returns (actions, MarginCertificate)."""
+    sq = as_action_map(squeeze_map)
+    pa = push if isinstance(push, PushGraspAction) else PushGraspAction(push)
+    best = certified_margin(sq, pa, actions, kinds)
+    if best.lower_deg is None:
+        return list(actions), best
+    acts = list(actions)
+    for i in range(1, len(acts)):
+        ver = verify_mixed_plan(sq, pa, acts[:i], kinds[:i])
+        s = ver.states[-1]
+        if s.full or s.arcs:
+            break
+        kind = ActionKind(kinds[i])
+        lo_room, hi_room = None, None
+        ok = True
+        for p in s.points:
+            rel = p - acts[i]
+            if kind is ActionKind.SQUEEZE:
+                piece = sq.g.piece_at(rel)
+                if piece.kind != "step" or piece.full:
+                    ok = False
+                    break
+                a_b, b_b = piece.start.angle_ball(64), piece.end.angle_ball(64)
+            else:
+                mx = pa.pf.maxima
+                proxies = _starts_of(pa, rel)
+                piece = pa.pf.step_ramp([None if m.exact is not None else pr
+                                         for m, pr in zip(mx, proxies)]).piece_at(rel)
+                t = next(t for t, pr in enumerate(proxies) if pr == piece.start)
+                a_b, b_b = mx[t].angle_ball(64), mx[(t + 1) % len(mx)].angle_ball(64)
+            r_b = rel.angle_ball(64)
+            dl, dh = float(_ccw_ball(a_b, r_b).mid()), float(_ccw_ball(r_b, b_b).mid())
+            lo_room = dl if lo_room is None else min(lo_room, dl)
+            hi_room = dh if hi_room is None else min(hi_room, dh)
+        if not ok or lo_room is None:
+            continue
+        delta = (lo_room - hi_room) / 2          # phi + delta: rel - delta sits mid-window
+        width = (lo_room + hi_room) / 2
+        new_i = _direction_near(acts[i].radians() + delta, width / 8)
+        shift = new_i - acts[i]
+        cand = acts[:i] + [new_i] + [a + shift for a in acts[i + 1:]]
+        if not verify_mixed_plan(sq, pa, cand, kinds).ok:
+            continue
+        cert = certified_margin(sq, pa, cand, kinds)
+        if cert.lower_deg is not None and cert.lower_deg > best.lower_deg:
+            acts, best = cand, cert
+    return acts, best
