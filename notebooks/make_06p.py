@@ -102,7 +102,8 @@ res = plan_push_grasp(g, pf)
 for a, k in zip(res.actions, res.action_kinds):
     print(f"{k:<10} {a.degrees():10.4f} deg  {a}")
 print("final:", res.final, f"{res.final.degrees():.4f} deg modulo {res.period_deg} deg; verified", res.verified)
-assert res.verified and res.period_deg == 360.0 and "push-grasp" in res.action_kinds
+print("certified margin: >=", float(res.margin), "deg (every action may be off by that much)")
+assert res.verified and res.period_deg == 360.0 and "push-grasp" in res.action_kinds and res.margin > 0
 plot_push_plan(pie, pf, res, "pie-push-plan.png", title="pie-40: squeezes and push-grasps, modulo 360 deg")
 Image("pie-push-plan.png")
 """)

@@ -15,7 +15,13 @@ from exactgrasp.mechanics.push import push_function, radius_ball
 from exactgrasp.parts.builtin import load_builtin
 from exactgrasp.parts.mass import centre_of_mass
 
-mpmath.mp.dps = 50
+
+
+@pytest.fixture(autouse=True)
+def _fifty_digits():
+    """mpmath's precision is global and other test modules change it: 50 digits here."""
+    with mpmath.workdps(50):
+        yield
 
 
 def random_polygon(seed, n=8, big=10 ** 4):

@@ -15,7 +15,13 @@ from exactgrasp.parts.builtin import load_builtin
 from exactgrasp.parts.loader import loads_part
 from exactgrasp.parts.mass import LinearForm, Transcendental, centre_of_mass, rational_integral
 
-mpmath.mp.dps = 50
+
+
+@pytest.fixture(autouse=True)
+def _fifty_digits():
+    """mpmath's precision is global and other test modules change it: 50 digits here."""
+    with mpmath.workdps(50):
+        yield
 
 
 def _in_ball(ball, value, tol=mpmath.mpf(10) ** -45):
