@@ -256,3 +256,23 @@ def test_knife_edge_action_has_no_margin():
     edge = p - pf.maxima[0].exact           # a point of the first state lands exactly on a breakpoint
     cert = certified_margin(g, pf, [res.actions[0], edge], [ActionKind.PUSH_GRASP, ActionKind.PUSH_GRASP])
     assert cert.lower_deg == 0
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["plan", "disk", "--push-grasp"], "disk: push-grasp: the radius function is constant"),
+    (["plan", "pie-40", "--push-grasp", "--via-dual"], "--via-dual is not available with --push-grasp"),
+])
+def test_cli_push_grasp_errors(capsys, argv, needle):
+    from exactgrasp.cli import main
+    assert main(argv) == 2
+    cap = capsys.readouterr()
+    err = cap.err.strip().splitlines()
+    assert cap.out == "" and len(err) == 1 and needle in err[0]
+
+
+def test_cli_push_grasp_nondeterministic_squeezes(capsys):
+    from exactgrasp.cli import main
+    assert main(["plan", "rectangle-2x1", "--push-grasp", "--model", "nondeterministic", "--mu", "1/10",
+                 "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["feasible"] and out["verified"] and out["model"] == "nondeterministic"

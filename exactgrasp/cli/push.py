@@ -74,11 +74,17 @@ def run_push_plan(args, out, spec, hull, m, name, model, reading, mu, progress=N
     from ..mechanics.push import push_function
     from ..planning.push import plan_push_grasp
     from . import common
+    from .common import UsageError
 
+    for flag, attr in (("--via-dual", "via_dual"), ("--graph", "graph")):
+        if getattr(args, attr, None):
+            raise UsageError(f"{flag} is not available with --push-grasp")
+
+    where = getattr(spec, "source", None) or args.part
     common.progress("centre of mass and push function")
-    pf = push_function(hull)
+    pf = common._named(where, push_function, hull)
     common.progress("mixed plan search")
-    result = plan_push_grasp(m, pf, progress=progress)
+    result = common._named(where, lambda: plan_push_grasp(m, pf, progress=progress))
     if progress is not None:
         progress.done()
     text = (_json_text(push_plan_report(name, result, model, reading, mu, pf)) if args.json
