@@ -198,20 +198,99 @@ def _orientation(x, y):
     return Orientation(x, y)
 
 
-def _sinusoid_piece(w, s: Orientation, e: Orientation):
+class _Lazy:
+    """The centred vector w = (2A p - M) of a point, built only when a ball
+    filter cannot decide (polygon moments can have huge denominators)."""
+
+    __slots__ = ("com", "P", "_w", "_balls")
+
+    def __init__(self, com, P, balls):
+        self.com, self.P, self._w, self._balls = com, P, None, balls
+
+    @property
+    def w(self):
+        if self._w is None:
+            self._w = self.com.relative(*self.P)
+        return self._w
+
+    def exact_direction(self, kind):
+        """The exact direction of the critical point (max: w straight up, min:
+        straight down) for a rational centre of mass and point, in integers
+        (one common denominator, one flint gcd), or None."""
+        ints = self._balls.get("ints")
+        if ints is None:
+            ints = self._balls["ints"] = _integer_moments(self.com)
+        if ints is False or not all(isinstance(v, (int, Fraction)) for v in self.P):
+            return None
+        a, mx, my = ints
+        X, Y = Fraction(self.P[0]), Fraction(self.P[1])
+        Z = X.denominator * Y.denominator // math.gcd(X.denominator, Y.denominator)
+        wx = a * int(X * Z) - mx * Z
+        wy = a * int(Y * Z) - my * Z
+        if kind == "min":
+            wx, wy = -wx, -wy
+        g = int(flint.fmpz(wx).gcd(flint.fmpz(wy)))
+        o = Orientation.__new__(Orientation)
+        o.x, o.y, o._canon, o._pi = wy // g, wx // g, None, None
+        return o
+
+
+    def dx_sign(self, theta: Orientation) -> int:
+        """sign of (R(theta)(P - c))_x: arb balls first (64, 256 bits), then exact."""
+        from ..numbers.real import to_ball
+        for prec in (64, 256):
+            cb = self._balls.get(prec)
+            if cb is None:
+                cb = self._balls[prec] = self.com.ball(prec)
+            old = flint.ctx.prec
+            flint.ctx.prec = prec + 16
+            try:
+                v = ((to_ball(self.P[0], prec) - cb[0]) * to_ball(theta.x, prec)
+                     - (to_ball(self.P[1], prec) - cb[1]) * to_ball(theta.y, prec))
+            finally:
+                flint.ctx.prec = old
+            if v > 0:
+                return 1
+            if v < 0:
+                return -1
+        return _dx_form(self.w, theta).sign()
+
+
+def _integer_moments(com):
+    """(2A, M_x, M_y) times their common denominator, as integers, or False."""
+    vals = (com.twice_area, com.moment_x, com.moment_y)
+    if not all(v.is_exact() and isinstance(v.const, (int, Fraction)) for v in vals):
+        return False
+    qs = [Fraction(v.const) for v in vals]
+    D = 1
+    for q in qs:
+        D = D * q.denominator // math.gcd(D, q.denominator)
+    return tuple(int(q * D) for q in qs)
+
+def _sinusoid_piece(lz: "_Lazy", s: Orientation, e: Orientation):
     """Sub-intervals of a piece on which dx = (R(theta) w)_x (vertex or circle
-    centre w): list of (sign, junction-after) with one junction at most."""
-    if w[0].is_exact() and w[1].is_exact() and _zero(w[0].const) and _zero(w[1].const):
+    centre, w = its point minus c): list of (sign, junction-after) with one
+    junction at most."""
+    ex = lz.com.exact
+    if ex is not None and _zero(_sub(lz.P[0], ex[0])) and _zero(_sub(lz.P[1], ex[1])):
         return [(0, None)]
-    ds = _dx_form(w, s).sign()
-    de = _dx_form(w, e).sign()
+    ds = lz.dx_sign(s)
+    de = lz.dx_sign(e)
     if ds > 0 and de < 0:
-        return [(1, _crit("max", w, s, e)), (-1, None)]
+        ex = lz.exact_direction("max")
+        return [(1, CriticalPoint("max", exact=ex) if ex is not None else _crit("max", lz.w, s, e)), (-1, None)]
     if ds < 0 and de > 0:
-        return [(-1, _crit("min", w, s, e)), (1, None)]
+        ex = lz.exact_direction("min")
+        return [(-1, CriticalPoint("min", exact=ex) if ex is not None else _crit("min", lz.w, s, e)), (1, None)]
     if ds == 0 and de == 0:  # pragma: no cover - a piece of measure pi
         raise UnsupportedError("radius function: a contact piece spans half a turn")
     return [((ds if ds != 0 else de), None)]
+
+
+def _sub(a, b):
+    if isinstance(a, Real) or isinstance(b, Real):
+        return (a if isinstance(a, Real) else Real(a)) - (b if isinstance(b, Real) else Real(b))
+    return a - b
 
 
 def _zero(v):
@@ -342,6 +421,7 @@ def push_function(hull, com: CentreOfMass | None = None) -> PushFunction:
     ['atan2(1, 0)', 'atan2(0, -1)', 'atan2(-1, 0)', 'atan2(0, 1)']
     """
     com = centre_of_mass(hull) if com is None else com
+    balls = {}     # the centre of mass as balls, per precision (shared by the filters)
     seq = []       # (sign, junction after), in theta order
     bounds = []    # piece starts, to place boundary junctions
     pieces = hull.pieces
@@ -350,9 +430,9 @@ def push_function(hull, com: CentreOfMass | None = None) -> PushFunction:
         if p.is_arc:
             sub = _curve_piece(com, p)
         elif getattr(f, "is_circle", False):
-            sub = _sinusoid_piece(com.relative(*f.center), p.start, p.end)
+            sub = _sinusoid_piece(_Lazy(com, f.center, balls), p.start, p.end)
         else:
-            sub = _sinusoid_piece(com.relative(*f.point), p.start, p.end)
+            sub = _sinusoid_piece(_Lazy(com, f.point, balls), p.start, p.end)
         for k, (s, j) in enumerate(sub):
             seq.append((s, j if k < len(sub) - 1 else ("end", p.end)))
     if all(s == 0 for s, _ in seq):
