@@ -340,9 +340,9 @@ def _curve_piece(com: CentreOfMass, piece):
             return
         comps[key] = comps.get(key, flint.fmpq_poly(0)) + poly * flint.fmpq(q.numerator, q.denominator)
     for form, poly, sg in ((A2, g0, 1), (MX, g1, -1), (MY, g2, -1)):
-        put(None, form.const * sg if not isinstance(form.const, Real) else form.const * sg, poly)
+        put(None, form.const * sg, poly)
         for k, (c, _) in form.terms.items():
-            put(k, c * sg if not isinstance(c, Real) else c * sg, poly)
+            put(k, c * sg, poly)
     comps = {k: v for k, v in comps.items() if not v.is_zero()}
     ts, te = piece.t_start, piece.t_end
     if not comps:
@@ -359,7 +359,7 @@ def _curve_piece(com: CentreOfMass, piece):
     lo_t, hi_t = (ts, te) if ts < te else (te, ts)
     roots = []
     if gcd.degree() > 0:
-        num = flint.fmpz_poly([int(c * gcd.denom()) for c in gcd.coeffs()]) if False else _z(gcd)
+        num = _z(gcd)
         for r in Real.roots(num):
             if lo_t < r < hi_t:
                 roots.append(r)
@@ -423,7 +423,6 @@ def push_function(hull, com: CentreOfMass | None = None) -> PushFunction:
     com = centre_of_mass(hull) if com is None else com
     balls = {}     # the centre of mass as balls, per precision (shared by the filters)
     seq = []       # (sign, junction after), in theta order
-    bounds = []    # piece starts, to place boundary junctions
     pieces = hull.pieces
     for p in pieces:
         f = p.feature

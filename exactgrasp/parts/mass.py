@@ -292,8 +292,7 @@ def rational_integral(N, D, a, b, tag="") -> LinearForm:
     if N.is_zero():
         return LinearForm(0)
     if D.degree() == 0:
-        F = (N / D).integral() if False else flint.fmpq_poly(N) * flint.fmpq(1) / D.coeffs()[0]
-        F = F.integral()
+        F = (N / D.coeffs()[0]).integral()
         return LinearForm(_add(_eval(F, b), _neg(_eval(F, a))))
     Qp, R = divmod(N, D)
     out = LinearForm(0)
@@ -472,7 +471,6 @@ def _circle_arc(arc, th_start, th_end):
     cs_, ss = _unit(th_start)
     C0, S0 = se, ce
     C1, S1 = ss, cs_
-    d_th = th_start, th_end
 
     def delta_ball(prec, a=th_start, b=th_end):
         v = b.angle_ball(prec) - a.angle_ball(prec)

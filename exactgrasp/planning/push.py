@@ -41,7 +41,7 @@ from ..errors import ExactGraspError
 from ..mechanics.push import PushFunction
 from ..numbers import Orientation
 from ..numbers.orientation import maybe_multiple_of_2pi, sums_equal
-from .maps import DeterministicAction, period_of
+from .maps import period_of
 from .nice import nice_direction
 from .search import action_classes
 from .state import FULL, State, image, image_full
