@@ -27,7 +27,10 @@ def test_plan_json_pie(capsys):
     acts = [parse_orientation(a) for a in d["actions"]]
     v = verify_plan(g, acts)
     assert v.ok and str(v.final) == d["final"]
-    assert d["actions_deg"] == pytest.approx([a.degrees() for a in acts])
+    # the printed degrees are short decimals within 1/100 of the margin of the exact actions
+    tol = float(d["margin_lower_deg"]) / 100 + 1e-9
+    assert all(abs(t - a.degrees()) <= tol for t, a in zip(d["actions_deg"], acts))
+    assert all(len(repr(t).split(".")[1]) <= 3 for t in d["actions_deg"])
 
 
 def test_plan_friction_readings(capsys):

@@ -56,11 +56,42 @@ def plan_report(name, result, model, reading, mu) -> dict:
            "final": None if result.final is None else str(result.final),
            "period_deg": result.period_deg, "optimal": result.optimal, "verified": result.verified,
            "algorithm": result.algorithm, "optimality": result.optimality,
-           "lower_bound": result.lower_bound}
+           "lower_bound": result.lower_bound, "status": result.status.value}
+    out.update(margin_fields(result))
     if not result.feasible:
         out["reason"] = result.reason
         out["proven"] = result.proven
+        out["no_plan_kind"] = result.kind.value
     return out
+
+
+def margin_fields(result) -> dict:
+    """The margin part of ``plan --json`` (docs/planning.md, "Margins")."""
+    if not result.feasible or result.margin is None:
+        return {"margin": None, "margin_deg": None, "margin_kind": None, "margin_lower_deg": None,
+                "safe_windows_deg": None}
+    from ..planning.margin import action_windows
+    c = result.margin
+    wins = []
+    for a, (dn, up) in zip(result.actions, action_windows(c, result.actions)):
+        d = a.degrees()
+        wins.append([None if dn is None else d - dn, None if up is None else d + up])
+    low = result.margin_lower_deg
+    return {"margin": c.exact_string(), "margin_deg": result.margin_deg, "margin_kind": result.margin_kind.value,
+            "margin_lower_deg": _dec(low), "safe_windows_deg": wins,
+            "margin_note": result.margin_note or None}
+
+
+def _dec(q) -> str:
+    """A Fraction lower bound as a decimal string that is not above it."""
+    from fractions import Fraction
+    q = Fraction(q)
+    if q.denominator == 1:
+        return str(q.numerator)
+    s = f"{int(q * 10 ** 6) / 10 ** 6:.6f}".rstrip("0").rstrip(".")
+    while Fraction(s) > q:       # pragma: no cover - the truncation is never above q
+        s = str(Fraction(s) - Fraction(1, 10 ** 6))
+    return s
 
 
 def plan_text(name, result, model, reading, mu) -> str:
@@ -72,11 +103,28 @@ def plan_text(name, result, model, reading, mu) -> str:
                  f"{'optimal: ' + result.optimality if result.optimal else result.optimality}")
     lines.append("verified: every start (up to measure zero) ends at "
                  f"{result.final.degrees():.4f} deg = {result.final} modulo {result.period_deg:g} deg")
+    mf = margin_fields(result)
+    if mf["margin"] is not None:
+        kind = mf["margin_kind"]
+        what = {"exact": "exact (a perturbation just beyond it fails)",
+                "lower bound": "a certified lower bound", "unbounded": "one squeeze orients from any start",
+                "zero": "zero: a knife-edge plan"}[kind]
+        lines.append(f"margin: {result.margin_deg:.4f} deg = {mf['margin']}, {what}; every squeeze may be off by "
+                     f"up to {mf['margin_lower_deg']} deg (certified, also for the printed degrees)")
     lines.append("")
-    lines.append("gripper angles (world frame; the first may be any angle):")
-    for i, a in enumerate(result.actions, 1):
-        lines.append(f"  {i:>3}  {a.degrees():10.4f} deg   {a}")
+    lines.append("gripper angles (world frame; the first may be any angle), each with its safe window "
+                 "(the others as printed):")
+    wins = mf["safe_windows_deg"] or [[None, None]] * len(result.actions)
+    for i, (a, t, w) in enumerate(zip(result.actions, result.actions_deg, wins), 1):
+        win = "any" if w[0] is None and w[1] is None else \
+            f"[{'-inf' if w[0] is None else f'{w[0]:.3f}'}, {'inf' if w[1] is None else f'{w[1]:.3f}'}]"
+        lines.append(f"  {i:>3}  {_deg_text(t):>10} deg   {str(a):<28} safe: {win}")
     return "\n".join(lines)
+
+
+def _deg_text(t) -> str:
+    s = repr(float(t))
+    return s[:-2] if s.endswith(".0") else s
 
 
 def _cmd_plan(args, out):
@@ -97,7 +145,8 @@ def _cmd_plan(args, out):
         m = build_map(hull, gamma, model, reading, mu, where)
         result = plan(m, progress=prog)
     prog.done()
-    if not result.feasible and model != "zero" and gamma.steps() and result.reason.startswith("the map is a single"):
+    from ..planning.status import NoPlanKind
+    if not result.feasible and model != "zero" and gamma.steps() and result.kind == NoPlanKind.DISK:
         result.reason = ("friction too high: every orientation is frictional, so the map has no step (a single "
                          "ramp: the part wedges wherever it starts, like a disk) and no squeeze reduces the "
                          "uncertainty")

@@ -33,22 +33,25 @@ from ..errors import ExactGraspError
 from ..numbers import Orientation
 from .intervals import applies, interval_plan, ramp_lower_bound
 from .search import search_hulls, search_states
+from .status import NO_PLAN_TEXT, MarginKind, Method, NoPlanKind, PlanStatus
 from .verify import as_action_map, verify_plan
 
 __all__ = ["PlanResult", "plan", "NoPlanReason"]
 
 
 class NoPlanReason:
-    DISK = "the map is a single full ramp: the part never rotates (it behaves like a disk) and cannot be oriented"
-    NO_STEP = "the map has no step (friction too high: every orientation wedges), so no squeeze ever reduces the uncertainty"
-    EVERYTHING = ("no plan exists: squeezing leaves every orientation possible (the outcomes of the starts cover "
-                  "the whole circle), whatever the gripper angle, so no sequence of squeezes reduces the uncertainty")
-    HULL_STALLS = ("no plan found: the hull search stalls (no squeeze shrinks the arc of possible orientations "
-                   "any further); not a proof that none exists")
-    STALLED = ("no plan exists: the widths of Algorithm A stop growing below the hull of the fixed points "
-               "(proven by the interval lower bound)")
-    EXHAUSTED = "no plan exists: every state reachable by squeezing was searched exactly and none is a single orientation"
-    BUDGET = "no plan found within the search budget (the search was not exhaustive: undecided)"
+    """The rendered texts of :class:`~exactgrasp.planning.status.NoPlanKind` (kept for callers that show them)."""
+
+    DISK = NO_PLAN_TEXT[NoPlanKind.DISK]
+    NO_STEP = NO_PLAN_TEXT[NoPlanKind.NO_STEP]
+    EVERYTHING = NO_PLAN_TEXT[NoPlanKind.EVERYTHING]
+    HULL_STALLS = NO_PLAN_TEXT[NoPlanKind.HULL_STALLS]
+    STALLED = NO_PLAN_TEXT[NoPlanKind.STALLED]
+    EXHAUSTED = NO_PLAN_TEXT[NoPlanKind.EXHAUSTED]
+    BUDGET = NO_PLAN_TEXT[NoPlanKind.BUDGET]
+
+
+_KIND_OF = {NO_PLAN_TEXT[k]: k for k in NO_PLAN_TEXT}
 
 
 @dataclass
@@ -77,6 +80,23 @@ class PlanResult:
     map: object = None
     lower_bound: int | None = None      # the proven minimum number of squeezes, when a certificate gives one
     widths_deg: tuple = ()              # Algorithm A's widths W_1, W_2, ... (display)
+    margin: object = None               # MarginCertificate of the exact actions (None: margins not computed)
+    typed_degrees: tuple = ()           # the printed decimal degrees (Fractions), safe within the margin
+    typed_lower_deg: object = None      # certified lower bound (Fraction, degrees) of the typed plan's margin
+    margin_note: str = ""               # how the margin was optimised (and how close to the best it is)
+
+    @property
+    def status(self) -> PlanStatus:
+        if self.feasible:
+            return PlanStatus.FEASIBLE
+        return PlanStatus.INFEASIBLE if self.proven else PlanStatus.UNDECIDED
+
+    @property
+    def kind(self) -> NoPlanKind:
+        """Why there is no plan (NoPlanKind.NONE for a plan)."""
+        if self.feasible:
+            return NoPlanKind.NONE
+        return _KIND_OF.get(self.reason, NoPlanKind.MARGIN if "margin" in self.reason else NoPlanKind.BUDGET)
 
     @property
     def length(self) -> int:
@@ -84,11 +104,42 @@ class PlanResult:
 
     @property
     def actions_deg(self):
+        """Degrees to type: the certified short decimals when margins were
+        computed, else the exact actions' angles rounded to floats."""
+        if self.typed_degrees:
+            return [float(q) for q in self.typed_degrees]
         return [a.degrees() for a in self.actions]
+
+    # ------------------------------------------------------------ margins
+    @property
+    def margin_kind(self):
+        c = self.margin
+        if c is None:
+            return None
+        if not c.ok:
+            return MarginKind.ZERO
+        if c.slack is None:
+            return MarginKind.UNBOUNDED
+        return MarginKind.EXACT if c.exact else MarginKind.LOWER_BOUND
+
+    @property
+    def margin_deg(self):
+        return None if self.margin is None else (self.margin.margin_deg if self.margin.ok else 0.0)
+
+    @property
+    def margin_lower_deg(self):
+        """A certified rational lower bound (degrees) of the margin of both
+        the exact actions and the printed decimals."""
+        if self.margin is None:
+            return None
+        lo = self.margin.lower_deg if self.margin.ok else 0
+        if self.typed_lower_deg is not None:
+            lo = min(lo, self.typed_lower_deg)
+        return lo
 
 
 def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None, method: str = "auto",
-         certify_pieces: int = 12, certify_nodes: int = 4000) -> PlanResult:
+         certify_pieces: int = 12, certify_nodes: int = 4000, margin: bool = True) -> PlanResult:
     """A shortest sensorless plan for a grasp map.
 
     Parameters
@@ -105,10 +156,30 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
         wherever that certificate applies (monotone step functions: polygons
         at zero friction), which proves the plan shortest.
 
+    margin : bool
+        Aim for margin (default): keep the shortest length, move the actions
+        to the centres of their safe windows (for step functions: the class
+        sequence with the largest margin, :mod:`~exactgrasp.planning.robust`),
+        certify the margin and pick safe short decimals to print.
+
     Returns
     -------
     PlanResult
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``method``.
     """
+    r = _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_nodes)
+    if margin and r.feasible:
+        from .robust import add_margin
+        add_margin(r)
+    return r
+
+
+def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_nodes) -> PlanResult:
+    method = Method.parse(method).value
     amap = as_action_map(m)
     period_deg = 360.0 / amap.copies if amap.copies else 0.0
     base = dict(period=amap.period, period_deg=period_deg, map=amap)

@@ -363,7 +363,7 @@ def _rotation_point(vals):
     return hi
 
 
-def _det_candidates(g, h: Hull, T, copies):
+def _det_candidates(g, h: Hull, T, copies, open_only=False):
     """(class, image hull) for every action class of a hull under a
     deterministic monotone map, by one sweep over the gripper angle: for an end
     e, phi = e - t_i runs through the piece starts t_i in decreasing order, so
@@ -427,7 +427,7 @@ def _det_candidates(g, h: Hull, T, copies):
     for gi, (phi, grp) in enumerate(groups):
         at = {tag: grp.get(tag, cur[tag]) for tag in lists}
         in_period = copies <= 1 or phi < T
-        if in_period:
+        if in_period and not open_only:
             if point:
                 consider(("at", phi, phi, phi), at["lo"], None, phi)
             else:
@@ -471,11 +471,13 @@ def _img_hull(pl, ph, h, phi):
     return Hull(lo, hi, lc, hc)
 
 
-def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOutcome:
+def search_hulls(amap, max_levels: int | None = None, progress=None, open_only: bool = False) -> SearchOutcome:
     """Level-by-level search over non-dominated hulls (monotone maps only).
 
     Returns the actions of the shortest plan among the classes' actions; for
-    a step function the classes are exact and the plan is optimal."""
+    a step function the classes are exact and the plan is optimal.
+    ``open_only``: act only inside open classes (never on a class boundary),
+    the search for plans with a positive margin (docs/planning.md, "Margins")."""
     if not amap.monotone:
         raise ValueError("search_hulls needs a monotone map")
     g, T, k = amap.g_lo, amap.period, amap.copies
@@ -507,11 +509,12 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
         cands = []
         for h, nid, acts in frontier:
             if amap.deterministic:
-                pairs = _det_candidates(g, h, T, k)
+                pairs = _det_candidates(g, h, T, k, open_only)
             else:
                 feats = [h.lo] if h.is_point() else [h.lo, h.hi]
                 pairs = [(cls, hull_image(amap, h, cls[3]))
-                         for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep)]
+                         for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep)
+                         if not (open_only and cls[0] == "at")]
             for cls, h2 in pairs:
                 if any(o.at_least_as_good(h2) for o in seen):
                     continue
