@@ -69,7 +69,7 @@ def margin_fields(result) -> dict:
     """The margin part of ``plan --json`` (docs/planning.md, "Margins")."""
     if not result.feasible or result.margin is None:
         return {"margin": None, "margin_deg": None, "margin_kind": None, "margin_lower_deg": None,
-                "safe_windows_deg": None}
+                "safe_windows_deg": None, "margin_note": None, "best_margin_upper_deg": None}
     from ..planning.margin import action_windows
     c = result.margin
     wins = []
@@ -79,7 +79,7 @@ def margin_fields(result) -> dict:
     low = result.margin_lower_deg
     return {"margin": c.exact_string(), "margin_deg": result.margin_deg, "margin_kind": result.margin_kind.value,
             "margin_lower_deg": _dec(low), "safe_windows_deg": wins,
-            "margin_note": result.margin_note or None}
+            "margin_note": result.margin_note or None, "best_margin_upper_deg": result.best_margin_upper_deg}
 
 
 def _dec(q) -> str:
@@ -111,6 +111,8 @@ def plan_text(name, result, model, reading, mu) -> str:
                 "zero": "zero: a knife-edge plan"}[kind]
         lines.append(f"margin: {result.margin_deg:.4f} deg = {mf['margin']}, {what}; every squeeze may be off by "
                      f"up to {mf['margin_lower_deg']} deg (certified, also for the printed degrees)")
+        if result.margin_note:
+            lines.append(f"margin search: {result.margin_note}")
     lines.append("")
     lines.append("gripper angles (world frame; the first may be any angle), each with its safe window "
                  "(the others as printed):")

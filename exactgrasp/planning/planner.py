@@ -84,6 +84,7 @@ class PlanResult:
     typed_degrees: tuple = ()           # the printed decimal degrees (Fractions), safe within the margin
     typed_lower_deg: object = None      # certified lower bound (Fraction, degrees) of the typed plan's margin
     margin_note: str = ""               # how the margin was optimised (and how close to the best it is)
+    best_margin_upper_deg: float | None = None  # proven: no plan of this length has a larger class margin
 
     @property
     def status(self) -> PlanStatus:

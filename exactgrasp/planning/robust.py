@@ -86,14 +86,15 @@ def _pq(m):
     return _man_exp_to_pq(m)
 
 
-def centre_plan(amap, actions, band: Fraction = Fraction(1, 100)):
+def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None):
     """Re-choose the actions 2..k of a verified plan at the centres of their
     class windows (module docstring).  Returns (actions, certificate,
     classes); falls back to the given actions when centring does not certify
     a larger margin."""
     import flint
-    base = certify_margin(amap, actions, check_exact=False)
-    classes = base.classes
+    base = certify_margin(amap, actions, classes, check_exact=False)
+    if classes is None:
+        classes = base.classes
     acts = list(actions)
     tr = Tracker(amap, acts[0])
     out = [acts[0]]
@@ -192,6 +193,10 @@ def robust_plan(amap, actions) -> RobustPlan:
     return RobustPlan(acts, cert, degs, typed, classes, tol)
 
 
+#: step functions with at most this many pieces get the margin-optimal class sequence (bisection)
+STEP_BISECT_PIECES = 2000
+
+
 def add_margin(result):
     """Give a feasible PlanResult its margin (in place): centred actions,
     verified again exactly, the certificate, the safe decimals."""
@@ -215,6 +220,26 @@ def add_margin(result):
         rp = RobustPlan(rp.actions, rp.certificate, degs, certify_typed(amap, degs) if amap.monotone else
                         MarginCertificate(False, None, 0.0, Fraction(0), False), [], tol)
         ver = verify_plan(amap, rp.actions)
+    from .intervals import applies
+    if not applies(amap) and len(result.actions) >= 2 and len(amap.g.pieces) <= STEP_BISECT_PIECES:
+        out = best_step_plan(amap, len(result.actions))
+        if out is not None:
+            acts, cls, elo, ehi = out
+            if verify_plan(amap, acts).ok:
+                a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 1000), classes=cls)
+                c1 = rp.certificate
+                v2 = verify_plan(amap, a2)
+                if c2.ok and v2.ok and (not c1.ok or c1.slack is None or not c2.slack < c1.slack):
+                    degs, tol = typed_degrees(a2, c2)
+                    rp = RobustPlan(a2, c2, degs, certify_typed(amap, degs), cls, tol)
+                    ver = v2
+                result.best_margin_upper_deg = ehi / 4
+                result.margin_note = (f"the largest class margin among all {len(acts)}-squeeze plans is below "
+                                      f"{ehi / 4:.6f} deg (proven: no chain of class windows that wide); this "
+                                      f"plan's is {rp.certificate.margin_deg:.6f} deg")
+    elif not applies(amap) and len(result.actions) >= 2:
+        result.margin_note = (f"classes not optimised for margin (more than {STEP_BISECT_PIECES} pieces): Algorithm "
+                              f"A's plan, centred")
     result.actions = list(rp.actions)
     result.final = ver.final
     result.states = ver.states
@@ -222,3 +247,143 @@ def add_margin(result):
     result.typed_degrees = tuple(rp.degrees)
     result.typed_lower_deg = rp.typed_lower_deg
     return result
+
+
+# ------------------------------------------- step functions: best class margin
+
+def _angle_of_deg(deg: float) -> Orientation:
+    """A rational direction at about ``deg`` degrees in [0, 180) (double-angle
+    form of a rational tangent, so every value is exact)."""
+    import math
+    t = Fraction(math.tan(math.radians(deg) / 2)).limit_denominator(10 ** 12)
+    return Orientation(1 - t * t, 2 * t)
+
+
+def margin_chain(amap, k: int, E: Orientation):
+    """Is there a k-squeeze plan whose class windows all have width >= E
+    (class margin >= E/4) on a monotone step function (the setting of
+    Algorithm A)?  Returns the runs ``[(a, e), ...]`` (steps a..e-1, lifted
+    indices) for squeezes 2..k, or None.  Levels ``X_1`` (the widest step),
+    ``X_{m+1}`` = the widest run whose image plus E fits in ``X_m``; feasible
+    iff the hull of the fixed points plus E fits in ``X_{k-1}``
+    (docs/planning.md, "Margins").  Every comparison exact (enclosures first)."""
+    from ..numbers.orientation import measure_cmp
+    from .intervals import _angle_bounds, _Lift
+    g = amap.g
+    copies = amap.copies
+    lift = _Lift(g)
+    n = lift.n
+    N = n // copies
+    SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed
+    eb = _angle_bounds(E)
+    cache = {}
+
+    def fxe(j):
+        o = cache.get(j % n)
+        if o is None:
+            o = cache[j % n] = fx(j) + E
+        return o
+
+    def fits(j, i, a, e):
+        """F_j - F_i + E <= S_e - S_a, i.e. F_j + S_a + E <= S_e + F_i."""
+        x, y, u, v = FL[j], FL[i], SL[e], SL[a]
+        if x[1] + v[1] + eb[1] < u[0] + y[0]:
+            return True
+        if x[0] + v[0] + eb[0] > u[1] + y[1]:
+            return False
+        return measure_cmp(fx(i), fxe(j), st(a), st(e)) <= 0
+
+    def wider(a, e, c, d):
+        """S_e - S_a < S_d - S_c."""
+        lhs = (SL[e][0] + SL[c][0], SL[e][1] + SL[c][1])
+        rhs = (SL[d][0] + SL[a][0], SL[d][1] + SL[a][1])
+        if lhs[1] < rhs[0]:
+            return True
+        if lhs[0] > rhs[1]:
+            return False
+        return measure_cmp(st(a), st(e), st(c), st(d)) < 0
+
+    def img_lt_img(j, i, b, a):
+        x, y, u, v = FL[j], FL[i], FL[b], FL[a]
+        if x[1] + v[1] < u[0] + y[0]:
+            return True
+        if x[0] + v[0] > u[1] + y[1]:
+            return False
+        return measure_cmp(fx(i), fx(j), fx(a), fx(b)) < 0
+
+    hi0 = 0
+    for i in range(1, N):
+        if img_lt_img(i + N - 1, i, hi0 + N - 1, hi0):
+            hi0 = i
+    if k < 2 or N == 1:
+        return None
+    best = 0
+    for i in range(1, N):
+        if wider(best, best + 1, i, i + 1):
+            best = i
+    levels = [(best, best + 1)]
+    for _ in range(k - 2):
+        a, e = levels[-1]
+        bi = be = None
+        j = -1
+        for i in range(N):
+            if j < i:
+                if not fits(i, i, a, e):       # a single step's image (0) plus E does not fit
+                    j = i - 1
+                    continue
+                j = i
+            while j + 1 <= i + N - 2 and fits(j + 1, i, a, e):
+                j += 1
+            if bi is None or wider(bi, be, i, j + 1):
+                bi, be = i, j + 1
+        if bi is None:
+            return None
+        levels.append((bi, be))
+    a, e = levels[-1]
+    if not fits(hi0 + N - 1, hi0, a, e):
+        return None
+    return {"hull": hi0, "runs": levels[::-1], "N": N}
+
+
+def chain_plan(amap, chain):
+    """A plan through the runs of :func:`margin_chain` (any action in each
+    window), with the virtual classes (run start, run end) of every squeeze."""
+    g = amap.g
+    ps = g.pieces
+    n = len(ps)
+    N = chain["N"]
+    hi0 = chain["hull"]
+    lo, hi = ps[hi0 % n].fixed, ps[(hi0 + N - 1) % n].fixed
+    acts, classes = [_ZERO], []
+    for a, e in chain["runs"]:
+        S_a, S_e = ps[a % n].start, ps[e % n].start
+        c_lo, c_hi = hi - S_e, lo - S_a
+        phi = nice_direction(c_lo, c_hi) if not c_lo == c_hi else c_hi
+        acts.append(phi)
+        classes.append((a % n, (e - 1) % n))
+        lo, hi = ps[a % n].fixed + phi, ps[(e - 1) % n].fixed + phi
+    return acts, classes
+
+
+def best_step_plan(amap, k: int, iters: int = 14):
+    """The k-squeeze plan with (nearly) the largest class margin on a monotone
+    step function: bisection on the window width E (exact decisions at each
+    rational E).  Returns (actions, classes, E_lo_deg, E_hi_deg): some plan
+    has class windows >= E_lo (the one returned) and none has windows all
+    >= E_hi (None: not bounded by the bisection)."""
+    if k < 2:
+        return None
+    lo_deg, hi_deg = 0.0, 180.0
+    best = None
+    for _ in range(iters):
+        mid = (lo_deg + hi_deg) / 2
+        E = _angle_of_deg(mid)
+        ch = margin_chain(amap, k, E)
+        if ch is not None:
+            lo_deg, best = E.degrees(), ch
+        else:
+            hi_deg = E.degrees()
+    if best is None:
+        return None
+    acts, classes = chain_plan(amap, best)
+    return acts, classes, lo_deg, hi_deg
