@@ -176,6 +176,18 @@ def _breaks(amap, g):
     return out
 
 
+_BREAKS = {}
+
+
+def _cached_breaks(amap, g):
+    hit = _BREAKS.get(id(g))
+    if hit is None or hit[0] is not g:
+        if len(_BREAKS) > 64:
+            _BREAKS.clear()
+        hit = _BREAKS[id(g)] = (g, _breaks(amap, g))
+    return hit[1]
+
+
 def _around(bs, r):
     """(b0, b1): consecutive breakpoints with b0 <= r < b1 (cyclic)."""
     import bisect
@@ -342,7 +354,7 @@ def _virtual_ok(q, p, r, tag):
 def _slacks_of(amap, g, p, k, r, tag, kind, i, s, det):
     out = []
     if not det:
-        b0, b1 = _around(_breaks(amap, g), r)
+        b0, b1 = _around(_cached_breaks(amap, g), r)
         d0 = _measure(b0, r)
         d1 = _measure(r, b1)
         out.append(_mk(i, s, tag, "down", d0, False, k))
@@ -539,7 +551,7 @@ def _one_mod(feats, acts, T, copies):
 
 def _two_sided(amap, g, p, k, r, i, s, det, what):
     if not det:
-        b0, b1 = _around(_breaks(amap, g), r)
+        b0, b1 = _around(_cached_breaks(amap, g), r)
         return [_mk(i, s, what, "down", _measure(b0, r), False, k), _mk(i, s, what, "up", _measure(r, b1), False, k)]
     if p.full:
         return []
@@ -576,22 +588,60 @@ def _ang(o: Orientation, prec=128):
     return o._turn_ball(prec)
 
 
+_BALLS = {}
+
+
+def _sorted_balls(points, prec):
+    """Angle balls in [0, 2 pi) of points sorted ccw from 0 (cached per list)."""
+    key = (id(points), prec)
+    hit = _BALLS.get(key)
+    if hit is not None and hit[0] is points:
+        return hit[1]
+    if len(_BALLS) > 64:
+        _BALLS.clear()
+    bs = [_ang(p, prec) for p in points]
+    _BALLS[key] = (points, bs)
+    return bs
+
+
 def _typed_locate(points, r, prec=128):
     """k with points[k] < r < points[k + 1] (cyclic; points sorted ccw
-    from 0, Orientations), certified on balls; None when r's ball meets one."""
+    from 0, Orientations, r a ball in about [0, 2 pi)), certified on balls
+    by a binary search; None when r's ball meets one of them."""
     n = len(points)
     if n == 1:
         return 0
-    bs = [_ang(p, prec) for p in points]
-    for k in range(n):
-        s, e = bs[k], bs[(k + 1) % n]
-        a = _ball_mod(r - s, prec)
-        w = _ball_mod(e - s, prec)
-        if not (a > 0 or a < 0) or not (w > a or w < a):
+    bs = _sorted_balls(points, prec)
+    lo, hi = 0, n            # find the last k with points[k] < r
+    if r < bs[0]:
+        return n - 1
+    if not (r > bs[0]):
+        return None
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if bs[mid] < r:
+            lo = mid
+        elif bs[mid] > r:
+            hi = mid
+        else:
             return None
-        if a > 0 and a < w:
-            return k
-    return None
+    if lo + 1 < n and not (r < bs[lo + 1]):
+        return None
+    return lo
+
+
+def _typed_piece(g, r, prec=128):
+    starts = getattr(g, "_margin_starts", None)
+    hit = _STARTS.get(id(g))
+    if hit is None or hit[0] is not g:
+        if len(_STARTS) > 64:
+            _STARTS.clear()
+        hit = _STARTS[id(g)] = (g, [p.start for p in g.pieces])
+    del starts
+    return _typed_locate(hit[1], r, prec)
+
+
+_STARTS = {}
 
 
 def _typed_collapses(g_hi, p_lo, p_hi, k_hi, r_lo, r_hi, prec) -> bool:
@@ -619,10 +669,6 @@ def _typed_collapses(g_hi, p_lo, p_hi, k_hi, r_lo, r_hi, prec) -> bool:
         if (k + step) % n == k_hi:
             return True
     return False
-
-
-def _typed_piece(g, r, prec=128):
-    return _typed_locate([p.start for p in g.pieces], r, prec)
 
 
 def certify_typed(amap, degrees, prec: int = 128) -> MarginCertificate:
@@ -674,7 +720,7 @@ def _typed(amap, qs, prec):
             s1 = _ball_mod(_ang(p.end, prec) - r, prec) if not p.full else None
             cands = []
             if not det:
-                bs = _breaks(amap, g)
+                bs = _cached_breaks(amap, g)
                 j = _typed_locate(bs, r, prec)
                 if j is None:
                     return MarginCertificate(False, Fraction(0), 0.0, Fraction(0), False,

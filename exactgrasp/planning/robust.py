@@ -184,13 +184,14 @@ def typed_degrees(actions, cert: MarginCertificate, max_digits: int = 12):
     return out, tol
 
 
-def robust_plan(amap, actions) -> RobustPlan:
-    """Centre a verified plan's actions and pick its safe printed decimals."""
+def robust_plan(amap, actions, typed: bool = True) -> RobustPlan:
+    """Centre a verified plan's actions and pick its safe printed decimals
+    (``typed``: also certify the decimals on balls)."""
     acts, cert, classes = centre_plan(amap, actions)
     degs, tol = typed_degrees(acts, cert)
-    typed = certify_typed(amap, degs) if amap.monotone else MarginCertificate(
+    tc = certify_typed(amap, degs) if (typed and amap.monotone) else MarginCertificate(
         False, None, 0.0, Fraction(0), False, reason="typed plans are certified on monotone maps only")
-    return RobustPlan(acts, cert, degs, typed, classes, tol)
+    return RobustPlan(acts, cert, degs, tc, classes, tol)
 
 
 #: step functions with at most this many pieces get the margin-optimal class sequence (bisection)
@@ -202,13 +203,13 @@ def add_margin(result):
     verified again exactly, the certificate, the safe decimals."""
     from .verify import verify_plan
     amap = result.map
-    rp = robust_plan(amap, result.actions)
+    rp = robust_plan(amap, result.actions, typed=False)
     if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps:
         # a knife edge or a small margin: the hull search acting only inside open classes
         from .search import search_hulls
         alt = search_hulls(amap, max_levels=len(result.actions), open_only=True)
         if alt.actions is not None and len(alt.actions) <= len(result.actions) and verify_plan(amap, alt.actions).ok:
-            rp2 = robust_plan(amap, alt.actions)
+            rp2 = robust_plan(amap, alt.actions, typed=False)
             c1, c2 = rp.certificate, rp2.certificate
             if c2.ok and (not c1.ok or (c2.slack is None) or (c1.slack is not None and c1.slack < c2.slack)):
                 rp = rp2
@@ -231,7 +232,7 @@ def add_margin(result):
                 v2 = verify_plan(amap, a2)
                 if c2.ok and v2.ok and (not c1.ok or c1.slack is None or not c2.slack < c1.slack):
                     degs, tol = typed_degrees(a2, c2)
-                    rp = RobustPlan(a2, c2, degs, certify_typed(amap, degs), cls, tol)
+                    rp = RobustPlan(a2, c2, degs, rp.typed, cls, tol)
                     ver = v2
                 result.best_margin_upper_deg = ehi / 4
                 result.margin_note = (f"the largest class margin among all {len(acts)}-squeeze plans is below "
@@ -240,6 +241,8 @@ def add_margin(result):
     elif not applies(amap) and len(result.actions) >= 2:
         result.margin_note = (f"classes not optimised for margin (more than {STEP_BISECT_PIECES} pieces): Algorithm "
                               f"A's plan, centred")
+    if amap.monotone:
+        rp.typed = certify_typed(amap, rp.degrees)
     result.actions = list(rp.actions)
     result.final = ver.final
     result.states = ver.states
@@ -365,22 +368,47 @@ def chain_plan(amap, chain):
     return acts, classes
 
 
-def best_step_plan(amap, k: int, iters: int = 14):
+def _chain_width_deg(amap, chain) -> float:
+    """The least class window (degrees, display) of a chain of runs."""
+    from ..numbers.orientation import display_measure_degrees
+    ps = amap.g.pieces
+    n = len(ps)
+    N, hi0 = chain["N"], chain["hull"]
+    L = (ps[hi0 % n].fixed, ps[(hi0 + N - 1) % n].fixed)
+    out = 360.0
+    for a, e in chain["runs"]:
+        W = display_measure_degrees(ps[a % n].start, ps[e % n].start)
+        img = 0.0 if L[0] == L[1] else display_measure_degrees(L[0], L[1])
+        out = min(out, W - img)
+        L = (ps[a % n].fixed, ps[(e - 1) % n].fixed)
+    return out
+
+
+def best_step_plan(amap, k: int, rel: float = 1e-3, iters: int = 24):
     """The k-squeeze plan with (nearly) the largest class margin on a monotone
-    step function: bisection on the window width E (exact decisions at each
-    rational E).  Returns (actions, classes, E_lo_deg, E_hi_deg): some plan
-    has class windows >= E_lo (the one returned) and none has windows all
-    >= E_hi (None: not bounded by the bisection)."""
+    step function: bisection on the window width E, each E an exact rational
+    direction decided exactly by :func:`margin_chain`.  Returns (actions,
+    classes, E_lo_deg, E_hi_deg): the plan returned has class windows of at
+    least E_lo (about), and no k-squeeze plan has class windows all >= E_hi
+    (proven at the exact E tried); None when no chain was found."""
+    import math
+    from ..numbers.orientation import display_measure_degrees
     if k < 2:
         return None
-    lo_deg, hi_deg = 0.0, 180.0
+    ps = amap.g.pieces
+    lo_deg = 0.0
+    hi_deg = min(180.0, max(display_measure_degrees(p.start, p.end) for p in ps) * 1.001 + 1e-9)
     best = None
     for _ in range(iters):
-        mid = (lo_deg + hi_deg) / 2
+        if lo_deg > 0 and hi_deg / lo_deg < 1 + rel:
+            break
+        mid = (lo_deg + hi_deg) / 2 if (lo_deg > 0 and hi_deg / lo_deg < 8) else \
+            math.sqrt(max(lo_deg, hi_deg * 1e-9) * hi_deg)
         E = _angle_of_deg(mid)
         ch = margin_chain(amap, k, E)
         if ch is not None:
-            lo_deg, best = E.degrees(), ch
+            best = ch
+            lo_deg = max(E.degrees(), min(_chain_width_deg(amap, ch) * (1 - 1e-9), hi_deg * (1 - 1e-12)))
         else:
             hi_deg = E.degrees()
     if best is None:
