@@ -206,14 +206,17 @@ def add_margin(result):
     rp = robust_plan(amap, result.actions, typed=False)
     if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps:
         # a knife edge or a small margin: the hull search acting only inside open classes
-        from .search import search_hulls
-        alt = search_hulls(amap, max_levels=len(result.actions), open_only=True)
-        if alt.actions is not None and len(alt.actions) <= len(result.actions) and verify_plan(amap, alt.actions).ok:
+        from .search import search_hulls, search_hulls_margin
+        for alt in (search_hulls(amap, max_levels=len(result.actions), open_only=True),
+                    search_hulls_margin(amap, max_levels=len(result.actions))):
+            if alt.actions is None or len(alt.actions) > len(result.actions) or not verify_plan(amap, alt.actions).ok:
+                continue
             rp2 = robust_plan(amap, alt.actions, typed=False)
             c1, c2 = rp.certificate, rp2.certificate
             if c2.ok and (not c1.ok or (c2.slack is None) or (c1.slack is not None and c1.slack < c2.slack)):
                 rp = rp2
-                result.margin_note = "plan re-searched inside open action classes for a larger margin (same length)"
+                result.margin_note = ("plan re-searched inside open action classes for a larger margin (same "
+                                      "length; not proven the largest)")
     ver = verify_plan(amap, rp.actions)
     if not ver.ok:  # pragma: no cover - centring keeps the classes; never print an unverified plan
         rp = RobustPlan(list(result.actions), certify_margin(amap, result.actions), [], None, [], Fraction(0))

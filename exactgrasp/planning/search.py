@@ -39,6 +39,7 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass
+from fractions import Fraction
 
 import networkx as nx
 
@@ -545,3 +546,113 @@ def search_hulls(amap, max_levels: int | None = None, progress=None, open_only: 
         seen = _non_dominated(seen + keep)
         frontier = nxt
     return SearchOutcome(None, False, G, levels=max_levels)
+
+
+def search_hulls_margin(amap, max_levels: int, width: int = 48, progress=None, frontier: dict | None = None):
+    """The hull search aiming for margin (monotone maps; docs/planning.md,
+    "Margins"): every action is near the middle of an *open* class, and each
+    level keeps the Pareto front of (hull, least class width so far) -- a
+    hull that fits in a rotation of another and has a wider least class
+    dominates it -- capped at ``width`` entries (the widest first).  Stops at
+    the first level with a point hull and returns the plan with the widest
+    least class there.  Sound (the plan is verified and its margin certified
+    by the caller) but not complete: a lower bound on the best margin."""
+    if not amap.monotone:
+        raise ValueError("search_hulls_margin needs a monotone map")
+    T, k = amap.period, amap.copies
+    G = nx.DiGraph()
+    if T is None:
+        return SearchOutcome(None, True, G, exhausted=True)
+    first = amap.image_full()
+    if first.full:
+        return SearchOutcome(None, True, G, exhausted=True, levels=1)
+    top = None                    # "infinitely wide": no class bounds the plan yet
+    front = [(h, top, [_ZERO]) for h in hulls_of(first, T, k)]
+    for level in range(1, max_levels + 1):
+        done = [f for f in front if f[0].is_point()]
+        if done:
+            best = max(done, key=lambda f: _WKey(f[1]))
+            if frontier is None:
+                return SearchOutcome(best[2], False, G, levels=level)
+            frontier[level] = best[2]
+            front = [f for f in front if not f[0].is_point()]
+            if not front:
+                return SearchOutcome(best[2], False, G, levels=level)
+        if level == max_levels:
+            break
+        if progress is not None:
+            progress(level, len(front))
+        cands = []
+        for h, w, acts in front:
+            feats = [h.lo, h.hi]
+            for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep):
+                if cls[0] != "open":
+                    continue
+                for phi, cw in _spread(cls[1], cls[2]):
+                    h2 = hull_image(amap, h, phi)
+                    w2 = cw if w is None or cw < w else w
+                    cands.append((h2, w2, acts + [phi]))
+        # Pareto front: drop a candidate when another fits inside it and is at least as wide
+        cands.sort(key=lambda c: _WKey(c[1]), reverse=True)
+        keep = []
+        for c in cands:
+            if any(o[0].at_least_as_good(c[0]) and not _WKey(o[1]) < _WKey(c[1]) for o in keep):
+                continue
+            keep.append(c)
+        if len(keep) > width:       # keep the extremes and an even spread between them
+            step = (len(keep) - 1) / (width - 1)
+            keep = [keep[round(j * step)] for j in range(width)]
+        if not keep:
+            return SearchOutcome(None, False, G, exhausted=True, levels=level)
+        front = keep
+    return SearchOutcome(None, False, G, levels=max_levels)
+
+
+def _spread(lo: Orientation, hi: Orientation):
+    """Actions inside the open class (lo, hi), each with twice its exact
+    distance to the nearer class end (the width of the centred window it
+    leaves): the middle, and points at 1/4, 1/8, 3/4, 7/8 of the way
+    (directions interpolated as vectors, so every value is exact)."""
+    if lo == hi or not (lo.is_rational() and hi.is_rational()) or not ccw_between(lo, hi, lo.plus_pi()) \
+            or hi == lo.plus_pi():
+        phi = nice_direction(lo, hi)
+        return [(phi, _twice_nearer(lo, phi, hi))]
+    import math
+    na, nb = math.hypot(lo.x, lo.y), math.hypot(hi.x, hi.y)
+    out = []
+    for f in (Fraction(1, 2), Fraction(1, 4), Fraction(3, 4), Fraction(1, 8), Fraction(7, 8)):
+        x = (1 - f) * Fraction(lo.x) / Fraction(na).limit_denominator(10 ** 9) + f * Fraction(hi.x) / Fraction(nb).limit_denominator(10 ** 9)
+        y = (1 - f) * Fraction(lo.y) / Fraction(na).limit_denominator(10 ** 9) + f * Fraction(hi.y) / Fraction(nb).limit_denominator(10 ** 9)
+        if x == 0 and y == 0:
+            continue
+        phi = Orientation(x, y)
+        if phi == lo or phi == hi or not ccw_between(lo, phi, hi):
+            continue
+        out.append((phi, _twice_nearer(lo, phi, hi)))
+    if not out:
+        phi = nice_direction(lo, hi)
+        out = [(phi, _twice_nearer(lo, phi, hi))]
+    return out
+
+
+def _twice_nearer(lo, phi, hi):
+    a = _ZERO if phi == lo else _sub(phi, lo)
+    b = _ZERO if phi == hi else _sub(hi, phi)
+    m = a if a < b else b
+    return m + m
+
+
+class _WKey:
+    """Order of class widths, None standing for unbounded."""
+
+    __slots__ = ("o",)
+
+    def __init__(self, o):
+        self.o = o
+
+    def __lt__(self, other):
+        if self.o is None:
+            return False
+        if other.o is None:
+            return True
+        return self.o < other.o
