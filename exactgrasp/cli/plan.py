@@ -62,6 +62,8 @@ def plan_report(name, result, model, reading, mu) -> dict:
         out["reason"] = result.reason
         out["proven"] = result.proven
         out["no_plan_kind"] = result.kind.value
+        if getattr(result, "proven_up_to", None) is not None:
+            out["proven_up_to_length"] = result.proven_up_to
     return out
 
 
@@ -129,8 +131,29 @@ def _deg_text(t) -> str:
     return s[:-2] if s.endswith(".0") else s
 
 
+def _margin_arg(text):
+    """--margin DEG: an exact non-negative rational number of degrees (a
+    decimal or p/q, parsed by Fraction on a whitelisted text, never evaluated)."""
+    import re
+    from fractions import Fraction
+    if text is None:
+        return None
+    t = text.strip()
+    if not re.fullmatch(r"\d+(\.\d+)?(/\d+)?", t):
+        raise UsageError(f"--margin {text!r}: give a non-negative number of degrees such as 2.5 or 5/2")
+    q = Fraction(t)
+    if q <= 0:
+        raise UsageError(f"--margin {text!r}: the margin must be positive")
+    return q
+
+
 def _cmd_plan(args, out):
     model, reading, mu = _check_model(args)
+    target = _margin_arg(getattr(args, "margin", None))
+    if args.max_length is not None and args.max_length < 1:
+        raise UsageError(f"--max-length {args.max_length}: give a positive number of squeezes")
+    if args.frontier and target is not None:
+        raise UsageError("--frontier and --margin: give one of them")
     fmt = _check_plot_target(args.plot) if args.plot else None
     if args.graph:
         _check_writable(args.graph)
@@ -146,6 +169,11 @@ def _cmd_plan(args, out):
     else:
         m = build_map(hull, gamma, model, reading, mu, where)
         result = plan(m, progress=prog)
+    if args.frontier:
+        prog.done()
+        return _frontier(args, out, name, hull, m, result, model, reading, mu, fmt, prog)
+    if target is not None and result.feasible:
+        result = _with_target(m, result, target, args.max_length)
     prog.done()
     from ..planning.status import NoPlanKind
     if not result.feasible and model != "zero" and gamma.steps() and result.kind == NoPlanKind.DISK:
@@ -174,6 +202,91 @@ def _cmd_plan(args, out):
             text += f"written: {path}\n"
     if args.plot and not result.feasible and not args.json:
         text += "no plot: there is no plan to draw\n"
+    out.write(text)
+    return 0
+
+
+def _with_target(m, result, target, max_length):
+    """The shortest plan with a certified margin >= target (plan --margin)."""
+    from ..planning.planner import PlanResult
+    from ..planning.robust import plan_with_margin
+    from ..planning.verify import verify_plan
+    if result.margin is not None and result.margin.ok and result.margin_lower_deg >= target:
+        result.margin_note = (result.margin_note + "; " if result.margin_note else "") + \
+            f"the shortest plan already has a margin of at least {target} deg"
+        return result
+    amap = result.map
+    if not amap.monotone:
+        raise UsageError("--margin needs a monotone map (zero friction, the path reading, or wedge/interval with "
+                         "monotone extremes); the literal reading is not monotone here")
+    L = max_length or result.length + 10
+    row, proven, why = plan_with_margin(amap, target, result.length, L)
+    if row is None:
+        r = PlanResult(False, reason=why, proven=proven == "any", algorithm=result.algorithm + "; margin search",
+                       period=result.period, period_deg=result.period_deg, map=amap)
+        r.proven_up_to = L if proven == "bounded" else None
+        return r
+    ver = verify_plan(amap, row.actions)
+    if not ver.ok:  # pragma: no cover - never print an unverified plan
+        raise UsageError("internal error: the margin plan does not verify")
+    return PlanResult(True, actions=list(row.actions), final=ver.final, optimal=False, verified=True,
+                      algorithm=result.algorithm + "; margin search over lengths",
+                      optimality=(f"the shortest found with a certified margin >= {target} deg (the shortest plan "
+                                  f"of all has {result.length} squeezes)"),
+                      states=ver.states, period=result.period, period_deg=result.period_deg, map=amap,
+                      margin=row.certificate, typed_degrees=tuple(row.degrees), typed_lower_deg=row.typed_lower_deg,
+                      best_margin_upper_deg=row.upper_deg, lower_bound=result.lower_bound,
+                      margin_note=f"target margin {target} deg")
+
+
+def frontier_report(name, rows, model, reading, mu, shortest) -> dict:
+    out = {"part": name, "model": model, "reading": reading, "mu": None if mu is None else str(mu),
+           "shortest": shortest, "frontier": []}
+    for r in rows:
+        c = r.certificate
+        kind = ("zero" if not c.ok else "unbounded" if c.slack is None else "exact" if c.exact else "lower bound")
+        out["frontier"].append({"length": r.length, "margin": c.exact_string(), "margin_deg": r.margin_deg,
+                                "margin_kind": kind,
+                                "margin_lower_deg": _dec(min(c.lower_deg, r.typed_lower_deg) if c.ok else 0),
+                                "upper_deg": r.upper_deg, "actions_deg": [float(q) for q in r.degrees],
+                                "actions": [str(a) for a in r.actions]})
+    return out
+
+
+def _frontier(args, out, name, hull, m, result, model, reading, mu, fmt, prog):
+    from ..planning.robust import frontier
+    if not result.feasible:
+        out.write(_json_text(frontier_report(name, [], model, reading, mu, None)) if args.json
+                  else f"part: {name}\nno plan: {result.reason}\n")
+        return 0
+    amap = result.map
+    if not amap.monotone:
+        raise UsageError("--frontier needs a monotone map (zero friction, the path reading, or wedge/interval with "
+                         "monotone extremes)")
+    L = args.max_length or result.length + 6
+    if L < result.length:
+        raise UsageError(f"--max-length {L}: the shortest plan has {result.length} squeezes")
+    common.progress("margin frontier")
+    rows = frontier(amap, result.length, L, progress=prog)
+    prog.done()
+    rep = frontier_report(name, rows, model, reading, mu, result.length)
+    if args.json:
+        text = _json_text(rep)
+    else:
+        lines = [f"part: {name}", _model_line(model, reading, mu),
+                 "length-margin trade-off (best margin found per length; 'below' = proven bound on every plan of "
+                 "that length):", f"  {'length':>6}  {'margin deg':>12}  {'kind':<12} {'below':>10}  actions (deg)"]
+        for e in rep["frontier"]:
+            up = "" if e["upper_deg"] is None else f"{e['upper_deg']:.4f}"
+            lines.append(f"  {e['length']:>6}  {e['margin_deg']:>12.4f}  {e['margin_kind']:<12} {up:>10}  "
+                         + ", ".join(_deg_text(t) for t in e["actions_deg"]))
+        text = "\n".join(lines) + "\n"
+    if args.plot:
+        from ..planning.plot import plot_frontier
+        _atomic_write(args.plot, common._render(plot_frontier, rep, format=fmt,
+                                                title=f"{name}: margin against plan length"))
+        if not args.json:
+            text += f"written: {args.plot}\n"
     out.write(text)
     return 0
 
@@ -216,4 +329,11 @@ def register(sub):
     g.add_argument("--json", action="store_true", help="print JSON instead of text")
     g.add_argument("--plot", metavar="FILE", help="write the plan's traces and shrinking states (e.g. plan.png)")
     g.add_argument("--graph", metavar="FILE", help="write the plan-search graph as GraphML (exact labels)")
+    g.add_argument("--margin", metavar="DEG",
+                   help="the shortest plan whose certified margin (every squeeze off by up to DEG degrees) is at "
+                        "least DEG, or feasible: false with the reason")
+    g.add_argument("--frontier", action="store_true",
+                   help="the length-margin trade-off: the best margin for each length (table, JSON, --plot)")
+    g.add_argument("--max-length", type=int, metavar="L",
+                   help="longest plan searched by --margin and --frontier (default: shortest + 10 / + 6)")
     g.set_defaults(func=_cmd_plan)

@@ -85,6 +85,7 @@ class PlanResult:
     typed_lower_deg: object = None      # certified lower bound (Fraction, degrees) of the typed plan's margin
     margin_note: str = ""               # how the margin was optimised (and how close to the best it is)
     best_margin_upper_deg: float | None = None  # proven: no plan of this length has a larger class margin
+    proven_up_to: int | None = None     # no plan (with the asked margin) of at most this many squeezes, proven
 
     @property
     def status(self) -> PlanStatus:

@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 from ..numbers import Orientation
 from .nice import nice_direction
 
-__all__ = ["plot_plan", "trace_starts"]
+__all__ = ["plot_plan", "trace_starts", "plot_frontier"]
 
 DPI = 110
 
@@ -123,3 +123,27 @@ def plot_plan(hull, result, path, title=None, format=None, starts=None):
                   "(dots: single orientations, bars: arcs)", fontsize=8)
     fig.suptitle(title or "plan", fontsize=10)
     fig.savefig(path, dpi=DPI, format=format or "png", facecolor="white")
+
+
+def plot_frontier(report, path, title=None, format=None):
+    """The length-margin trade-off of ``plan --frontier`` (the JSON report):
+    the best certified margin per plan length, and the proven upper bounds
+    where the search gives them (display only)."""
+    rows = report["frontier"]
+    fig = Figure(figsize=(6.0, 3.6), dpi=DPI)
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot(1, 1, 1)
+    xs = [r["length"] for r in rows]
+    ax.plot(xs, [r["margin_deg"] for r in rows], "o-", color="#1f77b4", label="certified margin of the plan found")
+    ub = [(r["length"], r["upper_deg"]) for r in rows if r["upper_deg"] is not None]
+    if ub:
+        ax.plot([u[0] for u in ub], [u[1] for u in ub], "v--", color="#d62728", label="proven bound (every plan)")
+    ax.set_xlabel("squeezes")
+    ax.set_ylabel("margin (degrees)")
+    ax.set_xticks(xs)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    if title:
+        ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, format=format)

@@ -418,3 +418,128 @@ def best_step_plan(amap, k: int, rel: float = 1e-3, iters: int = 24):
         return None
     acts, classes = chain_plan(amap, best)
     return acts, classes, lo_deg, hi_deg
+
+
+# --------------------------------------------------- frontier and --margin
+
+@dataclass
+class FrontierRow:
+    """The best plan found with ``length`` squeezes: its certified margin
+    (``certificate``; ``margin_deg`` for display), the printed decimals, and
+    ``upper_deg``: a proven bound (no plan of this length has a class margin
+    of ``upper_deg`` or more; None when not bounded)."""
+
+    length: int
+    actions: list
+    degrees: list
+    certificate: MarginCertificate
+    upper_deg: float | None
+    typed_lower_deg: Fraction
+
+    @property
+    def margin_deg(self) -> float:
+        c = self.certificate
+        return c.margin_deg if c.ok else 0.0
+
+
+def _row(amap, L, acts, classes, upper, band=Fraction(1, 1000)):
+    from .verify import verify_plan
+    a2, c2, _ = centre_plan(amap, acts, band=band, classes=classes)
+    if not verify_plan(amap, a2).ok:  # pragma: no cover - centring keeps the classes
+        a2, c2 = acts, certify_margin(amap, acts, classes)
+    degs, tol = typed_degrees(a2, c2)
+    typed = certify_typed(amap, degs) if amap.monotone else MarginCertificate(False, None, 0.0, Fraction(0), False)
+    rp = RobustPlan(a2, c2, degs, typed, classes or [], tol)
+    return FrontierRow(L, a2, degs, c2, upper, rp.typed_lower_deg)
+
+
+def frontier(amap, min_length: int, max_length: int, progress=None):
+    """The length-margin trade-off: for each length from ``min_length`` (the
+    shortest plan's) to ``max_length``, the plan with the largest margin
+    found (step functions: the best class sequence by bisection, with a
+    proven upper bound; other monotone maps: the margin-aware hull search).
+    A plan that orients with fewer squeezes also orients with more, so the
+    margins never decrease with the length."""
+    from .intervals import applies
+    from .search import search_hulls_margin
+    from .verify import as_action_map
+    amap = as_action_map(amap)
+    rows = []
+    if not amap.monotone:
+        raise ValueError("frontiers are computed for monotone maps (zero friction, the path reading, "
+                         "non-deterministic maps with monotone Gamma_1 and Gamma_2)")
+    if not applies(amap):
+        for L in range(max(min_length, 2), max_length + 1):
+            if progress is not None:
+                progress(L, len(rows))
+            out = best_step_plan(amap, L)
+            if out is None:
+                continue
+            acts, cls, elo, ehi = out
+            rows.append(_row(amap, L, acts, cls, ehi / 4))
+    else:
+        found = {}
+        search_hulls_margin(amap, max_length, frontier=found, progress=progress)
+        from .planner import plan as _plan
+        base = _plan(amap, margin=False)
+        if base.feasible and base.length <= max_length:
+            found.setdefault(base.length, base.actions)
+        best = None
+        for L in range(min_length, max_length + 1):
+            cand = []
+            if L in found:
+                r = _row(amap, L, found[L], None, None)
+                cand.append(r)
+            if best is not None:
+                cand.append(FrontierRow(L, best.actions + [_ZERO] * (L - best.length), best.degrees +
+                                        [Fraction(0)] * (L - best.length), best.certificate, None,
+                                        best.typed_lower_deg))
+            if not cand:
+                continue
+            r = max(cand, key=lambda x: x.margin_deg)
+            r.length = L
+            rows.append(r)
+            best = r
+    # monotone in the length: a shorter plan padded with free squeezes
+    out = []
+    for r in rows:
+        if out and out[-1].margin_deg > r.margin_deg:
+            prev = out[-1]
+            pad = r.length - len(prev.actions)
+            r = FrontierRow(r.length, prev.actions + [_ZERO] * pad, prev.degrees + [Fraction(0)] * pad,
+                            prev.certificate, r.upper_deg, prev.typed_lower_deg)
+        out.append(r)
+    return out
+
+
+def plan_with_margin(amap, margin_deg: Fraction, min_length: int, max_length: int):
+    """The shortest plan whose certified margin (for the exact actions and the
+    printed decimals) is at least ``margin_deg``, searching lengths up to
+    ``max_length``.  Returns (row or None, proven, why): proven "any" (no
+    plan of any length has such a class margin), "bounded" (none of at most
+    ``max_length`` squeezes), or "" (none found: undecided)."""
+    from .intervals import applies
+    from .verify import as_action_map
+    amap = as_action_map(amap)
+    margin_deg = Fraction(margin_deg)
+    if not applies(amap):
+        widest = max(p.end - p.start if False else _deg_measure(p) for p in amap.g.pieces)
+        if margin_deg * 4 > Fraction(widest).limit_denominator(10 ** 12) + Fraction(1, 10 ** 9):
+            return None, "any", (f"no plan of any length has a class margin of {margin_deg} deg: every class window "
+                                f"lies inside the widest step ({widest:.6f} deg), so margins stay below "
+                                f"{widest / 4:.6f} deg")
+    rows = frontier(amap, min_length, max_length)
+    for r in rows:
+        if r.certificate.ok and min(r.certificate.lower_deg, r.typed_lower_deg) >= margin_deg:
+            return r, "", ""
+    bounded = (bool(rows) and not applies(amap) and rows[0].length == min_length
+               and all(r.upper_deg is not None for r in rows) and len(rows) == max_length - min_length + 1)
+    if bounded and all(r.upper_deg <= float(margin_deg) for r in rows):
+        return None, "bounded", (f"no plan of at most {max_length} squeezes has a class margin of {margin_deg} deg "
+                            f"(proven by the bisection's bounds); longer plans were not searched")
+    return None, "", f"no plan of at most {max_length} squeezes with a certified margin of {margin_deg} deg was found"
+
+
+def _deg_measure(p) -> float:
+    from ..numbers.orientation import display_measure_degrees
+    return display_measure_degrees(p.start, p.end)
