@@ -129,7 +129,7 @@ def test_ellipse_path_mu_quarter_is_robust():
     h, g = gamma_of("ellipse-3x2")
     gd = path_map(h, g, Fraction(1, 4))
     old = plan(gd, margin=False)
-    assert not certify_margin(gd, old.actions).ok          # the knife edge of the issue
+    assert not certify_margin(gd, old.actions).ok          # the earlier planner's knife edge
     r = plan(gd)
     assert r.length == 4 == r.lower_bound and r.optimal
     assert r.margin_deg > 5 and r.margin_kind == MarginKind.EXACT
@@ -162,7 +162,7 @@ def test_random_hexagons_mu_quarter_survive_small_errors(seed):
     gd = path_map(h, g, Fraction(1, 4))
     r = plan(gd)
     assert r.feasible and r.margin.ok and r.margin_deg > 1e-12
-    # the error of the issue (1e-12 degrees on the first action) is inside the certified margin
+    # an error of 1e-12 degrees on the first action (it broke the earlier plans) is inside the margin
     for s in (1, -1):
         acts = [turn(r.actions[0], s * 1e-12)] + r.actions[1:]
         assert verify_plan(gd, acts).ok
@@ -256,7 +256,7 @@ def test_step_function_margin_is_near_the_proven_best():
     assert r.length == 4 and r.margin_kind == MarginKind.EXACT
     assert r.best_margin_upper_deg is not None and r.margin_deg <= r.best_margin_upper_deg
     assert r.margin_deg >= 0.99 * r.best_margin_upper_deg
-    assert r.margin_deg > 5.0       # part-feeder's plan tolerates about 5.1 degrees (issue 12)
+    assert r.margin_deg > 5.0       # part-feeder's float planner keeps about 5.1 degrees here
 
 
 def test_typed_decimals_of_a_knife_edge_are_refused():
