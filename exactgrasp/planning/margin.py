@@ -254,8 +254,8 @@ class Tracker:
             if cls is not None and germ is None:
                 want = cls[0 if tag == "lo" else 1]
                 if want != k:
-                    q = g.pieces[want]
-                    if not _virtual_ok(q, p, r, tag):
+                    q, want = _virtual_piece(g, want, p, r, tag, amap)
+                    if q is None:
                         return None, None, None
                     p, k = q, want
             cls_i.append(k)
@@ -335,20 +335,38 @@ def _track(amap, actions, classes=None, germ=None):
     return slacks, ok, reason, tr.used
 
 
-def _virtual_ok(q, p, r, tag):
+def _virtual_piece(g, want, p, r, tag, amap):
+    """The copy (modulo the period) of the virtual piece ``want`` nearest to r
+    that may bound the end (:func:`_virtual_ok`), or (None, None).  Classes
+    are given up to the period: the state has one copy per period."""
+    n = len(g.pieces)
+    copies = max(amap.copies, 1)
+    N = n // copies if n % copies == 0 else n
+    best = None
+    for j in range(copies if N != n else 1):
+        kk = (want + j * N) % n
+        q = g.pieces[kk]
+        if not _virtual_ok(q, p, r, tag, amap):
+            continue
+        m = _measure(q.start, r) if tag == "lo" else _measure(r, q.end)
+        if best is None or m < best[0]:
+            best = (m, q, kk)
+    return (None, None) if best is None else (best[1], best[2])
+
+
+def _virtual_ok(q, p, r, tag, amap):
     """May the end at relative r be bounded by the virtual step q instead of
     its own piece p?  The lower end needs q's start at or below r, the upper
-    end q's end at or above r (on the lift, within a quarter turn: a virtual
-    class far away would give no slack anyway); q must be a step (its image
-    bounds the true one by monotonicity)."""
+    end q's end at or above r, on the lift: within less than a period (a hull
+    and the run holding it are shorter than the period, so the ccw measure
+    names the right lift); q must be a step (its image bounds the true one by
+    monotonicity)."""
     if q.kind == RAMP:
         return False
-    quarter = Orientation(0, 1)
-    if tag == "lo":
-        m = _measure(q.start, r)
-    else:
-        m = _measure(r, q.end)
-    return m < quarter
+    if amap.copies <= 1:
+        return True
+    m = _measure(q.start, r) if tag == "lo" else _measure(r, q.end)
+    return m < amap.period
 
 
 def _slacks_of(amap, g, p, k, r, tag, kind, i, s, det):

@@ -150,10 +150,12 @@ def _rad(o: Orientation):
 
 def typed_degrees(actions, cert: MarginCertificate, max_digits: int = 12):
     """For each exact action the decimal number of degrees with the fewest
-    digits (0 to 3, more only when the margin is below about 0.05 degrees)
-    within 1/100 of the margin of it (certified on balls)."""
+    digits within min(margin / 100, 0.0005) degrees of it (certified on balls):
+    at most 3 decimals, more only when the margin is below 0.05 degrees.
+    Returns (decimals, tol)."""
     import flint
-    tol = Fraction(cert.lower_deg) / 100 if cert.ok and cert.slack is not None else Fraction(1, 2000)
+    tol = min(Fraction(cert.lower_deg) / 100, Fraction(1, 2000)) if cert.ok and cert.slack is not None \
+        else Fraction(1, 2000)
     if cert.ok and cert.slack is None:
         tol = Fraction(1, 2)
     out = []
@@ -230,7 +232,7 @@ def add_margin(result):
         if out is not None:
             acts, cls, elo, ehi = out
             if verify_plan(amap, acts).ok:
-                a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 1000), classes=cls)
+                a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 9), classes=cls)
                 c1 = rp.certificate
                 v2 = verify_plan(amap, a2)
                 if c2.ok and v2.ok and (not c1.ok or c1.slack is None or not c2.slack < c1.slack):
@@ -387,7 +389,7 @@ def _chain_width_deg(amap, chain) -> float:
     return out
 
 
-def best_step_plan(amap, k: int, rel: float = 1e-3, iters: int = 24):
+def best_step_plan(amap, k: int, rel: float = 1e-5, iters: int = 30):
     """The k-squeeze plan with (nearly) the largest class margin on a monotone
     step function: bisection on the window width E, each E an exact rational
     direction decided exactly by :func:`margin_chain`.  Returns (actions,
@@ -442,7 +444,7 @@ class FrontierRow:
         return c.margin_deg if c.ok else 0.0
 
 
-def _row(amap, L, acts, classes, upper, band=Fraction(1, 1000)):
+def _row(amap, L, acts, classes, upper, band=Fraction(1, 10 ** 9)):
     from .verify import verify_plan
     a2, c2, _ = centre_plan(amap, acts, band=band, classes=classes)
     if not verify_plan(amap, a2).ok:  # pragma: no cover - centring keeps the classes
