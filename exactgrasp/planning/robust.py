@@ -44,7 +44,7 @@ class RobustPlan:
         exact actions by at most e + tol)."""
         c = self.certificate
         base = max(Fraction(0), c.lower_deg - self.tol) if c.ok else Fraction(0)
-        if self.typed.ok:
+        if self.typed is not None and self.typed.ok:
             base = max(base, self.typed.lower_deg)
         return base
 
@@ -203,15 +203,34 @@ STEP_BISECT_PIECES = 2000
 def add_margin(result):
     """Give a feasible PlanResult its margin (in place): centred actions,
     verified again exactly, the certificate, the safe decimals."""
+    from .intervals import applies
     from .verify import verify_plan
     amap = result.map
-    rp = robust_plan(amap, result.actions, typed=False)
+    k = len(result.actions)
+    rp = None
+    step_fn = not applies(amap)
+    if step_fn and k >= 2 and len(amap.g.pieces) <= STEP_BISECT_PIECES:
+        out = best_step_plan(amap, k)
+        if out is not None:
+            acts, cls, elo, ehi = out
+            a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 9), classes=cls)
+            if c2.ok:
+                degs, tol = typed_degrees(a2, c2)
+                rp = RobustPlan(a2, c2, degs, None, cls, tol)
+                result.best_margin_upper_deg = ehi / 4
+                result.margin_note = (f"the largest class margin among all {k}-squeeze plans is below "
+                                      f"{ehi / 4:.6f} deg (proven: no chain of class windows that wide); this "
+                                      f"plan's is {c2.margin_deg:.6f} deg")
+    elif step_fn and k >= 2:
+        result.margin_note = (f"classes not optimised for margin (more than {STEP_BISECT_PIECES} pieces): Algorithm "
+                              f"A's plan, centred")
+    if rp is None:
+        rp = robust_plan(amap, result.actions, typed=False)
     if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps:
         # a knife edge or a small margin: the hull search acting only inside open classes
         from .search import search_hulls, search_hulls_margin
-        for alt in (search_hulls(amap, max_levels=len(result.actions), open_only=True),
-                    search_hulls_margin(amap, max_levels=len(result.actions))):
-            if alt.actions is None or len(alt.actions) > len(result.actions) or not verify_plan(amap, alt.actions).ok:
+        for alt in (search_hulls(amap, max_levels=k, open_only=True), search_hulls_margin(amap, max_levels=k)):
+            if alt.actions is None or len(alt.actions) > k or not verify_plan(amap, alt.actions).ok:
                 continue
             rp2 = robust_plan(amap, alt.actions, typed=False)
             c1, c2 = rp.certificate, rp2.certificate
@@ -221,33 +240,13 @@ def add_margin(result):
                                       "length; not proven the largest)")
     ver = verify_plan(amap, rp.actions)
     if not ver.ok:  # pragma: no cover - centring keeps the classes; never print an unverified plan
-        rp = RobustPlan(list(result.actions), certify_margin(amap, result.actions), [], None, [], Fraction(0))
-        degs, tol = typed_degrees(rp.actions, rp.certificate)
-        rp = RobustPlan(rp.actions, rp.certificate, degs, certify_typed(amap, degs) if amap.monotone else
-                        MarginCertificate(False, None, 0.0, Fraction(0), False), [], tol)
+        c = certify_margin(amap, result.actions)
+        degs, tol = typed_degrees(result.actions, c)
+        rp = RobustPlan(list(result.actions), c, degs, None, [], tol)
         ver = verify_plan(amap, rp.actions)
-    from .intervals import applies
-    if not applies(amap) and len(result.actions) >= 2 and len(amap.g.pieces) <= STEP_BISECT_PIECES:
-        out = best_step_plan(amap, len(result.actions))
-        if out is not None:
-            acts, cls, elo, ehi = out
-            if verify_plan(amap, acts).ok:
-                a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 9), classes=cls)
-                c1 = rp.certificate
-                v2 = verify_plan(amap, a2)
-                if c2.ok and v2.ok and (not c1.ok or c1.slack is None or not c2.slack < c1.slack):
-                    degs, tol = typed_degrees(a2, c2)
-                    rp = RobustPlan(a2, c2, degs, rp.typed, cls, tol)
-                    ver = v2
-                result.best_margin_upper_deg = ehi / 4
-                result.margin_note = (f"the largest class margin among all {len(acts)}-squeeze plans is below "
-                                      f"{ehi / 4:.6f} deg (proven: no chain of class windows that wide); this "
-                                      f"plan's is {rp.certificate.margin_deg:.6f} deg")
-    elif not applies(amap) and len(result.actions) >= 2:
-        result.margin_note = (f"classes not optimised for margin (more than {STEP_BISECT_PIECES} pieces): Algorithm "
-                              f"A's plan, centred")
-    if amap.monotone:
-        rp.typed = certify_typed(amap, rp.degrees)
+        result.margin_note = ""
+    rp.typed = certify_typed(amap, rp.degrees) if amap.monotone else MarginCertificate(
+        False, None, 0.0, Fraction(0), False, reason="typed plans are certified on monotone maps only")
     result.actions = list(rp.actions)
     result.final = ver.final
     result.states = ver.states
@@ -389,7 +388,7 @@ def _chain_width_deg(amap, chain) -> float:
     return out
 
 
-def best_step_plan(amap, k: int, rel: float = 1e-5, iters: int = 30):
+def best_step_plan(amap, k: int, rel: float = 1e-5, iters: int = 40):
     """The k-squeeze plan with (nearly) the largest class margin on a monotone
     step function: bisection on the window width E, each E an exact rational
     direction decided exactly by :func:`margin_chain`.  Returns (actions,

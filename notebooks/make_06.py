@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""Generate notebooks/06-robust-plans.ipynb (saved without outputs).
+
+Usage: ``python notebooks/make_06.py``.  Edit the cells here, not in the notebook.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import nbformat
+from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+
+CELLS = []
+
+
+def md(text):
+    CELLS.append(new_markdown_cell(text.strip("\n")))
+
+
+def code(text):
+    CELLS.append(new_code_cell(text.strip("\n")))
+
+
+md(r"""
+# 06 — Robust plans: certified margins
+
+Rao & Goldberg 1994, section 3.2, Figures 9 and 10, revisited with a real gripper in mind: every squeeze
+angle comes with an error. A plan $(a_1, \dots, a_k)$ has *margin* $\varepsilon$ when every executed plan
+$(a_1 + d_1, \dots, a_k + d_k)$ with $|d_i| \le \varepsilon$ orients every start, up to measure zero, to one
+orientation modulo the period (docs/conventions.md, "Margins"). exactgrasp certifies the margin of every
+plan it prints, exactly, and prints short decimal degrees that keep it (docs/planning.md, "Margins").
+""")
+code(r"""
+from fractions import Fraction
+import mpmath
+from exactgrasp import convex_hull, grasp_function, frictional_orientations, deterministic_map
+from exactgrasp.numbers import Orientation
+from exactgrasp.parts.builtin import load_builtin
+from exactgrasp.planning import plan, verify_plan
+from exactgrasp.planning.margin import certify_margin, certify_typed, action_windows
+from exactgrasp.planning.robust import frontier
+from exactgrasp.planning.plot import plot_plan
+from IPython.display import Image
+
+
+def turn(a, deg):
+    '''a turned by deg degrees, exactly (a rational direction with a 40-digit tangent)'''
+    mpmath.mp.dps = 50
+    t = mpmath.tan(mpmath.mpf(deg) * mpmath.pi / 180)
+    return a + Orientation(1, Fraction(mpmath.nstr(t, 45, min_fixed=-10**9, max_fixed=10**9)))
+""")
+md(r"""
+## Figure 9 with margins: the pie with half angle 20 degrees
+
+Three squeezes, as in the paper. The margin is exact: a perturbation just beyond it fails (checked
+exactly by the certifier), and every squeeze may be off by that much, all at once, in any direction.
+Each action also has a *safe window*: how far it alone may move while the others stay as printed.
+""")
+code(r"""
+pie = convex_hull(load_builtin("pie-40"))
+g = grasp_function(pie)
+r = plan(g)
+print(f"{r.length} squeezes, margin {r.margin_deg:.4f} deg = {r.margin.exact_string()} ({r.margin_kind.value})")
+print("printed degrees:", r.actions_deg, " exact:", [str(a) for a in r.actions])
+for a, t, (dn, up) in zip(r.actions, r.actions_deg, action_windows(r.margin, r.actions)):
+    lo = "-inf" if dn is None else f"{a.degrees() - dn:.3f}"
+    hi = "inf" if up is None else f"{a.degrees() + up:.3f}"
+    print(f"  {t:>8} deg   safe window [{lo}, {hi}]")
+assert r.length == 3 and r.margin_kind.value == "exact" and r.margin_deg > 2.4
+typed = certify_typed(g, r.typed_degrees)
+print("the printed decimals, certified on balls: margin >=", float(typed.lower_deg), "deg")
+plot_plan(pie, r, "fig9-pie-robust.png", title=f"pie: 3 squeezes, margin {r.margin_deg:.2f} deg")
+Image("fig9-pie-robust.png")
+""")
+md(r"""
+## A knife-edge plan fails under a 1e-9 degree error
+
+The plan the planner found before margins existed acts *on* a class boundary: its third squeeze puts an
+end of the hull of possible orientations exactly on a piece start of the grasp function. It orients only
+for exact angles. Turning its third action by $10^{-9}$ degrees (exactly, as a rational direction) leaves
+an arc of orientations; the robust plan does not notice.
+""")
+code(r"""
+old = plan(g, margin=False)
+c = certify_margin(g, old.actions)
+print("old plan:", [f"{a.degrees():.6f}" for a in old.actions], "->", c.reason)
+for s in (1, -1):
+    v = verify_plan(g, old.actions[:-1] + [turn(old.actions[-1], s * 1e-9)])
+    print(f"  third action {'+' if s > 0 else '-'}1e-9 deg: orients = {v.ok}  {v.reason}")
+    w = verify_plan(g, r.actions[:-1] + [turn(r.actions[-1], s * 1e-9)])
+    print(f"  robust plan, same error:   orients = {w.ok}")
+    assert w.ok
+assert not all(verify_plan(g, old.actions[:-1] + [turn(old.actions[-1], s * 1e-9)]).ok for s in (1, -1))
+""")
+md(r"""
+## Inside and just beyond the margin
+
+The binding condition of the pie's plan belongs to its second squeeze. Errors in the binding pattern
+($-\varepsilon$ before that squeeze, $+\varepsilon$ from it on) at 0.97 of the margin still orient; at 1.05
+of it an arc of starts is left behind. Both are decided by exact verification.
+""")
+code(r"""
+b = r.margin.binding
+print("binding:", b.step, b.end, b.side, f"slack {b.slack_deg:.4f} deg")
+sgn = 1 if b.side == "down" else -1
+for scale in (0.97, 1.05):
+    m = r.margin_deg * scale
+    d = [-sgn * m if i < b.step - 1 else sgn * m for i in range(r.length)]
+    v = verify_plan(g, [turn(a, e) for a, e in zip(r.actions, d)])
+    print(f"  {scale:.2f} x margin: orients = {v.ok}  {v.reason}")
+    assert v.ok is (scale < 1)
+""")
+md(r"""
+## Figure 10 with margins: the 3 x 2 ellipse at mu = 1/4 (path reading)
+
+The shortest plan has 4 squeezes (proven by the interval lower bound). The hull search's first plan
+relied on exact coincidences (its margin is zero); the planner re-searches inside open classes and centres
+the actions.
+""")
+code(r"""
+ell = convex_hull(load_builtin("ellipse-3x2"))
+ge = grasp_function(ell)
+gd = deterministic_map(ge, frictional_orientations(ell, Fraction(1, 4)), "path")
+old = plan(gd, margin=False)
+re = plan(gd)
+print("old:", [f"{a.degrees():.3f}" for a in old.actions], "margin ok:", certify_margin(gd, old.actions).ok)
+print("new:", re.actions_deg, f"margin {re.margin_deg:.4f} deg ({re.margin_kind.value}); optimal length: {re.optimal}")
+assert re.length == 4 and re.margin_deg > 5
+""")
+md(r"""
+## Frontiers: margin against plan length
+
+A longer plan can tolerate more error. For each length, the best margin found; for polygons at zero
+friction (step functions) also a proven bound: no plan of that length has a larger class margin.
+""")
+code(r"""
+from exactgrasp.planning.verify import as_action_map
+from matplotlib.figure import Figure
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+parts = {
+    "pie-40 (zero)": as_action_map(g),
+    "rectangle-2x1 (zero)": as_action_map(grasp_function(convex_hull(load_builtin("rectangle-2x1")))),
+    "triangle (zero)": as_action_map(grasp_function(convex_hull(load_builtin("triangle")))),
+    "ellipse-3x2 (mu = 1/4, path)": as_action_map(gd),
+}
+fig = Figure(figsize=(7, 3.6)); FigureCanvasAgg(fig); ax = fig.add_subplot(111)
+for label, am in parts.items():
+    k = plan(am, margin=False).length
+    rows = frontier(am, k, k + 4)
+    print(label, [(x.length, round(x.margin_deg, 3), None if x.upper_deg is None else round(x.upper_deg, 3))
+                  for x in rows])
+    ms = [x.margin_deg for x in rows]
+    assert all(a <= b + 1e-12 for a, b in zip(ms, ms[1:]))      # never worse with more squeezes
+    ax.plot([x.length for x in rows], ms, "o-", label=label)
+    ub = [(x.length, x.upper_deg) for x in rows if x.upper_deg is not None]
+    if ub:
+        ax.plot([u[0] for u in ub], [u[1] for u in ub], "k:", lw=0.8)
+ax.set_xlabel("squeezes"); ax.set_ylabel("margin (degrees)"); ax.grid(alpha=0.3); ax.legend(fontsize=8)
+ax.set_title("length-margin trade-off (dotted: proven bounds)", fontsize=10)
+fig.tight_layout(); fig.savefig("frontiers.png", dpi=100)
+Image("frontiers.png")
+""")
+md(r"""
+## What the margins say
+
+* Every printed plan has a certified margin; the planner never makes a plan longer to get one.
+* For polygons at zero friction the class sequence is chosen for margin, and the printed bound says how
+  close to the best it is (here within $10^{-5}$ relative).
+* Friction and curved parts: the margins are certified lower bounds of plans found by a margin-aware
+  search, not proven best; the frontier shows how much one more squeeze buys.
+""")
+
+if __name__ == "__main__":
+    out = Path(__file__).resolve().parent / "06-robust-plans.ipynb"
+    nb = new_notebook(cells=CELLS, metadata={
+        "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
+        "language_info": {"name": "python"}})
+    nbformat.write(nb, out)
+    print(f"wrote {out} ({len(CELLS)} cells)")
