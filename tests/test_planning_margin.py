@@ -287,3 +287,26 @@ def test_unknown_method_is_rejected():
     h, g = gamma_of("rectangle-2x1")
     with pytest.raises(ValueError, match="auto, interval, hulls, states"):
         plan(g, method="bfs")
+
+
+# ------------------------------------------------------ optimality proofs
+
+@pytest.mark.parametrize("case", ["literal", "wedge"])
+def test_three_squeeze_plans_are_proven_optimal(case):
+    """The 3 x 2 ellipse at mu = 1/4 (literal reading) and Figure 11's rectangle
+    at mu = 0.24 (wedge): 3 squeezes, proven shortest because every class of
+    the second squeeze was tried on the single state the first leaves.  Cross
+    check: 400 sampled second actions (exact rational directions) never orient."""
+    if case == "literal":
+        h, g = gamma_of("ellipse-3x2")
+        m = path_map(h, g, Fraction(1, 4), "literal")
+    else:
+        h, g = gamma_of("rectangle-2x1")
+        m = NondeterministicMap(g, frictional_orientations(h, Fraction(6, 25)), "wedge")
+    r = plan(m)
+    assert r.length == 3 and r.optimal and r.lower_bound == 3 and "no shorter plan" in r.optimality
+    rnd = random.Random(5)
+    zero = Orientation(1, 0)
+    for _ in range(400):
+        phi = turn(zero, rnd.uniform(0, 180))
+        assert not verify_plan(m, [zero, phi]).ok

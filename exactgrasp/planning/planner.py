@@ -230,24 +230,41 @@ def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_no
     lower = None
     if len(out.actions) > 1 and amap.deterministic and amap.has_ramps and amap.monotone:
         lower, _ = ramp_lower_bound(amap)
-    if len(out.actions) == 1:
+    n_act = len(out.actions)
+    # classes with every boundary (piece starts, fixed points, ends of F): the exact-state search and the
+    # non-deterministic hull search; the deterministic hull sweep uses piece starts only (complete without ramps)
+    depth2_complete = (not use_hulls) or (not amap.deterministic) or (not amap.has_ramps)
+    if n_act == 1:
         optimal, why = True, "proven: one squeeze (no squeeze at all leaves every orientation possible)"
-    elif lower is not None and lower == len(out.actions):
+    elif lower is not None and lower == n_act:
         optimal, why = True, OPTIMALITY_RAMPS
     elif out.complete:
         optimal, why = True, "proven: breadth-first search over every exact action class (complete for step functions)"
+    elif n_act <= 3 and depth2_complete:
+        # the search tried every class of the second squeeze on the one state the first leaves (up to
+        # rotation), and whether a squeeze ends in one orientation depends only on its class
+        optimal, why = True, OPTIMALITY_DEPTH2
+        lower = n_act
     else:
         optimal = False
         why = ("not proven optimal: shortest found over the searched actions (class boundaries and one simplest "
                "rational angle per open class)")
-    if not optimal and lower is not None:
-        why += f"; the interval lower bound (Algorithm A') is {lower} squeezes"
+        if depth2_complete and (lower is None or lower < 3):
+            lower = 3
+            why += ("; at least 3 squeezes are needed (proven: no 2-squeeze plan, every class of the second "
+                    "squeeze searched)")
+    if not optimal and lower is not None and "Algorithm A'" not in why and amap.deterministic and amap.has_ramps \
+            and amap.monotone:
+        why += f"; the proven lower bound is {lower} squeezes"
     return PlanResult(True, actions=list(out.actions), final=ver.final, optimal=optimal, verified=True,
                       algorithm=algorithm, optimality=why, graph=out.graph, states=ver.states,
                       lower_bound=lower, **base)
 
 
 OPTIMALITY_INTERVAL = "proven by the interval lower bound (Algorithm A)"
+OPTIMALITY_DEPTH2 = ("proven: no shorter plan (the first squeeze leaves one state up to rotation; every class of "
+                     "the next squeeze was tried on it, and whether a squeeze ends in one orientation is the same "
+                     "for every action of a class)")
 OPTIMALITY_RAMPS = ("proven by the interval lower bound (Algorithm A'): the verified plan meets the lower bound on "
                     "the preimage widths")
 
