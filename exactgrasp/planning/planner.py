@@ -173,14 +173,14 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
     ValueError
         For an unknown ``method``.
     """
-    r = _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_nodes)
+    r = _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_nodes, verify=not margin)
     if margin and r.feasible:
         from .robust import add_margin
         add_margin(r)
     return r
 
 
-def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_nodes) -> PlanResult:
+def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_nodes, verify=True) -> PlanResult:
     method = Method.parse(method).value
     amap = as_action_map(m)
     period_deg = 360.0 / amap.copies if amap.copies else 0.0
@@ -194,7 +194,7 @@ def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_no
         return PlanResult(False, reason=NoPlanReason.EVERYTHING, proven=True, algorithm="none", **base)
     exact_ok = amap.deterministic and not amap.has_ramps
     if method in ("auto", "interval") and not applies(amap):
-        return _interval_result(amap, progress, base)
+        return _interval_result(amap, progress, base, verify)
     if method == "interval":
         raise ValueError(f"the interval certificate does not apply: {applies(amap)}")
     if use_hulls:
@@ -269,7 +269,7 @@ OPTIMALITY_RAMPS = ("proven by the interval lower bound (Algorithm A'): the veri
                     "the preimage widths")
 
 
-def _interval_result(amap, progress, base) -> PlanResult:
+def _interval_result(amap, progress, base, verify=True) -> PlanResult:
     """Algorithm A with its certificate, as a PlanResult with a path graph."""
     import networkx as nx
     from ..numbers.orientation import display_measure_degrees
@@ -289,9 +289,13 @@ def _interval_result(amap, progress, base) -> PlanResult:
         G.add_edge(d - 1, d, **_edge_attrs(cls, phi))
     G.graph["lower_bound"] = r.lower_bound
     G.graph["widths_deg"] = ", ".join(f"{w:.6f}" for w in r.widths_deg)
-    ver = verify_plan(amap, r.actions)
-    if not ver.ok:  # pragma: no cover - a bug: never print an unverified plan
-        raise ExactGraspError(f"internal error: Algorithm A's plan does not verify ({ver.reason})")
+    if verify:
+        ver = verify_plan(amap, r.actions)
+        if not ver.ok:  # pragma: no cover - a bug: never print an unverified plan
+            raise ExactGraspError(f"internal error: Algorithm A's plan does not verify ({ver.reason})")
+    else:   # the margin step replaces the plan and verifies what it prints (robust.add_margin)
+        from .verify import Verification
+        ver = Verification(True, None, ())
     if len(r.actions) != r.lower_bound:  # pragma: no cover
         raise ExactGraspError("internal error: Algorithm A's plan does not meet its lower bound")
     return PlanResult(True, actions=list(r.actions), final=ver.final, optimal=True, verified=True,

@@ -245,6 +245,9 @@ def add_margin(result):
         rp = RobustPlan(list(result.actions), c, degs, None, [], tol)
         ver = verify_plan(amap, rp.actions)
         result.margin_note = ""
+        if not ver.ok:
+            from ..errors import ExactGraspError
+            raise ExactGraspError(f"internal error: the plan found does not verify ({ver.reason})")
     rp.typed = certify_typed(amap, rp.degrees) if amap.monotone else MarginCertificate(
         False, None, 0.0, Fraction(0), False, reason="typed plans are certified on monotone maps only")
     result.actions = list(rp.actions)
@@ -278,7 +281,12 @@ def margin_chain(amap, k: int, E: Orientation):
     from .intervals import _angle_bounds, _Lift
     g = amap.g
     copies = amap.copies
-    lift = _Lift(g)
+    base = _CHAIN_BASE.get(id(g))
+    if base is None or base[0] is not g:
+        if len(_CHAIN_BASE) > 16:
+            _CHAIN_BASE.clear()
+        base = _CHAIN_BASE[id(g)] = (g, _Lift(g), {})
+    lift, memo = base[1], base[2]
     n = lift.n
     N = n // copies
     SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed
@@ -318,38 +326,92 @@ def margin_chain(amap, k: int, E: Orientation):
             return False
         return measure_cmp(fx(i), fx(j), fx(a), fx(b)) < 0
 
-    hi0 = 0
-    for i in range(1, N):
-        if img_lt_img(i + N - 1, i, hi0 + N - 1, hi0):
-            hi0 = i
     if k < 2 or N == 1:
         return None
-    best = 0
-    for i in range(1, N):
-        if wider(best, best + 1, i, i + 1):
-            best = i
+    if "hi0" not in memo:
+        hi0 = 0
+        for i in range(1, N):
+            if img_lt_img(i + N - 1, i, hi0 + N - 1, hi0):
+                hi0 = i
+        best = 0
+        for i in range(1, N):
+            if wider(best, best + 1, i, i + 1):
+                best = i
+        memo["hi0"], memo["best"] = hi0, best
+    hi0, best = memo["hi0"], memo["best"]
     levels = [(best, best + 1)]
+    flt = _FloatLift(lift, E)
     for _ in range(k - 2):
         a, e = levels[-1]
-        bi = be = None
-        j = -1
-        for i in range(N):
-            if j < i:
-                if not fits(i, i, a, e):       # a single step's image (0) plus E does not fit
-                    j = i - 1
-                    continue
-                j = i
-            while j + 1 <= i + N - 2 and fits(j + 1, i, a, e):
-                j += 1
-            if bi is None or wider(bi, be, i, j + 1):
-                bi, be = i, j + 1
-        if bi is None:
+        got = flt.level(a, e, N, fits, wider)
+        if got is None:
             return None
-        levels.append((bi, be))
+        levels.append(got)
     a, e = levels[-1]
     if not fits(hi0 + N - 1, hi0, a, e):
         return None
     return {"hull": hi0, "runs": levels[::-1], "N": N}
+
+
+_CHAIN_BASE = {}
+
+
+class _FloatLift:
+    """The lifted piece starts and fixed points as float64 radians (midpoints
+    of the certified enclosures, error below 1e-14), for a vectorised filter
+    of :func:`margin_chain`'s levels: every comparison closer than ``TOL``
+    is settled by the exact predicates instead, so the result is the exact
+    one."""
+
+    TOL = 1e-9
+
+    def __init__(self, lift, E):
+        import numpy as np
+        from .intervals import _P, _angle_bounds
+        sc = float(2 ** _P)
+        self.np = np
+        self.S = np.array([(lo + hi) / 2 / sc for lo, hi in lift.SL], dtype=float)
+        self.F = np.array([(lo + hi) / 2 / sc for lo, hi in lift.FL], dtype=float)
+        eb = _angle_bounds(E)
+        self.E = (eb[0] + eb[1]) / 2 / sc
+
+    def level(self, a, e, N, fits, wider):
+        """The widest run (i, j + 1) with F_j - F_i + E <= S_e - S_a (runs of
+        fewer than N steps), or None: a two-pointer sweep done as one
+        vectorised binary search, exact where the floats are close."""
+        np, S, F, tol = self.np, self.S, self.F, self.TOL
+        X = S[e] - S[a]
+        i = np.arange(N)
+        target = F[i] + X - self.E
+        j = np.searchsorted(F, target, side="right") - 1
+        j = np.minimum(j, i + N - 2)
+        # uncertain: the next fixed point, or the chosen one, within tol of the target
+        unsure = np.abs(F[np.clip(j, 0, len(F) - 1)] - target) < tol
+        nxt = np.clip(j + 1, 0, len(F) - 1)
+        unsure |= (j + 1 <= i + N - 2) & (np.abs(F[nxt] - target) < tol)
+        jj = j.tolist()
+        for t in np.nonzero(unsure)[0].tolist():
+            # exact: the largest j in [t, t + N - 2] with fits(j, t)
+            lo, hi = t - 1, t + N - 2          # fits(lo) is "true" by convention, find the last true
+            while hi - lo > 0:
+                mid = (lo + hi + 1) // 2
+                if fits(mid, t, a, e):
+                    lo = mid
+                else:
+                    hi = mid - 1
+            jj[t] = lo
+        j = np.array(jj)
+        valid = j >= i
+        if not valid.any():
+            return None
+        W = np.where(valid, S[np.clip(j + 1, 0, len(S) - 1)] - S[i], -np.inf)
+        top = W.max()
+        cands = np.nonzero(W >= top - tol)[0].tolist()
+        bi = cands[0]
+        for t in cands[1:]:
+            if wider(bi, int(j[bi]) + 1, t, int(j[t]) + 1):
+                bi = t
+        return bi, int(j[bi]) + 1
 
 
 def chain_plan(amap, chain):
