@@ -37,7 +37,9 @@ def test_plan_names_its_search_stage_on_stderr():
 
 # --------------------------------------------------------------- documented JSON fields
 PLAN_FIELDS = {"part", "model", "reading", "mu", "feasible", "length", "actions_deg", "actions", "final_deg",
-               "final", "period_deg", "optimal", "verified", "algorithm", "optimality", "lower_bound"}
+               "final", "period_deg", "optimal", "verified", "algorithm", "optimality", "lower_bound", "status",
+               "margin", "margin_deg", "margin_kind", "margin_lower_deg", "safe_windows_deg", "margin_note",
+               "best_margin_upper_deg"}
 
 
 @pytest.mark.parametrize("argv,feasible", [(("plan", "pie-40"), True), (("plan", "disk"), False)])
@@ -46,7 +48,7 @@ def test_plan_json_fields_are_the_documented_ones(capsys, argv, feasible):
     code, out, err = run(capsys, *argv, "--json")
     assert code == 0, err
     d = json.loads(out)
-    want = PLAN_FIELDS | (set() if feasible else {"reason", "proven"})
+    want = PLAN_FIELDS | (set() if feasible else {"reason", "proven", "no_plan_kind"})
     assert set(d) == want
     assert d["feasible"] is feasible
     assert (d["final"] is None) is (not feasible)

@@ -116,7 +116,7 @@ def plan_text(name, result, model, reading, mu) -> str:
         if result.margin_note:
             lines.append(f"margin search: {result.margin_note}")
     lines.append("")
-    lines.append("gripper angles (world frame; the first may be any angle), each with its safe window "
+    lines.append("gripper angles (world frame; turning all of them by one angle turns the result), each with its safe window "
                  "(the others as printed):")
     wins = mf["safe_windows_deg"] or [[None, None]] * len(result.actions)
     for i, (a, t, w) in enumerate(zip(result.actions, result.actions_deg, wins), 1):
@@ -311,6 +311,14 @@ def _via_dual(hull, gamma, model, reading, mu, where, prog):
         r.verified = v.ok
         if v.ok:
             r.final = v.final
+            # the margin is certified on the map the part is squeezed with, Gamma_d
+            from ..planning.margin import certify_margin, certify_typed
+            r.margin = certify_margin(gd, r.actions)
+            if r.typed_degrees:
+                t = certify_typed(gd, r.typed_degrees)
+                r.typed_lower_deg = t.lower_deg if t.ok else 0
+        else:
+            r.margin = None
         r.algorithm += "; on the dual part at zero friction, verified on Gamma_d of the part"
     return r, gd
 

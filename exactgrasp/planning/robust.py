@@ -190,6 +190,8 @@ def robust_plan(amap, actions, typed: bool = True) -> RobustPlan:
     """Centre a verified plan's actions and pick its safe printed decimals
     (``typed``: also certify the decimals on balls)."""
     acts, cert, classes = centre_plan(amap, actions)
+    if not amap.monotone:
+        acts, cert = _coordinate_centre(amap, acts, cert)
     degs, tol = typed_degrees(acts, cert)
     tc = certify_typed(amap, degs) if (typed and amap.monotone) else MarginCertificate(
         False, None, 0.0, Fraction(0), False, reason="typed plans are certified on monotone maps only")
@@ -198,6 +200,41 @@ def robust_plan(amap, actions, typed: bool = True) -> RobustPlan:
 
 #: step functions with at most this many pieces get the margin-optimal class sequence (bisection)
 STEP_BISECT_PIECES = 2000
+
+
+def _coordinate_centre(amap, acts, cert, passes: int = 3):
+    """For maps that are not monotone (the feature-tracking certificate):
+    move one action at a time to (a simple rational direction near) the
+    middle of its own safe window, keeping a move only when the certified
+    margin grows."""
+    import flint
+    from .margin import action_windows
+    from .verify import verify_plan
+    acts = list(acts)
+    for _ in range(passes):
+        moved = False
+        for i in range(len(acts)):
+            if not cert.ok or cert.slack is None:
+                return acts, cert
+            dn, up = action_windows(cert, acts)[i]
+            if dn is None or up is None:
+                continue
+            old = flint.ctx.prec
+            flint.ctx.prec = 160
+            try:
+                pi = flint.arb.pi()
+                centre = acts[i]._turn_ball(160) + (flint.arb(up) - flint.arb(dn)) / 2 * pi / 180
+                w = (flint.arb(up) + flint.arb(dn)) * pi / 180
+                phi = _direction_near(centre - w / 100, centre + w / 100)
+            finally:
+                flint.ctx.prec = old
+            trial = acts[:i] + [phi] + acts[i + 1:]
+            c2 = certify_margin(amap, trial)
+            if c2.ok and c2.slack is not None and cert.slack < c2.slack and verify_plan(amap, trial).ok:
+                acts, cert, moved = trial, c2, True
+        if not moved:
+            break
+    return acts, cert
 
 
 def add_margin(result):
