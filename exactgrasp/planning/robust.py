@@ -200,6 +200,9 @@ def robust_plan(amap, actions, typed: bool = True) -> RobustPlan:
 
 #: step functions with at most this many pieces get the margin-optimal class sequence (bisection)
 STEP_BISECT_PIECES = 2000
+#: maps with ramps: the margin-aware hull search runs for plans of at most this many squeezes, within this budget
+MARGIN_SEARCH_MAX_LENGTH = 12
+MARGIN_SEARCH_BUDGET = 8000
 
 
 def _coordinate_centre(amap, acts, cert, passes: int = 3):
@@ -266,7 +269,10 @@ def add_margin(result):
     if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps:
         # a knife edge or a small margin: the hull search acting only inside open classes
         from .search import search_hulls, search_hulls_margin
-        for alt in (search_hulls(amap, max_levels=k, open_only=True), search_hulls_margin(amap, max_levels=k)):
+        alts = [search_hulls(amap, max_levels=k, open_only=True)]
+        if k <= MARGIN_SEARCH_MAX_LENGTH:
+            alts.append(search_hulls_margin(amap, max_levels=k, budget=MARGIN_SEARCH_BUDGET))
+        for alt in alts:
             if alt.actions is None or len(alt.actions) > k or not verify_plan(amap, alt.actions).ok:
                 continue
             rp2 = robust_plan(amap, alt.actions, typed=False)

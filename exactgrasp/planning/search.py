@@ -548,7 +548,8 @@ def search_hulls(amap, max_levels: int | None = None, progress=None, open_only: 
     return SearchOutcome(None, False, G, levels=max_levels)
 
 
-def search_hulls_margin(amap, max_levels: int, width: int = 48, progress=None, frontier: dict | None = None):
+def search_hulls_margin(amap, max_levels: int, width: int = 32, progress=None, frontier: dict | None = None,
+                        budget: int = 20000):
     """The hull search aiming for margin (monotone maps; docs/planning.md,
     "Margins"): every action is near the middle of an *open* class, and each
     level keeps the Pareto front of (hull, least class width so far) -- a
@@ -556,7 +557,9 @@ def search_hulls_margin(amap, max_levels: int, width: int = 48, progress=None, f
     dominates it -- capped at ``width`` entries (the widest first).  Stops at
     the first level with a point hull and returns the plan with the widest
     least class there.  Sound (the plan is verified and its margin certified
-    by the caller) but not complete: a lower bound on the best margin."""
+    by the caller) but not complete: a lower bound on the best margin.
+    ``budget``: at most this many hull images in all (then it stops with
+    what it has)."""
     if not amap.monotone:
         raise ValueError("search_hulls_margin needs a monotone map")
     T, k = amap.period, amap.copies
@@ -588,6 +591,9 @@ def search_hulls_margin(amap, max_levels: int, width: int = 48, progress=None, f
             for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep):
                 if cls[0] != "open":
                     continue
+                budget -= 3
+                if budget < 0:
+                    return SearchOutcome(None, False, G, levels=level)
                 for phi, cw in _spread(cls[1], cls[2]):
                     h2 = hull_image(amap, h, phi)
                     w2 = cw if w is None or cw < w else w
@@ -611,27 +617,16 @@ def search_hulls_margin(amap, max_levels: int, width: int = 48, progress=None, f
 def _spread(lo: Orientation, hi: Orientation):
     """Actions inside the open class (lo, hi), each with twice its exact
     distance to the nearer class end (the width of the centred window it
-    leaves): the middle, and points at 1/4, 1/8, 3/4, 7/8 of the way
-    (directions interpolated as vectors, so every value is exact)."""
-    if lo == hi or not (lo.is_rational() and hi.is_rational()) or not ccw_between(lo, hi, lo.plus_pi()) \
-            or hi == lo.plus_pi():
-        phi = nice_direction(lo, hi)
-        return [(phi, _twice_nearer(lo, phi, hi))]
-    import math
-    na, nb = math.hypot(lo.x, lo.y), math.hypot(hi.x, hi.y)
-    out = []
-    for f in (Fraction(1, 2), Fraction(1, 4), Fraction(3, 4), Fraction(1, 8), Fraction(7, 8)):
-        x = (1 - f) * Fraction(lo.x) / Fraction(na).limit_denominator(10 ** 9) + f * Fraction(hi.x) / Fraction(nb).limit_denominator(10 ** 9)
-        y = (1 - f) * Fraction(lo.y) / Fraction(na).limit_denominator(10 ** 9) + f * Fraction(hi.y) / Fraction(nb).limit_denominator(10 ** 9)
-        if x == 0 and y == 0:
-            continue
-        phi = Orientation(x, y)
-        if phi == lo or phi == hi or not ccw_between(lo, phi, hi):
-            continue
-        out.append((phi, _twice_nearer(lo, phi, hi)))
-    if not out:
-        phi = nice_direction(lo, hi)
-        out = [(phi, _twice_nearer(lo, phi, hi))]
+    leaves): the simplest rational direction of the class and the simplest
+    ones on either side of it (small integers, so that sums of actions stay
+    small along a plan)."""
+    m = nice_direction(lo, hi)
+    out = [(m, _twice_nearer(lo, m, hi))]
+    for a, b in ((lo, m), (m, hi)):
+        if not a == b:
+            q = nice_direction(a, b)
+            if not (q == lo or q == hi):
+                out.append((q, _twice_nearer(lo, q, hi)))
     return out
 
 
