@@ -155,17 +155,37 @@ def hexagon(seed):
     return convex_hull(PartSpec(f"hex{seed}", points=tuple((Fraction(x), Fraction(y)) for x, y in pts)))
 
 
-@pytest.mark.parametrize("seed", [0, 2, 5])
-def test_random_hexagons_mu_quarter_survive_small_errors(seed):
+@pytest.mark.parametrize("seed", range(6))
+def test_random_hexagons_mu_quarter_have_certified_margins(seed):
+    """The shortest plans at mu = 1/4 (path) often creep by almost a whole step
+    per squeeze, so their margins can be tiny, but they are certified and
+    positive (the earlier planner's were zero: a point mass on an end of F),
+    and an error of half the margin on the first action is tolerated, exactly."""
     h = hexagon(seed)
     g = grasp_function(h)
     gd = path_map(h, g, Fraction(1, 4))
     r = plan(gd)
-    assert r.feasible and r.margin.ok and r.margin_deg > 1e-12
-    # an error of 1e-12 degrees on the first action (it broke the earlier plans) is inside the margin
+    assert r.feasible and r.margin.ok and r.margin_deg > 0
     for s in (1, -1):
-        acts = [turn(r.actions[0], s * 1e-12)] + r.actions[1:]
+        acts = [turn(r.actions[0], s * r.margin_deg / 2)] + r.actions[1:]
         assert verify_plan(gd, acts).ok
+
+
+@pytest.mark.parametrize("seed", [1, 4])
+def test_random_hexagons_frontier_buys_margin(seed):
+    """Two more squeezes give these hexagons margins of a twentieth of a degree
+    or more (plan --frontier / --margin), verified exactly."""
+    from exactgrasp.planning.robust import frontier
+    h = hexagon(seed)
+    g = grasp_function(h)
+    gd = path_map(h, g, Fraction(1, 4))
+    k = plan(gd).length
+    rows = frontier(gd, k, k + 2)
+    assert [x.length for x in rows] == [k, k + 1, k + 2]
+    assert rows[-1].margin_deg > 0.05 and rows[-1].certificate.ok
+    assert verify_plan(gd, rows[-1].actions).ok
+    ms = [x.margin_deg for x in rows]
+    assert ms == sorted(ms)
 
 
 # -------------------------------------------------------------- properties

@@ -587,15 +587,16 @@ def frontier(amap, min_length: int, max_length: int, progress=None):
         found = {}
         search_hulls_margin(amap, max_length, frontier=found, progress=progress)
         from .planner import plan as _plan
-        base = _plan(amap, margin=False)
-        if base.feasible and base.length <= max_length:
-            found.setdefault(base.length, base.actions)
+        base = _plan(amap)                 # the default robust plan of the shortest length
         best = None
         for L in range(min_length, max_length + 1):
             cand = []
             if L in found:
                 r = _row(amap, L, found[L], None, None)
                 cand.append(r)
+            if base.feasible and base.length == L and base.margin is not None and base.margin.ok:
+                cand.append(FrontierRow(L, list(base.actions), list(base.typed_degrees), base.margin, None,
+                                        base.margin_lower_deg))
             if best is not None:
                 cand.append(FrontierRow(L, best.actions + [_ZERO] * (L - best.length), best.degrees +
                                         [Fraction(0)] * (L - best.length), best.certificate, None,
