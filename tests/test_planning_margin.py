@@ -330,3 +330,22 @@ def test_three_squeeze_plans_are_proven_optimal(case):
     for _ in range(400):
         phi = turn(zero, rnd.uniform(0, 180))
         assert not verify_plan(m, [zero, phi]).ok
+
+
+def test_nondeterministic_certificate_follows_a_point_through_later_squeezes():
+    """Under non-deterministic friction a squeeze after the hull collapsed can
+    spread the point again; the certificate must push it on (sound: whenever it
+    certifies a padded plan, exact verification agrees)."""
+    h, g = gamma_of("rectangle-2x1")
+    nm = NondeterministicMap(g, frictional_orientations(h, Fraction(1, 4)), "wedge")
+    r = plan(nm)
+    zero = Orientation(1, 0)
+    seen_fail = False
+    for k in range(24):
+        extra = r.actions + [turn(zero, 7.5 * k + 0.3)]
+        c = certify_margin(nm, extra)
+        v = verify_plan(nm, extra)
+        if c.ok:
+            assert v.ok
+        seen_fail |= not v.ok
+    assert seen_fail          # some extra squeeze does spread the point: the case is exercised

@@ -224,8 +224,11 @@ class Tracker:
         self.used = []
 
     def point(self) -> bool:
-        """The hull has collapsed to one point mass (robustly): nothing can split it."""
-        return self.collapsed
+        """The hull has collapsed to one point mass (robustly) and the map is
+        deterministic: nothing can split it any more.  (Under
+        non-deterministic friction a later squeeze can spread a point again,
+        so the point is pushed on like any hull.)"""
+        return self.collapsed and self.amap.deterministic
 
     def look(self, a, cls=None, germ=None):
         """(slacks, new ends, classes) of squeezing at a, without moving on."""
@@ -271,7 +274,7 @@ class Tracker:
         self.acts.append(a)
         if not self.done:
             self.lo, self.hi, col = new
-            self.collapsed = self.collapsed or col
+            self.collapsed = (self.collapsed or col) if self.amap.deterministic else col
             self.used.append(cls_i)
 
     def final_ok(self, same=None) -> bool:
@@ -723,7 +726,7 @@ def _typed(amap, qs, prec):
     det = amap.deterministic
     collapsed = False
     for i in range(1, len(qs)):
-        if collapsed:
+        if collapsed and det:
             break
         new, rel, pcs = [], [], []
         for tag, e, g in (("lo", lo, amap.g_lo), ("hi", hi, amap.g_hi)):

@@ -564,8 +564,8 @@ def frontier(amap, min_length: int, max_length: int, progress=None):
     shortest plan's) to ``max_length``, the plan with the largest margin
     found (step functions: the best class sequence by bisection, with a
     proven upper bound; other monotone maps: the margin-aware hull search).
-    A plan that orients with fewer squeezes also orients with more, so the
-    margins never decrease with the length."""
+    For a deterministic map a plan that orients with fewer squeezes also
+    orients with more, so the margins never decrease with the length."""
     from .intervals import applies
     from .search import search_hulls_margin
     from .verify import as_action_map
@@ -597,7 +597,7 @@ def frontier(amap, min_length: int, max_length: int, progress=None):
             if base.feasible and base.length == L and base.margin is not None and base.margin.ok:
                 cand.append(FrontierRow(L, list(base.actions), list(base.typed_degrees), base.margin, None,
                                         base.margin_lower_deg))
-            if best is not None:
+            if best is not None and amap.deterministic:
                 cand.append(FrontierRow(L, best.actions + [_ZERO] * (L - best.length), best.degrees +
                                         [Fraction(0)] * (L - best.length), best.certificate, None,
                                         best.typed_lower_deg))
@@ -607,10 +607,11 @@ def frontier(amap, min_length: int, max_length: int, progress=None):
             r.length = L
             rows.append(r)
             best = r
-    # monotone in the length: a shorter plan padded with free squeezes
+    # monotone in the length: a shorter plan padded with free squeezes (deterministic maps only: under
+    # non-deterministic friction a further squeeze can spread a point again)
     out = []
     for r in rows:
-        if out and out[-1].margin_deg > r.margin_deg:
+        if out and out[-1].margin_deg > r.margin_deg and amap.deterministic:
             prev = out[-1]
             pad = r.length - len(prev.actions)
             r = FrontierRow(r.length, prev.actions + [_ZERO] * pad, prev.degrees + [Fraction(0)] * pad,
