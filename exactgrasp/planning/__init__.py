@@ -7,6 +7,8 @@ angles that orients a part from any unknown start, with an exact proof
 >>> r = plan(g)
 >>> r.length, r.optimal, r.verified
 (2, True, True)
+>>> r.margin_kind.value, round(r.margin_deg, 4)     # every squeeze may be off by this much
+('exact', 9.2175)
 """
 from .state import State, FULL, image, image_full
 from .maps import DeterministicAction, NondeterministicAction, is_monotone, period_of
@@ -15,8 +17,11 @@ from .verify import Verification, verify_plan
 from .nice import nice_direction
 from .intervals import IntervalPlan, interval_plan
 from .planner import PlanResult, plan
+from .margin import MarginCertificate, certify_margin, certify_typed
+from .status import PlanStatus, NoPlanKind, MarginKind
 
 __all__ = ["State", "FULL", "image", "image_full", "DeterministicAction", "NondeterministicAction",
            "is_monotone", "period_of", "action_classes", "search_states", "search_hulls",
            "Hull", "Verification", "verify_plan", "nice_direction", "PlanResult", "plan",
-           "IntervalPlan", "interval_plan"]
+           "IntervalPlan", "interval_plan", "MarginCertificate", "certify_margin", "certify_typed",
+           "PlanStatus", "NoPlanKind", "MarginKind"]

@@ -37,7 +37,6 @@ from fractions import Fraction
 
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
-from ..numbers.orientation import display_measure_degrees
 
 __all__ = ["Slack", "MarginCertificate", "certify_margin", "certify_typed", "hull_ends", "action_windows",
            "UNBOUNDED_DEG"]
@@ -190,7 +189,6 @@ def _cached_breaks(amap, g):
 
 def _around(bs, r):
     """(b0, b1): consecutive breakpoints with b0 <= r < b1 (cyclic)."""
-    import bisect
     keys = bs
     lo, hi = 0, len(keys)
     while hi - lo > 1:
@@ -201,7 +199,6 @@ def _around(bs, r):
             hi = mid
     if lo == 0 and r < keys[0]:
         return keys[-1], keys[0]
-    del bisect
     return keys[lo], keys[(lo + 1) % len(keys)]
 
 
@@ -407,7 +404,6 @@ def _min_slack(slacks):
 
 def _lower_deg(o: Orientation, div: int = 2, digits: int = 6) -> Fraction:
     """A certified rational lower bound of angle(o)/div in degrees (o in [0, 2 pi))."""
-    import flint
     if o == _ZERO:
         return Fraction(0)
     b = o._turn_ball(96, scale=lambda pi: 180 / pi)
@@ -416,7 +412,6 @@ def _lower_deg(o: Orientation, div: int = 2, digits: int = 6) -> Fraction:
     q = Fraction(int(m)) * (Fraction(2) ** int(e))
     scale = 10 ** digits
     v = Fraction(int((q / div) * scale) - 1, scale)
-    del flint
     return max(v, Fraction(0))
 
 
@@ -498,7 +493,7 @@ def _certify_states(amap, acts) -> MarginCertificate:
     (point masses, arc ends; a superset is kept: nothing is dropped) must
     keep its piece, two-sided; the final features must be point masses with
     one source and one orientation modulo T."""
-    from ..mechanics.steps import RAMP as _R
+    _R = RAMP
     T, copies = amap.period, amap.copies
     first = amap.image_full()
     if first.full:
@@ -652,13 +647,12 @@ def _typed_locate(points, r, prec=128):
 
 
 def _typed_piece(g, r, prec=128):
-    starts = getattr(g, "_margin_starts", None)
+    """The index of the piece of g holding the ball r (certified), or None."""
     hit = _STARTS.get(id(g))
     if hit is None or hit[0] is not g:
         if len(_STARTS) > 64:
             _STARTS.clear()
         hit = _STARTS[id(g)] = (g, [p.start for p in g.pieces])
-    del starts
     return _typed_locate(hit[1], r, prec)
 
 
@@ -714,7 +708,6 @@ def certify_typed(amap, degrees, prec: int = 128) -> MarginCertificate:
 
 def _typed(amap, qs, prec):
     import flint
-    T, copies = amap.period, amap.copies
     A = [_deg_ball(q, prec) for q in qs]
     first = amap.image_full()
     ends = hull_ends(amap, first)
@@ -777,6 +770,3 @@ def _typed(amap, qs, prec):
     low = max(low, Fraction(0))
     return MarginCertificate(low > 0, None, float(half.mid()), low, False)
 
-
-def measure_deg(a, b):
-    return display_measure_degrees(a, b)
