@@ -63,7 +63,9 @@ def build_map(hull, gamma, model, reading, mu, where):
 def explain_infeasible(result, model, gamma):
     """The result, its reason said in the user's terms when friction makes
     the map a single ramp (shared by ``plan`` and ``explore``)."""
-    if not result.feasible and model != "zero" and gamma.steps() and result.reason.startswith("the map is a single"):
+    from ..planning.status import NoPlanKind
+
+    if not result.feasible and model != "zero" and gamma.steps() and result.kind == NoPlanKind.DISK:
         result.reason = ("friction too high: every orientation is frictional, so the map has no step (a single "
                          "ramp: the part wedges wherever it starts, like a disk) and no squeeze reduces the "
                          "uncertainty")
@@ -79,11 +81,44 @@ def plan_report(name, result, model, reading, mu) -> dict:
            "final": None if result.final is None else str(result.final),
            "period_deg": result.period_deg, "optimal": result.optimal, "verified": result.verified,
            "algorithm": result.algorithm, "optimality": result.optimality,
-           "lower_bound": result.lower_bound}
+           "lower_bound": result.lower_bound, "status": result.status.value}
+    out.update(margin_fields(result))
     if not result.feasible:
         out["reason"] = result.reason
         out["proven"] = result.proven
+        out["no_plan_kind"] = result.kind.value
+        if getattr(result, "proven_up_to", None) is not None:
+            out["proven_up_to_length"] = result.proven_up_to
     return out
+
+
+def margin_fields(result) -> dict:
+    """The margin part of ``plan --json`` (docs/planning.md, "Margins")."""
+    if not result.feasible or result.margin is None:
+        return {"margin": None, "margin_deg": None, "margin_kind": None, "margin_lower_deg": None,
+                "safe_windows_deg": None, "margin_note": None, "best_margin_upper_deg": None}
+    from ..planning.margin import action_windows
+    c = result.margin
+    wins = []
+    for a, (dn, up) in zip(result.actions, action_windows(c, result.actions)):
+        d = a.degrees()
+        wins.append([None if dn is None else d - dn, None if up is None else d + up])
+    low = result.margin_lower_deg
+    return {"margin": c.exact_string(), "margin_deg": result.margin_deg, "margin_kind": result.margin_kind.value,
+            "margin_lower_deg": _dec(low), "safe_windows_deg": wins,
+            "margin_note": result.margin_note or None, "best_margin_upper_deg": result.best_margin_upper_deg}
+
+
+def _dec(q) -> str:
+    """A Fraction lower bound as a decimal string that is not above it."""
+    from fractions import Fraction
+    q = Fraction(q)
+    if q.denominator == 1:
+        return str(q.numerator)
+    s = f"{int(q * 10 ** 6) / 10 ** 6:.6f}".rstrip("0").rstrip(".")
+    while Fraction(s) > q:       # pragma: no cover - the truncation is never above q
+        s = str(Fraction(s) - Fraction(1, 10 ** 6))
+    return s
 
 
 def plan_text(name, result, model, reading, mu) -> str:
@@ -95,15 +130,55 @@ def plan_text(name, result, model, reading, mu) -> str:
                  f"{'optimal: ' + result.optimality if result.optimal else result.optimality}")
     lines.append("verified: every start (up to measure zero) ends at "
                  f"{result.final.degrees():.4f} deg = {result.final} modulo {result.period_deg:g} deg")
+    mf = margin_fields(result)
+    if mf["margin"] is not None:
+        kind = mf["margin_kind"]
+        what = {"exact": "exact (a perturbation just beyond it fails)",
+                "lower bound": "a certified lower bound", "unbounded": "one squeeze orients from any start",
+                "zero": "zero: a knife-edge plan"}[kind]
+        lines.append(f"margin: {result.margin_deg:.4f} deg = {mf['margin']}, {what}; every squeeze may be off by "
+                     f"up to {mf['margin_lower_deg']} deg (certified, also for the printed degrees)")
+        if result.margin_note:
+            lines.append(f"margin search: {result.margin_note}")
     lines.append("")
-    lines.append("gripper angles (world frame; the first may be any angle):")
-    for i, a in enumerate(result.actions, 1):
-        lines.append(f"  {i:>3}  {a.degrees():10.4f} deg   {a}")
+    lines.append("gripper angles (world frame; turning all of them by one angle turns the result), each with its safe window "
+                 "(the others as printed):")
+    wins = mf["safe_windows_deg"] or [[None, None]] * len(result.actions)
+    for i, (a, t, w) in enumerate(zip(result.actions, result.actions_deg, wins), 1):
+        win = "any" if w[0] is None and w[1] is None else \
+            f"[{'-inf' if w[0] is None else f'{w[0]:.3f}'}, {'inf' if w[1] is None else f'{w[1]:.3f}'}]"
+        lines.append(f"  {i:>3}  {_deg_text(t):>10} deg   {str(a):<28} safe: {win}")
     return "\n".join(lines)
+
+
+def _deg_text(t) -> str:
+    s = repr(float(t))
+    return s[:-2] if s.endswith(".0") else s
+
+
+def _margin_arg(text):
+    """--margin DEG: an exact non-negative rational number of degrees (a
+    decimal or p/q, parsed by Fraction on a whitelisted text, never evaluated)."""
+    import re
+    from fractions import Fraction
+    if text is None:
+        return None
+    t = text.strip()
+    if not re.fullmatch(r"\d+(\.\d+)?(/\d+)?", t):
+        raise UsageError(f"--margin {text!r}: give a non-negative number of degrees such as 2.5 or 5/2")
+    q = Fraction(t)
+    if q <= 0:
+        raise UsageError(f"--margin {text!r}: the margin must be positive")
+    return q
 
 
 def _cmd_plan(args, out):
     model, reading, mu = check_model(args)
+    target = _margin_arg(getattr(args, "margin", None))
+    if args.max_length is not None and args.max_length < 1:
+        raise UsageError(f"--max-length {args.max_length}: give a positive number of squeezes")
+    if args.frontier and target is not None:
+        raise UsageError("--frontier and --margin: give one of them")
     fmt = check_plot_target(args.plot) if args.plot else None
     gfmt = None
     if args.graph:
@@ -125,6 +200,10 @@ def _cmd_plan(args, out):
     else:
         m = build_map(hull, gamma, model, reading, mu, where)
         result = plan(m, progress=prog)
+    if args.frontier:
+        return _frontier(args, out, name, hull, m, result, model, reading, mu, fmt, prog)
+    if target is not None and result.feasible:
+        result = _with_target(m, result, target, args.max_length)
     result = explain_infeasible(result, model, gamma)
     text = (json_text(plan_report(name, result, model, reading, mu)) if args.json
             else plan_text(name, result, model, reading, mu) + "\n")
@@ -143,6 +222,90 @@ def _cmd_plan(args, out):
             text += output.written_line(what, path) + "\n"
     if args.plot and not result.feasible and not args.json:
         text += "no plot: there is no plan to draw\n"
+    out.write(text)
+    return 0
+
+
+def _with_target(m, result, target, max_length):
+    """The shortest plan with a certified margin >= target (plan --margin)."""
+    from ..planning.planner import PlanResult
+    from ..planning.robust import plan_with_margin
+    from ..planning.verify import verify_plan
+    if result.margin is not None and result.margin.ok and result.margin_lower_deg >= target:
+        result.margin_note = (result.margin_note + "; " if result.margin_note else "") + \
+            f"the shortest plan already has a margin of at least {target} deg"
+        return result
+    amap = result.map
+    if not amap.monotone:
+        raise UsageError("--margin needs a monotone map (zero friction, the path reading, or wedge/interval with "
+                         "monotone extremes); the literal reading is not monotone here")
+    L = max_length or result.length + 10
+    row, proven, why = plan_with_margin(amap, target, result.length, L)
+    if row is None:
+        r = PlanResult(False, reason=why, proven=proven == "any", algorithm=result.algorithm + "; margin search",
+                       period=result.period, period_deg=result.period_deg, map=amap)
+        r.proven_up_to = L if proven == "bounded" else None
+        return r
+    ver = verify_plan(amap, row.actions)
+    if not ver.ok:  # pragma: no cover - never print an unverified plan
+        raise UsageError("internal error: the margin plan does not verify")
+    return PlanResult(True, actions=list(row.actions), final=ver.final, optimal=False, verified=True,
+                      algorithm=result.algorithm + "; margin search over lengths",
+                      optimality=(f"the shortest found with a certified margin >= {target} deg (the shortest plan "
+                                  f"of all has {result.length} squeezes)"),
+                      states=ver.states, period=result.period, period_deg=result.period_deg, map=amap,
+                      margin=row.certificate, typed_degrees=tuple(row.degrees), typed_lower_deg=row.typed_lower_deg,
+                      best_margin_upper_deg=row.upper_deg, lower_bound=result.lower_bound,
+                      margin_note=f"target margin {target} deg")
+
+
+def frontier_report(name, rows, model, reading, mu, shortest) -> dict:
+    out = {"part": name, "model": model, "reading": reading, "mu": None if mu is None else str(mu),
+           "shortest": shortest, "frontier": []}
+    for r in rows:
+        c = r.certificate
+        kind = ("zero" if not c.ok else "unbounded" if c.slack is None else "exact" if c.exact else "lower bound")
+        out["frontier"].append({"length": r.length, "margin": c.exact_string(), "margin_deg": r.margin_deg,
+                                "margin_kind": kind,
+                                "margin_lower_deg": _dec(min(c.lower_deg, r.typed_lower_deg) if c.ok else 0),
+                                "upper_deg": r.upper_deg, "actions_deg": [float(q) for q in r.degrees],
+                                "actions": [str(a) for a in r.actions]})
+    return out
+
+
+def _frontier(args, out, name, hull, m, result, model, reading, mu, fmt, prog):
+    from ..planning.robust import frontier
+    if not result.feasible:
+        out.write(json_text(frontier_report(name, [], model, reading, mu, None)) if args.json
+                  else f"part: {name}\nno plan: {result.reason}\n")
+        return 0
+    amap = result.map
+    if not amap.monotone:
+        raise UsageError("--frontier needs a monotone map (zero friction, the path reading, or wedge/interval with "
+                         "monotone extremes)")
+    L = args.max_length or result.length + 6
+    if L < result.length:
+        raise UsageError(f"--max-length {L}: the shortest plan has {result.length} squeezes")
+    progress.stage("margin frontier")
+    rows = frontier(amap, result.length, L, progress=prog)
+    rep = frontier_report(name, rows, model, reading, mu, result.length)
+    if args.json:
+        text = json_text(rep)
+    else:
+        lines = [f"part: {name}", model_line(model, reading, mu),
+                 "length-margin trade-off (best margin found per length; 'below' = proven bound on every plan of "
+                 "that length):", f"  {'length':>6}  {'margin deg':>12}  {'kind':<12} {'below':>10}  actions (deg)"]
+        for e in rep["frontier"]:
+            up = "" if e["upper_deg"] is None else f"{e['upper_deg']:.4f}"
+            lines.append(f"  {e['length']:>6}  {e['margin_deg']:>12.4f}  {e['margin_kind']:<12} {up:>10}  "
+                         + ", ".join(_deg_text(t) for t in e["actions_deg"]))
+        text = "\n".join(lines) + "\n"
+    if args.plot:
+        from ..plotting.planning import plot_frontier
+        atomic_write(args.plot, output.render(plot_frontier, rep, format=fmt,
+                                              title=f"{name}: margin against plan length"))
+        if not args.json:
+            text += output.written_line("plot", args.plot) + "\n"
     out.write(text)
     return 0
 
@@ -167,6 +330,14 @@ def _via_dual(hull, gamma, model, reading, mu, where, prog):
         r.verified = v.ok
         if v.ok:
             r.final = v.final
+            # the margin is certified on the map the part is squeezed with, Gamma_d
+            from ..planning.margin import certify_margin, certify_typed
+            r.margin = certify_margin(gd, r.actions)
+            if r.typed_degrees:
+                t = certify_typed(gd, r.typed_degrees)
+                r.typed_lower_deg = t.lower_deg if t.ok else 0
+        else:
+            r.margin = None
         r.algorithm += "; on the dual part at zero friction, verified on Gamma_d of the part"
     return r, gd
 
@@ -189,4 +360,11 @@ def register(sub):
     g.add_argument("--plot", metavar="FILE", help="write the plan's traces and shrinking states (e.g. plan.png)")
     g.add_argument("--graph", metavar="FILE", help="write the plan-search graph (exact labels), format by extension: "
                                                    + ", ".join(f"{e} ({n})" for e, n in GRAPH_FORMATS.items()))
+    g.add_argument("--margin", metavar="DEG",
+                   help="the shortest plan whose certified margin (every squeeze off by up to DEG degrees) is at "
+                        "least DEG, or feasible: false with the reason")
+    g.add_argument("--frontier", action="store_true",
+                   help="the length-margin trade-off: the best margin for each length (table, JSON, --plot)")
+    g.add_argument("--max-length", type=int, metavar="L",
+                   help="longest plan searched by --margin and --frontier (default: shortest + 10 / + 6)")
     g.set_defaults(func=_cmd_plan)

@@ -33,22 +33,25 @@ from ..errors import ExactGraspError
 from ..numbers import Orientation
 from .intervals import applies, interval_plan, ramp_lower_bound
 from .search import search_hulls, search_states
+from .status import NO_PLAN_TEXT, MarginKind, Method, NoPlanKind, PlanStatus
 from .verify import as_action_map, verify_plan
 
 __all__ = ["PlanResult", "plan", "NoPlanReason"]
 
 
 class NoPlanReason:
-    DISK = "the map is a single full ramp: the part never rotates (it behaves like a disk) and cannot be oriented"
-    NO_STEP = "the map has no step (friction too high: every orientation wedges), so no squeeze ever reduces the uncertainty"
-    EVERYTHING = ("no plan exists: squeezing leaves every orientation possible (the outcomes of the starts cover "
-                  "the whole circle), whatever the gripper angle, so no sequence of squeezes reduces the uncertainty")
-    HULL_STALLS = ("no plan found: the hull search stalls (no squeeze shrinks the arc of possible orientations "
-                   "any further); not a proof that none exists")
-    STALLED = ("no plan exists: the widths of Algorithm A stop growing below the hull of the fixed points "
-               "(proven by the interval lower bound)")
-    EXHAUSTED = "no plan exists: every state reachable by squeezing was searched exactly and none is a single orientation"
-    BUDGET = "no plan found within the search budget (the search was not exhaustive: undecided)"
+    """The rendered texts of :class:`~exactgrasp.planning.status.NoPlanKind` (kept for callers that show them)."""
+
+    DISK = NO_PLAN_TEXT[NoPlanKind.DISK]
+    NO_STEP = NO_PLAN_TEXT[NoPlanKind.NO_STEP]
+    EVERYTHING = NO_PLAN_TEXT[NoPlanKind.EVERYTHING]
+    HULL_STALLS = NO_PLAN_TEXT[NoPlanKind.HULL_STALLS]
+    STALLED = NO_PLAN_TEXT[NoPlanKind.STALLED]
+    EXHAUSTED = NO_PLAN_TEXT[NoPlanKind.EXHAUSTED]
+    BUDGET = NO_PLAN_TEXT[NoPlanKind.BUDGET]
+
+
+_KIND_OF = {NO_PLAN_TEXT[k]: k for k in NO_PLAN_TEXT}
 
 
 @dataclass
@@ -77,6 +80,25 @@ class PlanResult:
     map: object = None
     lower_bound: int | None = None      # the proven minimum number of squeezes, when a certificate gives one
     widths_deg: tuple = ()              # Algorithm A's widths W_1, W_2, ... (display)
+    margin: object = None               # MarginCertificate of the exact actions (None: margins not computed)
+    typed_degrees: tuple = ()           # the printed decimal degrees (Fractions), safe within the margin
+    typed_lower_deg: object = None      # certified lower bound (Fraction, degrees) of the typed plan's margin
+    margin_note: str = ""               # how the margin was optimised (and how close to the best it is)
+    best_margin_upper_deg: float | None = None  # proven: no plan of this length has a larger class margin
+    proven_up_to: int | None = None     # no plan (with the asked margin) of at most this many squeezes, proven
+
+    @property
+    def status(self) -> PlanStatus:
+        if self.feasible:
+            return PlanStatus.FEASIBLE
+        return PlanStatus.INFEASIBLE if self.proven else PlanStatus.UNDECIDED
+
+    @property
+    def kind(self) -> NoPlanKind:
+        """Why there is no plan (NoPlanKind.NONE for a plan)."""
+        if self.feasible:
+            return NoPlanKind.NONE
+        return _KIND_OF.get(self.reason, NoPlanKind.MARGIN if "margin" in self.reason else NoPlanKind.BUDGET)
 
     @property
     def length(self) -> int:
@@ -84,11 +106,42 @@ class PlanResult:
 
     @property
     def actions_deg(self):
+        """Degrees to type: the certified short decimals when margins were
+        computed, else the exact actions' angles rounded to floats."""
+        if self.typed_degrees:
+            return [float(q) for q in self.typed_degrees]
         return [a.degrees() for a in self.actions]
+
+    # ------------------------------------------------------------ margins
+    @property
+    def margin_kind(self):
+        c = self.margin
+        if c is None:
+            return None
+        if not c.ok:
+            return MarginKind.ZERO
+        if c.slack is None:
+            return MarginKind.UNBOUNDED
+        return MarginKind.EXACT if c.exact else MarginKind.LOWER_BOUND
+
+    @property
+    def margin_deg(self):
+        return None if self.margin is None else (self.margin.margin_deg if self.margin.ok else 0.0)
+
+    @property
+    def margin_lower_deg(self):
+        """A certified rational lower bound (degrees) of the margin of both
+        the exact actions and the printed decimals."""
+        if self.margin is None:
+            return None
+        lo = self.margin.lower_deg if self.margin.ok else 0
+        if self.typed_lower_deg is not None:
+            lo = min(lo, self.typed_lower_deg)
+        return lo
 
 
 def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None, method: str = "auto",
-         certify_pieces: int = 12, certify_nodes: int = 4000) -> PlanResult:
+         certify_pieces: int = 12, certify_nodes: int = 4000, margin: bool = True) -> PlanResult:
     """A shortest sensorless plan for a grasp map.
 
     Parameters
@@ -105,10 +158,30 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
         wherever that certificate applies (monotone step functions: polygons
         at zero friction), which proves the plan shortest.
 
+    margin : bool
+        Aim for margin (default): keep the shortest length, move the actions
+        to the centres of their safe windows (for step functions: the class
+        sequence with the largest margin, :mod:`~exactgrasp.planning.robust`),
+        certify the margin and pick safe short decimals to print.
+
     Returns
     -------
     PlanResult
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``method``.
     """
+    r = _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_nodes, verify=not margin)
+    if margin and r.feasible:
+        from .robust import add_margin
+        add_margin(r)
+    return r
+
+
+def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_nodes, verify=True) -> PlanResult:
+    method = Method.parse(method).value
     amap = as_action_map(m)
     period_deg = 360.0 / amap.copies if amap.copies else 0.0
     base = dict(period=amap.period, period_deg=period_deg, map=amap)
@@ -121,7 +194,7 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
         return PlanResult(False, reason=NoPlanReason.EVERYTHING, proven=True, algorithm="none", **base)
     exact_ok = amap.deterministic and not amap.has_ramps
     if method in ("auto", "interval") and not applies(amap):
-        return _interval_result(amap, progress, base)
+        return _interval_result(amap, progress, base, verify)
     if method == "interval":
         raise ValueError(f"the interval certificate does not apply: {applies(amap)}")
     if use_hulls:
@@ -157,29 +230,46 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
     lower = None
     if len(out.actions) > 1 and amap.deterministic and amap.has_ramps and amap.monotone:
         lower, _ = ramp_lower_bound(amap)
-    if len(out.actions) == 1:
+    n_act = len(out.actions)
+    # classes with every boundary (piece starts, fixed points, ends of F): the exact-state search and the
+    # non-deterministic hull search; the deterministic hull sweep uses piece starts only (complete without ramps)
+    depth2_complete = (not use_hulls) or (not amap.deterministic) or (not amap.has_ramps)
+    if n_act == 1:
         optimal, why = True, "proven: one squeeze (no squeeze at all leaves every orientation possible)"
-    elif lower is not None and lower == len(out.actions):
+    elif lower is not None and lower == n_act:
         optimal, why = True, OPTIMALITY_RAMPS
     elif out.complete:
         optimal, why = True, "proven: breadth-first search over every exact action class (complete for step functions)"
+    elif n_act <= 3 and depth2_complete:
+        # the search tried every class of the second squeeze on the one state the first leaves (up to
+        # rotation), and whether a squeeze ends in one orientation depends only on its class
+        optimal, why = True, OPTIMALITY_DEPTH2
+        lower = n_act
     else:
         optimal = False
         why = ("not proven optimal: shortest found over the searched actions (class boundaries and one simplest "
                "rational angle per open class)")
-    if not optimal and lower is not None:
-        why += f"; the interval lower bound (Algorithm A') is {lower} squeezes"
+        if depth2_complete and (lower is None or lower < 3):
+            lower = 3
+            why += ("; at least 3 squeezes are needed (proven: no 2-squeeze plan, every class of the second "
+                    "squeeze searched)")
+    if not optimal and lower is not None and "Algorithm A'" not in why and amap.deterministic and amap.has_ramps \
+            and amap.monotone:
+        why += f"; the proven lower bound is {lower} squeezes"
     return PlanResult(True, actions=list(out.actions), final=ver.final, optimal=optimal, verified=True,
                       algorithm=algorithm, optimality=why, graph=out.graph, states=ver.states,
                       lower_bound=lower, **base)
 
 
 OPTIMALITY_INTERVAL = "proven by the interval lower bound (Algorithm A)"
+OPTIMALITY_DEPTH2 = ("proven: no shorter plan (the first squeeze leaves one state up to rotation; every class of "
+                     "the next squeeze was tried on it, and whether a squeeze ends in one orientation is the same "
+                     "for every action of a class)")
 OPTIMALITY_RAMPS = ("proven by the interval lower bound (Algorithm A'): the verified plan meets the lower bound on "
                     "the preimage widths")
 
 
-def _interval_result(amap, progress, base) -> PlanResult:
+def _interval_result(amap, progress, base, verify=True) -> PlanResult:
     """Algorithm A with its certificate, as a PlanResult with a path graph."""
     import networkx as nx
     from ..numbers.orientation import display_measure_degrees
@@ -199,9 +289,13 @@ def _interval_result(amap, progress, base) -> PlanResult:
         G.add_edge(d - 1, d, **_edge_attrs(cls, phi))
     G.graph["lower_bound"] = r.lower_bound
     G.graph["widths_deg"] = ", ".join(f"{w:.6f}" for w in r.widths_deg)
-    ver = verify_plan(amap, r.actions)
-    if not ver.ok:  # pragma: no cover - a bug: never print an unverified plan
-        raise ExactGraspError(f"internal error: Algorithm A's plan does not verify ({ver.reason})")
+    if verify:
+        ver = verify_plan(amap, r.actions)
+        if not ver.ok:  # pragma: no cover - a bug: never print an unverified plan
+            raise ExactGraspError(f"internal error: Algorithm A's plan does not verify ({ver.reason})")
+    else:   # the margin step replaces the plan and verifies what it prints (robust.add_margin)
+        from .verify import Verification
+        ver = Verification(True, None, ())
     if len(r.actions) != r.lower_bound:  # pragma: no cover
         raise ExactGraspError("internal error: Algorithm A's plan does not meet its lower bound")
     return PlanResult(True, actions=list(r.actions), final=ver.final, optimal=True, verified=True,

@@ -363,7 +363,7 @@ def _rotation_point(vals):
     return hi
 
 
-def _det_candidates(g, h: Hull, T, copies):
+def _det_candidates(g, h: Hull, T, copies, open_only=False):
     """(class, image hull) for every action class of a hull under a
     deterministic monotone map, by one sweep over the gripper angle: for an end
     e, phi = e - t_i runs through the piece starts t_i in decreasing order, so
@@ -427,7 +427,7 @@ def _det_candidates(g, h: Hull, T, copies):
     for gi, (phi, grp) in enumerate(groups):
         at = {tag: grp.get(tag, cur[tag]) for tag in lists}
         in_period = copies <= 1 or phi < T
-        if in_period:
+        if in_period and not open_only:
             if point:
                 consider(("at", phi, phi, phi), at["lo"], None, phi)
             else:
@@ -471,11 +471,13 @@ def _img_hull(pl, ph, h, phi):
     return Hull(lo, hi, lc, hc)
 
 
-def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOutcome:
+def search_hulls(amap, max_levels: int | None = None, progress=None, open_only: bool = False) -> SearchOutcome:
     """Level-by-level search over non-dominated hulls (monotone maps only).
 
     Returns the actions of the shortest plan among the classes' actions; for
-    a step function the classes are exact and the plan is optimal."""
+    a step function the classes are exact and the plan is optimal.
+    ``open_only``: act only inside open classes (never on a class boundary),
+    the search for plans with a positive margin (docs/planning.md, "Margins")."""
     if not amap.monotone:
         raise ValueError("search_hulls needs a monotone map")
     g, T, k = amap.g_lo, amap.period, amap.copies
@@ -507,11 +509,12 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
         cands = []
         for h, nid, acts in frontier:
             if amap.deterministic:
-                pairs = _det_candidates(g, h, T, k)
+                pairs = _det_candidates(g, h, T, k, open_only)
             else:
                 feats = [h.lo] if h.is_point() else [h.lo, h.hi]
                 pairs = [(cls, hull_image(amap, h, cls[3]))
-                         for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep)]
+                         for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep)
+                         if not (open_only and cls[0] == "at")]
             for cls, h2 in pairs:
                 if any(o.at_least_as_good(h2) for o in seen):
                     continue
@@ -542,3 +545,108 @@ def search_hulls(amap, max_levels: int | None = None, progress=None) -> SearchOu
         seen = _non_dominated(seen + keep)
         frontier = nxt
     return SearchOutcome(None, False, G, levels=max_levels)
+
+
+def search_hulls_margin(amap, max_levels: int, width: int = 32, progress=None, frontier: dict | None = None,
+                        budget: int = 20000):
+    """The hull search aiming for margin (monotone maps; docs/planning.md,
+    "Margins"): every action is near the middle of an *open* class, and each
+    level keeps the Pareto front of (hull, least class width so far) -- a
+    hull that fits in a rotation of another and has a wider least class
+    dominates it -- capped at ``width`` entries (the widest first).  Stops at
+    the first level with a point hull and returns the plan with the widest
+    least class there.  Sound (the plan is verified and its margin certified
+    by the caller) but not complete: a lower bound on the best margin.
+    ``budget``: at most this many hull images in all (then it stops with
+    what it has)."""
+    if not amap.monotone:
+        raise ValueError("search_hulls_margin needs a monotone map")
+    T, k = amap.period, amap.copies
+    G = nx.DiGraph()
+    if T is None:
+        return SearchOutcome(None, True, G, exhausted=True)
+    first = amap.image_full()
+    if first.full:
+        return SearchOutcome(None, True, G, exhausted=True, levels=1)
+    top = None                    # "infinitely wide": no class bounds the plan yet
+    front = [(h, top, [_ZERO]) for h in hulls_of(first, T, k)]
+    for level in range(1, max_levels + 1):
+        done = [f for f in front if f[0].is_point()]
+        if done:
+            best = max(done, key=lambda f: _WKey(f[1]))
+            if frontier is None:
+                return SearchOutcome(best[2], False, G, levels=level)
+            frontier[level] = best[2]
+            front = [f for f in front if not f[0].is_point()]
+            if not front:
+                return SearchOutcome(best[2], False, G, levels=level)
+        if level == max_levels:
+            break
+        if progress is not None:
+            progress(level, len(front))
+        cands = []
+        for h, w, acts in front:
+            feats = [h.lo, h.hi]
+            for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep):
+                if cls[0] != "open":
+                    continue
+                budget -= 3
+                if budget < 0:
+                    return SearchOutcome(None, False, G, levels=level)
+                for phi, cw in _spread(cls[1], cls[2]):
+                    h2 = hull_image(amap, h, phi)
+                    w2 = cw if w is None or cw < w else w
+                    cands.append((h2, w2, acts + [phi]))
+        # Pareto front: drop a candidate when another fits inside it and is at least as wide
+        cands.sort(key=lambda c: _WKey(c[1]), reverse=True)
+        keep = []
+        for c in cands:
+            if any(o[0].at_least_as_good(c[0]) and not _WKey(o[1]) < _WKey(c[1]) for o in keep):
+                continue
+            keep.append(c)
+        if len(keep) > width:       # keep the extremes and an even spread between them
+            step = (len(keep) - 1) / (width - 1)
+            keep = [keep[round(j * step)] for j in range(width)]
+        if not keep:
+            return SearchOutcome(None, False, G, exhausted=True, levels=level)
+        front = keep
+    return SearchOutcome(None, False, G, levels=max_levels)
+
+
+def _spread(lo: Orientation, hi: Orientation):
+    """Actions inside the open class (lo, hi), each with twice its exact
+    distance to the nearer class end (the width of the centred window it
+    leaves): the simplest rational direction of the class and the simplest
+    ones on either side of it (small integers, so that sums of actions stay
+    small along a plan)."""
+    m = nice_direction(lo, hi)
+    out = [(m, _twice_nearer(lo, m, hi))]
+    for a, b in ((lo, m), (m, hi)):
+        if not a == b:
+            q = nice_direction(a, b)
+            if not (q == lo or q == hi):
+                out.append((q, _twice_nearer(lo, q, hi)))
+    return out
+
+
+def _twice_nearer(lo, phi, hi):
+    a = _ZERO if phi == lo else _sub(phi, lo)
+    b = _ZERO if phi == hi else _sub(hi, phi)
+    m = a if a < b else b
+    return m + m
+
+
+class _WKey:
+    """Order of class widths, None standing for unbounded."""
+
+    __slots__ = ("o",)
+
+    def __init__(self, o):
+        self.o = o
+
+    def __lt__(self, other):
+        if self.o is None:
+            return False
+        if other.o is None:
+            return True
+        return self.o < other.o

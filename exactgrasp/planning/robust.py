@@ -1,0 +1,653 @@
+"""Plans that aim for margin: the actions moved to the centres of their safe
+windows, and short decimal degrees that are themselves safe
+(docs/planning.md, "Margins"; :mod:`~exactgrasp.planning.margin`).
+
+:func:`centre_plan` keeps a verified plan's classes (the virtual piece of each
+hull end at each squeeze) and moves each action, in turn, to (a simple
+rational direction near) the centre of the window its class conditions leave
+it, given the actions already chosen.  For a step function every end is
+placed by the squeeze just before, so the conditions of squeeze i involve
+only ``a_{i-1} - a_i``: the windows are independent and centring each one
+maximises the class margin of the class sequence.  :func:`typed_degrees`
+then picks, for each action, the decimal with the fewest digits (at most 3
+where the margin allows) within 1 % of the margin of that action; the typed
+plan is certified on balls (:func:`~exactgrasp.planning.margin.certify_typed`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+from ..numbers import Orientation
+from .margin import MarginCertificate, Tracker, certify_margin, certify_typed
+from .nice import nice_direction
+
+__all__ = ["RobustPlan", "centre_plan", "typed_degrees", "robust_plan"]
+
+_ZERO = Orientation(1, 0)
+
+
+@dataclass
+class RobustPlan:
+    actions: list                 # exact Orientations
+    certificate: MarginCertificate
+    degrees: list                 # Fractions: the printed decimal degrees
+    typed: MarginCertificate      # certificate of the printed decimals (balls; monotone maps)
+    classes: list
+    tol: Fraction = Fraction(0)   # each printed decimal is within tol degrees of its exact action (certified)
+
+    @property
+    def typed_lower_deg(self) -> Fraction:
+        """A certified lower bound of the printed decimals' margin: the ball
+        certificate where there is one, and in any case the exact plan's
+        bound minus tol (a perturbation of the decimals by e is one of the
+        exact actions by at most e + tol)."""
+        c = self.certificate
+        base = max(Fraction(0), c.lower_deg - self.tol) if c.ok else Fraction(0)
+        if self.typed is not None and self.typed.ok:
+            base = max(base, self.typed.lower_deg)
+        return base
+
+
+def _ball_deg(o: Orientation, prec=128):
+    return o._turn_ball(prec, scale=lambda pi: 180 / pi)
+
+
+def _direction_near(theta_lo, theta_hi):
+    """The simplest rational direction strictly between two angles given as
+    arb balls in radians (the sub-arc is taken inside the balls' inner ends)."""
+    import flint
+    old = flint.ctx.prec
+    flint.ctx.prec = 160
+    try:
+        a, b = theta_lo.upper(), theta_hi.lower()
+        oa = _dir(a)
+        ob = _dir(b)
+    finally:
+        flint.ctx.prec = old
+    if oa == ob:
+        return oa
+    return nice_direction(oa, ob)
+
+
+def _dir(x):
+    """A rational direction at angle about x (an arb)."""
+    import flint
+    c, s = flint.arb(x).cos(), flint.arb(x).sin()
+    fc = Fraction(*_pq(c.mid()))
+    fs = Fraction(*_pq(s.mid()))
+    if fc == 0 and fs == 0:
+        return _ZERO
+    return Orientation(fc, fs)
+
+
+def _pq(m):
+    from ..algebra.poly import _man_exp_to_pq
+    return _man_exp_to_pq(m)
+
+
+def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None):
+    """Re-choose the actions 2..k of a verified plan at the centres of their
+    class windows (module docstring).  Returns (actions, certificate,
+    classes); falls back to the given actions when centring does not certify
+    a larger margin."""
+    import flint
+    base = certify_margin(amap, actions, classes, check_exact=False)
+    if classes is None:
+        classes = base.classes
+    acts = list(actions)
+    tr = Tracker(amap, acts[0])
+    out = [acts[0]]
+    for i in range(1, len(acts)):
+        if tr.point():
+            out.append(_ZERO)
+            tr.acts.append(_ZERO)
+            continue
+        # reference: the given plan's relative step from the previous action
+        ref = out[i - 1] + (acts[i] - acts[i - 1])
+        cls = classes[i - 1] if i - 1 < len(classes) else None
+        sl, new, cls_i = tr.look(ref, cls)
+        if sl is None:
+            sl, new, cls_i = tr.look(acts[i], cls)
+            ref = acts[i]
+            if sl is None:
+                return list(actions), certify_margin(amap, actions), classes
+        up = [s.slack for s in sl if s.step == i + 1 and s.side == "down"]       # a may increase by these
+        down = [s.slack for s in sl if s.step == i + 1 and s.side == "up"]       # a may decrease by these
+        phi = ref
+        if up or down:
+            old = flint.ctx.prec
+            flint.ctx.prec = 160
+            try:
+                big = flint.arb.pi()             # an unbounded side: at most pi/2 each way
+                u = min((_rad(x) for x in up), key=lambda b: b.mid(), default=big / 2)
+                d = min((_rad(x) for x in down), key=lambda b: b.mid(), default=big / 2)
+                if up and not down:
+                    d = u                        # one-sided: move by the window, keep the slack
+                if down and not up:
+                    u = d
+                w = u + d
+                centre = ref._turn_ball(160) + (u - d) / 2
+                lo, hi = centre - w * float(band), centre + w * float(band)
+                if w > 0:
+                    phi = _direction_near(lo, hi)
+            finally:
+                flint.ctx.prec = old
+        sl2, new2, cls2 = tr.look(phi, cls)
+        if sl2 is None:
+            phi, new2, cls2 = ref, new, cls_i
+        out.append(phi)
+        tr.advance(phi, new2, cls2)
+    cert = certify_margin(amap, out, classes)
+    if not cert.ok or (base.ok and base.slack is not None and cert.slack is not None and cert.slack < base.slack):
+        return list(actions), certify_margin(amap, actions, classes), classes
+    return out, cert, classes
+
+
+def _rad(o: Orientation):
+    return o._turn_ball(160)
+
+
+def typed_degrees(actions, cert: MarginCertificate, max_digits: int = 12):
+    """For each exact action the decimal number of degrees with the fewest
+    digits within min(margin / 100, 0.0005) degrees of it (certified on balls):
+    at most 3 decimals, more only when the margin is below 0.05 degrees.
+    Returns (decimals, tol)."""
+    import flint
+    tol = min(Fraction(cert.lower_deg) / 100, Fraction(1, 2000)) if cert.ok and cert.slack is not None \
+        else Fraction(1, 2000)
+    if cert.ok and cert.slack is None:
+        tol = Fraction(1, 2)
+    out = []
+    old = flint.ctx.prec
+    flint.ctx.prec = 160
+    try:
+        for a in actions:
+            b = _ball_deg(a, 160)
+            m = Fraction(*_pq(b.mid()))
+            chosen = None
+            for digits in range(0, max_digits + 1):
+                scale = 10 ** digits
+                q = Fraction(int(m * scale), scale)
+                for cand in (q, q + Fraction(1, scale), q - Fraction(1, scale)):
+                    err = abs(flint.arb(flint.fmpq(cand.numerator, cand.denominator)) - b)
+                    if err < flint.arb(flint.fmpq(tol.numerator, tol.denominator)):
+                        chosen = cand
+                        break
+                if chosen is not None:
+                    break
+            if chosen is None:
+                chosen = Fraction(int(m * 10 ** max_digits), 10 ** max_digits)
+            if chosen >= 360:
+                chosen -= 360
+            out.append(chosen)
+    finally:
+        flint.ctx.prec = old
+    return out, tol
+
+
+def robust_plan(amap, actions, typed: bool = True) -> RobustPlan:
+    """Centre a verified plan's actions and pick its safe printed decimals
+    (``typed``: also certify the decimals on balls)."""
+    acts, cert, classes = centre_plan(amap, actions)
+    if not amap.monotone:
+        acts, cert = _coordinate_centre(amap, acts, cert)
+    degs, tol = typed_degrees(acts, cert)
+    tc = certify_typed(amap, degs) if (typed and amap.monotone) else MarginCertificate(
+        False, None, 0.0, Fraction(0), False, reason="typed plans are certified on monotone maps only")
+    return RobustPlan(acts, cert, degs, tc, classes, tol)
+
+
+#: step functions with at most this many pieces get the margin-optimal class sequence (bisection)
+STEP_BISECT_PIECES = 2000
+#: maps with ramps: the margin-aware hull search runs for plans of at most this many squeezes, within this budget
+MARGIN_SEARCH_MAX_LENGTH = 12
+MARGIN_SEARCH_BUDGET = 8000
+
+
+def _coordinate_centre(amap, acts, cert, passes: int = 3):
+    """For maps that are not monotone (the feature-tracking certificate):
+    move one action at a time to (a simple rational direction near) the
+    middle of its own safe window, keeping a move only when the certified
+    margin grows."""
+    import flint
+    from .margin import action_windows
+    from .verify import verify_plan
+    acts = list(acts)
+    for _ in range(passes):
+        moved = False
+        for i in range(len(acts)):
+            if not cert.ok or cert.slack is None:
+                return acts, cert
+            dn, up = action_windows(cert, acts)[i]
+            if dn is None or up is None:
+                continue
+            old = flint.ctx.prec
+            flint.ctx.prec = 160
+            try:
+                pi = flint.arb.pi()
+                centre = acts[i]._turn_ball(160) + (flint.arb(up) - flint.arb(dn)) / 2 * pi / 180
+                w = (flint.arb(up) + flint.arb(dn)) * pi / 180
+                phi = _direction_near(centre - w / 100, centre + w / 100)
+            finally:
+                flint.ctx.prec = old
+            trial = acts[:i] + [phi] + acts[i + 1:]
+            c2 = certify_margin(amap, trial)
+            if c2.ok and c2.slack is not None and cert.slack < c2.slack and verify_plan(amap, trial).ok:
+                acts, cert, moved = trial, c2, True
+        if not moved:
+            break
+    return acts, cert
+
+
+def add_margin(result):
+    """Give a feasible PlanResult its margin (in place): centred actions,
+    verified again exactly, the certificate, the safe decimals."""
+    from .intervals import applies
+    from .verify import verify_plan
+    amap = result.map
+    k = len(result.actions)
+    rp = None
+    step_fn = not applies(amap)
+    if step_fn and k >= 2 and len(amap.g.pieces) <= STEP_BISECT_PIECES:
+        out = best_step_plan(amap, k)
+        if out is not None:
+            acts, cls, elo, ehi = out
+            a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 9), classes=cls)
+            if c2.ok:
+                degs, tol = typed_degrees(a2, c2)
+                rp = RobustPlan(a2, c2, degs, None, cls, tol)
+                result.best_margin_upper_deg = ehi / 4
+                result.margin_note = (f"the largest class margin among all {k}-squeeze plans is below "
+                                      f"{ehi / 4:.6f} deg (proven: no chain of class windows that wide); this "
+                                      f"plan's is {c2.margin_deg:.6f} deg")
+    elif step_fn and k >= 2:
+        result.margin_note = (f"classes not optimised for margin (more than {STEP_BISECT_PIECES} pieces): Algorithm "
+                              f"A's plan, centred")
+    if rp is None:
+        rp = robust_plan(amap, result.actions, typed=False)
+    if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps:
+        # a knife edge or a small margin: the hull search acting only inside open classes
+        from .search import search_hulls, search_hulls_margin
+        alts = [search_hulls(amap, max_levels=k, open_only=True)]
+        if k <= MARGIN_SEARCH_MAX_LENGTH:
+            alts.append(search_hulls_margin(amap, max_levels=k, budget=MARGIN_SEARCH_BUDGET))
+        for alt in alts:
+            if alt.actions is None or len(alt.actions) > k or not verify_plan(amap, alt.actions).ok:
+                continue
+            rp2 = robust_plan(amap, alt.actions, typed=False)
+            c1, c2 = rp.certificate, rp2.certificate
+            if c2.ok and (not c1.ok or (c2.slack is None) or (c1.slack is not None and c1.slack < c2.slack)):
+                rp = rp2
+                result.margin_note = ("plan re-searched inside open action classes for a larger margin (same "
+                                      "length; not proven the largest)")
+    ver = verify_plan(amap, rp.actions)
+    if not ver.ok:  # pragma: no cover - centring keeps the classes; never print an unverified plan
+        c = certify_margin(amap, result.actions)
+        degs, tol = typed_degrees(result.actions, c)
+        rp = RobustPlan(list(result.actions), c, degs, None, [], tol)
+        ver = verify_plan(amap, rp.actions)
+        result.margin_note = ""
+        if not ver.ok:
+            from ..errors import ExactGraspError
+            raise ExactGraspError(f"internal error: the plan found does not verify ({ver.reason})")
+    rp.typed = certify_typed(amap, rp.degrees) if amap.monotone else MarginCertificate(
+        False, None, 0.0, Fraction(0), False, reason="typed plans are certified on monotone maps only")
+    result.actions = list(rp.actions)
+    result.final = ver.final
+    result.states = ver.states
+    result.margin = rp.certificate
+    result.typed_degrees = tuple(rp.degrees)
+    result.typed_lower_deg = rp.typed_lower_deg
+    return result
+
+
+# ------------------------------------------- step functions: best class margin
+
+def _angle_of_deg(deg: float) -> Orientation:
+    """A rational direction at about ``deg`` degrees in [0, 180) (double-angle
+    form of a rational tangent, so every value is exact)."""
+    import math
+    t = Fraction(math.tan(math.radians(deg) / 2)).limit_denominator(10 ** 12)
+    return Orientation(1 - t * t, 2 * t)
+
+
+def margin_chain(amap, k: int, E: Orientation):
+    """Is there a k-squeeze plan whose class windows all have width >= E
+    (class margin >= E/4) on a monotone step function (the setting of
+    Algorithm A)?  Returns the runs ``[(a, e), ...]`` (steps a..e-1, lifted
+    indices) for squeezes 2..k, or None.  Levels ``X_1`` (the widest step),
+    ``X_{m+1}`` = the widest run whose image plus E fits in ``X_m``; feasible
+    iff the hull of the fixed points plus E fits in ``X_{k-1}``
+    (docs/planning.md, "Margins").  Every comparison exact (enclosures first)."""
+    from ..numbers.orientation import measure_cmp
+    from .intervals import _angle_bounds, _Lift
+    g = amap.g
+    copies = amap.copies
+    base = _CHAIN_BASE.get(id(g))
+    if base is None or base[0] is not g:
+        if len(_CHAIN_BASE) > 16:
+            _CHAIN_BASE.clear()
+        base = _CHAIN_BASE[id(g)] = (g, _Lift(g), {})
+    lift, memo = base[1], base[2]
+    n = lift.n
+    N = n // copies
+    SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed
+    eb = _angle_bounds(E)
+    cache = {}
+
+    def fxe(j):
+        o = cache.get(j % n)
+        if o is None:
+            o = cache[j % n] = fx(j) + E
+        return o
+
+    def fits(j, i, a, e):
+        """F_j - F_i + E <= S_e - S_a, i.e. F_j + S_a + E <= S_e + F_i."""
+        x, y, u, v = FL[j], FL[i], SL[e], SL[a]
+        if x[1] + v[1] + eb[1] < u[0] + y[0]:
+            return True
+        if x[0] + v[0] + eb[0] > u[1] + y[1]:
+            return False
+        return measure_cmp(fx(i), fxe(j), st(a), st(e)) <= 0
+
+    def wider(a, e, c, d):
+        """S_e - S_a < S_d - S_c."""
+        lhs = (SL[e][0] + SL[c][0], SL[e][1] + SL[c][1])
+        rhs = (SL[d][0] + SL[a][0], SL[d][1] + SL[a][1])
+        if lhs[1] < rhs[0]:
+            return True
+        if lhs[0] > rhs[1]:
+            return False
+        return measure_cmp(st(a), st(e), st(c), st(d)) < 0
+
+    def img_lt_img(j, i, b, a):
+        x, y, u, v = FL[j], FL[i], FL[b], FL[a]
+        if x[1] + v[1] < u[0] + y[0]:
+            return True
+        if x[0] + v[0] > u[1] + y[1]:
+            return False
+        return measure_cmp(fx(i), fx(j), fx(a), fx(b)) < 0
+
+    if k < 2 or N == 1:
+        return None
+    if "hi0" not in memo:
+        hi0 = 0
+        for i in range(1, N):
+            if img_lt_img(i + N - 1, i, hi0 + N - 1, hi0):
+                hi0 = i
+        best = 0
+        for i in range(1, N):
+            if wider(best, best + 1, i, i + 1):
+                best = i
+        memo["hi0"], memo["best"] = hi0, best
+    hi0, best = memo["hi0"], memo["best"]
+    levels = [(best, best + 1)]
+    flt = _FloatLift(lift, E)
+    for _ in range(k - 2):
+        a, e = levels[-1]
+        got = flt.level(a, e, N, fits, wider)
+        if got is None:
+            return None
+        levels.append(got)
+    a, e = levels[-1]
+    if not fits(hi0 + N - 1, hi0, a, e):
+        return None
+    return {"hull": hi0, "runs": levels[::-1], "N": N}
+
+
+_CHAIN_BASE = {}
+
+
+class _FloatLift:
+    """The lifted piece starts and fixed points as float64 radians (midpoints
+    of the certified enclosures, error below 1e-14), for a vectorised filter
+    of :func:`margin_chain`'s levels: every comparison closer than ``TOL``
+    is settled by the exact predicates instead, so the result is the exact
+    one."""
+
+    TOL = 1e-9
+
+    def __init__(self, lift, E):
+        import numpy as np
+        from .intervals import _P, _angle_bounds
+        sc = float(2 ** _P)
+        self.np = np
+        self.S = np.array([(lo + hi) / 2 / sc for lo, hi in lift.SL], dtype=float)
+        self.F = np.array([(lo + hi) / 2 / sc for lo, hi in lift.FL], dtype=float)
+        eb = _angle_bounds(E)
+        self.E = (eb[0] + eb[1]) / 2 / sc
+
+    def level(self, a, e, N, fits, wider):
+        """The widest run (i, j + 1) with F_j - F_i + E <= S_e - S_a (runs of
+        fewer than N steps), or None: a two-pointer sweep done as one
+        vectorised binary search, exact where the floats are close."""
+        np, S, F, tol = self.np, self.S, self.F, self.TOL
+        X = S[e] - S[a]
+        i = np.arange(N)
+        target = F[i] + X - self.E
+        j = np.searchsorted(F, target, side="right") - 1
+        j = np.minimum(j, i + N - 2)
+        # uncertain: the next fixed point, or the chosen one, within tol of the target
+        unsure = np.abs(F[np.clip(j, 0, len(F) - 1)] - target) < tol
+        nxt = np.clip(j + 1, 0, len(F) - 1)
+        unsure |= (j + 1 <= i + N - 2) & (np.abs(F[nxt] - target) < tol)
+        jj = j.tolist()
+        for t in np.nonzero(unsure)[0].tolist():
+            # exact: the largest j in [t, t + N - 2] with fits(j, t)
+            lo, hi = t - 1, t + N - 2          # fits(lo) is "true" by convention, find the last true
+            while hi - lo > 0:
+                mid = (lo + hi + 1) // 2
+                if fits(mid, t, a, e):
+                    lo = mid
+                else:
+                    hi = mid - 1
+            jj[t] = lo
+        j = np.array(jj)
+        valid = j >= i
+        if not valid.any():
+            return None
+        W = np.where(valid, S[np.clip(j + 1, 0, len(S) - 1)] - S[i], -np.inf)
+        top = W.max()
+        cands = np.nonzero(W >= top - tol)[0].tolist()
+        bi = cands[0]
+        for t in cands[1:]:
+            if wider(bi, int(j[bi]) + 1, t, int(j[t]) + 1):
+                bi = t
+        return bi, int(j[bi]) + 1
+
+
+def chain_plan(amap, chain):
+    """A plan through the runs of :func:`margin_chain` (any action in each
+    window), with the virtual classes (run start, run end) of every squeeze."""
+    g = amap.g
+    ps = g.pieces
+    n = len(ps)
+    N = chain["N"]
+    hi0 = chain["hull"]
+    lo, hi = ps[hi0 % n].fixed, ps[(hi0 + N - 1) % n].fixed
+    acts, classes = [_ZERO], []
+    for a, e in chain["runs"]:
+        S_a, S_e = ps[a % n].start, ps[e % n].start
+        c_lo, c_hi = hi - S_e, lo - S_a
+        phi = nice_direction(c_lo, c_hi) if not c_lo == c_hi else c_hi
+        acts.append(phi)
+        classes.append((a % n, (e - 1) % n))
+        lo, hi = ps[a % n].fixed + phi, ps[(e - 1) % n].fixed + phi
+    return acts, classes
+
+
+def _chain_width_deg(amap, chain) -> float:
+    """The least class window (degrees, display) of a chain of runs."""
+    from ..numbers.orientation import display_measure_degrees
+    ps = amap.g.pieces
+    n = len(ps)
+    N, hi0 = chain["N"], chain["hull"]
+    L = (ps[hi0 % n].fixed, ps[(hi0 + N - 1) % n].fixed)
+    out = 360.0
+    for a, e in chain["runs"]:
+        W = display_measure_degrees(ps[a % n].start, ps[e % n].start)
+        img = 0.0 if L[0] == L[1] else display_measure_degrees(L[0], L[1])
+        out = min(out, W - img)
+        L = (ps[a % n].fixed, ps[(e - 1) % n].fixed)
+    return out
+
+
+def best_step_plan(amap, k: int, rel: float = 1e-5, iters: int = 40):
+    """The k-squeeze plan with (nearly) the largest class margin on a monotone
+    step function: bisection on the window width E, each E an exact rational
+    direction decided exactly by :func:`margin_chain`.  Returns (actions,
+    classes, E_lo_deg, E_hi_deg): the plan returned has class windows of at
+    least E_lo (about), and no k-squeeze plan has class windows all >= E_hi
+    (proven at the exact E tried); None when no chain was found."""
+    import math
+    from ..numbers.orientation import display_measure_degrees
+    if k < 2:
+        return None
+    ps = amap.g.pieces
+    lo_deg = 0.0
+    hi_deg = min(180.0, max(display_measure_degrees(p.start, p.end) for p in ps) * 1.001 + 1e-9)
+    best = None
+    for _ in range(iters):
+        if lo_deg > 0 and hi_deg / lo_deg < 1 + rel:
+            break
+        mid = (lo_deg + hi_deg) / 2 if (lo_deg > 0 and hi_deg / lo_deg < 8) else \
+            math.sqrt(max(lo_deg, hi_deg * 1e-9) * hi_deg)
+        E = _angle_of_deg(mid)
+        ch = margin_chain(amap, k, E)
+        if ch is not None:
+            best = ch
+            lo_deg = max(E.degrees(), min(_chain_width_deg(amap, ch) * (1 - 1e-9), hi_deg * (1 - 1e-12)))
+        else:
+            hi_deg = E.degrees()
+    if best is None:
+        return None
+    acts, classes = chain_plan(amap, best)
+    return acts, classes, lo_deg, hi_deg
+
+
+# --------------------------------------------------- frontier and --margin
+
+@dataclass
+class FrontierRow:
+    """The best plan found with ``length`` squeezes: its certified margin
+    (``certificate``; ``margin_deg`` for display), the printed decimals, and
+    ``upper_deg``: a proven bound (no plan of this length has a class margin
+    of ``upper_deg`` or more; None when not bounded)."""
+
+    length: int
+    actions: list
+    degrees: list
+    certificate: MarginCertificate
+    upper_deg: float | None
+    typed_lower_deg: Fraction
+
+    @property
+    def margin_deg(self) -> float:
+        c = self.certificate
+        return c.margin_deg if c.ok else 0.0
+
+
+def _row(amap, L, acts, classes, upper, band=Fraction(1, 10 ** 9)):
+    from .verify import verify_plan
+    a2, c2, _ = centre_plan(amap, acts, band=band, classes=classes)
+    if not verify_plan(amap, a2).ok:  # pragma: no cover - centring keeps the classes
+        a2, c2 = acts, certify_margin(amap, acts, classes)
+    degs, tol = typed_degrees(a2, c2)
+    typed = certify_typed(amap, degs) if amap.monotone else MarginCertificate(False, None, 0.0, Fraction(0), False)
+    rp = RobustPlan(a2, c2, degs, typed, classes or [], tol)
+    return FrontierRow(L, a2, degs, c2, upper, rp.typed_lower_deg)
+
+
+def frontier(amap, min_length: int, max_length: int, progress=None):
+    """The length-margin trade-off: for each length from ``min_length`` (the
+    shortest plan's) to ``max_length``, the plan with the largest margin
+    found (step functions: the best class sequence by bisection, with a
+    proven upper bound; other monotone maps: the margin-aware hull search).
+    For a deterministic map a plan that orients with fewer squeezes also
+    orients with more, so the margins never decrease with the length."""
+    from .intervals import applies
+    from .search import search_hulls_margin
+    from .verify import as_action_map
+    amap = as_action_map(amap)
+    rows = []
+    if not amap.monotone:
+        raise ValueError("frontiers are computed for monotone maps (zero friction, the path reading, "
+                         "non-deterministic maps with monotone Gamma_1 and Gamma_2)")
+    if not applies(amap):
+        for L in range(max(min_length, 2), max_length + 1):
+            if progress is not None:
+                progress(L, len(rows))
+            out = best_step_plan(amap, L)
+            if out is None:
+                continue
+            acts, cls, elo, ehi = out
+            rows.append(_row(amap, L, acts, cls, ehi / 4))
+    else:
+        found = {}
+        search_hulls_margin(amap, max_length, frontier=found, progress=progress)
+        from .planner import plan as _plan
+        base = _plan(amap)                 # the default robust plan of the shortest length
+        best = None
+        for L in range(min_length, max_length + 1):
+            cand = []
+            if L in found:
+                r = _row(amap, L, found[L], None, None)
+                cand.append(r)
+            if base.feasible and base.length == L and base.margin is not None and base.margin.ok:
+                cand.append(FrontierRow(L, list(base.actions), list(base.typed_degrees), base.margin, None,
+                                        base.margin_lower_deg))
+            if best is not None and amap.deterministic:
+                cand.append(FrontierRow(L, best.actions + [_ZERO] * (L - best.length), best.degrees +
+                                        [Fraction(0)] * (L - best.length), best.certificate, None,
+                                        best.typed_lower_deg))
+            if not cand:
+                continue
+            r = max(cand, key=lambda x: x.margin_deg)
+            r.length = L
+            rows.append(r)
+            best = r
+    # monotone in the length: a shorter plan padded with free squeezes (deterministic maps only: under
+    # non-deterministic friction a further squeeze can spread a point again)
+    out = []
+    for r in rows:
+        if out and out[-1].margin_deg > r.margin_deg and amap.deterministic:
+            prev = out[-1]
+            pad = r.length - len(prev.actions)
+            r = FrontierRow(r.length, prev.actions + [_ZERO] * pad, prev.degrees + [Fraction(0)] * pad,
+                            prev.certificate, r.upper_deg, prev.typed_lower_deg)
+        out.append(r)
+    return out
+
+
+def plan_with_margin(amap, margin_deg: Fraction, min_length: int, max_length: int):
+    """The shortest plan whose certified margin (for the exact actions and the
+    printed decimals) is at least ``margin_deg``, searching lengths up to
+    ``max_length``.  Returns (row or None, proven, why): proven "any" (no
+    plan of any length has such a class margin), "bounded" (none of at most
+    ``max_length`` squeezes), or "" (none found: undecided)."""
+    from .intervals import applies
+    from .verify import as_action_map
+    amap = as_action_map(amap)
+    margin_deg = Fraction(margin_deg)
+    if not applies(amap):
+        widest = max(p.end - p.start if False else _deg_measure(p) for p in amap.g.pieces)
+        if margin_deg * 4 > Fraction(widest).limit_denominator(10 ** 12) + Fraction(1, 10 ** 9):
+            return None, "any", (f"no plan of any length has a class margin of {margin_deg} deg: every class window "
+                                f"lies inside the widest step ({widest:.6f} deg), so margins stay below "
+                                f"{widest / 4:.6f} deg")
+    rows = frontier(amap, min_length, max_length)
+    for r in rows:
+        if r.certificate.ok and min(r.certificate.lower_deg, r.typed_lower_deg) >= margin_deg:
+            return r, "", ""
+    bounded = (bool(rows) and not applies(amap) and rows[0].length == min_length
+               and all(r.upper_deg is not None for r in rows) and len(rows) == max_length - min_length + 1)
+    if bounded and all(r.upper_deg <= float(margin_deg) for r in rows):
+        return None, "bounded", (f"no plan of at most {max_length} squeezes has a class margin of {margin_deg} deg "
+                            f"(proven by the bisection's bounds); longer plans were not searched")
+    return None, "", f"no plan of at most {max_length} squeezes with a certified margin of {margin_deg} deg was found"
+
+
+def _deg_measure(p) -> float:
+    from ..numbers.orientation import display_measure_degrees
+    return display_measure_degrees(p.start, p.end)
