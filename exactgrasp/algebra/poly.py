@@ -21,7 +21,7 @@ __all__ = [
     "fmpz_poly", "poly_from_fractions", "primitive", "sign_at", "value_at",
     "real_roots_irreducible", "real_roots", "real_roots_between", "real_roots_between_irreducible", "refine_interval", "irreducible_factors",
     "BIVARIATE", "to_bivariate", "from_bivariate_x", "resultant_y",
-    "fq", "to_fraction", "arb_interval", "ROOT_BALLS", "subs_x", "degree_y",
+    "fq", "to_fraction", "arb_interval", "ROOT_BALLS", "subs_x", "degree_y", "canonical_interval",
 ]
 
 fmpz_poly = flint.fmpz_poly
@@ -121,6 +121,62 @@ def real_roots_irreducible(f: fmpz_poly):
             ROOT_BALLS.clear()
         ROOT_BALLS[(key, a, b)] = ball
     return res
+
+
+def canonical_interval(f: fmpz_poly, lo, hi):
+    """The canonical isolating interval of the root x of the irreducible f
+    (degree >= 2) that lies in the isolating interval (lo, hi): the dyadic
+    cell ``(m / 2**k, (m + 1) / 2**k)``, ``m = floor(2**k x)``, for the
+    smallest ``k >= 0`` such that the cell holds no other real root of f.
+    It depends only on x (not on how x was isolated), so equal numbers
+    print equal intervals; docs/number-grammar.md states the rule for other
+    programs.  Only the two real roots next to x matter (a cell is an
+    interval: a farther root in it would bring a neighbour along).
+
+    >>> canonical_interval(fmpz_poly([-2, 0, 1]), 1, 2)   # sqrt(2); -sqrt(2) is far
+    (Fraction(1, 1), Fraction(2, 1))
+    >>> canonical_interval(fmpz_poly([-3, 0, 0, 1]), Fraction(7, 5), Fraction(3, 2))
+    (Fraction(1, 1), Fraction(2, 1))
+    """
+    lo, hi = Fraction(lo), Fraction(hi)
+    roots = real_roots_irreducible(f)
+    me = None
+    for i, (a, b) in enumerate(roots):
+        u, v = max(lo, a), min(hi, b)
+        if u < v and sign_at(f, u) * sign_at(f, v) < 0:
+            me = i
+            break
+    if me is None:  # pragma: no cover - (lo, hi) isolates a real root of f
+        raise ValueError("canonical_interval: (lo, hi) holds no real root of f")
+    states = [[lo, hi, sign_at(f, lo)]]
+    for j in (me - 1, me + 1):
+        if 0 <= j < len(roots):
+            a, b = roots[j]
+            states.append([a, b, sign_at(f, a)])
+    k = 0
+    while True:
+        s = 1 << k
+        cells = [_dyadic_cell(f, st, s) for st in states]
+        if all(c != cells[0] for c in cells[1:]):
+            return Fraction(cells[0], s), Fraction(cells[0] + 1, s)
+        k += 1
+
+
+def _dyadic_cell(f, st, s: int) -> int:
+    """floor(s x) for the root x of f isolated by ``st = [lo, hi, sign f(lo)]``
+    (narrowed in place by exact bisection at grid points m / s)."""
+    while True:
+        lo, hi, slo = st
+        a = _floor(lo * s)
+        b = -_floor(-hi * s) - 1  # x < hi: floor(s x) <= ceil(s hi) - 1
+        if a == b:
+            return a
+        c = Fraction(a + 1, s)  # lo < c < hi
+        sc = sign_at(f, c)
+        if sc != slo:
+            st[1] = c
+        else:
+            st[0], st[2] = c, sc
 
 
 def _quadratic_roots(f):

@@ -18,7 +18,7 @@ from fractions import Fraction
 from functools import total_ordering
 from math import gcd
 
-from .real import FILTER_STATS, Real, certified_sign, as_real, ball_to_float, to_ball
+from .real import FILTER_STATS, Real, certified_sign, as_real, ball_to_float, expression_sign, to_ball
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
            "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
@@ -72,6 +72,41 @@ def _dot(ax, ay, bx, by) -> int:
         v = ax * bx + ay * by
         return (v > 0) - (v < 0)
     return certified_sign(lambda a, b, c, d: a * c + b * d, ax, ay, bx, by)
+
+
+def _slope(x, y):
+    """y / x (x != 0) exactly: closed form in one quadratic field, else one
+    elimination (:meth:`Real.from_expression`), never a chain of pairwise
+    operations."""
+    from .real import _same_quadratic_field
+    if _is_rat(x) or _is_rat(y) or _same_quadratic_field([as_real(x), as_real(y)]):
+        return as_real(y) / as_real(x)
+    return Real.from_expression(lambda a, b: b, (x, y), den=lambda a, b: a)
+
+
+def _canonical_direction(x, y):
+    """The canonical direction of the angle atan2(y, x) (x, y exact, not
+    both 0): see :meth:`Orientation.direction`."""
+    if type(x) is int and type(y) is int:
+        g = gcd(x, y)
+        return (x // g, y // g) if g != 1 else (x, y)
+    if _is_rat(x) and _is_rat(y):
+        fx, fy = Fraction(_rat(x)), Fraction(_rat(y))
+        den = fx.denominator * fy.denominator // gcd(fx.denominator, fy.denominator)
+        a, b = int(fx * den), int(fy * den)
+        g = gcd(a, b)
+        return a // g, b // g
+    sx, sy = _sgn(x), _sgn(y)
+    if sx == 0 or sy == 0:
+        return sx, sy
+    t = _slope(x, y)  # direction = |x| (sx, sx t)
+    if t.is_rational():
+        q = t.to_fraction()
+        return sx * q.denominator, sx * q.numerator
+    if abs(t) > 1:
+        return sx, t if sx > 0 else -t
+    u = t.inverse()  # direction = |y| (sy u, sy)
+    return (u if sy > 0 else -u), sy
 
 
 @total_ordering
@@ -194,20 +229,31 @@ class Orientation:
         return hash(self._key())
 
     def _key(self):
-        """Canonical key: (sign of x, slope y/x) or (0, sign of y), computed
-        once.  Equal orientations have equal keys and vice versa; a rational
-        slope is a Fraction whatever the coordinates, so equal orientations
-        hash equal (Real hashes a rational like the Fraction it equals)."""
+        """The canonical direction (see :meth:`direction`), computed once.
+        Equal orientations have equal keys and vice versa; integer
+        coordinates, Fractions and rational Reals hash alike, so equal
+        orientations hash equal."""
         if self._canon is None:
-            sx = _sgn(self.x)
-            if sx == 0:
-                self._canon = (0, _sgn(self.y))
-            elif self.is_rational():
-                self._canon = (sx, Fraction(self.y, self.x))
-            else:
-                k = as_real(self.y) / as_real(self.x)
-                self._canon = (sx, k.to_fraction() if k.is_rational() else k)
+            self._canon = _canonical_direction(self.x, self.y)
         return self._canon
+
+    def direction(self):
+        """The canonical direction vector ``(X, Y)`` of this angle, one per
+        angle (docs/number-grammar.md): the primitive integer vector when
+        the slope is rational (``(3232, 433)``, ``(0, 1)``); otherwise the
+        vector scaled by a positive number so that its coordinate of smaller
+        modulus is +1 or -1 (the other coordinate is then irrational, of
+        modulus above 1).  It is what :func:`str` prints, so equal
+        orientations print equal strings however they were built.
+
+        >>> Orientation(Real.sqrt(2), Real.sqrt(2)).direction()
+        (1, 1)
+        >>> [str(c) for c in Orientation(2 * Real.sqrt(3), 2).direction()]
+        ['sqrt(3)', '1']
+        >>> str(Orientation(Real.sqrt(6) / 2, Real.sqrt(2) / 2))
+        'atan2(1, sqrt(3))'
+        """
+        return self._key()
 
     # ---------------------------------------------------------- arithmetic
     def __add__(self, other: "Orientation") -> "Orientation":
@@ -352,9 +398,11 @@ class Orientation:
         return d
 
     def __str__(self):
+        """``atan2(Y, X)`` of the canonical direction (:meth:`direction`)."""
         from .real import _unlimited_int_str
+        X, Y = self._key()
         with _unlimited_int_str():  # exact output has no digit limit
-            return f"atan2({self.y}, {self.x})"
+            return f"atan2({Y}, {X})"
 
     def __repr__(self):
         return f"Orientation({self.y!s} / {self.x!s}: {self.degrees():.6f} deg)"
@@ -599,7 +647,10 @@ def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -
     for prec in (64, 256):
         if not maybe_multiple_of_2pi(a.angle_ball(prec) + b.angle_ball(prec) - c.angle_ball(prec) - d.angle_ball(prec)):
             return False
-    args = (a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y)
+    # canonical directions: positive multiples of the coordinates (so the
+    # signs below are those of the true products), at most one irrational
+    # coordinate each and, for angles of one quadratic field, no elimination
+    args = a._key() + b._key() + c._key() + d._key()
 
     def prod(ax, ay, bx, by):
         return ax * bx - ay * by, ax * by + ay * bx
@@ -616,7 +667,7 @@ def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -
     if all(_is_rat(v) for v in args):
         qs = [_rat(v) for v in args]
         return cross(*qs) == 0 and dot(*qs) > 0
-    return Real.from_expression(cross, args).sign() == 0 and certified_sign(dot, *args) > 0
+    return expression_sign(cross, args) == 0 and certified_sign(dot, *args) > 0
 
 
 def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> int:
@@ -649,29 +700,12 @@ def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) 
 
 
 _MEASURES = {}
-_NORMALISED = {}
 
 
 def _normalised(o: Orientation):
-    """(1, y/x) or (x/y, 1): a vector parallel to o (up to a real factor)
-    with one coordinate 1, built in one elimination and cached."""
-    k = id(o)
-    hit = _NORMALISED.get(k)
-    if hit is not None and hit[0] is o:
-        return hit[1]
-    if len(_NORMALISED) > 20000:
-        _NORMALISED.clear()
-    x, y = o.x, o.y
-    if _is_rat(x) and _is_rat(y):
-        v = (x, y)
-    elif _sgn(x) != 0 and (_is_rat(x) or not _is_rat(y)) and _sgn(y) != 0 or (_sgn(x) != 0 and _sgn(y) == 0):
-        r = Real.from_expression(lambda x, y: y, (x, y), den=lambda x, y: x) if _sgn(y) else Real(0)
-        v = (1, r.to_fraction() if r.is_rational() else r)
-    else:
-        r = Real.from_expression(lambda x, y: x, (x, y), den=lambda x, y: y)
-        v = (r.to_fraction() if r.is_rational() else r, 1)
-    _NORMALISED[k] = (o, v)
-    return v
+    """A positive multiple of o's direction vector with at most one
+    irrational coordinate: its canonical direction (cached on o)."""
+    return o._key()
 
 
 def _measure_equal(a, b, c, d) -> bool:
@@ -708,7 +742,7 @@ def measure(a: Orientation, b: Orientation) -> Orientation:
     and dot from the certified filter."""
     if a.is_rational() and b.is_rational():
         return b - a
-    args = (a.x, a.y, b.x, b.y)
+    args = _normalised(a) + _normalised(b)
     cross = lambda ax, ay, bx, by: ax * by - ay * bx  # noqa: E731
     dot = lambda ax, ay, bx, by: ax * bx + ay * by  # noqa: E731
     sc, sd = certified_sign(cross, *args), certified_sign(dot, *args)
@@ -718,7 +752,7 @@ def measure(a: Orientation, b: Orientation) -> Orientation:
         return Orientation(sd, 0)
     # the tangent does not change when a vector is scaled: bring each to
     # (1, y/x) or (x/y, 1) first, so the elimination has two variables, not four
-    t = Real.from_expression(cross, _normalised(a) + _normalised(b), den=dot)
+    t = Real.from_expression(cross, args, den=dot)
     t = t.to_fraction() if t.is_rational() else t
     return Orientation(sd, t * sd)
 

@@ -630,12 +630,10 @@ class Real:
         return f"root({_poly_str(self._f)}, {lo}, {hi})"
 
     def _coarse_interval(self):
-        """A short-numbered isolating interval (for printing)."""
-        for a, b in P.real_roots_irreducible(self._f):
-            x = Real._algebraic(self._f, a, b)
-            if x._cmp(self) == 0:
-                return a, b
-        return self._lo, self._hi  # pragma: no cover
+        """The canonical isolating interval (for printing): the shortest
+        dyadic cell holding this root and no other real root of its minimal
+        polynomial (:func:`exactgrasp.algebra.poly.canonical_interval`)."""
+        return P.canonical_interval(self._f, self._lo, self._hi)
 
     def __repr__(self):
         return f"Real({str(self)!r})" if self._q is None else f"Real({self._q!s})"
