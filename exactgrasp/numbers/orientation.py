@@ -84,22 +84,16 @@ def _slope(x, y):
     return Real.from_expression(lambda a, b: b, (x, y), den=lambda a, b: a)
 
 
-def _canonical_direction(x, y):
-    """The canonical direction of the angle atan2(y, x) (x, y exact, not
-    both 0): see :meth:`Orientation.direction`."""
-    if type(x) is int and type(y) is int:
-        g = gcd(x, y)
-        return (x // g, y // g) if g != 1 else (x, y)
-    if _is_rat(x) and _is_rat(y):
-        fx, fy = Fraction(_rat(x)), Fraction(_rat(y))
-        den = fx.denominator * fy.denominator // gcd(fx.denominator, fy.denominator)
-        a, b = int(fx * den), int(fy * den)
-        g = gcd(a, b)
-        return a // g, b // g
-    sx, sy = _sgn(x), _sgn(y)
-    if sx == 0 or sy == 0:
-        return sx, sy
-    t = _slope(x, y)  # direction = |x| (sx, sx t)
+def _direction_of_key(key):
+    """The canonical direction (:meth:`Orientation.direction`) from the
+    key (sign of x, slope y/x) or (0, sign of y): no new elimination, at
+    most the inverse of the slope (its minimal polynomial reversed)."""
+    sx, t = key
+    if sx == 0:
+        return 0, t
+    if isinstance(t, Fraction):
+        return sx * t.denominator, sx * t.numerator
+    sy = t.sign() * sx  # direction = |x| (sx, sx t)
     if t.is_rational():
         q = t.to_fraction()
         return sx * q.denominator, sx * q.numerator
@@ -124,7 +118,7 @@ class Orientation:
     ('atan2(0, 1)', 'atan2(1, 4)')
     """
 
-    __slots__ = ("x", "y", "_canon", "_pi", "_deg")
+    __slots__ = ("x", "y", "_canon", "_pi", "_deg", "_dir")
 
     def __init__(self, x, y):
         if _is_rat(x) and _is_rat(y):
@@ -229,12 +223,19 @@ class Orientation:
         return hash(self._key())
 
     def _key(self):
-        """The canonical direction (see :meth:`direction`), computed once.
-        Equal orientations have equal keys and vice versa; integer
-        coordinates, Fractions and rational Reals hash alike, so equal
-        orientations hash equal."""
+        """Canonical key: (sign of x, slope y/x) or (0, sign of y), computed
+        once.  Equal orientations have equal keys and vice versa; a rational
+        slope is a Fraction whatever the coordinates, so equal orientations
+        hash equal (Real hashes a rational like the Fraction it equals)."""
         if self._canon is None:
-            self._canon = _canonical_direction(self.x, self.y)
+            sx = _sgn(self.x)
+            if sx == 0:
+                self._canon = (0, _sgn(self.y))
+            elif self.is_rational():
+                self._canon = (sx, Fraction(self.y, self.x))
+            else:
+                k = _slope(self.x, self.y)
+                self._canon = (sx, k.to_fraction() if k.is_rational() else k)
         return self._canon
 
     def direction(self):
@@ -253,7 +254,10 @@ class Orientation:
         >>> str(Orientation(Real.sqrt(6) / 2, Real.sqrt(2) / 2))
         'atan2(1, sqrt(3))'
         """
-        return self._key()
+        d = getattr(self, "_dir", None)
+        if d is None:
+            d = self._dir = _direction_of_key(self._key())
+        return d
 
     # ---------------------------------------------------------- arithmetic
     def __add__(self, other: "Orientation") -> "Orientation":
@@ -400,7 +404,7 @@ class Orientation:
     def __str__(self):
         """``atan2(Y, X)`` of the canonical direction (:meth:`direction`)."""
         from .real import _unlimited_int_str
-        X, Y = self._key()
+        X, Y = self.direction()
         with _unlimited_int_str():  # exact output has no digit limit
             return f"atan2({Y}, {X})"
 
@@ -650,7 +654,7 @@ def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -
     # canonical directions: positive multiples of the coordinates (so the
     # signs below are those of the true products), at most one irrational
     # coordinate each and, for angles of one quadratic field, no elimination
-    args = a._key() + b._key() + c._key() + d._key()
+    args = a.direction() + b.direction() + c.direction() + d.direction()
 
     def prod(ax, ay, bx, by):
         return ax * bx - ay * by, ax * by + ay * bx
@@ -705,7 +709,7 @@ _MEASURES = {}
 def _normalised(o: Orientation):
     """A positive multiple of o's direction vector with at most one
     irrational coordinate: its canonical direction (cached on o)."""
-    return o._key()
+    return o.direction()
 
 
 def _measure_equal(a, b, c, d) -> bool:
