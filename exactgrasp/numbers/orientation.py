@@ -103,6 +103,46 @@ def _direction_of_key(key):
     return (u if sy > 0 else -u), sy
 
 
+def _sum_x(ax, ay, bx, by):
+    return ax * bx - ay * by
+
+
+def _sum_y(ax, ay, bx, by):
+    return ax * by + ay * bx
+
+
+def _diff_x(ax, ay, bx, by):
+    return ax * bx + ay * by
+
+
+def _diff_y(ax, ay, bx, by):
+    return ay * bx - ax * by
+
+
+def _product(a, b, conjugate: bool):
+    """a + b (or a - b) for orientations with an algebraic direction, built
+    on their canonical directions: the signs of the product's coordinates
+    from the certified filter and its slope in *one* elimination
+    (:meth:`Real.from_expression`, at most two algebraic variables), so the
+    result is born in canonical form.  Building the product's coordinates
+    by pairwise arithmetic and dividing them later costs eliminations of
+    the product of their (much higher) degrees."""
+    fx, fy = (_diff_x, _diff_y) if conjugate else (_sum_x, _sum_y)
+    args = a.direction() + b.direction()
+    if all(_is_rat(v) for v in args):
+        qs = [_rat(v) for v in args]
+        return Orientation(fx(*qs), fy(*qs))
+    sx, sy = certified_sign(fx, *args), certified_sign(fy, *args)
+    if sx == 0 or sy == 0:
+        return Orientation(sx, sy)
+    t = Real.from_expression(fy, args, den=fx)
+    if t.is_rational():
+        return Orientation(sx, sx * t.to_fraction())
+    o = Orientation(sx, t if sx > 0 else -t)
+    o._canon = (sx, t)
+    return o
+
+
 @total_ordering
 class Orientation:
     """An exact angle, ``atan2(y, x)``.
@@ -262,11 +302,15 @@ class Orientation:
     # ---------------------------------------------------------- arithmetic
     def __add__(self, other: "Orientation") -> "Orientation":
         a, b, c, d = self.x, self.y, other.x, other.y
-        return Orientation(a * c - b * d, a * d + b * c)
+        if type(a) is int and type(b) is int and type(c) is int and type(d) is int:
+            return Orientation(a * c - b * d, a * d + b * c)
+        return _product(self, other, False)
 
     def __sub__(self, other: "Orientation") -> "Orientation":
         a, b, c, d = self.x, self.y, other.x, other.y
-        return Orientation(a * c + b * d, b * c - a * d)
+        if type(a) is int and type(b) is int and type(c) is int and type(d) is int:
+            return Orientation(a * c + b * d, b * c - a * d)
+        return _product(self, other, True)
 
     def __neg__(self) -> "Orientation":
         return Orientation(self.x, -self.y)
