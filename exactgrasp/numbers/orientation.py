@@ -18,7 +18,7 @@ from fractions import Fraction
 from functools import total_ordering
 from math import gcd
 
-from .real import FILTER_STATS, Real, certified_sign, as_real, ball_to_float, expression_sign, to_ball
+from .real import FILTER_STATS, Real, certified_sign, as_real, ball_to_float, expression_sign, to_ball, working_precision, _same_quadratic_field
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
            "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
@@ -78,7 +78,6 @@ def _slope(x, y):
     """y / x (x != 0) exactly: closed form in one quadratic field, else one
     elimination (:meth:`Real.from_expression`), never a chain of pairwise
     operations."""
-    from .real import _same_quadratic_field
     if _is_rat(x) or _is_rat(y) or _same_quadratic_field([as_real(x), as_real(y)]):
         return as_real(y) / as_real(x)
     return Real.from_expression(lambda a, b: b, (x, y), den=lambda a, b: a)
@@ -218,6 +217,8 @@ class Orientation:
     def _cmp(self, other: "Orientation") -> int:
         if self is other:
             return 0
+        if type(self) is _Difference or type(other) is _Difference:
+            return _difference_cmp(self, other)
         ax, ay, bx, by = self.x, self.y, other.x, other.y
         if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
             h1 = 0 if (ay > 0 or (ay == 0 and ax > 0)) else 1
@@ -245,6 +246,8 @@ class Orientation:
             return True
         if not isinstance(other, Orientation):
             return NotImplemented
+        if type(self) is _Difference or type(other) is _Difference:
+            return _difference_cmp(self, other) == 0
         ax, ay, bx, by = self.x, self.y, other.x, other.y
         if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
             return ax == bx and ay == by
@@ -310,7 +313,7 @@ class Orientation:
         a, b, c, d = self.x, self.y, other.x, other.y
         if type(a) is int and type(b) is int and type(c) is int and type(d) is int:
             return Orientation(a * c + b * d, b * c - a * d)
-        return _product(self, other, True)
+        return _Difference(self, other)
 
     def __neg__(self) -> "Orientation":
         return Orientation(self.x, -self.y)
@@ -454,6 +457,61 @@ class Orientation:
 
     def __repr__(self):
         return f"Orientation({self.y!s} / {self.x!s}: {self.degrees():.6f} deg)"
+
+
+class _Difference(Orientation):
+    """``a - b`` for orientations with algebraic directions, kept as the pair
+    (a, b): comparisons with other angles are decided as comparisons of ccw
+    measures (angle balls first, ties by :func:`sums_equal`), so differences
+    that are only compared (the lengths of the planner's hulls) are never
+    built.  Reading ``x`` or ``y`` (or printing) builds the exact direction
+    once (:func:`_product`)."""
+
+    __slots__ = ("_a", "_b", "_xy")
+
+    def __init__(self, a: Orientation, b: Orientation):
+        self._a, self._b, self._xy = a, b, None
+        self._canon = self._pi = None
+
+    def _force(self):
+        if self._xy is None:
+            o = _product(self._a, self._b, True)
+            self._xy = (o.x, o.y)
+            if o._canon is not None:
+                self._canon = o._canon
+        return self._xy
+
+    @property
+    def x(self):
+        return self._force()[0]
+
+    @property
+    def y(self):
+        return self._force()[1]
+
+    def half(self) -> int:
+        """0 when the angle a - b, the ccw measure of [b, a), is below pi."""
+        a, b = self._a, self._b
+        if a == b:
+            return 0
+        return 0 if measure_cmp(b, a, ZERO, PI) < 0 else 1
+
+    def angle_ball(self, prec: int = 64):
+        with working_precision(prec + 16):
+            return self._a.angle_ball(prec) - self._b.angle_ball(prec)
+
+
+def _as_arc(o: Orientation):
+    """(u, v): the angle o in [0, 2 pi) is the ccw measure of [u, v)."""
+    if type(o) is _Difference:
+        return o._b, o._a
+    return ZERO, o
+
+
+def _difference_cmp(p: Orientation, q: Orientation) -> int:
+    """Compare two angles in [0, 2 pi), one of them a kept difference, as
+    ccw measures (:func:`measure_cmp`): no difference is built."""
+    return measure_cmp(*_as_arc(p), *_as_arc(q))
 
 
 #: angle enclosures per orientation object (id -> (object, {prec: ball}));
@@ -687,9 +745,9 @@ def _measure_ball(a: Orientation, b: Orientation, prec: int):
 def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> bool:
     """a + b == c + d as angles, exactly: the direction vectors' complex
     products are parallel and point the same way.  Balls first; the exact
-    test evaluates cross and dot of the products as single expressions
-    (one elimination each, :meth:`Real.from_expression`) instead of building
-    the sums' coordinates."""
+    test works on canonical directions: in closed form when they share one
+    quadratic field, else by building the two sums canonically (one
+    two-variable elimination each) and comparing their keys."""
     if (a is c and b is d) or (a is d and b is c):
         return True
     for prec in (64, 256):
@@ -715,7 +773,16 @@ def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -
     if all(_is_rat(v) for v in args):
         qs = [_rat(v) for v in args]
         return cross(*qs) == 0 and dot(*qs) > 0
-    return expression_sign(cross, args) == 0 and certified_sign(dot, *args) > 0
+    if _same_quadratic_field([as_real(v) for v in args]):
+        # one field Q(sqrt D): the expressions in closed form, no elimination
+        return expression_sign(cross, args) == 0 and certified_sign(dot, *args) > 0
+    if a == c and b == d or a == d and b == c:
+        return True
+    # otherwise two eliminations in two variables (each sum born canonical,
+    # then compared by its key: equal Reals share a minimal polynomial)
+    # cost far less than one in four variables, whose eliminant has the
+    # product of all four degrees
+    return _product(a, b, False) == _product(c, d, False)
 
 
 def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> int:
@@ -747,7 +814,6 @@ def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) 
         prec *= 2
 
 
-_MEASURES = {}
 
 
 def _normalised(o: Orientation):
@@ -757,24 +823,9 @@ def _normalised(o: Orientation):
 
 
 def _measure_equal(a, b, c, d) -> bool:
-    """Exact tie test of two measures: both are built once (cached) as
-    (sign of dot, tangent) and the tangents compared as Reals (equal Reals
-    share a minimal polynomial, so no new number is built)."""
-    u, v = _cached_measure(a, b), _cached_measure(c, d)
-    return u == v
-
-
-def _cached_measure(a, b):
-    k = (id(a), id(b))
-    hit = _MEASURES.get(k)
-    if hit is not None and hit[0] is a and hit[1] is b:
-        return hit[2]
-    if len(_MEASURES) > 20000:
-        _MEASURES.clear()
-    m = measure(a, b) if not a == b else ZERO
-    key = (_sgn(m.x), _sgn(m.y), (as_real(m.y) / as_real(m.x)) if _sgn(m.x) else 0)
-    _MEASURES[k] = (a, b, key)
-    return key
+    """Exact tie test of two measures by a test of sums (no difference is
+    built)."""
+    return sums_equal(b, c, d, a)  # b - a == d - c iff b + c == d + a
 
 
 def _zero_ball():

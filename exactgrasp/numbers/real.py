@@ -27,7 +27,7 @@ import flint
 from ..algebra import poly as P
 
 __all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "simplify_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
-           "rational_between", "ball_to_float"]
+           "rational_between", "ball_to_float", "working_precision"]
 
 #: Counts of decisions taken by the ball filter and by exact fallback.
 FILTER_STATS = {"filter": 0, "exact": 0}
@@ -641,7 +641,7 @@ class Real:
 
 # ---------------------------------------------------------------- helpers
 
-class _Prec:
+class working_precision:
     """Run arb arithmetic at ``bits`` of working precision (python-flint's
     arithmetic uses the global ``flint.ctx.prec``; a filter that asks for
     more precision must raise it, or its balls stop shrinking)."""
@@ -676,6 +676,9 @@ class _unlimited_int_str:
         import sys
         sys.set_int_max_str_digits(self._old)
         return False
+
+
+_Prec = working_precision  # the one precision context (old private name)
 
 
 def _horner(coeffs, q):
