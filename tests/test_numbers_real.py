@@ -443,3 +443,26 @@ def test_field_axioms(t1, t2):
     assert (a - b) + b == a
     if b != 0:
         assert (a / b) * b == a
+
+
+def test_expression_sign_eliminates_high_degree_products_quickly():
+    """Four cubic irrationals (eliminant degree 81, once sent to pairwise
+    arithmetic that took ~7 s): an exact zero and a tiny non-zero value are
+    decided by the one-shot elimination, checked against mpmath."""
+    import time
+
+    import mpmath
+
+    from exactgrasp.numbers.real import elimination_cost, expression_sign
+    xs = [Real.root([-k, 0, 0, 1], 0, 3) for k in (2, 3, 5, 7)]  # cube roots
+    zero = lambda a, b, c, d: (a * b) * (c * d) - (a * c) * (b * d)  # noqa: E731
+    t = time.perf_counter()
+    assert expression_sign(zero, xs) == 0
+    mpmath.mp.dps = 60
+    m = [mpmath.cbrt(k) for k in (2, 3, 5, 7)]
+    near = lambda a, b, c, d: 10 * (a * b * c + a * d) - 13 * d - 10 * b  # noqa: E731
+    ref = near(*m)
+    assert abs(ref) > mpmath.mpf(10) ** -50
+    assert expression_sign(near, xs) == (1 if ref > 0 else -1)
+    assert time.perf_counter() - t < 5
+    assert elimination_cost(xs) > 10 ** 4

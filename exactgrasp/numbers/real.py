@@ -27,7 +27,7 @@ import flint
 from ..algebra import poly as P
 
 __all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "simplify_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
-           "rational_between", "ball_to_float", "working_precision"]
+           "rational_between", "ball_to_float", "working_precision", "elimination_cost"]
 
 #: Counts of decisions taken by the ball filter and by exact fallback.
 FILTER_STATS = {"filter": 0, "exact": 0}
@@ -1010,8 +1010,31 @@ def certified_sign(fn, *args) -> int:
     return expression_sign(fn, args)
 
 
-#: largest product of argument degrees for which expression_sign eliminates in one go
-_ELIMINATION_DEGREE = 64
+def elimination_cost(args) -> int:
+    """Predicted work of the one-shot eliminant of an expression in the
+    distinct irrational ``args`` (a cost model, measured in
+    benchmarks/README.md "expression_sign"): the eliminant has degree
+    D = prod deg_i and coefficients of about sum (D / deg_i) h_i bits (h_i
+    the bit height of the i-th minimal polynomial); the resultants cost
+    about D^2 times that.  Measured: 1e6 units take about 1 ms, 1e8 about
+    1 to 5 s.  Pairwise arithmetic was slower on every measured case (a
+    degree-64 sign: 22 s pairwise, 2 ms eliminated), so the model does not
+    choose between the two: it decides how much ball precision is worth
+    trying before the elimination."""
+    seen, D = [], 1
+    for a in args:
+        if a._q is None and not any(a is b for b in seen):
+            seen.append(a)
+            D *= a._f.degree()
+    bits = 0
+    for a in seen:
+        h = max(abs(int(c)).bit_length() for c in a._f.coeffs())
+        bits += (D // a._f.degree()) * (h + 1)
+    return D * D * max(bits, 1)
+
+
+#: elimination_cost above which expression_sign first tries balls of more precision
+_COSTLY_ELIMINATION = 10 ** 7
 
 
 def expression_sign(fn, args) -> int:
@@ -1037,15 +1060,16 @@ def expression_sign(fn, args) -> int:
     if _same_quadratic_field(args):
         # one field Q(sqrt D): the value in closed form (no elimination)
         return as_real(fn(*args)).sign()
-    prod, seen = 1, []
-    for a in args:
-        if a._q is None and not any(a is b for b in seen):
-            seen.append(a)
-            prod *= a._f.degree()
-    if prod > _ELIMINATION_DEGREE:
-        # a one-shot eliminant of this degree costs more than pairwise
-        # arithmetic, whose minimal polynomials are factored at every step
-        return as_real(fn(*args)).sign()
+    if elimination_cost(args) > _COSTLY_ELIMINATION:
+        # a costly eliminant: a non-zero value is usually decided by balls
+        # of a few thousand bits, far cheaper (a zero still needs the proof)
+        for prec in (1280, 5120):
+            with _Prec(prec + 32):
+                v = fn(*[to_ball(a, prec) for a in args])
+            if v > 0:
+                return 1
+            if v < 0:
+                return -1
     R = _eliminant(fn, args, None)
     cs = [int(c) for c in R.coeffs()]
     k = 0
