@@ -26,6 +26,7 @@ from fractions import Fraction
 
 from ..numbers import Orientation, Real, as_real, certified_sign
 from ..numbers.orientation import ccw_between
+from .envelope import SupportPiece, locate, overlap, restrict, splice_run
 
 __all__ = ["CircleArc", "make_circle_arc", "insert_circle", "support_difference_runs"]
 
@@ -386,30 +387,29 @@ def _rho_w(arc: CircleArc, piece):
 
 def insert_circle(env, arc: CircleArc):
     """Merge the circle arc into a support envelope (see
-    :func:`exactgrasp.parts.hull.convex_hull`): where its support exceeds the
+    :func:`exactgrasp.parts.hull.convex_hull`, pieces of
+    :mod:`exactgrasp.parts.envelope`): where its support exceeds the
     current piece's, the arc touches the jaw."""
-    from . import hull as H
-    from .hull import SupportPiece
     a0, a1 = arc.theta_range()
     n = len(env)
-    i0 = H._locate(env, a0)
+    i0 = locate(env, a0)
     run = []
     k = 0
     while k < n:
         p = env[(i0 + k) % n]
-        lo, hi = H._overlap(p.start, p.end, a0, a1)
+        lo, hi = overlap(p.start, p.end, a0, a1)
         if lo is None:
             break
         rep = []
         if not lo == p.start:
-            rep.append(H._restrict(p, p.start, lo))
+            rep.append(restrict(p, p.start, lo))
         rho, sr, rho2, w = _rho_w(arc, p)
         for s, e, sign in support_difference_runs(rho, sr, rho2, w, lo, hi):
-            rep.append(SupportPiece(arc, s, e) if sign > 0 else H._restrict(p, s, e))
+            rep.append(SupportPiece(arc, s, e) if sign > 0 else restrict(p, s, e))
         if not hi == p.end:
-            rep.append(H._restrict(p, hi, p.end))
+            rep.append(restrict(p, hi, p.end))
         run.append(rep)
         k += 1
     if not run:
         return env
-    return H.splice_run(env, i0, run)
+    return splice_run(env, i0, run)

@@ -29,7 +29,6 @@ insertion does not change it.
 """
 from __future__ import annotations
 
-from collections import namedtuple
 from fractions import Fraction
 from math import gcd
 
@@ -37,10 +36,11 @@ from ..errors import DegeneratePartError
 from ..numbers import Orientation, Real, certified_sign, rational_between
 from ..numbers.real import simplify_number as _simplify
 from ..numbers.real import as_real
-from ..numbers.orientation import ccw_between, ccw_precedes
 from .arcs import ArcGeom, convex_pieces
 from .model import PartSpec
 from . import branch
+from .envelope import SupportPiece, splice_run, tsort as _tsort, ccw_dist_lt as _ccw_dist_lt
+from .envelope import locate as _locate, overlap as _overlap, restrict as _restrict, rotate_to_zero as _rotate_to_zero
 
 __all__ = ["Vertex", "SupportPiece", "Hull", "convex_hull", "point_hull"]
 
@@ -92,30 +92,6 @@ class Vertex:
 
     def __repr__(self):
         return f"Vertex({self.x}, {self.y})"
-
-
-class SupportPiece(namedtuple("_SupportPiece", "feature start end t_start t_end", defaults=(None, None))):
-    """Feature touching the upper jaw for theta in [start, end).
-
-    For an arc piece, ``t_start``/``t_end`` are its parameters at ``start``
-    and ``end``.  Immutable (a tuple underneath, so that the n pieces of a
-    polygon are cheap to make); equality and hashing are by identity, as
-    pieces of different hulls are different pieces."""
-
-    __slots__ = ()
-    __eq__ = object.__eq__
-    __ne__ = object.__ne__
-    __hash__ = object.__hash__
-
-    @property
-    def is_arc(self):
-        return isinstance(self[0], ArcGeom)
-
-    def support_point_start(self):
-        return self.feature.point if not self.is_arc else self.feature.point(self.t_start)
-
-    def support_point_end(self):
-        return self.feature.point if not self.is_arc else self.feature.point(self.t_end)
 
 
 class Hull:
@@ -460,38 +436,6 @@ def _arc_piece(g: ArcGeom, start, end, t_start, t_end):
     return SupportPiece(g, start, end, t_start, t_end)
 
 
-def _locate(env, theta):
-    """Index of the piece holding theta.  Invariant: env[0] holds angle 0, so
-    the starts of env[1:] increase in [0, 2 pi) order (binary search)."""
-    lo, hi = 1, len(env)  # find the last i >= 1 with env[i].start <= theta
-    if hi == 1 or theta < env[1].start:
-        return 0
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        st = env[mid].start
-        if st < theta or st == theta:
-            lo = mid
-        else:
-            hi = mid
-    p = env[lo]
-    if not ccw_between(p.start, theta, p.end):
-        return 0  # theta lies in the wrapping piece env[0]
-    return lo
-
-
-_ANGLE0 = Orientation(1, 0)
-
-
-def _rotate_to_zero(env, candidates):
-    """Rotate env so that the piece holding angle 0 comes first; it is one
-    of ``candidates`` (indices) when the list changed there."""
-    for k in candidates:
-        p = env[k]
-        if ccw_between(p.start, _ANGLE0, p.end):
-            return env[k:] + env[:k]
-    return env
-
-
 def _split_piece(g, p, a0, a1, ta0, ta1):
     """Pieces replacing the envelope piece p where the arc piece g (theta
     range [a0, a1)) overlaps it."""
@@ -535,26 +479,6 @@ def _insert_arc(env, g: ArcGeom):
     return splice_run(env, i0, run)
 
 
-def splice_run(env, i0, run):
-    """Replace the ``len(run)`` envelope pieces from index ``i0`` on (cyclically)
-    by the pieces of ``run`` (a list of replacement lists), keeping the
-    envelope starting at orientation 0."""
-    n, k = len(env), len(run)
-    new = [q for rep in run for q in rep]
-    if i0 + k <= n:
-        out = env[:i0] + new + env[i0 + k:]
-        touched = range(i0, i0 + len(new))
-    else:  # the run wrapped past the end of the list
-        r = (i0 + k) - n
-        out = new + env[r:i0]
-        touched = range(len(new))
-    return _rotate_to_zero(out, touched) if i0 == 0 or i0 + k > n else out
-
-
-def _tsort(a, b):
-    return (a, b) if a < b else (b, a)
-
-
 def _support_difference_spec(g: ArcGeom, p: SupportPiece):
     if p.is_arc:
         return branch.ArcPartner(p.feature, p.t_start, p.t_end, same_direction=True, kind="support")
@@ -562,41 +486,6 @@ def _support_difference_spec(g: ArcGeom, p: SupportPiece):
     if getattr(f, "is_circle", False):
         return branch.CirclePartner(f.center, f.r2)
     return branch.PointPartner(f.point, kind="support")
-
-
-def _restrict(p: SupportPiece, s, e) -> SupportPiece:
-    if not p.is_arc:
-        return SupportPiece(p.feature, s, e)
-    lo, hi = _tsort(p.t_start, p.t_end)
-    ts = p.t_start if s == p.start else p.feature.param_at(s, lo, hi)
-    te = p.t_end if e == p.end else p.feature.param_at(e, lo, hi)
-    return SupportPiece(p.feature, s, e, ts, te)
-
-
-def _overlap(s1, e1, s2, e2):
-    """Intersection of the ccw arcs [s1, e1) and [s2, e2) when it is a single
-    arc of positive measure (each arc is shorter than pi here), else (None, None)."""
-    if ccw_between(s1, s2, e1):
-        lo = s2
-    elif ccw_between(s2, s1, e2):
-        lo = s1
-    else:
-        return None, None
-    # end: whichever of e1, e2 comes first after lo
-    hi = e1 if _ccw_dist_lt(lo, e1, e2) else e2
-    if hi == lo:
-        return None, None
-    return lo, hi
-
-
-def _ccw_dist_lt(base, a, b):
-    """ccw distance base->a <= base->b (a == base counts as a full turn);
-    comparisons only."""
-    if a == base:
-        return False
-    if b == base:
-        return True
-    return a == b or ccw_precedes(base, a, b)
 
 
 def _same_feature(a: SupportPiece, b: SupportPiece) -> bool:
