@@ -22,9 +22,22 @@ __all__ = [
     "real_roots_irreducible", "real_roots", "real_roots_between", "real_roots_between_irreducible", "refine_interval", "irreducible_factors",
     "BIVARIATE", "to_bivariate", "from_bivariate_x", "resultant_y",
     "fq", "to_fraction", "arb_interval", "ROOT_BALLS", "subs_x", "degree_y", "canonical_interval",
+    "fmpq_poly", "mpoly_context", "TRIVARIATE",
 ]
 
 fmpz_poly = flint.fmpz_poly
+#: univariate polynomials over Q (the part-file parser's rational functions)
+fmpq_poly = flint.fmpq_poly
+
+
+def mpoly_context(names):
+    """The integer multivariate polynomial ring in the variables ``names``
+    (lex order), for eliminations outside this module."""
+    return flint.fmpz_mpoly_ctx.get(tuple(names), "lex")
+
+
+#: three variables (x, y, z), lex: the parts' pair systems with mu symbolic
+TRIVARIATE = mpoly_context(("x", "y", "z"))
 
 #: Two-variable context used by every bivariate computation: variables (x, y).
 BIVARIATE = flint.fmpz_mpoly_ctx.get(("x", "y"), "lex")

@@ -22,7 +22,7 @@ from .real import FILTER_STATS, Real, certified_sign, as_real, ball_to_float, ex
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
            "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
-           "sums_equal"]
+           "sums_equal", "ball_direction_outside"]
 
 
 def _is_rat(v) -> bool:
@@ -517,6 +517,24 @@ def _difference_cmp(p: Orientation, q: Orientation) -> int:
 #: angle enclosures per orientation object (id -> (object, {prec: ball}));
 #: Orientation has fixed __slots__, so the cache lives beside the class
 _ANGLE_BALLS = {}
+
+
+def ball_direction_outside(nx, ny, lo: "Orientation", hi: "Orientation", prec: int = 64) -> bool:
+    """Is the direction (ny, nx) (x-coordinate ``ny``, y-coordinate ``nx``,
+    both arb balls) certainly outside the ccw arc [lo, hi)?  A certified
+    filter: False when undecided."""
+    import flint
+    two_pi = 2 * flint.arb.pi()
+
+    def norm(b):
+        if not b.is_finite():
+            return None
+        return b - two_pi * math.floor(float(b.mid()) / float(two_pi.mid()))
+    a = norm(flint.arb.atan2(nx, ny) - lo.angle_ball(prec))
+    span = norm(hi.angle_ball(prec) - lo.angle_ball(prec))
+    if a is None or span is None:
+        return False
+    return bool(a > 0 and a < two_pi and span > 0 and span < two_pi and a > span)
 
 
 def maybe_multiple_of_2pi(ball) -> bool:

@@ -27,7 +27,8 @@ import flint
 from ..algebra import poly as P
 
 __all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "simplify_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
-           "rational_between", "ball_to_float", "working_precision", "elimination_cost"]
+           "rational_between", "ball_to_float", "working_precision", "elimination_cost",
+           "horner_ball", "common_root_possible"]
 
 #: Counts of decisions taken by the ball filter and by exact fallback.
 FILTER_STATS = {"filter": 0, "exact": 0}
@@ -695,6 +696,56 @@ def _horner_arb(coeffs, b):
     return acc
 
 
+def horner_ball(f, b):
+    """An arb ball of the integer polynomial f (an ``fmpz_poly`` or a
+    coefficient list, constant term first) at the ball b."""
+    cs = f if isinstance(f, (list, tuple)) else [int(c) for c in f.coeffs()]
+    return _horner_arb(cs, b)
+
+
+def common_root_possible(r, Fc, gc, lo, hi) -> bool:
+    """False only when, at t = r (an exact number), the polynomial
+    F(r, s) = sum Fc[j](r) s^j certainly has no real root s in [lo, hi] at
+    which g(r, s) = sum gc[j](r) s^j vanishes (Fc, gc: integer coefficient
+    lists in t, by power of s).  Balls at 64, 128, 256 bits: roots of F(r, s)
+    from arb's certified complex root finder, each dropped when certainly
+    non-real, outside [lo, hi], or not a zero of g.  True proves nothing (a
+    certified filter for pairing roots of an eliminant)."""
+    with working_precision(flint.ctx.prec):
+        for prec in (64, 128, 256):
+            flint.ctx.prec = prec + 16
+            tb = r._ball(prec) if isinstance(r, Real) else to_ball(r)
+            slo, shi = to_ball(lo), to_ball(hi)
+            fs = [_horner_list(c, tb) for c in Fc]
+            if fs[-1].contains(0):
+                continue  # the degree in s may drop at r: try a tighter ball
+            try:
+                roots = flint.arb_poly(fs).complex_roots()
+            except (ValueError, ArithmeticError):
+                continue
+            gs = [flint.acb(_horner_list(c, tb)) for c in gc]
+            for z in roots:
+                if not z.imag.contains(0):
+                    continue  # not real
+                x = z.real
+                if x < slo or x > shi:
+                    continue  # off [lo, hi]
+                acc = flint.acb(0)
+                for c in reversed(gs):
+                    acc = acc * z + c
+                if acc.contains(0):
+                    return True
+            return False
+        return True
+
+
+def _horner_list(coeffs, b):
+    acc = 0 * b
+    for c in reversed(coeffs):
+        acc = acc * b + c
+    return acc
+
+
 def _eliminant(num, args, den):
     """An integer polynomial R(z) (possibly 0 when the elimination
     degenerates) with num(*args) / den(*args) among its roots: every distinct
@@ -1017,10 +1068,12 @@ def elimination_cost(args) -> int:
     D = prod deg_i and coefficients of about sum (D / deg_i) h_i bits (h_i
     the bit height of the i-th minimal polynomial); the resultants cost
     about D^2 times that.  Measured: 1e6 units take about 1 ms, 1e8 about
-    1 to 5 s.  Pairwise arithmetic was slower on every measured case (a
-    degree-64 sign: 22 s pairwise, 2 ms eliminated), so the model does not
-    choose between the two: it decides how much ball precision is worth
-    trying before the elimination."""
+    1 to 5 s.  Pairwise arithmetic was slower on every measured generic
+    case (a degree-64 sign: 22 s pairwise, 2 ms eliminated), but it can
+    exploit structure (squares of lower degree); expression_sign eliminates
+    whenever this cost is below ``_COSTLY_ELIMINATION`` or the degree at
+    most 64, and otherwise tries more ball precision, then pairwise
+    arithmetic."""
     seen, D = [], 1
     for a in args:
         if a._q is None and not any(a is b for b in seen):
@@ -1033,8 +1086,20 @@ def elimination_cost(args) -> int:
     return D * D * max(bits, 1)
 
 
-#: elimination_cost above which expression_sign first tries balls of more precision
+#: elimination_cost above which expression_sign first tries balls of more
+#: precision, then (above the degree below) pairwise arithmetic
 _COSTLY_ELIMINATION = 10 ** 7
+#: eliminant degree up to which one elimination is always used
+_ALWAYS_ELIMINATE_DEGREE = 64
+
+
+def _elimination_degree(args) -> int:
+    seen, D = [], 1
+    for a in args:
+        if a._q is None and not any(a is b for b in seen):
+            seen.append(a)
+            D *= a._f.degree()
+    return D
 
 
 def expression_sign(fn, args) -> int:
@@ -1060,7 +1125,8 @@ def expression_sign(fn, args) -> int:
     if _same_quadratic_field(args):
         # one field Q(sqrt D): the value in closed form (no elimination)
         return as_real(fn(*args)).sign()
-    if elimination_cost(args) > _COSTLY_ELIMINATION:
+    cost = elimination_cost(args)
+    if cost > _COSTLY_ELIMINATION:
         # a costly eliminant: a non-zero value is usually decided by balls
         # of a few thousand bits, far cheaper (a zero still needs the proof)
         for prec in (1280, 5120):
@@ -1070,6 +1136,13 @@ def expression_sign(fn, args) -> int:
                 return 1
             if v < 0:
                 return -1
+        if _elimination_degree(args) > _ALWAYS_ELIMINATE_DEGREE:
+            # predicted costly and of high degree: pairwise arithmetic,
+            # whose minimal polynomials shrink when the expression has
+            # structure the eliminant cannot see (squares of numbers whose
+            # squares have lower degree: equal radii of arcs of a translated
+            # part); slower on generic data (benchmarks/README.md)
+            return as_real(fn(*args)).sign()
     R = _eliminant(fn, args, None)
     cs = [int(c) for c in R.coeffs()]
     k = 0

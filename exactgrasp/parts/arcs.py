@@ -31,18 +31,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
-import flint
-
 from ..algebra import poly as P
 from ..errors import UnsupportedError
 from ..numbers import Orientation, Real, poly_sign_at, rational_between
+from ..numbers.real import horner_ball
 from .model import RationalArc
 
 __all__ = ["ArcGeom", "convex_pieces"]
 
 
 def _fz(c):
-    return flint.fmpz_poly(list(c))
+    return P.fmpz_poly(list(c))
 
 
 @dataclass(frozen=True, eq=False)
@@ -169,9 +168,9 @@ class ArcGeom:
         if not (isinstance(t, Real) and not t.is_rational()):
             return self.theta_at(t)
         cx, cy = self.theta_polys()
-        f = flint.fmpq_poly([int(c) for c in t.minimal_polynomial.coeffs()])
-        rx = flint.fmpq_poly([int(c) for c in cx.coeffs()]) % f
-        ry = flint.fmpq_poly([int(c) for c in cy.coeffs()]) % f
+        f = P.fmpq_poly([int(c) for c in t.minimal_polynomial.coeffs()])
+        rx = P.fmpq_poly([int(c) for c in cx.coeffs()]) % f
+        ry = P.fmpq_poly([int(c) for c in cy.coeffs()]) % f
         if rx.is_zero():
             return Orientation(0, poly_sign_at(cy, t))
         k = None
@@ -210,10 +209,7 @@ def _exclude_by_balls(cx, cy, ux, uy, cands):
 
 
 def _horner(f, b):
-    acc = flint.arb(0)
-    for c in reversed([int(c) for c in f.coeffs()]):
-        acc = acc * b + c
-    return acc
+    return horner_ball(f, b)
 
 
 def tangent(X, Y, W):

@@ -27,10 +27,10 @@ from fractions import Fraction
 from functools import lru_cache
 from math import lcm
 
-import flint
 
 from ..algebra import poly as P
-from ..numbers import Real, poly_sign_at, rational_between, Orientation, to_ball, certified_sign
+from ..numbers import Real, poly_sign_at, rational_between, Orientation, certified_sign
+from ..numbers.real import common_root_possible, horner_ball
 
 __all__ = ["PointPartner", "ArcPartner", "CirclePartner", "PointContact", "CircleContact", "sign_runs", "STATS"]
 
@@ -80,7 +80,7 @@ def _as_fraction(c) -> Fraction:
     return c.to_fraction() if isinstance(c, Real) else Fraction(c)
 
 
-def point_poly(A, point, kind) -> flint.fmpz_poly:
+def point_poly(A, point, kind) -> P.fmpz_poly:
     """Univariate polynomial in t whose sign is the asked sign, for a point
     with rational coordinates (see :class:`PointContact` for any point)."""
     if not (_is_rational(point[0]) and _is_rational(point[1])):
@@ -192,7 +192,7 @@ class CircleContact:
         if not self.alg and self.s is None:
             return (self.F0 * self.F0) * self.q - self.rH
         names = ("t",) + tuple(f"u{k}" for k in range(len(self.alg))) + (("s",) if self.s is not None else ())
-        ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
+        ctx = P.mpoly_context(names)
         gens = ctx.gens()
 
         def lift(f):
@@ -221,7 +221,7 @@ class CircleContact:
             # rational points has a rational centre and squared radius
             from ..errors import UnsupportedError
             raise UnsupportedError("a rational curve on a circle of irrational centre or radius")
-        return flint.fmpz_poly([d.get(i, 0) for i in range(max(d) + 1)])
+        return P.fmpz_poly([d.get(i, 0) for i in range(max(d) + 1)])
 
     def sign(self, t) -> int:
         if isinstance(t, Real):  # pragma: no cover - sign_runs samples at rationals
@@ -269,14 +269,14 @@ def _norm(f0, rest):
     y = P.BIVARIATE.gens()[1]
     H = _hom_norm(_bx(f0) + y * _bx(g2), _bx(g1), u.minimal_polynomial)
     if H.is_zero():
-        return flint.fmpz_poly([])
+        return P.fmpz_poly([])
     # drop the factors free of t (they vanish identically at a conjugate of v)
     byx = {}
     for (i, j), c in H.to_dict().items():
         byx.setdefault(i, {})[j] = int(c)
     cont = None
     for d in byx.values():
-        cy = flint.fmpz_poly([d.get(j, 0) for j in range(max(d) + 1)])
+        cy = P.fmpz_poly([d.get(j, 0) for j in range(max(d) + 1)])
         cont = cy if cont is None else cont.gcd(cy)
     if cont is not None and cont.degree() > 0:
         H = H / _by(cont)
@@ -387,7 +387,7 @@ def branch_factor(A, partner: ArcPartner, lo, hi):
 
 #: three variables: x = t (arc A), y = s (arc B), z = mu (kept symbolic; used by
 #: mechanics.bounds for the critical friction)
-TRIVARIATE = flint.fmpz_mpoly_ctx.get(("x", "y", "z"), "lex")
+TRIVARIATE = P.TRIVARIATE
 _ELIM = {}
 
 
@@ -426,13 +426,6 @@ def _coeffs_in_y(g):
     return [[row.get(i, 0) for i in range(max(row, default=-1) + 1)] for row in out]
 
 
-def _horner_list(coeffs, b):
-    acc = 0 * b
-    for c in reversed(coeffs):
-        acc = acc * b + c
-    return acc
-
-
 def _genuine(cands, F, g, partner):
     """Drop candidate roots t = r of Res_s(F, g) above which F(r, s) and
     g(r, s) have no common real root s on the partner arc.
@@ -455,46 +448,11 @@ def _genuine(cands, F, g, partner):
 
 
 def _may_pair(r, Fc, gc, lo, hi):
-    old = flint.ctx.prec
-    try:
-        for prec in (64, 128, 256):
-            flint.ctx.prec = prec + 16
-            tb = r._ball(prec) if isinstance(r, Real) else to_ball(r)
-            slo, shi = to_ball(lo), to_ball(hi)
-            fs = [_horner_list(c, tb) for c in Fc]
-            if fs[-1].contains(0):
-                continue  # the degree in s may drop at r: try a tighter ball
-            try:
-                roots = flint.arb_poly(fs).complex_roots()
-            except (ValueError, ArithmeticError):
-                continue
-            gs = [flint.acb(_horner_list(c, tb)) for c in gc]
-            keep = False
-            for z in roots:
-                if not z.imag.contains(0):
-                    continue  # not real
-                x = z.real
-                if x < slo or x > shi:
-                    continue  # off the partner arc
-                acc = flint.acb(0)
-                for c in reversed(gs):
-                    acc = acc * z + c
-                if acc.contains(0):
-                    keep = True
-                    break
-            if not keep:
-                return False
-            return True
-        return True
-    finally:
-        flint.ctx.prec = old
+    return common_root_possible(r, Fc, gc, lo, hi)
 
 
 def _horner_ball(f, b):
-    acc = flint.arb(0)
-    for c in reversed([int(c) for c in f.coeffs()]):
-        acc = acc * b + c
-    return acc
+    return horner_ball(f, b)
 
 
 def _rational_below(x) -> Fraction:

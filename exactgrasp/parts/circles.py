@@ -25,7 +25,7 @@ import math
 from fractions import Fraction
 
 from ..numbers import Orientation, Real, as_real, certified_sign
-from ..numbers.orientation import ccw_between
+from ..numbers.orientation import ball_direction_outside, ccw_between
 from .envelope import SupportPiece, locate, overlap, restrict, splice_run
 
 __all__ = ["CircleArc", "make_circle_arc", "insert_circle", "support_difference_runs"]
@@ -184,19 +184,7 @@ def _outside(nx, ny, window, prec=64) -> bool:
     """Is the direction with normal balls (nx, ny) (orientation (ny, nx))
     certainly outside the ccw arc [lo, hi) (a certified filter; False when
     undecided)?"""
-    import flint
-    lo, hi = window
-    two_pi = 2 * flint.arb.pi()
-
-    def norm(b):
-        if not b.is_finite():
-            return None
-        return b - two_pi * math.floor(float(b.mid()) / float(two_pi.mid()))
-    a = norm(flint.arb.atan2(nx, ny) - lo.angle_ball(prec))
-    span = norm(hi.angle_ball(prec) - lo.angle_ball(prec))
-    if a is None or span is None:
-        return False
-    return bool(a > 0 and a < two_pi and span > 0 and span < two_pi and a > span)
+    return ball_direction_outside(nx, ny, window[0], window[1], prec)
 
 
 def _tangent_orientations(rho, sr, rho2, w, window=None):
@@ -219,7 +207,7 @@ def _tangent_orientations(rho, sr, rho2, w, window=None):
         return [o]
     sgns = (1, -1)
     if window is not None:
-        from ..numbers.real import _Prec, to_ball
+        from ..numbers.real import working_precision as _Prec, to_ball
         with _Prec(96):
             bw = (to_ball(wx, 64), to_ball(wy, 64))
             br = sr * to_ball(rho2, 64).sqrt()

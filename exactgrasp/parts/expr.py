@@ -75,8 +75,7 @@ import re
 from fractions import Fraction
 from functools import lru_cache
 
-import flint
-
+from ..algebra.poly import fmpq_poly, fq
 from ..numbers import Real
 
 __all__ = [
@@ -348,11 +347,11 @@ class _RatFuncDomain:
         self.var, self.label = var, label
 
     def const(self, q: Fraction):
-        return (flint.fmpq_poly([flint.fmpq(q.numerator, q.denominator)]), flint.fmpq_poly([1]))
+        return (fmpq_poly([fq(q)]), fmpq_poly([1]))
 
     def name(self, name: str):
         if name == self.var:
-            return (flint.fmpq_poly([0, 1]), flint.fmpq_poly([1]))
+            return (fmpq_poly([0, 1]), fmpq_poly([1]))
         if name.lower() in _NOT_FINITE:
             raise _Fail(f"{name!r} is not finite")
         raise _Fail(f"unknown name {name!r} (the only variable here is {self.var})")
@@ -376,7 +375,7 @@ class _RatFuncDomain:
 
     def _reduce(self, n, d):
         if n.is_zero():
-            return (n, flint.fmpq_poly([1]))
+            return (n, fmpq_poly([1]))
         g = n.gcd(d)
         if g.degree() > 0:
             n, _ = divmod(n, g)

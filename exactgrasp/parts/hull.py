@@ -39,7 +39,7 @@ from ..numbers.real import as_real
 from .arcs import ArcGeom, convex_pieces
 from .model import PartSpec
 from . import branch
-from .envelope import SupportPiece, splice_run, tsort as _tsort, ccw_dist_lt as _ccw_dist_lt
+from .envelope import SupportPiece, splice_run, tsort as _tsort
 from .envelope import locate as _locate, overlap as _overlap, restrict as _restrict, rotate_to_zero as _rotate_to_zero
 
 __all__ = ["Vertex", "SupportPiece", "Hull", "convex_hull", "point_hull"]

@@ -16,8 +16,6 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from math import lcm
 
-import flint
-
 from ..algebra import poly as P
 from ..numbers import Real
 
@@ -86,7 +84,7 @@ class RationalArc:
         if P.sign_at(W, (t0 + t1) / 2) < 0:
             X, Y, W = -X, -Y, -W
         c = X.content().gcd(Y.content()).gcd(W.content()) if not X.is_zero() or not Y.is_zero() else W.content()
-        c = flint.fmpz(c)
+        c = int(c)
         if c > 1:
             X, Y, W = X / c, Y / c, W / c
         return cls(_int_coeffs(X), _int_coeffs(Y), _int_coeffs(W), t0, t1)
@@ -94,15 +92,15 @@ class RationalArc:
     # flint views (cheap to rebuild; the dataclass stays hashable)
     @property
     def Xp(self):
-        return flint.fmpz_poly(list(self.X))
+        return P.fmpz_poly(list(self.X))
 
     @property
     def Yp(self):
-        return flint.fmpz_poly(list(self.Y))
+        return P.fmpz_poly(list(self.Y))
 
     @property
     def Wp(self):
-        return flint.fmpz_poly(list(self.W))
+        return P.fmpz_poly(list(self.W))
 
     def point(self, t):
         """The exact point at parameter t (rational t gives Fractions)."""
