@@ -25,6 +25,7 @@ from math import gcd, isqrt
 import flint
 
 from ..algebra import poly as P
+from .rationals import simplest_between
 
 __all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "simplify_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
            "rational_between", "ball_to_float", "working_precision", "elimination_cost",
@@ -1226,29 +1227,9 @@ def _lower(x: Real, prec) -> Fraction:
 
 
 def _simplest_between(a: Fraction, b: Fraction) -> Fraction:
-    """A dyadic rational with small denominator strictly inside (a, b), a < b
-    (the smallest power-of-two denominator that fits, found from the bit
-    length of the gap instead of by doubling one step at a time)."""
-    assert a < b
-    w = b - a
-    # 2**-k <= w/2 for k = bits(den) - bits(num) + 1: an odd multiple of 2**-k fits
-    k = max(0, w.denominator.bit_length() - w.numerator.bit_length() + 1)
-    # try smaller denominators first (down to 1), then 2**k
-    for j in (0, 1, 2, 4, 8, 16, 32) if k > 32 else range(0, k + 1):
-        q = _first_above(a, 1 << j)
-        if q < b:
-            return q
-    while True:
-        q = _first_above(a, 1 << k)
-        if q < b:
-            return q
-        k += 1
-
-
-def _first_above(a: Fraction, d: int) -> Fraction:
-    """The smallest multiple of 1/d strictly greater than a."""
-    n = (a.numerator * d) // a.denominator + 1
-    return Fraction(n, d)
+    """The simplest rational strictly inside (a, b), a < b
+    (:func:`exactgrasp.numbers.rationals.simplest_between`)."""
+    return simplest_between(a, b, closed=False)
 
 
 def _pow2(e: int):

@@ -38,6 +38,18 @@ __all__ = ["PointPartner", "ArcPartner", "CirclePartner", "PointContact", "Circl
 STATS = {"eliminations": 0, "cache_hits": 0}
 
 
+class _PolynomialTypes:
+    """Transitional: mechanics/bounds.py reaches ``branch.flint.fmpz_poly``;
+    this module no longer imports python-flint (the number floor does), so
+    the name points at :data:`exactgrasp.algebra.poly.fmpz_poly`.  To be
+    removed when bounds.py imports it from algebra.poly."""
+
+    fmpz_poly = P.fmpz_poly
+
+
+flint = _PolynomialTypes()
+
+
 @dataclass(frozen=True)
 class PointPartner:
     point: tuple
