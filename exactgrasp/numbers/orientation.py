@@ -18,7 +18,7 @@ from fractions import Fraction
 from functools import total_ordering
 from math import gcd
 
-from .real import FILTER_STATS, Real, certified_sign, as_real, ball_to_float, expression_sign, to_ball, working_precision, _same_quadratic_field
+from .real import Real, ball_sign, certified_sign, as_real, ball_to_float, expression_sign, to_ball, working_precision, _same_quadratic_field
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
            "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
@@ -49,22 +49,22 @@ def _cross(ax, ay, bx, by) -> int:
 def _cross_ball_sign(ax, ay, bx, by):
     """The sign of the cross product when arb balls decide it (64, then 160
     bits), else None: the filter half of :func:`_cross`, for callers that have
-    a cheaper exact test than the cross product when it is (probably) zero."""
-    for prec in (64, 160):
-        v = to_ball(ax, prec) * to_ball(by, prec) - to_ball(ay, prec) * to_ball(bx, prec)
-        if v > 0:
-            FILTER_STATS["filter"] += 1
-            return 1
-        if v < 0:
-            FILTER_STATS["filter"] += 1
-            return -1
-    return None
+    a cheaper exact test than the cross product when it is (probably) zero.
+    The one counted filter (:func:`exactgrasp.numbers.real.ball_sign`)."""
+    return ball_sign(_cross_expr, (ax, ay, bx, by), (64, 160))
+
+
+def _cross_expr(a, b, c, d):
+    return a * d - b * c
+
+
+def _dot_expr(a, b, c, d):
+    return a * c + b * d
 
 
 def _dot_ball_negative(ax, ay, bx, by) -> bool:
     """True when arb balls show the dot product is negative (False: not shown)."""
-    v = to_ball(ax, 64) * to_ball(bx, 64) + to_ball(ay, 64) * to_ball(by, 64)
-    return bool(v < 0)
+    return ball_sign(_dot_expr, (ax, ay, bx, by), (64,)) == -1
 
 
 def _dot(ax, ay, bx, by) -> int:
@@ -376,16 +376,13 @@ class Orientation:
         from the coordinate balls by the well-conditioned one of atan(y/x)
         and atan(x/y), so it works for any exponent (no Python floats)."""
         import flint
-        from .real import to_ball
         cache = self._angle_cache()
         b = cache.get(prec)
         if b is not None:
             return b
         p = prec
         while True:
-            old = flint.ctx.prec
-            flint.ctx.prec = p + 16
-            try:
+            with working_precision(p + 16):
                 X, Y = to_ball(self.x, p), to_ball(self.y, p)
                 pi = flint.arb.pi()
                 if abs(X) > abs(Y) and (X > 0 or X < 0):
@@ -396,8 +393,6 @@ class Orientation:
                     b = (Y / X).atan() + (0 if X > 0 else pi)
                 else:
                     b = None
-            finally:
-                flint.ctx.prec = old
             if b is not None and b.is_finite():
                 cache[prec] = b
                 return b
@@ -417,9 +412,7 @@ class Orientation:
         """An arb ball of the representative in [0, 2 pi) (times ``scale``)."""
         import flint
         b = self.angle_ball(prec)
-        old = flint.ctx.prec
-        flint.ctx.prec = prec + 16
-        try:
+        with working_precision(prec + 16):
             pi = flint.arb.pi()
             h = self.half()
             if h == 0 and b.mid() < -1:
@@ -428,8 +421,6 @@ class Orientation:
                 b = b + 2 * pi
             if scale is not None:
                 b = b * scale(pi)
-        finally:
-            flint.ctx.prec = old
         return b
 
     def radians(self) -> float:
@@ -610,11 +601,9 @@ def _display_angle(o, degrees: bool, offset: int = 0) -> float:
         return float(k) if degrees else math.radians(k)
     upper = (360.0 if degrees else 2 * math.pi) + offset
     lower_half = sy > 0
-    old = flint.ctx.prec
     prec = 64
-    try:
-        while True:
-            flint.ctx.prec = prec + 24
+    while True:
+        with working_precision(prec + 24):
             a = flint.arb.atan2(_arb_of(o.y, prec), _arb_of(o.x, prec))
             if not lower_half:
                 a = a + _const(prec + 24, "2pi")
@@ -623,12 +612,10 @@ def _display_angle(o, degrees: bool, offset: int = 0) -> float:
             elif offset:
                 a = a + offset * _const(prec + 24, "rad")
             lo, hi = float(a.lower()), float(a.upper())
-            if lo == hi or prec >= 4096:
-                v = lo if lo == hi else float(a.mid())
-                break
-            prec *= 2
-    finally:
-        flint.ctx.prec = old
+        if lo == hi or prec >= 4096:
+            v = lo if lo == hi else float(a.mid())
+            break
+        prec *= 2
     if v >= upper:
         return math.nextafter(upper, 0.0)
     return max(v, float(offset) if degrees else math.radians(offset))
@@ -688,11 +675,8 @@ def _measure_degrees_fast(a: Orientation, b: Orientation):
     """The correctly rounded measure from the cached 64-bit angle balls, in
     plain arb arithmetic, when those balls settle it (nearly always); None
     otherwise (then the general path below refines)."""
-    import flint
 
-    old = flint.ctx.prec
-    flint.ctx.prec = 96
-    try:
+    with working_precision(96):
         d = b.angle_ball(64) - a.angle_ball(64)
         two_pi = _const(96, "2pi")
         k = math.floor(float((d / two_pi).mid()))
@@ -701,8 +685,6 @@ def _measure_degrees_fast(a: Orientation, b: Orientation):
             return None
         deg = r * _const(96, "deg")
         lo, hi = float(deg.lower()), float(deg.upper())
-    finally:
-        flint.ctx.prec = old
     if lo != hi:
         return None
     return _clamp_turn(lo, 360.0)
@@ -720,9 +702,7 @@ def display_measure_degrees(a: Orientation, b: Orientation) -> float:
     import flint
 
     def ball(prec):
-        old = flint.ctx.prec
-        flint.ctx.prec = prec + 16
-        try:
+        with working_precision(prec + 16):
             pi = flint.arb.pi()
             d = b.angle_ball(prec) - a.angle_ball(prec)
             lo, hi = _frac_bounds(d / (2 * pi))
@@ -730,8 +710,6 @@ def display_measure_degrees(a: Orientation, b: Orientation) -> float:
             if k == hi.numerator // hi.denominator:   # d - 2 pi k in [0, 2 pi)
                 return (d - 2 * pi * k) * (180 / pi)
             return flint.arb(0).union(flint.arb(360))  # straddles: refine
-        finally:
-            flint.ctx.prec = old
     for prec in (64, 256, 1024):
         if not maybe_multiple_of_2pi(b.angle_ball(prec) - a.angle_ball(prec)):
             return _clamp_turn(ball_to_float(ball), 360.0)
@@ -746,9 +724,7 @@ def _measure_ball(a: Orientation, b: Orientation, prec: int):
     """An arb ball of the ccw measure of [a, b) in [0, 2 pi), or None when
     the ball of b - a straddles a multiple of 2 pi at this precision."""
     import flint
-    old = flint.ctx.prec
-    flint.ctx.prec = prec + 16
-    try:
+    with working_precision(prec + 16):
         pi2 = 2 * flint.arb.pi()
         d = b.angle_ball(prec) - a.angle_ball(prec)
         lo, hi = _frac_bounds(d / pi2)
@@ -756,8 +732,6 @@ def _measure_ball(a: Orientation, b: Orientation, prec: int):
         if k != hi.numerator // hi.denominator:
             return None
         return d - pi2 * k
-    finally:
-        flint.ctx.prec = old
 
 
 def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> bool:

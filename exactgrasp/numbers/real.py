@@ -29,7 +29,7 @@ from .rationals import simplest_between
 
 __all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "simplify_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
            "rational_between", "ball_to_float", "working_precision", "elimination_cost",
-           "horner_ball", "common_root_possible"]
+           "horner_ball", "common_root_possible", "ball_sign"]
 
 #: Counts of decisions taken by the ball filter and by exact fallback.
 FILTER_STATS = {"filter": 0, "exact": 0}
@@ -1049,7 +1049,23 @@ def certified_sign(fn, *args) -> int:
     if all(isinstance(a, _RATIONAL_TYPES) or (isinstance(a, Real) and a._q is not None) for a in args):
         v = fn(*[a._q if isinstance(a, Real) else a for a in args])
         return (v > 0) - (v < 0)
-    for prec in (64, 160, 640):
+    s = ball_sign(fn, args, (64, 160, 640))
+    if s is not None:
+        return s
+    FILTER_STATS["exact"] += 1
+    return expression_sign(fn, args)
+
+
+def ball_sign(fn, args, precs=(64, 160, 640)):
+    """The certified-sign filter every predicate goes through: the sign of
+    ``fn(*args)`` when its arb ball at one of the precisions ``precs`` (bits
+    of the arguments' balls; the arithmetic runs 32 bits higher) misses 0,
+    else None.  Counted in ``FILTER_STATS["filter"]``.
+
+    >>> ball_sign(lambda a, b: a * a - b, (Real.sqrt(2), 3)), ball_sign(lambda a: a * a - 2, (Real.sqrt(2),))
+    (-1, None)
+    """
+    for prec in precs:
         with _Prec(prec + 32):
             v = fn(*[to_ball(a, prec) for a in args])
         if v > 0:
@@ -1058,8 +1074,7 @@ def certified_sign(fn, *args) -> int:
         if v < 0:
             FILTER_STATS["filter"] += 1
             return -1
-    FILTER_STATS["exact"] += 1
-    return expression_sign(fn, args)
+    return None
 
 
 def elimination_cost(args) -> int:
