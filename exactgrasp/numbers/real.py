@@ -24,7 +24,9 @@ from math import gcd, isqrt
 
 import flint
 
+from ..algebra import elimination as E
 from ..algebra import poly as P
+from ..algebra.elimination import in_variable as _in_var, compose as _compose
 from .rationals import simplest_between
 
 __all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "simplify_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
@@ -749,12 +751,10 @@ def _horner_list(coeffs, b):
 
 def _eliminant(num, args, den):
     """An integer polynomial R(z) (possibly 0 when the elimination
-    degenerates) with num(*args) / den(*args) among its roots: every distinct
-    algebraic argument becomes a variable x_i, eliminated from
-    ``den(x) z - num(x)`` by a resultant with its minimal polynomial.
+    degenerates) with num(*args) / den(*args) among its roots
+    (:func:`exactgrasp.algebra.elimination.eliminate`): every distinct
+    algebraic argument becomes one variable (equal arguments share it).
     ``args`` are Reals, at least one irrational; ``den`` None means 1."""
-    if den is None:
-        den = lambda *v: 1  # noqa: E731
     alg, slots = [], []
     for a in args:
         if a._q is not None:
@@ -767,23 +767,7 @@ def _eliminant(num, args, den):
         else:
             alg.append(a)
             slots.append(("x", len(alg) - 1))
-    names = tuple(f"x{i}" for i in range(len(alg))) + ("z",)
-    ctx = flint.fmpq_mpoly_ctx.get(names, "lex")
-    gens = ctx.gens()
-    z = gens[-1]
-    vals = [gens[v] if k == "x" else P.fq(v) for k, v in slots]
-    expr = den(*vals) * z - num(*vals)
-    if not isinstance(expr, flint.fmpq_mpoly):  # pragma: no cover - constants only
-        expr = ctx.from_dict({}) + expr
-    zctx = flint.fmpz_mpoly_ctx.get(names, "lex")
-    E = _mpoly_to_z(expr, zctx)
-    for i, a in enumerate(alg):
-        fi = zctx.from_dict({tuple(k if j == i else 0 for j in range(len(names))): int(c)
-                             for k, c in enumerate(a._f.coeffs()) if c != 0})
-        E = E.resultant(fi, names[i])
-    d = E.to_dict()
-    deg = max((k[-1] for k in d), default=-1)
-    return flint.fmpz_poly([int(d.get(tuple([0] * (len(names) - 1) + [i]), 0)) for i in range(deg + 1)])
+    return E.eliminate(num, den, slots, [a._f for a in alg])
 
 
 def _roots_in_window(g, ball_of_value):
@@ -812,16 +796,6 @@ def _roots_in_window(g, ball_of_value):
         if prec > (1 << 16):  # pragma: no cover - balls always shrink to the value
             return [Real._algebraic(g, a, b) for a, b in P.real_roots_irreducible(g)]
         prec *= 2
-
-
-def _mpoly_to_z(e, zctx):
-    """An fmpq_mpoly as an fmpz_mpoly (times the positive common denominator)."""
-    from math import lcm
-    d = e.to_dict()
-    L = 1
-    for c in d.values():
-        L = lcm(L, int(c.q))
-    return zctx.from_dict({k: int(c.p) * (L // int(c.q)) for k, c in d.items()})
 
 
 def _quadratic_form(x: "Real"):
@@ -919,26 +893,6 @@ def _quadratic_op(x: "Real", y: "Real", multiply: bool):
 def _fmpq_to_fmpz(f: "flint.fmpq_poly") -> "flint.fmpz_poly":
     coeffs = [Fraction(int(c.p), int(c.q)) for c in f.coeffs()]
     return P.primitive(P.poly_from_fractions(coeffs))
-
-
-def _in_var(f, v):
-    acc = P.BIVARIATE.from_dict({})
-    pw = P.BIVARIATE.from_dict({(0, 0): 1})
-    for c in f.coeffs():
-        if c != 0:
-            acc += int(c) * pw
-        pw = pw * v
-    return acc
-
-
-def _compose(f, expr):
-    acc = P.BIVARIATE.from_dict({})
-    pw = P.BIVARIATE.from_dict({(0, 0): 1})
-    for c in f.coeffs():
-        if c != 0:
-            acc += int(c) * pw
-        pw = pw * expr
-    return acc
 
 
 def _poly_str(f) -> str:
