@@ -491,6 +491,13 @@ class _Difference(Orientation):
         with working_precision(prec + 16):
             return self._a.angle_ball(prec) - self._b.angle_ball(prec)
 
+    def degrees(self) -> float:
+        """Float degrees in [0, 360) for display, from angle balls (the
+        difference is not built)."""
+        if self._xy is not None or self._a == self._b:
+            return Orientation.degrees(self) if self._xy is not None else 0.0
+        return display_measure_degrees(self._b, self._a)
+
 
 def _as_arc(o: Orientation):
     """(u, v): the angle o in [0, 2 pi) is the ccw measure of [u, v)."""
