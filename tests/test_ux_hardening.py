@@ -268,13 +268,17 @@ def test_show_hexagon_stable_deg_is_exact(capsys):
     assert [p["start_deg"] for p in pieces] == [30.0, 90.0, 150.0, 210.0, 270.0, 330.0]
 
 
-def test_long_exact_values_are_abbreviated_in_tables_only(capsys):
-    code, out, err = run(capsys, "frictional", "ellipse-3x2", "--mu", "1/5")
+def test_long_exact_values_are_abbreviated_in_tables_only(capsys, tmp_path):
+    # a quartic bowl: F's ends are algebraic of degree 6 (the 3 x 2 ellipse's
+    # ends, once long, now print canonically as short quadratic forms)
+    bowl = tmp_path / "bowl.json"
+    bowl.write_text(json.dumps({"curves": [{"x": "t", "y": "t**4", "t": [-1, 1]}], "points": [[-1, 1], [1, 1]]}))
+    code, out, err = run(capsys, "frictional", str(bowl), "--mu", "1/5")
     assert code == 0, err
     rows = [line for line in out.splitlines() if line[:1].isdigit() or line.startswith(("#", "-"))]
-    assert len(rows) == 6 and max(len(line) for line in rows) < 130  # not about 200 characters wide
+    assert len(rows) == 8 and max(len(line) for line in rows) < 130  # not hundreds of characters wide
     assert "..." in out and "--json prints them whole" in out
-    code, js, err = run(capsys, "frictional", "ellipse-3x2", "--mu", "1/5", "--json")
+    code, js, err = run(capsys, "frictional", str(bowl), "--mu", "1/5", "--json")
     ends = [iv[k] for iv in json.loads(js)["intervals"] for k in ("start", "end")]
     assert all("..." not in e for e in ends) and max(map(len, ends)) > 40
     from exactgrasp.parts.expr import parse_orientation
