@@ -13,8 +13,9 @@ arithmetic with rationals is a cheap change of variable.
 
 Exact strings read back with :func:`exactgrasp.parts.expr.parse_number`:
 rationals as ``"-3/2"``, quadratic irrationals in closed form with ``sqrt``,
-others as ``"root(x**3 - 3*x + 1, 3/2, 7/4)"`` (minimal polynomial, then an
-isolating interval).
+others as ``"root(x**3 - 3*x + 1, 1, 2)"`` (minimal polynomial, then the
+canonical dyadic isolating cell), one string per value
+(docs/number-grammar.md).
 """
 from __future__ import annotations
 
