@@ -85,8 +85,24 @@ class ArcGeom:
         return (-self.Tx if s > 0 else self.Tx), (self.Ty if s > 0 else -self.Ty)
 
     def theta_at(self, t) -> Orientation:
-        """The orientation at which the point c(t) touches the upper jaw."""
+        """The orientation at which the point c(t) touches the upper jaw.
+
+        For algebraic t it is built in canonical form: the sign of cx(t) and
+        the slope cy(t) / cx(t) in one resultant, instead of the two
+        coordinates (two resultants) whose slope would then need an
+        elimination in two variables."""
         cx, cy = self.theta_polys()
+        if isinstance(t, Real) and not t.is_rational():
+            sx = poly_sign_at(cx, t)
+            if sx == 0:
+                return Orientation(0, poly_sign_at(cy, t))
+            k = Real.eval_rational_function([int(c) for c in cy.coeffs()], [int(c) for c in cx.coeffs()], t)
+            if k.is_rational():
+                q = k.to_fraction()
+                return Orientation(sx * q.denominator, sx * q.numerator)
+            o = Orientation(sx, k if sx > 0 else -k)
+            o._canon = (sx, k)
+            return o
         return Orientation(_ev(cx, t), _ev(cy, t))
 
     def point(self, t):
