@@ -18,11 +18,11 @@ from fractions import Fraction
 from functools import total_ordering
 from math import gcd
 
-from .real import FILTER_STATS, Real, certified_sign, as_real, ball_to_float, to_ball
+from .real import Real, ball_sign, certified_sign, as_real, ball_to_float, expression_sign, to_ball, working_precision, _same_quadratic_field
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
            "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
-           "sums_equal"]
+           "sums_equal", "ball_direction_outside"]
 
 
 def _is_rat(v) -> bool:
@@ -49,22 +49,22 @@ def _cross(ax, ay, bx, by) -> int:
 def _cross_ball_sign(ax, ay, bx, by):
     """The sign of the cross product when arb balls decide it (64, then 160
     bits), else None: the filter half of :func:`_cross`, for callers that have
-    a cheaper exact test than the cross product when it is (probably) zero."""
-    for prec in (64, 160):
-        v = to_ball(ax, prec) * to_ball(by, prec) - to_ball(ay, prec) * to_ball(bx, prec)
-        if v > 0:
-            FILTER_STATS["filter"] += 1
-            return 1
-        if v < 0:
-            FILTER_STATS["filter"] += 1
-            return -1
-    return None
+    a cheaper exact test than the cross product when it is (probably) zero.
+    The one counted filter (:func:`exactgrasp.numbers.real.ball_sign`)."""
+    return ball_sign(_cross_expr, (ax, ay, bx, by), (64, 160))
+
+
+def _cross_expr(a, b, c, d):
+    return a * d - b * c
+
+
+def _dot_expr(a, b, c, d):
+    return a * c + b * d
 
 
 def _dot_ball_negative(ax, ay, bx, by) -> bool:
     """True when arb balls show the dot product is negative (False: not shown)."""
-    v = to_ball(ax, 64) * to_ball(bx, 64) + to_ball(ay, 64) * to_ball(by, 64)
-    return bool(v < 0)
+    return ball_sign(_dot_expr, (ax, ay, bx, by), (64,)) == -1
 
 
 def _dot(ax, ay, bx, by) -> int:
@@ -72,6 +72,74 @@ def _dot(ax, ay, bx, by) -> int:
         v = ax * bx + ay * by
         return (v > 0) - (v < 0)
     return certified_sign(lambda a, b, c, d: a * c + b * d, ax, ay, bx, by)
+
+
+def _slope(x, y):
+    """y / x (x != 0) exactly: closed form in one quadratic field, else one
+    elimination (:meth:`Real.from_expression`), never a chain of pairwise
+    operations."""
+    if _is_rat(x) or _is_rat(y) or _same_quadratic_field([as_real(x), as_real(y)]):
+        return as_real(y) / as_real(x)
+    return Real.from_expression(lambda a, b: b, (x, y), den=lambda a, b: a)
+
+
+def _direction_of_key(key):
+    """The canonical direction (:meth:`Orientation.direction`) from the
+    key (sign of x, slope y/x) or (0, sign of y): no new elimination, at
+    most the inverse of the slope (its minimal polynomial reversed)."""
+    sx, t = key
+    if sx == 0:
+        return 0, t
+    if isinstance(t, Fraction):
+        return sx * t.denominator, sx * t.numerator
+    sy = t.sign() * sx  # direction = |x| (sx, sx t)
+    if t.is_rational():
+        q = t.to_fraction()
+        return sx * q.denominator, sx * q.numerator
+    if abs(t) > 1:
+        return sx, t if sx > 0 else -t
+    u = t.inverse()  # direction = |y| (sy u, sy)
+    return (u if sy > 0 else -u), sy
+
+
+def _sum_x(ax, ay, bx, by):
+    return ax * bx - ay * by
+
+
+def _sum_y(ax, ay, bx, by):
+    return ax * by + ay * bx
+
+
+def _diff_x(ax, ay, bx, by):
+    return ax * bx + ay * by
+
+
+def _diff_y(ax, ay, bx, by):
+    return ay * bx - ax * by
+
+
+def _product(a, b, conjugate: bool):
+    """a + b (or a - b) for orientations with an algebraic direction, built
+    on their canonical directions: the signs of the product's coordinates
+    from the certified filter and its slope in *one* elimination
+    (:meth:`Real.from_expression`, at most two algebraic variables), so the
+    result is born in canonical form.  Building the product's coordinates
+    by pairwise arithmetic and dividing them later costs eliminations of
+    the product of their (much higher) degrees."""
+    fx, fy = (_diff_x, _diff_y) if conjugate else (_sum_x, _sum_y)
+    args = a.direction() + b.direction()
+    if all(_is_rat(v) for v in args):
+        qs = [_rat(v) for v in args]
+        return Orientation(fx(*qs), fy(*qs))
+    sx, sy = certified_sign(fx, *args), certified_sign(fy, *args)
+    if sx == 0 or sy == 0:
+        return Orientation(sx, sy)
+    t = Real.from_expression(fy, args, den=fx)
+    if t.is_rational():
+        return Orientation(sx, sx * t.to_fraction())
+    o = Orientation(sx, t if sx > 0 else -t)
+    o._canon = (sx, t)
+    return o
 
 
 @total_ordering
@@ -89,7 +157,7 @@ class Orientation:
     ('atan2(0, 1)', 'atan2(1, 4)')
     """
 
-    __slots__ = ("x", "y", "_canon", "_pi", "_deg")
+    __slots__ = ("x", "y", "_canon", "_pi", "_deg", "_dir")
 
     def __init__(self, x, y):
         if _is_rat(x) and _is_rat(y):
@@ -149,6 +217,8 @@ class Orientation:
     def _cmp(self, other: "Orientation") -> int:
         if self is other:
             return 0
+        if type(self) is _Difference or type(other) is _Difference:
+            return _difference_cmp(self, other)
         ax, ay, bx, by = self.x, self.y, other.x, other.y
         if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
             h1 = 0 if (ay > 0 or (ay == 0 and ax > 0)) else 1
@@ -176,6 +246,8 @@ class Orientation:
             return True
         if not isinstance(other, Orientation):
             return NotImplemented
+        if type(self) is _Difference or type(other) is _Difference:
+            return _difference_cmp(self, other) == 0
         ax, ay, bx, by = self.x, self.y, other.x, other.y
         if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
             return ax == bx and ay == by
@@ -205,18 +277,43 @@ class Orientation:
             elif self.is_rational():
                 self._canon = (sx, Fraction(self.y, self.x))
             else:
-                k = as_real(self.y) / as_real(self.x)
+                k = _slope(self.x, self.y)
                 self._canon = (sx, k.to_fraction() if k.is_rational() else k)
         return self._canon
+
+    def direction(self):
+        """The canonical direction vector ``(X, Y)`` of this angle, one per
+        angle (docs/number-grammar.md): the primitive integer vector when
+        the slope is rational (``(3232, 433)``, ``(0, 1)``); otherwise the
+        vector scaled by a positive number so that its coordinate of smaller
+        modulus is +1 or -1 (the other coordinate is then irrational, of
+        modulus above 1).  It is what :func:`str` prints, so equal
+        orientations print equal strings however they were built.
+
+        >>> Orientation(Real.sqrt(2), Real.sqrt(2)).direction()
+        (1, 1)
+        >>> [str(c) for c in Orientation(2 * Real.sqrt(3), 2).direction()]
+        ['sqrt(3)', '1']
+        >>> str(Orientation(Real.sqrt(6) / 2, Real.sqrt(2) / 2))
+        'atan2(1, sqrt(3))'
+        """
+        d = getattr(self, "_dir", None)
+        if d is None:
+            d = self._dir = _direction_of_key(self._key())
+        return d
 
     # ---------------------------------------------------------- arithmetic
     def __add__(self, other: "Orientation") -> "Orientation":
         a, b, c, d = self.x, self.y, other.x, other.y
-        return Orientation(a * c - b * d, a * d + b * c)
+        if type(a) is int and type(b) is int and type(c) is int and type(d) is int:
+            return Orientation(a * c - b * d, a * d + b * c)
+        return _product(self, other, False)
 
     def __sub__(self, other: "Orientation") -> "Orientation":
         a, b, c, d = self.x, self.y, other.x, other.y
-        return Orientation(a * c + b * d, b * c - a * d)
+        if type(a) is int and type(b) is int and type(c) is int and type(d) is int:
+            return Orientation(a * c + b * d, b * c - a * d)
+        return _Difference(self, other)
 
     def __neg__(self) -> "Orientation":
         return Orientation(self.x, -self.y)
@@ -279,16 +376,13 @@ class Orientation:
         from the coordinate balls by the well-conditioned one of atan(y/x)
         and atan(x/y), so it works for any exponent (no Python floats)."""
         import flint
-        from .real import to_ball
         cache = self._angle_cache()
         b = cache.get(prec)
         if b is not None:
             return b
         p = prec
         while True:
-            old = flint.ctx.prec
-            flint.ctx.prec = p + 16
-            try:
+            with working_precision(p + 16):
                 X, Y = to_ball(self.x, p), to_ball(self.y, p)
                 pi = flint.arb.pi()
                 if abs(X) > abs(Y) and (X > 0 or X < 0):
@@ -299,8 +393,6 @@ class Orientation:
                     b = (Y / X).atan() + (0 if X > 0 else pi)
                 else:
                     b = None
-            finally:
-                flint.ctx.prec = old
             if b is not None and b.is_finite():
                 cache[prec] = b
                 return b
@@ -320,9 +412,7 @@ class Orientation:
         """An arb ball of the representative in [0, 2 pi) (times ``scale``)."""
         import flint
         b = self.angle_ball(prec)
-        old = flint.ctx.prec
-        flint.ctx.prec = prec + 16
-        try:
+        with working_precision(prec + 16):
             pi = flint.arb.pi()
             h = self.half()
             if h == 0 and b.mid() < -1:
@@ -331,8 +421,6 @@ class Orientation:
                 b = b + 2 * pi
             if scale is not None:
                 b = b * scale(pi)
-        finally:
-            flint.ctx.prec = old
         return b
 
     def radians(self) -> float:
@@ -352,17 +440,99 @@ class Orientation:
         return d
 
     def __str__(self):
+        """``atan2(Y, X)`` of the canonical direction (:meth:`direction`)."""
         from .real import _unlimited_int_str
+        X, Y = self.direction()
         with _unlimited_int_str():  # exact output has no digit limit
-            return f"atan2({self.y}, {self.x})"
+            return f"atan2({Y}, {X})"
 
     def __repr__(self):
         return f"Orientation({self.y!s} / {self.x!s}: {self.degrees():.6f} deg)"
 
 
+class _Difference(Orientation):
+    """``a - b`` for orientations with algebraic directions, kept as the pair
+    (a, b): comparisons with other angles are decided as comparisons of ccw
+    measures (angle balls first, ties by :func:`sums_equal`), so differences
+    that are only compared (the lengths of the planner's hulls) are never
+    built.  Reading ``x`` or ``y`` (or printing) builds the exact direction
+    once (:func:`_product`)."""
+
+    __slots__ = ("_a", "_b", "_xy")
+
+    def __init__(self, a: Orientation, b: Orientation):
+        self._a, self._b, self._xy = a, b, None
+        self._canon = self._pi = None
+
+    def _force(self):
+        if self._xy is None:
+            o = _product(self._a, self._b, True)
+            self._xy = (o.x, o.y)
+            if o._canon is not None:
+                self._canon = o._canon
+        return self._xy
+
+    @property
+    def x(self):
+        return self._force()[0]
+
+    @property
+    def y(self):
+        return self._force()[1]
+
+    def half(self) -> int:
+        """0 when the angle a - b, the ccw measure of [b, a), is below pi."""
+        a, b = self._a, self._b
+        if a == b:
+            return 0
+        return 0 if measure_cmp(b, a, ZERO, PI) < 0 else 1
+
+    def angle_ball(self, prec: int = 64):
+        with working_precision(prec + 16):
+            return self._a.angle_ball(prec) - self._b.angle_ball(prec)
+
+    def degrees(self) -> float:
+        """Float degrees in [0, 360) for display, from angle balls (the
+        difference is not built)."""
+        if self._xy is not None or self._a == self._b:
+            return Orientation.degrees(self) if self._xy is not None else 0.0
+        return display_measure_degrees(self._b, self._a)
+
+
+def _as_arc(o: Orientation):
+    """(u, v): the angle o in [0, 2 pi) is the ccw measure of [u, v)."""
+    if type(o) is _Difference:
+        return o._b, o._a
+    return ZERO, o
+
+
+def _difference_cmp(p: Orientation, q: Orientation) -> int:
+    """Compare two angles in [0, 2 pi), one of them a kept difference, as
+    ccw measures (:func:`measure_cmp`): no difference is built."""
+    return measure_cmp(*_as_arc(p), *_as_arc(q))
+
+
 #: angle enclosures per orientation object (id -> (object, {prec: ball}));
 #: Orientation has fixed __slots__, so the cache lives beside the class
 _ANGLE_BALLS = {}
+
+
+def ball_direction_outside(nx, ny, lo: "Orientation", hi: "Orientation", prec: int = 64) -> bool:
+    """Is the direction (ny, nx) (x-coordinate ``ny``, y-coordinate ``nx``,
+    both arb balls) certainly outside the ccw arc [lo, hi)?  A certified
+    filter: False when undecided."""
+    import flint
+    two_pi = 2 * flint.arb.pi()
+
+    def norm(b):
+        if not b.is_finite():
+            return None
+        return b - two_pi * math.floor(float(b.mid()) / float(two_pi.mid()))
+    a = norm(flint.arb.atan2(nx, ny) - lo.angle_ball(prec))
+    span = norm(hi.angle_ball(prec) - lo.angle_ball(prec))
+    if a is None or span is None:
+        return False
+    return bool(a > 0 and a < two_pi and span > 0 and span < two_pi and a > span)
 
 
 def maybe_multiple_of_2pi(ball) -> bool:
@@ -438,11 +608,9 @@ def _display_angle(o, degrees: bool, offset: int = 0) -> float:
         return float(k) if degrees else math.radians(k)
     upper = (360.0 if degrees else 2 * math.pi) + offset
     lower_half = sy > 0
-    old = flint.ctx.prec
     prec = 64
-    try:
-        while True:
-            flint.ctx.prec = prec + 24
+    while True:
+        with working_precision(prec + 24):
             a = flint.arb.atan2(_arb_of(o.y, prec), _arb_of(o.x, prec))
             if not lower_half:
                 a = a + _const(prec + 24, "2pi")
@@ -451,12 +619,10 @@ def _display_angle(o, degrees: bool, offset: int = 0) -> float:
             elif offset:
                 a = a + offset * _const(prec + 24, "rad")
             lo, hi = float(a.lower()), float(a.upper())
-            if lo == hi or prec >= 4096:
-                v = lo if lo == hi else float(a.mid())
-                break
-            prec *= 2
-    finally:
-        flint.ctx.prec = old
+        if lo == hi or prec >= 4096:
+            v = lo if lo == hi else float(a.mid())
+            break
+        prec *= 2
     if v >= upper:
         return math.nextafter(upper, 0.0)
     return max(v, float(offset) if degrees else math.radians(offset))
@@ -516,11 +682,8 @@ def _measure_degrees_fast(a: Orientation, b: Orientation):
     """The correctly rounded measure from the cached 64-bit angle balls, in
     plain arb arithmetic, when those balls settle it (nearly always); None
     otherwise (then the general path below refines)."""
-    import flint
 
-    old = flint.ctx.prec
-    flint.ctx.prec = 96
-    try:
+    with working_precision(96):
         d = b.angle_ball(64) - a.angle_ball(64)
         two_pi = _const(96, "2pi")
         k = math.floor(float((d / two_pi).mid()))
@@ -529,8 +692,6 @@ def _measure_degrees_fast(a: Orientation, b: Orientation):
             return None
         deg = r * _const(96, "deg")
         lo, hi = float(deg.lower()), float(deg.upper())
-    finally:
-        flint.ctx.prec = old
     if lo != hi:
         return None
     return _clamp_turn(lo, 360.0)
@@ -548,9 +709,7 @@ def display_measure_degrees(a: Orientation, b: Orientation) -> float:
     import flint
 
     def ball(prec):
-        old = flint.ctx.prec
-        flint.ctx.prec = prec + 16
-        try:
+        with working_precision(prec + 16):
             pi = flint.arb.pi()
             d = b.angle_ball(prec) - a.angle_ball(prec)
             lo, hi = _frac_bounds(d / (2 * pi))
@@ -558,8 +717,6 @@ def display_measure_degrees(a: Orientation, b: Orientation) -> float:
             if k == hi.numerator // hi.denominator:   # d - 2 pi k in [0, 2 pi)
                 return (d - 2 * pi * k) * (180 / pi)
             return flint.arb(0).union(flint.arb(360))  # straddles: refine
-        finally:
-            flint.ctx.prec = old
     for prec in (64, 256, 1024):
         if not maybe_multiple_of_2pi(b.angle_ball(prec) - a.angle_ball(prec)):
             return _clamp_turn(ball_to_float(ball), 360.0)
@@ -574,9 +731,7 @@ def _measure_ball(a: Orientation, b: Orientation, prec: int):
     """An arb ball of the ccw measure of [a, b) in [0, 2 pi), or None when
     the ball of b - a straddles a multiple of 2 pi at this precision."""
     import flint
-    old = flint.ctx.prec
-    flint.ctx.prec = prec + 16
-    try:
+    with working_precision(prec + 16):
         pi2 = 2 * flint.arb.pi()
         d = b.angle_ball(prec) - a.angle_ball(prec)
         lo, hi = _frac_bounds(d / pi2)
@@ -584,22 +739,23 @@ def _measure_ball(a: Orientation, b: Orientation, prec: int):
         if k != hi.numerator // hi.denominator:
             return None
         return d - pi2 * k
-    finally:
-        flint.ctx.prec = old
 
 
 def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> bool:
     """a + b == c + d as angles, exactly: the direction vectors' complex
     products are parallel and point the same way.  Balls first; the exact
-    test evaluates cross and dot of the products as single expressions
-    (one elimination each, :meth:`Real.from_expression`) instead of building
-    the sums' coordinates."""
+    test works on canonical directions: in closed form when they share one
+    quadratic field, else by building the two sums canonically (one
+    two-variable elimination each) and comparing their keys."""
     if (a is c and b is d) or (a is d and b is c):
         return True
     for prec in (64, 256):
         if not maybe_multiple_of_2pi(a.angle_ball(prec) + b.angle_ball(prec) - c.angle_ball(prec) - d.angle_ball(prec)):
             return False
-    args = (a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y)
+    # canonical directions: positive multiples of the coordinates (so the
+    # signs below are those of the true products), at most one irrational
+    # coordinate each and, for angles of one quadratic field, no elimination
+    args = a.direction() + b.direction() + c.direction() + d.direction()
 
     def prod(ax, ay, bx, by):
         return ax * bx - ay * by, ax * by + ay * bx
@@ -616,7 +772,16 @@ def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -
     if all(_is_rat(v) for v in args):
         qs = [_rat(v) for v in args]
         return cross(*qs) == 0 and dot(*qs) > 0
-    return Real.from_expression(cross, args).sign() == 0 and certified_sign(dot, *args) > 0
+    if _same_quadratic_field([as_real(v) for v in args]):
+        # one field Q(sqrt D): the expressions in closed form, no elimination
+        return expression_sign(cross, args) == 0 and certified_sign(dot, *args) > 0
+    if a == c and b == d or a == d and b == c:
+        return True
+    # otherwise two eliminations in two variables (each sum born canonical,
+    # then compared by its key: equal Reals share a minimal polynomial)
+    # cost far less than one in four variables, whose eliminant has the
+    # product of all four degrees
+    return _product(a, b, False) == _product(c, d, False)
 
 
 def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> int:
@@ -648,51 +813,18 @@ def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) 
         prec *= 2
 
 
-_MEASURES = {}
-_NORMALISED = {}
 
 
 def _normalised(o: Orientation):
-    """(1, y/x) or (x/y, 1): a vector parallel to o (up to a real factor)
-    with one coordinate 1, built in one elimination and cached."""
-    k = id(o)
-    hit = _NORMALISED.get(k)
-    if hit is not None and hit[0] is o:
-        return hit[1]
-    if len(_NORMALISED) > 20000:
-        _NORMALISED.clear()
-    x, y = o.x, o.y
-    if _is_rat(x) and _is_rat(y):
-        v = (x, y)
-    elif _sgn(x) != 0 and (_is_rat(x) or not _is_rat(y)) and _sgn(y) != 0 or (_sgn(x) != 0 and _sgn(y) == 0):
-        r = Real.from_expression(lambda x, y: y, (x, y), den=lambda x, y: x) if _sgn(y) else Real(0)
-        v = (1, r.to_fraction() if r.is_rational() else r)
-    else:
-        r = Real.from_expression(lambda x, y: x, (x, y), den=lambda x, y: y)
-        v = (r.to_fraction() if r.is_rational() else r, 1)
-    _NORMALISED[k] = (o, v)
-    return v
+    """A positive multiple of o's direction vector with at most one
+    irrational coordinate: its canonical direction (cached on o)."""
+    return o.direction()
 
 
 def _measure_equal(a, b, c, d) -> bool:
-    """Exact tie test of two measures: both are built once (cached) as
-    (sign of dot, tangent) and the tangents compared as Reals (equal Reals
-    share a minimal polynomial, so no new number is built)."""
-    u, v = _cached_measure(a, b), _cached_measure(c, d)
-    return u == v
-
-
-def _cached_measure(a, b):
-    k = (id(a), id(b))
-    hit = _MEASURES.get(k)
-    if hit is not None and hit[0] is a and hit[1] is b:
-        return hit[2]
-    if len(_MEASURES) > 20000:
-        _MEASURES.clear()
-    m = measure(a, b) if not a == b else ZERO
-    key = (_sgn(m.x), _sgn(m.y), (as_real(m.y) / as_real(m.x)) if _sgn(m.x) else 0)
-    _MEASURES[k] = (a, b, key)
-    return key
+    """Exact tie test of two measures by a test of sums (no difference is
+    built)."""
+    return sums_equal(b, c, d, a)  # b - a == d - c iff b + c == d + a
 
 
 def _zero_ball():
@@ -708,7 +840,7 @@ def measure(a: Orientation, b: Orientation) -> Orientation:
     and dot from the certified filter."""
     if a.is_rational() and b.is_rational():
         return b - a
-    args = (a.x, a.y, b.x, b.y)
+    args = _normalised(a) + _normalised(b)
     cross = lambda ax, ay, bx, by: ax * by - ay * bx  # noqa: E731
     dot = lambda ax, ay, bx, by: ax * bx + ay * by  # noqa: E731
     sc, sd = certified_sign(cross, *args), certified_sign(dot, *args)
@@ -718,7 +850,7 @@ def measure(a: Orientation, b: Orientation) -> Orientation:
         return Orientation(sd, 0)
     # the tangent does not change when a vector is scaled: bring each to
     # (1, y/x) or (x/y, 1) first, so the elimination has two variables, not four
-    t = Real.from_expression(cross, _normalised(a) + _normalised(b), den=dot)
+    t = Real.from_expression(cross, args, den=dot)
     t = t.to_fraction() if t.is_rational() else t
     return Orientation(sd, t * sd)
 

@@ -13,8 +13,9 @@ arithmetic with rationals is a cheap change of variable.
 
 Exact strings read back with :func:`exactgrasp.parts.expr.parse_number`:
 rationals as ``"-3/2"``, quadratic irrationals in closed form with ``sqrt``,
-others as ``"root(x**3 - 3*x + 1, 3/2, 7/4)"`` (minimal polynomial, then an
-isolating interval).
+others as ``"root(x**3 - 3*x + 1, 1, 2)"`` (minimal polynomial, then the
+canonical dyadic isolating cell), one string per value
+(docs/number-grammar.md).
 """
 from __future__ import annotations
 
@@ -24,10 +25,14 @@ from math import gcd, isqrt
 
 import flint
 
+from ..algebra import elimination as E
 from ..algebra import poly as P
+from ..algebra.elimination import in_variable as _in_var, compose as _compose
+from .rationals import simplest_between
 
 __all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "simplify_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
-           "rational_between", "ball_to_float"]
+           "rational_between", "ball_to_float", "working_precision", "elimination_cost",
+           "horner_ball", "common_root_possible", "ball_sign"]
 
 #: Counts of decisions taken by the ball filter and by exact fallback.
 FILTER_STATS = {"filter": 0, "exact": 0}
@@ -630,12 +635,10 @@ class Real:
         return f"root({_poly_str(self._f)}, {lo}, {hi})"
 
     def _coarse_interval(self):
-        """A short-numbered isolating interval (for printing)."""
-        for a, b in P.real_roots_irreducible(self._f):
-            x = Real._algebraic(self._f, a, b)
-            if x._cmp(self) == 0:
-                return a, b
-        return self._lo, self._hi  # pragma: no cover
+        """The canonical isolating interval (for printing): the shortest
+        dyadic cell holding this root and no other real root of its minimal
+        polynomial (:func:`exactgrasp.algebra.poly.canonical_interval`)."""
+        return P.canonical_interval(self._f, self._lo, self._hi)
 
     def __repr__(self):
         return f"Real({str(self)!r})" if self._q is None else f"Real({self._q!s})"
@@ -643,7 +646,7 @@ class Real:
 
 # ---------------------------------------------------------------- helpers
 
-class _Prec:
+class working_precision:
     """Run arb arithmetic at ``bits`` of working precision (python-flint's
     arithmetic uses the global ``flint.ctx.prec``; a filter that asks for
     more precision must raise it, or its balls stop shrinking)."""
@@ -680,6 +683,9 @@ class _unlimited_int_str:
         return False
 
 
+_Prec = working_precision  # the one precision context (old private name)
+
+
 def _horner(coeffs, q):
     acc = Fraction(0)
     for c in reversed(coeffs):
@@ -694,14 +700,62 @@ def _horner_arb(coeffs, b):
     return acc
 
 
+def horner_ball(f, b):
+    """An arb ball of the integer polynomial f (an ``fmpz_poly`` or a
+    coefficient list, constant term first) at the ball b."""
+    cs = f if isinstance(f, (list, tuple)) else [int(c) for c in f.coeffs()]
+    return _horner_arb(cs, b)
+
+
+def common_root_possible(r, Fc, gc, lo, hi) -> bool:
+    """False only when, at t = r (an exact number), the polynomial
+    F(r, s) = sum Fc[j](r) s^j certainly has no real root s in [lo, hi] at
+    which g(r, s) = sum gc[j](r) s^j vanishes (Fc, gc: integer coefficient
+    lists in t, by power of s).  Balls at 64, 128, 256 bits: roots of F(r, s)
+    from arb's certified complex root finder, each dropped when certainly
+    non-real, outside [lo, hi], or not a zero of g.  True proves nothing (a
+    certified filter for pairing roots of an eliminant)."""
+    with working_precision(flint.ctx.prec):
+        for prec in (64, 128, 256):
+            flint.ctx.prec = prec + 16
+            tb = r._ball(prec) if isinstance(r, Real) else to_ball(r)
+            slo, shi = to_ball(lo), to_ball(hi)
+            fs = [_horner_list(c, tb) for c in Fc]
+            if fs[-1].contains(0):
+                continue  # the degree in s may drop at r: try a tighter ball
+            try:
+                roots = flint.arb_poly(fs).complex_roots()
+            except (ValueError, ArithmeticError):
+                continue
+            gs = [flint.acb(_horner_list(c, tb)) for c in gc]
+            for z in roots:
+                if not z.imag.contains(0):
+                    continue  # not real
+                x = z.real
+                if x < slo or x > shi:
+                    continue  # off [lo, hi]
+                acc = flint.acb(0)
+                for c in reversed(gs):
+                    acc = acc * z + c
+                if acc.contains(0):
+                    return True
+            return False
+        return True
+
+
+def _horner_list(coeffs, b):
+    acc = 0 * b
+    for c in reversed(coeffs):
+        acc = acc * b + c
+    return acc
+
+
 def _eliminant(num, args, den):
     """An integer polynomial R(z) (possibly 0 when the elimination
-    degenerates) with num(*args) / den(*args) among its roots: every distinct
-    algebraic argument becomes a variable x_i, eliminated from
-    ``den(x) z - num(x)`` by a resultant with its minimal polynomial.
+    degenerates) with num(*args) / den(*args) among its roots
+    (:func:`exactgrasp.algebra.elimination.eliminate`): every distinct
+    algebraic argument becomes one variable (equal arguments share it).
     ``args`` are Reals, at least one irrational; ``den`` None means 1."""
-    if den is None:
-        den = lambda *v: 1  # noqa: E731
     alg, slots = [], []
     for a in args:
         if a._q is not None:
@@ -714,23 +768,7 @@ def _eliminant(num, args, den):
         else:
             alg.append(a)
             slots.append(("x", len(alg) - 1))
-    names = tuple(f"x{i}" for i in range(len(alg))) + ("z",)
-    ctx = flint.fmpq_mpoly_ctx.get(names, "lex")
-    gens = ctx.gens()
-    z = gens[-1]
-    vals = [gens[v] if k == "x" else P.fq(v) for k, v in slots]
-    expr = den(*vals) * z - num(*vals)
-    if not isinstance(expr, flint.fmpq_mpoly):  # pragma: no cover - constants only
-        expr = ctx.from_dict({}) + expr
-    zctx = flint.fmpz_mpoly_ctx.get(names, "lex")
-    E = _mpoly_to_z(expr, zctx)
-    for i, a in enumerate(alg):
-        fi = zctx.from_dict({tuple(k if j == i else 0 for j in range(len(names))): int(c)
-                             for k, c in enumerate(a._f.coeffs()) if c != 0})
-        E = E.resultant(fi, names[i])
-    d = E.to_dict()
-    deg = max((k[-1] for k in d), default=-1)
-    return flint.fmpz_poly([int(d.get(tuple([0] * (len(names) - 1) + [i]), 0)) for i in range(deg + 1)])
+    return E.eliminate(num, den, slots, [a._f for a in alg])
 
 
 def _roots_in_window(g, ball_of_value):
@@ -759,16 +797,6 @@ def _roots_in_window(g, ball_of_value):
         if prec > (1 << 16):  # pragma: no cover - balls always shrink to the value
             return [Real._algebraic(g, a, b) for a, b in P.real_roots_irreducible(g)]
         prec *= 2
-
-
-def _mpoly_to_z(e, zctx):
-    """An fmpq_mpoly as an fmpz_mpoly (times the positive common denominator)."""
-    from math import lcm
-    d = e.to_dict()
-    L = 1
-    for c in d.values():
-        L = lcm(L, int(c.q))
-    return zctx.from_dict({k: int(c.p) * (L // int(c.q)) for k, c in d.items()})
 
 
 def _quadratic_form(x: "Real"):
@@ -866,26 +894,6 @@ def _quadratic_op(x: "Real", y: "Real", multiply: bool):
 def _fmpq_to_fmpz(f: "flint.fmpq_poly") -> "flint.fmpz_poly":
     coeffs = [Fraction(int(c.p), int(c.q)) for c in f.coeffs()]
     return P.primitive(P.poly_from_fractions(coeffs))
-
-
-def _in_var(f, v):
-    acc = P.BIVARIATE.from_dict({})
-    pw = P.BIVARIATE.from_dict({(0, 0): 1})
-    for c in f.coeffs():
-        if c != 0:
-            acc += int(c) * pw
-        pw = pw * v
-    return acc
-
-
-def _compose(f, expr):
-    acc = P.BIVARIATE.from_dict({})
-    pw = P.BIVARIATE.from_dict({(0, 0): 1})
-    for c in f.coeffs():
-        if c != 0:
-            acc += int(c) * pw
-        pw = pw * expr
-    return acc
 
 
 def _poly_str(f) -> str:
@@ -996,7 +1004,23 @@ def certified_sign(fn, *args) -> int:
     if all(isinstance(a, _RATIONAL_TYPES) or (isinstance(a, Real) and a._q is not None) for a in args):
         v = fn(*[a._q if isinstance(a, Real) else a for a in args])
         return (v > 0) - (v < 0)
-    for prec in (64, 160, 640):
+    s = ball_sign(fn, args, (64, 160, 640))
+    if s is not None:
+        return s
+    FILTER_STATS["exact"] += 1
+    return expression_sign(fn, args)
+
+
+def ball_sign(fn, args, precs=(64, 160, 640)):
+    """The certified-sign filter every predicate goes through: the sign of
+    ``fn(*args)`` when its arb ball at one of the precisions ``precs`` (bits
+    of the arguments' balls; the arithmetic runs 32 bits higher) misses 0,
+    else None.  Counted in ``FILTER_STATS["filter"]``.
+
+    >>> ball_sign(lambda a, b: a * a - b, (Real.sqrt(2), 3)), ball_sign(lambda a: a * a - 2, (Real.sqrt(2),))
+    (-1, None)
+    """
+    for prec in precs:
         with _Prec(prec + 32):
             v = fn(*[to_ball(a, prec) for a in args])
         if v > 0:
@@ -1005,12 +1029,48 @@ def certified_sign(fn, *args) -> int:
         if v < 0:
             FILTER_STATS["filter"] += 1
             return -1
-    FILTER_STATS["exact"] += 1
-    return expression_sign(fn, args)
+    return None
 
 
-#: largest product of argument degrees for which expression_sign eliminates in one go
-_ELIMINATION_DEGREE = 64
+def elimination_cost(args) -> int:
+    """Predicted work of the one-shot eliminant of an expression in the
+    distinct irrational ``args`` (a cost model, measured in
+    benchmarks/README.md "expression_sign"): the eliminant has degree
+    D = prod deg_i and coefficients of about sum (D / deg_i) h_i bits (h_i
+    the bit height of the i-th minimal polynomial); the resultants cost
+    about D^2 times that.  Measured: 1e6 units take about 1 ms, 1e8 about
+    1 to 5 s.  Pairwise arithmetic was slower on every measured generic
+    case (a degree-64 sign: 22 s pairwise, 2 ms eliminated), but it can
+    exploit structure (squares of lower degree); expression_sign eliminates
+    whenever this cost is below ``_COSTLY_ELIMINATION`` or the degree at
+    most 64, and otherwise tries more ball precision, then pairwise
+    arithmetic."""
+    seen, D = [], 1
+    for a in args:
+        if a._q is None and not any(a is b for b in seen):
+            seen.append(a)
+            D *= a._f.degree()
+    bits = 0
+    for a in seen:
+        h = max(abs(int(c)).bit_length() for c in a._f.coeffs())
+        bits += (D // a._f.degree()) * (h + 1)
+    return D * D * max(bits, 1)
+
+
+#: elimination_cost above which expression_sign first tries balls of more
+#: precision, then (above the degree below) pairwise arithmetic
+_COSTLY_ELIMINATION = 10 ** 7
+#: eliminant degree up to which one elimination is always used
+_ALWAYS_ELIMINATE_DEGREE = 64
+
+
+def _elimination_degree(args) -> int:
+    seen, D = [], 1
+    for a in args:
+        if a._q is None and not any(a is b for b in seen):
+            seen.append(a)
+            D *= a._f.degree()
+    return D
 
 
 def expression_sign(fn, args) -> int:
@@ -1036,15 +1096,24 @@ def expression_sign(fn, args) -> int:
     if _same_quadratic_field(args):
         # one field Q(sqrt D): the value in closed form (no elimination)
         return as_real(fn(*args)).sign()
-    prod, seen = 1, []
-    for a in args:
-        if a._q is None and not any(a is b for b in seen):
-            seen.append(a)
-            prod *= a._f.degree()
-    if prod > _ELIMINATION_DEGREE:
-        # a one-shot eliminant of this degree costs more than pairwise
-        # arithmetic, whose minimal polynomials are factored at every step
-        return as_real(fn(*args)).sign()
+    cost = elimination_cost(args)
+    if cost > _COSTLY_ELIMINATION:
+        # a costly eliminant: a non-zero value is usually decided by balls
+        # of a few thousand bits, far cheaper (a zero still needs the proof)
+        for prec in (1280, 5120):
+            with _Prec(prec + 32):
+                v = fn(*[to_ball(a, prec) for a in args])
+            if v > 0:
+                return 1
+            if v < 0:
+                return -1
+        if _elimination_degree(args) > _ALWAYS_ELIMINATE_DEGREE:
+            # predicted costly and of high degree: pairwise arithmetic,
+            # whose minimal polynomials shrink when the expression has
+            # structure the eliminant cannot see (squares of numbers whose
+            # squares have lower degree: equal radii of arcs of a translated
+            # part); slower on generic data (benchmarks/README.md)
+            return as_real(fn(*args)).sign()
     R = _eliminant(fn, args, None)
     cs = [int(c) for c in R.coeffs()]
     k = 0
@@ -1128,29 +1197,9 @@ def _lower(x: Real, prec) -> Fraction:
 
 
 def _simplest_between(a: Fraction, b: Fraction) -> Fraction:
-    """A dyadic rational with small denominator strictly inside (a, b), a < b
-    (the smallest power-of-two denominator that fits, found from the bit
-    length of the gap instead of by doubling one step at a time)."""
-    assert a < b
-    w = b - a
-    # 2**-k <= w/2 for k = bits(den) - bits(num) + 1: an odd multiple of 2**-k fits
-    k = max(0, w.denominator.bit_length() - w.numerator.bit_length() + 1)
-    # try smaller denominators first (down to 1), then 2**k
-    for j in (0, 1, 2, 4, 8, 16, 32) if k > 32 else range(0, k + 1):
-        q = _first_above(a, 1 << j)
-        if q < b:
-            return q
-    while True:
-        q = _first_above(a, 1 << k)
-        if q < b:
-            return q
-        k += 1
-
-
-def _first_above(a: Fraction, d: int) -> Fraction:
-    """The smallest multiple of 1/d strictly greater than a."""
-    n = (a.numerator * d) // a.denominator + 1
-    return Fraction(n, d)
+    """The simplest rational strictly inside (a, b), a < b
+    (:func:`exactgrasp.numbers.rationals.simplest_between`)."""
+    return simplest_between(a, b, closed=False)
 
 
 def _pow2(e: int):

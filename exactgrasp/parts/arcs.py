@@ -31,18 +31,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
-import flint
-
 from ..algebra import poly as P
 from ..errors import UnsupportedError
 from ..numbers import Orientation, Real, poly_sign_at, rational_between
+from ..numbers.real import horner_ball
 from .model import RationalArc
 
 __all__ = ["ArcGeom", "convex_pieces"]
 
 
 def _fz(c):
-    return flint.fmpz_poly(list(c))
+    return P.fmpz_poly(list(c))
 
 
 @dataclass(frozen=True, eq=False)
@@ -86,8 +85,24 @@ class ArcGeom:
         return (-self.Tx if s > 0 else self.Tx), (self.Ty if s > 0 else -self.Ty)
 
     def theta_at(self, t) -> Orientation:
-        """The orientation at which the point c(t) touches the upper jaw."""
+        """The orientation at which the point c(t) touches the upper jaw.
+
+        For algebraic t it is built in canonical form: the sign of cx(t) and
+        the slope cy(t) / cx(t) in one resultant, instead of the two
+        coordinates (two resultants) whose slope would then need an
+        elimination in two variables."""
         cx, cy = self.theta_polys()
+        if isinstance(t, Real) and not t.is_rational():
+            sx = poly_sign_at(cx, t)
+            if sx == 0:
+                return Orientation(0, poly_sign_at(cy, t))
+            k = Real.eval_rational_function([int(c) for c in cy.coeffs()], [int(c) for c in cx.coeffs()], t)
+            if k.is_rational():
+                q = k.to_fraction()
+                return Orientation(sx * q.denominator, sx * q.numerator)
+            o = Orientation(sx, k if sx > 0 else -k)
+            o._canon = (sx, k)
+            return o
         return Orientation(_ev(cx, t), _ev(cy, t))
 
     def point(self, t):
@@ -169,9 +184,9 @@ class ArcGeom:
         if not (isinstance(t, Real) and not t.is_rational()):
             return self.theta_at(t)
         cx, cy = self.theta_polys()
-        f = flint.fmpq_poly([int(c) for c in t.minimal_polynomial.coeffs()])
-        rx = flint.fmpq_poly([int(c) for c in cx.coeffs()]) % f
-        ry = flint.fmpq_poly([int(c) for c in cy.coeffs()]) % f
+        f = P.fmpq_poly([int(c) for c in t.minimal_polynomial.coeffs()])
+        rx = P.fmpq_poly([int(c) for c in cx.coeffs()]) % f
+        ry = P.fmpq_poly([int(c) for c in cy.coeffs()]) % f
         if rx.is_zero():
             return Orientation(0, poly_sign_at(cy, t))
         k = None
@@ -210,10 +225,7 @@ def _exclude_by_balls(cx, cy, ux, uy, cands):
 
 
 def _horner(f, b):
-    acc = flint.arb(0)
-    for c in reversed([int(c) for c in f.coeffs()]):
-        acc = acc * b + c
-    return acc
+    return horner_ball(f, b)
 
 
 def tangent(X, Y, W):

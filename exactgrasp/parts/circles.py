@@ -25,7 +25,8 @@ import math
 from fractions import Fraction
 
 from ..numbers import Orientation, Real, as_real, certified_sign
-from ..numbers.orientation import ccw_between
+from ..numbers.orientation import ball_direction_outside, ccw_between
+from .envelope import SupportPiece, locate, overlap, restrict, splice_run
 
 __all__ = ["CircleArc", "make_circle_arc", "insert_circle", "support_difference_runs"]
 
@@ -183,19 +184,7 @@ def _outside(nx, ny, window, prec=64) -> bool:
     """Is the direction with normal balls (nx, ny) (orientation (ny, nx))
     certainly outside the ccw arc [lo, hi) (a certified filter; False when
     undecided)?"""
-    import flint
-    lo, hi = window
-    two_pi = 2 * flint.arb.pi()
-
-    def norm(b):
-        if not b.is_finite():
-            return None
-        return b - two_pi * math.floor(float(b.mid()) / float(two_pi.mid()))
-    a = norm(flint.arb.atan2(nx, ny) - lo.angle_ball(prec))
-    span = norm(hi.angle_ball(prec) - lo.angle_ball(prec))
-    if a is None or span is None:
-        return False
-    return bool(a > 0 and a < two_pi and span > 0 and span < two_pi and a > span)
+    return ball_direction_outside(nx, ny, window[0], window[1], prec)
 
 
 def _tangent_orientations(rho, sr, rho2, w, window=None):
@@ -218,7 +207,7 @@ def _tangent_orientations(rho, sr, rho2, w, window=None):
         return [o]
     sgns = (1, -1)
     if window is not None:
-        from ..numbers.real import _Prec, to_ball
+        from ..numbers.real import working_precision as _Prec, to_ball
         with _Prec(96):
             bw = (to_ball(wx, 64), to_ball(wy, 64))
             br = sr * to_ball(rho2, 64).sqrt()
@@ -386,30 +375,29 @@ def _rho_w(arc: CircleArc, piece):
 
 def insert_circle(env, arc: CircleArc):
     """Merge the circle arc into a support envelope (see
-    :func:`exactgrasp.parts.hull.convex_hull`): where its support exceeds the
+    :func:`exactgrasp.parts.hull.convex_hull`, pieces of
+    :mod:`exactgrasp.parts.envelope`): where its support exceeds the
     current piece's, the arc touches the jaw."""
-    from . import hull as H
-    from .hull import SupportPiece
     a0, a1 = arc.theta_range()
     n = len(env)
-    i0 = H._locate(env, a0)
+    i0 = locate(env, a0)
     run = []
     k = 0
     while k < n:
         p = env[(i0 + k) % n]
-        lo, hi = H._overlap(p.start, p.end, a0, a1)
+        lo, hi = overlap(p.start, p.end, a0, a1)
         if lo is None:
             break
         rep = []
         if not lo == p.start:
-            rep.append(H._restrict(p, p.start, lo))
+            rep.append(restrict(p, p.start, lo))
         rho, sr, rho2, w = _rho_w(arc, p)
         for s, e, sign in support_difference_runs(rho, sr, rho2, w, lo, hi):
-            rep.append(SupportPiece(arc, s, e) if sign > 0 else H._restrict(p, s, e))
+            rep.append(SupportPiece(arc, s, e) if sign > 0 else restrict(p, s, e))
         if not hi == p.end:
-            rep.append(H._restrict(p, hi, p.end))
+            rep.append(restrict(p, hi, p.end))
         run.append(rep)
         k += 1
     if not run:
         return env
-    return H.splice_run(env, i0, run)
+    return splice_run(env, i0, run)
