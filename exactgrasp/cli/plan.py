@@ -194,11 +194,12 @@ def _cmd_plan(args, out):
         from .push import run_push_plan
         return run_push_plan(args, out, spec, hull, build_map(hull, gamma, model, reading, mu, where), name, model,
                              reading, mu, progress=prog)
-    progress.stage("plan search")
     if args.via_dual:
+        progress.stage("plan search")
         result, m = _via_dual(hull, gamma, model, reading, mu, where, prog)
     else:
         m = build_map(hull, gamma, model, reading, mu, where)
+        progress.stage("plan search")
         result = plan(m, progress=prog)
     if args.frontier:
         return _frontier(args, out, name, hull, m, result, model, reading, mu, fmt, prog)

@@ -543,9 +543,10 @@ def maybe_multiple_of_2pi(ball) -> bool:
     if not ball.is_finite():
         return True
     q = ball / (2 * flint.arb.pi())
-    lo, hi = _frac_bounds(q)
-    # is there an integer k with lo <= k <= hi?
-    return -((-lo.numerator) // lo.denominator) <= hi.numerator // hi.denominator
+    # is there an integer k in the ball q?  When every point of q has the same
+    # floor k, k is the only candidate; otherwise floor(lo) + 1 lies in q.
+    k = q.floor().unique_fmpz()
+    return True if k is None else bool(q.contains(k))
 
 
 def _frac_bounds(b):
@@ -734,9 +735,8 @@ def _measure_ball(a: Orientation, b: Orientation, prec: int):
     with working_precision(prec + 16):
         pi2 = 2 * flint.arb.pi()
         d = b.angle_ball(prec) - a.angle_ball(prec)
-        lo, hi = _frac_bounds(d / pi2)
-        k = lo.numerator // lo.denominator
-        if k != hi.numerator // hi.denominator:
+        k = (d / pi2).floor().unique_fmpz()   # the same floor for every point of the ball
+        if k is None:
             return None
         return d - pi2 * k
 
@@ -894,3 +894,39 @@ class Interval:
 
     def __repr__(self):
         return f"Interval([{self.start.degrees():.4f}, {self.end.degrees():.4f}) deg)"
+
+
+def simplest_slope_between(lo: "Orientation", hi: "Orientation", precisions=(64, 256)):
+    """The simplest rational slope strictly between the slopes of ``lo`` and
+    ``hi`` (both in the open first quadrant, ``lo`` clockwise of ``hi``), or
+    None when balls cannot decide it (the caller then runs the exact
+    comparison descent).
+
+    Certified by two enclosures: with rational bounds ``l1 <= slope(lo) <= l2``
+    and ``h1 <= slope(hi) <= h2``, the true interval (slope(lo), slope(hi)) lies
+    between the narrow (l2, h1) and the wide (l1, h2).  "Simplest" (smallest
+    denominator, then numerator) is a total order, so when the simplest of the
+    wide interval is the simplest of the narrow one it is the simplest of every
+    interval in between, the true one included.  No float decides anything.
+
+    >>> from fractions import Fraction
+    >>> simplest_slope_between(Orientation(10, 1), Orientation(10, 3))
+    Fraction(1, 4)
+    """
+    from .rationals import simplest_between
+
+    for prec in precisions:
+        with working_precision(prec + 16):
+            bl = to_ball(lo.y, prec) / to_ball(lo.x, prec)
+            bh = to_ball(hi.y, prec) / to_ball(hi.x, prec)
+            if not (bl.is_finite() and bh.is_finite()):
+                continue
+            l1, l2 = _frac_bounds(bl)
+            h1, h2 = _frac_bounds(bh)
+        if l2 >= h1 or l1 <= 0:
+            continue
+        wide = simplest_between(l1, h2, closed=False)
+        narrow = simplest_between(l2, h1, closed=False)
+        if wide == narrow:
+            return wide
+    return None

@@ -17,7 +17,7 @@ exact comparison of orientations.
 from __future__ import annotations
 
 from ..numbers import Orientation
-from ..numbers.orientation import ccw_between
+from ..numbers.orientation import ccw_between, simplest_slope_between
 
 __all__ = ["nice_direction"]
 
@@ -42,7 +42,15 @@ def nice_direction(lo: Orientation, hi: Orientation) -> Orientation:
     while not (ccw_between(Orientation(1, 0), lo, Orientation(0, 1))):
         lo, hi = _quarter(lo, -1), _quarter(hi, -1)
         q += 1
-    # slopes y/x in (0, inf): Stern-Brocot descent with galloping runs
+    # slopes y/x in (0, inf): certified by balls when they decide it (the same
+    # answer as the descent below, see simplest_slope_between) ...
+    fast = simplest_slope_between(lo, hi)
+    if fast is not None:
+        o = Orientation(fast.denominator, fast.numerator)
+        for _ in range(q):
+            o = _quarter(o, 1)
+        return o
+    # ... else the Stern-Brocot descent with galloping runs on exact comparisons
     a, b = (0, 1), (1, 0)          # left bound p/q = 0/1, right bound 1/0 (as (p, q))
 
     def cmp(p, qq):
