@@ -13,6 +13,7 @@ exactly, with its verification built in.
 from __future__ import annotations
 
 import json
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -26,7 +27,7 @@ from .chain import ConstructionFailed, corrected_chain, paper_chain
 from .closure import feasibility, paper_closes, paper_defined
 from .stepramp import validate
 
-__all__ = ["DualResult", "dual", "coordinate_sizes", "breakpoint_degree", "MAX_BREAKPOINT_DEGREE", "PAPER",
+__all__ = ["DualResult", "dual", "coordinate_sizes", "breakpoint_degree", "DEFAULT_BUDGET_S", "PAPER",
            "CORRECTED", "PROJECTION", "CONSTRUCTIONS"]
 
 #: the paper's chain, the default corrected construction, and the polygonal alternative
@@ -76,11 +77,23 @@ class DualResult:
     construction: str | None = None
     verified: bool = False
     part_json: dict | None = None
-    part_spec: object = None
+    _spec: object = field(default=None, repr=False)
     gamma_dual: StepRampFunction | None = None
     chain: object = None
     sizes: dict = field(default_factory=dict)
     timings: dict = field(default_factory=dict)
+
+    @property
+    def part_spec(self):
+        """The dual's part file read back by the ordinary loader (read
+        lazily when the dual was built and verified in a child process)."""
+        if self._spec is None and self.part_json is not None:
+            self._spec = loads_part(json.dumps(self.part_json), source=f"<dual {self.part_json.get('name', '')}>")
+        return self._spec
+
+    @part_spec.setter
+    def part_spec(self, value):
+        self._spec = value
 
     @property
     def spec(self):
@@ -93,10 +106,8 @@ class DualResult:
         return json.dumps(self.part_json, indent=1) + "\n"
 
 
-#: the largest algebraic degree of a breakpoint direction (its slope) that
-#: dual() builds and verifies (the ellipse at rational mu has degree <= 2;
-#: conic arcs facing a vertex can have degree 3 or 4 and are refused)
-MAX_BREAKPOINT_DEGREE = 2
+#: default CPU seconds for building and verifying a dual with irrational breakpoints
+DEFAULT_BUDGET_S = 120
 
 
 def breakpoint_degree(g) -> int:
@@ -118,7 +129,7 @@ class DualVerificationError(AssertionError):
 
 
 def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction: str | None = None,
-         verify_budget_s: float | None = 60) -> DualResult:
+         verify_budget_s: float | None = DEFAULT_BUDGET_S) -> DualResult:
     """The GP part whose zero-friction grasp function is ``gamma``.
 
     Parameters
@@ -129,12 +140,13 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
         None: the paper's where it closes, else the arc-chain.  Forcing
         "paper" on an input where it does not close returns an unverified,
         infeasible-looking result with the reason.
-
     verify_budget_s : float or None
-        CPU seconds allowed for the verification when the breakpoints are
-        irrational (curved parts; their duals' coordinates can make it
-        expensive).  It runs in a forked child; over budget, the result says
-        so and hands out nothing.  None: no limit (in-process).
+        CPU seconds allowed for building *and* verifying the dual when the
+        breakpoints are irrational (curved parts and algebraic polygons: the
+        cost of exact arithmetic grows with the degree of the fields their
+        coordinates live in, docs/duality.md, "Sizes").  Both run in a forked
+        child; over budget, the result says so in one line and hands out
+        nothing (never an unverified part).  None: no limit (in-process).
 
     Raises
     ------
@@ -147,18 +159,6 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     g = validate(gamma, source)
     ok, why = feasibility(g)
     deg = breakpoint_degree(g)
-    if deg > MAX_BREAKPOINT_DEGREE:
-        # the dual's coordinates live in Q(slope, sqrt(1 + slope^2)) per
-        # breakpoint: degree 2 deg, and the verification combines two such
-        # fields (degree (2 deg)^2): out of reach, say so instead of hanging
-        res = DualResult(gamma=g, feasible=ok, reason=why, paper_reason="not decided: " + (
-            f"breakpoints of degree {deg}"))
-        res.timings["checks_s"] = time.perf_counter() - t0
-        if ok:
-            res.reason = (f"the breakpoints of this step-ramp function are algebraic of degree {deg} (over "
-                          f"{MAX_BREAKPOINT_DEGREE} in this version): the dual's coordinates would have degree "
-                          f"{2 * deg} and its exact verification is out of reach; no dual is handed out")
-        return res
     pd, preason = paper_defined(g)
     closes = pd and paper_closes(g)
     res = DualResult(gamma=g, feasible=ok, reason=why, closes=closes, paper_defined=pd, paper_reason=preason)
@@ -171,6 +171,45 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
         res.reason = "the paper's chain does not close on this input" if pd else preason
         res.construction = None
         return res
+    if verify_budget_s is not None and deg > 1:
+        # algebraic breakpoints: construction and verification under one CPU budget
+        out = _in_child(lambda: _build_and_verify(g, use, name, source), verify_budget_s)
+        if out is None:
+            res.reason = (f"the dual's exact construction and verification did not finish within the "
+                          f"{verify_budget_s:g} s CPU budget (breakpoints of algebraic degree {deg}); no dual is "
+                          "handed out (raise the budget: --budget SECONDS)")
+            res.timings["child_s"] = time.perf_counter() - t0
+            return res
+        kind, payload = out
+    else:
+        kind, payload = _build_and_verify(g, use, name, source)
+    if kind == "failed":
+        res.reason = payload["reason"]
+        res.timings.update(payload["timings"])
+        return res
+    if kind == "error":  # pragma: no cover - an internal error in the child (a bug)
+        raise DualVerificationError("building or verifying the dual failed: " + payload["reason"])
+    res.construction = payload["construction"]
+    res.part_json = payload["part_json"]
+    res.sizes = payload["sizes"]
+    res.timings.update(payload["timings"])
+    res.verified = payload["verified"]
+    if "spec" in payload:
+        res.part_spec, res.gamma_dual, res.chain = payload["spec"], payload["gamma_dual"], payload["chain"]
+    else:
+        res.gamma_dual = g  # verified equal to g in the child (exact comparison of the read-back file)
+    if not res.verified:  # pragma: no cover - a bug: never hand it out
+        raise DualVerificationError("the dual's grasp function differs from the input")
+    return res
+
+
+def _build_and_verify(g, use, name, source, keep=True):
+    """Build the dual with construction ``use``, write its part file, read
+    it back with the ordinary loader and compute its zero-friction grasp
+    function with the general machinery; ("ok", payload) with the exact
+    verdict, or ("failed", payload) with the reason (construction found no
+    configuration, or the file is over the loader's limits)."""
+    timings = {}
     t1 = time.perf_counter()
     try:
         chain = {PAPER: paper_chain, CORRECTED: arc_chain, PROJECTION: corrected_chain}[use](g)
@@ -178,97 +217,88 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
         # the closure theorem says a dual exists, but the corrected
         # construction's search for a closing configuration came back empty
         # (a known limitation, docs/duality.md): say so, hand out nothing
-        res.reason = (f"a dual exists (closure theorem) but the {use} construction found no closing "
-                      f"configuration: {e}")
-        res.timings["construct_s"] = time.perf_counter() - t1
-        return res
+        timings["construct_s"] = time.perf_counter() - t1
+        return "failed", {"reason": f"a dual exists (closure theorem) but the {use} construction found no closing "
+                                    f"configuration: {e}", "timings": timings}
     if not chain.closes():  # pragma: no cover
         raise DualVerificationError("the constructed chain does not close")
-    res.chain = chain
-    res.construction = chain.name
-    res.part_json = chain.part_dict(name)
-    res.timings["construct_s"] = time.perf_counter() - t1
+    part_json = chain.part_dict(name)
+    timings["construct_s"] = time.perf_counter() - t1
     t2 = time.perf_counter()
-    text = json.dumps(res.part_json)
+    text = json.dumps(part_json)
     try:
         spec = loads_part(text, source=f"<dual of {source or 'input'}>")
     except LimitExceededError as e:
         # honest failure: the construction exists but its file is over the
         # loader's size limits (too many refined links); never hand it out
-        res.part_json = None
-        res.reason = f"the dual was built but its coordinates exceed the part-file limits: {e}"
-        res.timings["verify_s"] = time.perf_counter() - t2
-        return res
-    if verify_budget_s is not None and deg > 1:
-        # algebraic breakpoints: the verification's cost depends on the
-        # fields the coordinates live in; run it under a CPU budget
-        verdict = _verify_with_budget(spec, g, verify_budget_s)
-        res.timings["verify_s"] = time.perf_counter() - t2
-        if verdict is None:
-            res.part_json = None
-            res.reason = (f"the dual was built but its exact verification did not finish within the "
-                          f"{verify_budget_s} s CPU budget (algebraic breakpoints of degree {deg}); no dual is "
-                          "handed out")
-            return res
-        gd = g if verdict else None
-    else:
-        gd = grasp_function(spec)
-        res.timings["verify_s"] = time.perf_counter() - t2
-    res.part_spec, res.gamma_dual = spec, gd
-    res.verified = gd is not None and gd == g
-    res.sizes = coordinate_sizes(spec)
-    if not res.verified:  # pragma: no cover - a bug: never hand it out
-        raise DualVerificationError("the dual's grasp function differs from the input")
-    return res
+        timings["verify_s"] = time.perf_counter() - t2
+        return "failed", {"reason": f"the dual was built but its coordinates exceed the part-file limits: {e}",
+                          "timings": timings}
+    gd = grasp_function(spec)
+    timings["verify_s"] = time.perf_counter() - t2
+    payload = {"construction": chain.name, "part_json": part_json, "sizes": coordinate_sizes(spec),
+               "timings": timings, "verified": gd == g}
+    if keep:
+        payload.update(spec=spec, gamma_dual=gd, chain=chain)
+    return "ok", payload
 
 
-def _verify_with_budget(spec, g, budget_s):
-    """True/False: the zero-friction grasp function of ``spec`` equals g;
-    None when it did not finish within ``budget_s`` CPU seconds.  Computed
-    in a forked child under RLIMIT_CPU (where fork is unavailable: in
-    process, no limit)."""
+def _in_child(job, budget_s):
+    """Run ``job()`` (returning ("ok" | "failed", payload)) in a forked child
+    under RLIMIT_CPU = budget_s and return its result without the exact
+    objects (part_json, sizes, timings, verdict: plain data, sent back as
+    JSON); None when the child ran out of CPU time.  Where fork is not
+    available: in process, no limit."""
     import os
     import signal
     try:
         import resource
         fork = os.fork
     except (ImportError, AttributeError):  # pragma: no cover - not POSIX
-        return grasp_function(spec) == g
+        return job()
     r, w = os.pipe()
     pid = fork()
-    if pid == 0:  # the child: one byte, then exit without cleanup
+    if pid == 0:  # the child: one JSON message, then exit without cleanup
         try:
             os.close(r)
-            lim = max(1, int(budget_s))
+            lim = max(1, int(math.ceil(budget_s)))
             resource.setrlimit(resource.RLIMIT_CPU, (lim, lim + 1))
-            ok = grasp_function(spec) == g
-            os.write(w, b"1" if ok else b"0")
-        except BaseException:
-            os.write(w, b"E")
+            kind, payload = job()
+            for k in ("spec", "gamma_dual", "chain"):
+                payload.pop(k, None)
+            msg = json.dumps([kind, payload]).encode()
+        except BaseException as e:  # noqa: BLE001 - reported to the parent
+            msg = json.dumps(["error", {"reason": f"{type(e).__name__}: {e}"}]).encode()
+        try:
+            view = memoryview(msg)
+            while view:
+                n = os.write(w, view)
+                view = view[n:]
         finally:
             os._exit(0)
     os.close(w)
+    chunks = []
     try:
-        data = b""
         while True:
-            chunk = os.read(r, 16)
+            chunk = os.read(r, 1 << 16)
             if not chunk:
                 break
-            data += chunk
+            chunks.append(chunk)
     finally:
         os.close(r)
         try:
-            os.kill(pid, signal.SIGKILL) if not data else None
+            os.kill(pid, signal.SIGKILL)
         except ProcessLookupError:
             pass
         os.waitpid(pid, 0)
-    if data == b"1":
-        return True
-    if data == b"0":
-        return False
-    if data == b"E":  # an error in the child: redo it here to raise it properly
-        return grasp_function(spec) == g
-    return None  # killed by the CPU limit
+    data = b"".join(chunks)
+    if not data:
+        return None  # killed by the CPU limit
+    try:
+        kind, payload = json.loads(data)
+    except ValueError:  # pragma: no cover - cut short by the limit mid-message
+        return None
+    return kind, payload
 
 
 def _bits(c) -> tuple:
