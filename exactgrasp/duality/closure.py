@@ -17,7 +17,7 @@ from fractions import Fraction
 
 from ..mechanics.steps import STEP, RAMP
 from ..numbers import certified_sign
-from ..numbers.real import as_real
+from ..numbers.real import as_real, ball_sign
 from .stepramp import step_kind, INTERIOR, DECREASING, INCREASING
 
 __all__ = ["dot", "ratio", "half_turn", "paper_defined", "paper_closes", "feasibility", "low_degree_vector"]
@@ -112,25 +112,35 @@ def _closure_ball_excludes_zero(g, precs=(64, 256)) -> bool:
     evaluated on balls of the coordinates) misses 0, so the chain certainly
     does not close; False when undecided (then the exact products decide).
     Saves building products of algebraic dot products on curved inputs."""
-    import flint
-    from ..numbers.real import _Prec, to_ball
     half = half_turn(g)
-    u0, um = half[0].start, half[-1].end
-    for prec in precs:
-        with _Prec(prec + 32):
-            def bdot(a, b):
-                return to_ball(a.x, prec) * to_ball(b.x, prec) + to_ball(a.y, prec) * to_ball(b.y, prec)
-            P = G = flint.arb(1)
-            for p in half:
-                if p.kind == RAMP:
-                    G = G * (bdot(p.start, p.start) / bdot(p.end, p.end))
-                else:
-                    P = P * (bdot(p.start, p.fixed) / bdot(p.end, p.fixed))
-            lam = -bdot(um, u0) / bdot(u0, u0)
-            v = (P * lam) ** 2 * G - 1
-            if v.is_finite() and not v.contains(0):
-                return True
-    return False
+    # one flat argument list (the coordinates of every direction involved)
+    # and one expression over it, evaluated on balls by numbers.ball_sign
+    terms, coords = [], []
+
+    def idx(o):
+        coords.extend((o.x, o.y))
+        return len(coords) - 2
+
+    for p in half:
+        if p.kind == RAMP:
+            terms.append(("G", idx(p.start), idx(p.end)))
+        else:
+            terms.append(("P", idx(p.start), idx(p.end), idx(p.fixed)))
+    i0, im = idx(half[0].start), idx(half[-1].end)
+
+    def value(*c):
+        def bdot(i, j):
+            return c[i] * c[j] + c[i + 1] * c[j + 1]
+        P = G = c[i0] * 0 + 1
+        for t in terms:
+            if t[0] == "G":
+                G = G * (bdot(t[1], t[1]) / bdot(t[2], t[2]))
+            else:
+                P = P * (bdot(t[1], t[3]) / bdot(t[2], t[3]))
+        lam = -bdot(im, i0) / bdot(i0, i0)
+        return (P * lam) ** 2 * G - 1
+
+    return ball_sign(value, coords, precs) is not None
 
 
 def paper_closes(g) -> bool:

@@ -47,11 +47,11 @@ from __future__ import annotations
 import json
 from fractions import Fraction
 
-import flint
 
 from ..errors import UnsupportedError
 from ..mechanics.diameter import contact_events
 from ..numbers import Real, as_real, certified_sign
+from ..algebra.poly import poly_from_fractions
 from ..numbers.real import simplify_number as _simp
 from ..parts.expr import format_polynomial
 from ..parts.arcs import ArcGeom
@@ -264,7 +264,7 @@ def _circle_of(arc: RationalArc):
     else None.  Exact: solve X^2 + Y^2 = 2a XW + 2b YW - k W^2 for (a, b, k)
     by Gaussian elimination over Q on the coefficients and check the identity;
     then r2 = a^2 + b^2 - k."""
-    X, Y, W = (flint.fmpz_poly(list(c)) for c in (arc.X, arc.Y, arc.W))
+    X, Y, W = (poly_from_fractions(list(c)) for c in (arc.X, arc.Y, arc.W))
     lhs = X * X + Y * Y
     cols = [X * W * 2, Y * W * 2, -(W * W)]
     n = max(f.degree() for f in [lhs] + cols) + 1

@@ -1176,3 +1176,24 @@ def ball_to_float(ball_at, max_prec: int = 1 << 16) -> float:
             if lo == hi or prec >= max_prec:
                 return lo if lo == hi else float(m)
         prec *= 2
+
+
+def ball_sign(fn, args, precs=(64, 256)):
+    """The sign of ``fn(*args)`` when arb balls of the arguments decide it
+    (at the precisions ``precs`` in turn), else None: the filter half of
+    :func:`certified_sign`, for callers whose exact fallback is cheaper than
+    an elimination (or who only need the certain cases).  ``fn`` may use
+    + - * and /; a ball that is not finite decides nothing.
+
+    >>> ball_sign(lambda a, b: a * a - b, (Real.sqrt(2), 2)) is None
+    True
+    >>> ball_sign(lambda a, b: a / b - 1, (Real.sqrt(2), Fraction(7, 5)))
+    1
+    """
+    for prec in precs:
+        with _Prec(prec + 32):
+            v = fn(*[to_ball(a, prec) for a in args])
+        if v.is_finite() and not v.contains(0):
+            FILTER_STATS["filter"] += 1
+            return 1 if v > 0 else -1
+    return None
