@@ -317,45 +317,52 @@ def test_every_feature_of_the_dual_is_on_its_hull(seed):
     assert len(circles) == len(r.part_spec.arcs)
 
 
-def test_high_degree_breakpoints_refused_in_one_line():
-    """A cubic-and-circle part whose Gamma_d has breakpoints of degree 5: the
-    dual's coordinates would have degree 10 and the verification is out of
-    reach, so dual() says so (feasible, nothing handed out) instead of
-    hanging (the CLI turns that into one line, exit 2: see
-    test_construction_failure_is_reported_not_an_internal_error)."""
+def test_high_degree_breakpoints_run_under_the_budget_not_refused():
+    """A cubic-and-circle part whose Gamma_d has breakpoints of degree 5 is
+    no longer refused by degree: the dual is built and verified in a child
+    under the CPU budget, and a budget too small for this input is said in
+    one line (feasible, nothing handed out, never an unverified part)."""
     import sys
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).parent))
     from test_stress import random_part
-    from exactgrasp.duality.dual import breakpoint_degree, MAX_BREAKPOINT_DEGREE
+    from exactgrasp.duality.dual import breakpoint_degree
     g = gamma_d_of(part_from_dict(random_part(0)), "1/10")
-    assert breakpoint_degree(g) > MAX_BREAKPOINT_DEGREE
-    r = dual(g)
-    assert r.feasible and not r.verified and r.part_json is None
-    assert "degree" in r.reason and "out of reach" in r.reason
+    assert breakpoint_degree(g) == 5
+    r = dual(g, verify_budget_s=1)
+    assert r.feasible and not r.verified and r.part_json is None and r.part_spec is None
+    assert "budget" in r.reason and "degree 5" in r.reason and "out of reach" not in r.reason
 
 
 def test_verification_budget_on_a_costly_curved_input():
     """An ellipse with an extra vertex: breakpoints of degree 2 in many
-    different quadratic fields; the dual is built, but its verification is
-    out of reach in this version.  Under a CPU budget dual() says so and hands
-    out nothing (never an unverified part)."""
+    different quadratic fields.  Under a 2 s CPU budget dual() says so and
+    hands out nothing (never an unverified part)."""
     part = part_from_dict({"ellipse": {"a": "7/3", "b": "6"}, "points": [["56/15", "4/7"]]})
     g = gamma_d_of(part, "2/5")
     r = dual(g, verify_budget_s=2)
     assert r.feasible and not r.verified and r.part_json is None and "budget" in r.reason
 
 
-def test_conic_arc_facing_a_vertex_has_breakpoints_of_degree_three():
-    """docs/duality.md, "Sizes": degree <= 2 is the ellipse's case, not every
-    conic's -- a parabola arc facing a vertex at mu = 1/10 has Gamma_d
-    breakpoints of degree 3, and dual() refuses it (nothing handed out)."""
+def test_conic_arc_facing_a_vertex_degree_three_dual_verified():
+    """docs/duality.md, "Sizes": a parabola arc facing a vertex at mu = 1/10
+    has Gamma_d breakpoints of degree 3 (not 2 as for the ellipse); dual()
+    builds the arc-chain dual and verifies it: the read-back file's
+    zero-friction grasp function has exactly the input's breakpoints, and
+    the dual's coordinates have degree 2k = 6 (one square root over the
+    breakpoint slopes' field)."""
     from exactgrasp.duality.dual import breakpoint_degree
     part = part_from_dict({"curves": [{"x": "t", "y": "t**2/2 - 1", "t": [-1, 1]}], "points": [[-1, -1], [0, 1]]})
     g = gamma_d_of(part, "1/10")
     assert breakpoint_degree(g) == 3
     r = dual(g)
-    assert r.feasible and not r.verified and r.part_json is None and "degree 3" in r.reason
+    assert r.feasible and r.verified and r.construction == "arc-chain" and not r.closes
+    assert r.sizes["max_degree"] == 6
+    # independent: the written file read back and its Gamma recomputed here
+    from exactgrasp.mechanics.grasp import grasp_function
+    back = grasp_function(part_from_dict(json.loads(r.to_part_file_json())))
+    assert back == r.gamma
+    assert set(p.start for p in back.pieces) == set(p.start for p in r.gamma.pieces)
 
 
 def test_cli_dual_of_a_part_whose_gamma_d_is_the_identity(capsys):

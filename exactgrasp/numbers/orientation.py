@@ -205,7 +205,7 @@ class Orientation:
             elif self.is_rational():
                 self._canon = (sx, Fraction(self.y, self.x))
             else:
-                k = as_real(self.y) / as_real(self.x)
+                k = slope(self.x, self.y)
                 self._canon = (sx, k.to_fraction() if k.is_rational() else k)
         return self._canon
 
@@ -762,3 +762,65 @@ class Interval:
 
     def __repr__(self):
         return f"Interval([{self.start.degrees():.4f}, {self.end.degrees():.4f}) deg)"
+
+
+def slope(x, y):
+    """``y / x`` exactly (x != 0), the slope that keys an orientation: by
+    the squares first when they have lower degree than the coordinates
+    (``(y/x)^2 = y^2 / x^2``, then one square root and the sign), else by
+    one division.  A point ``t n(w)`` at a rational distance t on the ray of
+    an algebraic direction w has coordinates of degree 2k (a square root
+    over the slope's field of degree k) but squares of degree k: the
+    division of the squares eliminates over k * k instead of 2k * 2k.
+
+    >>> s = Real.sqrt(Real.sqrt(2) + 3)           # |(1, sqrt(2) + ...)|-like
+    >>> slope(Fraction(3, 5) / s, Fraction(3, 5) * (Real.sqrt(2) + 1) / s) == Real.sqrt(2) + 1
+    True
+    """
+    from .real import square
+    X, Y = as_real(x), as_real(y)
+    if X.is_rational() or Y.is_rational():
+        return Y / X
+    q = _rational_slope(X, Y)
+    if q is not None:
+        return Real(q)
+    X2, Y2 = square(X), square(Y)
+    if X2.degree < X.degree or Y2.degree < Y.degree:
+        k = Real.sqrt(Y2 / X2)
+        return k if X.sign() * Y.sign() > 0 else -k
+    return Y / X
+
+
+def _rational_slope(X, Y):
+    """The slope Y / X when it is a rational number that balls suggest and an
+    exact check confirms (``X * q == Y``: a rational scaling and one
+    comparison of minimal polynomials), else None.  Edge normals and arc-end
+    normals of parts with algebraic coordinates are often rational directions
+    whose coordinates have high degree; this avoids a division eliminating
+    over the product of their degrees."""
+    from .real import _Prec, _arb_bounds
+    prec = 256
+    with _Prec(prec + 32):
+        b = to_ball(Y, prec) / to_ball(X, prec)
+    if not b.is_finite():
+        return None
+    lo, hi = _arb_bounds(b)
+    q = _simplest_in(lo, hi)
+    if q.denominator.bit_length() + abs(q.numerator).bit_length() > prec // 2:
+        return None  # no simple rational in a narrow ball: not a rational slope of that size
+    if q != 0 and X * q == Y:
+        return q
+    return None
+
+
+def _simplest_in(lo: Fraction, hi: Fraction) -> Fraction:
+    """The rational with the smallest denominator in [lo, hi] (continued
+    fractions; any signs)."""
+    if lo <= 0 <= hi:
+        return Fraction(0)
+    if hi < 0:
+        return -_simplest_in(-hi, -lo)
+    fl = lo.numerator // lo.denominator
+    if fl == lo or fl + 1 <= hi:
+        return Fraction(fl if fl == lo else fl + 1)
+    return fl + 1 / _simplest_in(1 / (hi - fl), 1 / (lo - fl))

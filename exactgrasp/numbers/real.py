@@ -1197,3 +1197,27 @@ def ball_sign(fn, args, precs=(64, 256)):
             FILTER_STATS["filter"] += 1
             return 1 if v > 0 else -1
     return None
+
+
+def square(x) -> "Real":
+    """``x * x`` exactly, without a resultant: with ``f(x) = E(x^2) + x O(x^2)``
+    the minimal polynomial of ``x^2`` divides ``E(z)^2 - z O(z)^2`` (Graeffe's
+    step, degree deg f), whose right factor the balls pick.  Its degree can
+    drop to half of ``x``'s (a point ``t n(w)`` on a unit-normal ray has
+    coordinates of degree 2k whose squares have degree k), which the slope of
+    an orientation uses (:func:`exactgrasp.numbers.orientation.slope`).
+
+    >>> square(Real.sqrt(2) + 1) == 3 + 2 * Real.sqrt(2)
+    True
+    >>> square(Real.root([-2, 0, 0, 0, 1], 1, 2)) == Real.sqrt(2)
+    True
+    """
+    x = as_real(x)
+    if x._q is not None:
+        return Real(x._q * x._q)
+    if x._quad is not None:
+        return x * x
+    cs = [int(c) for c in x._f.coeffs()]
+    E, O = flint.fmpz_poly(cs[0::2]), flint.fmpz_poly(cs[1::2])
+    z = flint.fmpz_poly([0, 1])
+    return Real._from_candidates(E * E - z * O * O, lambda prec: x._ball(prec) * x._ball(prec))
