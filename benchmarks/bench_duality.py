@@ -155,6 +155,61 @@ def random_stepramp(npieces, seed):
     return g
 
 
+def algebraic_stepramp(npieces, k, seed):
+    """:func:`random_stepramp` with every direction but 0 and 90 degrees
+    moved to the slope ``q 2^(1/k)`` (q rational, within 1e-12 of the
+    original slope), so that every breakpoint and fixed point has algebraic
+    degree exactly k (x^k - 2 is irreducible); one field per input (its
+    coordinates' fields then combine by resultants only inside it)."""
+    from exactgrasp.numbers import Real
+    g = random_stepramp(npieces, seed)
+    n = len(g.pieces) // 2
+    c = Real.root([-2] + [0] * (k - 1) + [1], 1, 2)
+    c_f = 2 ** (1 / k)
+    cache = {}
+
+    def move(o):
+        if o.x == 0 or o.y == 0:
+            return o
+        key = (o.x, o.y)
+        if key not in cache:
+            sx = 1 if o.x > 0 else -1
+            q = Q(o.y / o.x / c_f).limit_denominator(10 ** 12)
+            cache[key] = Orientation(sx, sx * (c * q))
+        return cache[key]
+    half = [(p.kind, move(p.start), move(p.end), None if p.fixed is None else move(p.fixed)) for p in g.pieces[:n]]
+    ps = [Piece(kd, a, b, f) for kd, a, b, f in half]
+    ps += [Piece(kd, a.plus_pi(), b.plus_pi(), None if f is None else f.plus_pi()) for kd, a, b, f in half]
+    return validate(StepRampFunction(ps))
+
+
+def six_arc_cubic_part():
+    """A closed curve of six cubic Bezier arcs around a 3 x 2 ellipse
+    (control points rational, jittered: no symmetry)."""
+    rnd = random.Random(6)
+    knots = []
+    for i in range(6):
+        t = 2 * math.pi * (i + 0.2 * rnd.random()) / 6
+        knots.append((Q(round(3 * math.cos(t) * 8), 8), Q(round(2 * math.sin(t) * 8), 8)))
+    curves = []
+    for i in range(6):
+        (x0, y0), (x3, y3) = knots[i], knots[(i + 1) % 6]
+        # control points pushed outwards by a third of the chord's normal
+        dx, dy = x3 - x0, y3 - y0
+        nx, ny = dy / 4, -dx / 4
+        x1, y1 = x0 + dx / 3 + nx, y0 + dy / 3 + ny
+        x2, y2 = x0 + 2 * dx / 3 + nx, y0 + 2 * dy / 3 + ny
+        X = f"({x0})*(1-t)**3 + 3*({x1})*t*(1-t)**2 + 3*({x2})*t**2*(1-t) + ({x3})*t**3"
+        Y = f"({y0})*(1-t)**3 + 3*({y1})*t*(1-t)**2 + 3*({y2})*t**2*(1-t) + ({y3})*t**3"
+        curves.append({"x": X, "y": Y, "t": [0, 1]})
+    return {"name": "six cubic arcs", "curves": curves}
+
+
+#: a hexagon whose coordinates use four different square roots
+SQRT_HEXAGON = {"name": "sqrt hexagon", "points": [["sqrt(2)", 0], [1, "sqrt(3)"], ["-1", "sqrt(3)"], ["-sqrt(5)", 0],
+                                                    [-1, "-sqrt(7)"], [1, "-sqrt(3)"]]}
+
+
 def _steps_input(half_deg):
     """A step-ramp function from half-turn pieces given in degrees."""
     cache = {}
@@ -180,6 +235,7 @@ def _cpu_clock():
 
     class _T:
         perf_counter = staticmethod(time.process_time)
+        process_time = staticmethod(time.process_time)
 
     _DUALMOD.time = _T
     try:
@@ -213,7 +269,7 @@ HEAD = ["family", "input", "n", "mu", "pieces", "construction", "Gamma_d s", "co
         "verified", "points", "arcs", "max deg", "max bits", "mean bits", "t_w bits", "note"]
 
 
-def run_case(family, n, label, mu, make, construction=None):
+def run_case(family, n, label, mu, make, construction=None, budget=None):
     """make() -> the step-ramp function (timed as Gamma_d); then dual()."""
     row = Row(family, n, label, mu)
     print(f"[{family}] {label} mu={mu} ...", file=sys.stderr, flush=True)
@@ -229,7 +285,8 @@ def run_case(family, n, label, mu, make, construction=None):
     c1 = time.process_time()
     try:
         with _cpu_clock():
-            r = dual(g, construction=construction)
+            r = dual(g, construction=construction) if budget is None else dual(g, construction=construction,
+                                                                                 verify_budget_s=budget)
     except StepRampInputError as e:
         row.t_total = row.t_gamma + time.process_time() - c1
         row.note = f"refused: {e}"
@@ -237,6 +294,9 @@ def run_case(family, n, label, mu, make, construction=None):
     t_dual = time.process_time() - c1
     row.pieces = len(r.gamma.pieces)
     tm = r.timings
+    if "child_s" in tm or ("cpu_s" in tm and t_dual < tm["cpu_s"]):
+        # built and verified in a forked child (irrational breakpoints): its own CPU clock
+        t_dual += tm.get("cpu_s", 0.0)
     row.t_checks, row.t_construct, row.t_verify = tm.get("checks_s", 0.0), tm.get("construct_s", 0.0), tm.get(
         "verify_s", 0.0)
     row.t_total = row.t_gamma + t_dual
@@ -392,11 +452,14 @@ def main(argv=None):
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog="Families: (a) random n-gons at mu 1/10; (b) near-regular n-gons at mu "
                                         "1/1000 and 0; (c) synthetic step-ramp functions; (d) curved parts; "
-                                        "(e) arc-chain vs projection-chain.")
+                                        "(e) arc-chain vs projection-chain; (f) algebraic breakpoints: time against "
+                                        "degree, a 6-arc cubic part, a hexagon in four square roots.")
     ap.add_argument("n", nargs="*", type=int, help="n of family (a) (default 10 30 100 300 1000)")
     ap.add_argument("--quick", action="store_true", help="small sizes of every family (under a minute)")
     ap.add_argument("--plot", metavar="FILE.png", help="two-panel plot: CPU vs pieces, max bits vs pieces")
-    ap.add_argument("--only", default="abcde", help="families to run, e.g. 'ac' (default all; b includes b')")
+    ap.add_argument("--budget", type=float, default=300, help="CPU s for one dual with irrational breakpoints "
+                                                                   "(family f; default 300)")
+    ap.add_argument("--only", default="abcdef", help="families to run, e.g. 'ac' (default all; b includes b')")
     args = ap.parse_args(argv)
     quick = args.quick
     na = args.n or ([10, 30, 100] if quick else [10, 30, 100, 300, 1000])
@@ -467,6 +530,16 @@ def main(argv=None):
             for cons in ("arc-chain", "projection-chain"):
                 rs.append(run_case("e", len(g.pieces), lab, None, make, construction=cons))
         section("(e) arc-chain vs projection-chain (forced), at most 10 pieces", rs)
+    if "f" in args.only:
+        degs = (2, 4) if quick else (2, 4, 6, 10)
+        rs = [run_case("f", k, f"step-ramp N=3, slopes in Q(2^(1/{k}))", None,
+                       lambda k=k: algebraic_stepramp(3, k, 7), budget=args.budget) for k in degs]
+        rs.append(run_case("f", None, "6-arc cubic Bezier part", Q(1, 4),
+                           lambda: gamma_d_of(part_from_dict(six_arc_cubic_part()), Q(1, 4)), budget=args.budget))
+        rs.append(run_case("f", None, "hexagon in sqrt 2, 3, 5, 7", tenth,
+                           lambda: gamma_d_of(part_from_dict(SQRT_HEXAGON), tenth), budget=args.budget))
+        section("(f) algebraic breakpoints (curved parts, square-root polygons): the 'n' column is the breakpoint "
+                "degree", rs)
     growth_summary(rows)
     print(f"\nwhole run: {time.process_time() - t_start:.1f} s CPU")
     if args.plot:

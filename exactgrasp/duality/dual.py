@@ -21,6 +21,7 @@ from ..mechanics.grasp import grasp_function
 from ..mechanics.steps import StepRampFunction
 from ..numbers import Real
 from ..errors import LimitExceededError
+from ..parts.hull import convex_hull
 from ..parts.loader import loads_part
 from .arcchain import arc_chain
 from .chain import ConstructionFailed, corrected_chain, paper_chain
@@ -66,6 +67,10 @@ class DualResult:
         The construction's half-turn chain (vertices, ramps), for plots.
     sizes : dict
         Coordinate sizes: max degree, max bits, counts.
+    convex : bool or None
+        The read-back file's exact hull keeps every listed corner as a
+        vertex and every arc as a circular piece (the file is the GP part
+        itself, nothing swallowed); None when no dual was built.
     """
 
     gamma: StepRampFunction
@@ -81,6 +86,7 @@ class DualResult:
     gamma_dual: StepRampFunction | None = None
     chain: object = None
     sizes: dict = field(default_factory=dict)
+    convex: bool | None = None
     timings: dict = field(default_factory=dict)
 
     @property
@@ -194,6 +200,7 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     res.sizes = payload["sizes"]
     res.timings.update(payload["timings"])
     res.verified = payload["verified"]
+    res.convex = payload["convex"]
     if "spec" in payload:
         res.part_spec, res.gamma_dual, res.chain = payload["spec"], payload["gamma_dual"], payload["chain"]
     else:
@@ -210,7 +217,7 @@ def _build_and_verify(g, use, name, source, keep=True):
     verdict, or ("failed", payload) with the reason (construction found no
     configuration, or the file is over the loader's limits)."""
     timings = {}
-    t1 = time.perf_counter()
+    t1, c1 = time.perf_counter(), time.process_time()
     try:
         chain = {PAPER: paper_chain, CORRECTED: arc_chain, PROJECTION: corrected_chain}[use](g)
     except ConstructionFailed as e:
@@ -234,10 +241,16 @@ def _build_and_verify(g, use, name, source, keep=True):
         timings["verify_s"] = time.perf_counter() - t2
         return "failed", {"reason": f"the dual was built but its coordinates exceed the part-file limits: {e}",
                           "timings": timings}
-    gd = grasp_function(spec)
+    hull = convex_hull(spec)
+    gd = grasp_function(hull)
+    # the file describes the GP part itself: its hull keeps every corner and every arc
+    items = hull.boundary()
+    convex = (set(it[1] for it in items if it[0] == "vertex") == set(spec.points)
+              and len(set(id(it[1]) for it in items if it[0] == "circle")) == len(spec.arcs))
     timings["verify_s"] = time.perf_counter() - t2
+    timings["cpu_s"] = time.process_time() - c1  # construction and verification, CPU seconds
     payload = {"construction": chain.name, "part_json": part_json, "sizes": coordinate_sizes(spec),
-               "timings": timings, "verified": gd == g}
+               "timings": timings, "verified": gd == g, "convex": convex}
     if keep:
         payload.update(spec=spec, gamma_dual=gd, chain=chain)
     return "ok", payload

@@ -1,0 +1,161 @@
+"""Duals of any breakpoint degree (issue 13, "Duals of any degree").
+
+Seeded random families -- cubic and quartic Bezier arches over a polygonal
+base, polygons with square-root coordinates, a circular arc next to a cubic
+-- go through Gamma_d at rational mu and ``dual``: the closure theorem is
+decided (checked against the conditions read off the pieces here), and
+every feasible input gets a dual that is verified by the library (the
+written file read back, its zero-friction Gamma recomputed) *and* by the
+50-digit support-function oracle of tests/test_duality_arcchain.py (width
+constant on ramps, falling towards and rising away from each fixed point),
+which uses neither hull nor grasp code.
+"""
+import json
+import random
+from fractions import Fraction as Q
+from math import comb
+
+import pytest
+
+from exactgrasp.duality import dual, feasibility, gamma_d_of, validate
+from exactgrasp.duality.dual import breakpoint_degree
+from exactgrasp.parts.hull import convex_hull
+from exactgrasp.parts.loader import part_from_dict
+
+from test_duality_arcchain import check_against_oracle, expected_feasible
+
+#: CPU seconds for the dual's construction and verification (generous: the
+#: measured CPU times are 1 to 10 s; the budget only guards against a hang)
+BUDGET = 600
+
+
+# ------------------------------------------------------------ the families
+
+def bezier_part(seed: int, degree: int = 3) -> dict:
+    """A Bezier arch of the given degree (control points small rationals,
+    no symmetry) over three base vertices."""
+    rng = random.Random(seed)
+    xs = sorted(rng.sample(range(-6, 7), degree + 1))
+    ctrl = ([(Q(xs[0]), Q(0))]
+            + [(Q(x) + Q(rng.randint(-2, 2), 3), Q(rng.randint(1, 6), 2)) for x in xs[1:-1]]
+            + [(Q(xs[-1]), Q(0))])
+    X = " + ".join(f"{comb(degree, i)}*({ctrl[i][0]})*t**{i}*(1-t)**{degree - i}" for i in range(degree + 1))
+    Y = " + ".join(f"{comb(degree, i)}*({ctrl[i][1]})*t**{i}*(1-t)**{degree - i}" for i in range(degree + 1))
+    base = [[str(xs[-1]), str(Q(-rng.randint(1, 4), 2))], [str(Q(rng.randint(-2, 2), 2)), str(-rng.randint(2, 5))],
+            [str(xs[0]), str(Q(-rng.randint(1, 4), 2))]]
+    return {"name": f"bezier{degree}-{seed}", "curves": [{"x": X, "y": Y, "t": [0, 1]}], "points": base}
+
+
+def sqrt_polygon(seed: int, roots=(2,)) -> dict:
+    """A random convex-ish polygon whose x coordinates are a + b sqrt(D)."""
+    import math
+    rng = random.Random(seed)
+    n = rng.randint(4, 6)
+    pts = []
+    for k in range(n):
+        ang = 2 * math.pi * (k + rng.uniform(-0.2, 0.2)) / n
+        r = rng.uniform(2, 4)
+        D = rng.choice(roots)
+        b = Q(rng.choice([-1, 1]), rng.randint(1, 3))
+        a = Q(round((r * math.cos(ang) - float(b) * math.sqrt(D)) * 4), 4)
+        pts.append([f"{a} + ({b})*sqrt({D})", str(Q(round(r * math.sin(ang) * 4), 4))])
+    return {"name": f"sqrtpoly-{seed}", "points": pts}
+
+
+def mixed_part(seed: int) -> dict:
+    """Circular arcs and a cubic in one part, each facing only vertices (a
+    circle arc facing a rational curve has no Gamma_d in this version): a
+    flat cubic Bezier top (normals within about 25 degrees of vertical)
+    over a bottom vertex, a circular left side about the origin facing a
+    right vertex; control points jittered by the seed."""
+    rng = random.Random(seed)
+    j = lambda: Q(rng.randint(-3, 3), 12)  # noqa: E731
+    y1, y2 = Q(5, 2) + j(), Q(5, 2) + j()
+    return {"name": f"mixed-{seed}",
+            "points": [[str(4 + j()), str(j())], [str(j()), str(-Q(7, 2) + j())]],
+            "arcs": [{"center": ["0", "0"], "from": ["-2", "2"], "to": ["-2", "-2"]}],
+            "curves": [{"x": "-2*(1-t)**3 + 3*t*(1-t)**2*(-1) + 3*t**2*(1-t)*(1) + 2*t**3",
+                        "y": f"2*(1-t)**3 + 3*t*(1-t)**2*({y1}) + 3*t**2*(1-t)*({y2}) + 2*t**3", "t": [0, 1]}]}
+
+def _gamma(d, mu):
+    return validate(gamma_d_of(convex_hull(part_from_dict(d)), mu))
+
+
+def _check_dual(g):
+    r = dual(g, verify_budget_s=BUDGET)
+    assert r.feasible == expected_feasible(g)
+    assert r.feasible, r.reason
+    assert r.verified and r.part_json is not None, r.reason
+    assert r.convex  # the read-back hull keeps every corner and every arc
+    # the file as written reads back with the ordinary loader
+    back = part_from_dict(json.loads(r.to_part_file_json()))
+    assert len(back.arcs) == r.sizes["arcs"]
+    check_against_oracle(g, r, samples=4)
+    return r
+
+
+# ------------------------------------------------------------------ tests
+
+@pytest.mark.parametrize("seed", [0, 2])
+def test_cubic_bezier_family_dual_verified(seed):
+    """Cubic Bezier arches: breakpoints of degree 4 or 5 under friction
+    (refused before issue 13); the arc-chain dual is verified."""
+    g = _gamma(bezier_part(seed, 3), "1/4")
+    assert breakpoint_degree(g) >= 4
+    r = _check_dual(g)
+    assert r.construction == "arc-chain"
+    assert r.sizes["max_degree"] >= 2 * 4 - 1  # one square root over the slopes' field
+
+
+@pytest.mark.parametrize("seed", [0, 3])
+def test_quartic_bezier_family_dual_verified(seed):
+    g = _gamma(bezier_part(seed, 4), "1/4")
+    assert breakpoint_degree(g) >= 2
+    _check_dual(g)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_square_root_polygons_dual_verified(seed):
+    """Polygons with coordinates a + b sqrt(2): breakpoints in quadratic
+    fields of many kinds (refused or over budget before)."""
+    g = _gamma(sqrt_polygon(seed), "1/4")
+    assert breakpoint_degree(g) == 2
+    _check_dual(g)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_circle_arc_facing_a_cubic_dual_verified(seed):
+    g = _gamma(mixed_part(seed), "1/4")
+    _check_dual(g)
+
+
+def test_closure_decided_on_curved_families_including_infeasible():
+    """The closure theorem on curved and algebraic inputs over a range of
+    mu: feasibility() agrees with the conditions read off the pieces, both
+    answers occur, and where no dual exists dual() says so with the exact
+    reason (nothing built, no budget spent)."""
+    seen = {True: 0, False: 0}
+    for make in (lambda s: bezier_part(s, 3), lambda s: bezier_part(s, 4), sqrt_polygon):
+        for seed in range(6):
+            for mu in ("1/4", "1"):
+                g = gamma_d_of(convex_hull(part_from_dict(make(seed))), mu)
+                if len(g.pieces) == 1:  # F is the whole circle: no step-ramp function to dualise
+                    continue
+                g = validate(g)
+                ok, why = feasibility(g)
+                assert ok == expected_feasible(g)
+                seen[ok] += 1
+                if not ok:
+                    r = dual(g, verify_budget_s=1)
+                    assert not r.feasible and r.reason == why and r.part_json is None
+                    assert "fixed point" in why
+    assert seen[True] > 0 and seen[False] > 0
+
+
+def test_infeasible_quartic_has_exact_reason():
+    """A quartic Bezier arch at mu = 1 whose Gamma_d (breakpoints of degree
+    7) has only decreasing steps: no zero-friction part at all."""
+    g = _gamma(bezier_part(1, 4), "1")
+    assert breakpoint_degree(g) == 7
+    r = dual(g)
+    assert not r.feasible and "right end" in r.reason and not r.verified
