@@ -399,6 +399,38 @@ for name, r in (("P at mu = 1/10", r5), ("steps-only", rs)):
 """)
 
 md(r"""
+## The dual of a cubic Bezier cam under friction
+
+A cam whose top is one cubic Bezier arc (control points $(-6, 0), (-16/3, 3), (-1, 3/2), (5, 0)$: no
+symmetry) over three base vertices. At $\mu = 1/4$ its $\Gamma_d$ has breakpoints that are
+**algebraic of degree 4** (the normal-line equation of a cubic meets the friction cone's edges in
+quartic slopes); before issue 13 `dual` refused such inputs. Now the arc-chain is built on the
+breakpoint rays exactly as for polygons -- every support point is $t_w\,n(w)$ with $t_w$ rational and
+$n(w)$ the input's own algebraic direction -- and the dual is verified from its written part file
+(coordinates written as `root(...)` literals that the loader reads back). The construction and
+verification run under a CPU budget; the time and the coordinate sizes are printed.
+""")
+
+code(r"""
+cam = part_from_dict({"name": "cubic cam", "curves": [{
+    "x": "-6*(1-t)**3 + 3*(-16/3)*t*(1-t)**2 + 3*(-1)*t**2*(1-t) + 5*t**3",
+    "y": "3*3*t*(1-t)**2 + 3*(3/2)*t**2*(1-t)", "t": [0, 1]}],
+    "points": [["5", "-1"], ["1", "-2"], ["-6", "-1"]]})
+from exactgrasp.duality.dual import breakpoint_degree
+g_cam = gamma_d_of(convex_hull(cam), "1/4")
+print("breakpoint degree", breakpoint_degree(g_cam))
+table(g_cam, "Gamma_d of the cam at mu = 1/4")
+t0 = time.perf_counter()
+r_cam = dual(g_cam, name="cam-dual")
+print(f"dual + verification: {time.perf_counter() - t0:.1f} s wall, {r_cam.timings.get('cpu_s', 0):.1f} s CPU")
+summary(r_cam)
+spec_cam = check(r_cam, g_cam)
+assert breakpoint_degree(g_cam) == 4 and r_cam.construction == CORRECTED and r_cam.convex
+print("one coordinate of the dual:", r_cam.part_json["points"][0][0][:90], "...")
+show_dual(r_cam, cam, title="cubic cam at mu = 1/4 and its verified zero-friction dual")
+""")
+
+md(r"""
 ## Summary
 
 * Figure 8: the ellipse's dual is the paper's GP part (8 rational vertices, 4 arcs), verified exactly.
@@ -410,6 +442,7 @@ md(r"""
   at $\mu = 7/4$ has none.
 * The arc-chain: ramps become arcs about $O$, steps get arcs centred on their breakpoint rays; the
   support distances at the breakpoints are rational and the dual is verified exactly.
+* A cubic Bezier cam under friction ($\mu = 1/4$, breakpoints of degree 4) has a verified dual too.
 
 On random parts: `python proofs/check_duality.py`.
 """)
