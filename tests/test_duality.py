@@ -318,7 +318,8 @@ def test_proofs_script_small():
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
     r = subprocess.run([sys.executable, str(ROOT / "proofs" / "check_duality.py"), "--polygons", "3", "--conics", "0",
-                        "--synthetic", "6", "--seed", "3"], capture_output=True, text=True, timeout=300, env=env)
+                        "--synthetic", "6", "--cubic", "0", "--quartic", "0", "--sqrt", "0", "--mixed", "0",
+                        "--seed", "3"], capture_output=True, text=True, timeout=300, env=env)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "failures: 0" in r.stdout and "polygons: 3 inputs" in r.stdout
 

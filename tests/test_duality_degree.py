@@ -159,3 +159,17 @@ def test_infeasible_quartic_has_exact_reason():
     assert breakpoint_degree(g) == 7
     r = dual(g)
     assert not r.feasible and "right end" in r.reason and not r.verified
+
+
+def test_cli_budget_one_line_and_no_file(tmp_path, capsys):
+    """dual --budget: over the CPU budget one line (exit 2) and no file;
+    a non-positive budget is a usage error."""
+    from support import assert_one_line_error, run
+    part = tmp_path / "cam.json"
+    part.write_text(json.dumps(bezier_part(2, 3)))
+    out = tmp_path / "d.json"
+    code, o, e = run(capsys, "dual", str(part), "--mu", "1/4", "--budget", "0.5", "-o", str(out))
+    assert code == 2 and o == "" and not out.exists()
+    assert_one_line_error(e, "budget")
+    code, o, e = run(capsys, "dual", str(part), "--mu", "1/4", "--budget", "0")
+    assert code == 2 and "--budget" in e

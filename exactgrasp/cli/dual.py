@@ -49,6 +49,7 @@ def _text(res, source, out_path):
 
 def _cmd_dual(args, out):
     from ..duality import dual, gamma_d_of, load_pieces
+    from ..duality.dual import DEFAULT_BUDGET_S
 
     if args.part is None and args.from_grasp is None:
         raise UsageError("dual needs a PART (with --mu) or --from-grasp PIECES.json")
@@ -85,7 +86,11 @@ def _cmd_dual(args, out):
         g = load_pieces(args.from_grasp)
         source = args.from_grasp
         name = "dual"
-    res = dual(g, name=name, source=source, construction=args.construction)
+    if args.budget is not None and not args.budget > 0:
+        raise UsageError(f"--budget {args.budget:g}: the CPU budget must be a positive number of seconds")
+    common.progress("building and verifying the dual")
+    res = dual(g, name=name, source=source, construction=args.construction,
+               verify_budget_s=args.budget if args.budget is not None else DEFAULT_BUDGET_S)
     if res.feasible and res.part_json is None:
         from ..errors import UnsupportedError
         raise UnsupportedError(f"{source}: no dual produced: {res.reason}")
@@ -184,6 +189,9 @@ def register(sub):
     d.add_argument("--construction", choices=("paper", "arc-chain", "projection-chain"),
                    help="force a construction (default: the paper's chain where it closes, else arc-chain; "
                         "projection-chain: arcs only about O, polygonal links, slower)")
+    d.add_argument("--budget", metavar="SECONDS", type=float,
+                   help="CPU seconds for building and verifying a dual whose breakpoints are irrational "
+                        "(curved parts, algebraic polygons; default 120); over it, one line and no file")
     d.add_argument("-o", "--output", metavar="DUAL.json", help="write the dual part file here")
     d.add_argument("--plot", metavar="FILE", help="plot the part, Q' and Q with the shared grasp function")
     d.add_argument("--json", action="store_true", help="print a JSON report")
