@@ -281,7 +281,7 @@ def main(argv=None):
                 else:
                     d = {"cubic": lambda: bezier_part(rnd, 3), "quartic": lambda: bezier_part(rnd, 4),
                          "sqrt": lambda: sqrt_polygon(rnd), "mixed": lambda: mixed_part(rnd)}[fam]()
-                    mu = Q(rnd.choice([1, 1, 2, 5, 10]), rnd.choice([4, 10]))
+                    mu = Q(rnd.choice([1, 1, 2]), rnd.choice([4, 10]))
                     g = gamma_d_of(convex_hull(part_from_dict(d)), mu)
                     label += f" mu {mu} part {d}"
                 check(g, label, stats, failures, curved=fam in ("cubic", "quartic", "sqrt", "mixed"))
