@@ -4,7 +4,7 @@ built-in verification, in CPU seconds.
 
 Usage::
 
-    python benchmarks/bench_duality.py [N ...] [--quick] [--plot FILE.png] [--only abcde]
+    python benchmarks/bench_duality.py [N ...] [--quick] [--plot FILE.png] [--only abcdef] [--budget S]
 
 Positional N: the n of family (a) (default 10 30 100 300 1000).  ``--quick``
 runs small sizes of every family (under a minute alone); ``--plot`` writes a
@@ -32,6 +32,14 @@ Families
 (d) curved parts: ellipses 3 x 2 and 5 x 2 and a stadium at mu 1/10, 1/4.
 (e) arc-chain against projection-chain (forced) on inputs of at most 10
     pieces (the projection-chain is slow on more).
+(f) algebraic breakpoints (issue 13): synthetic step-ramp functions with 3
+    pieces per half turn whose every direction has slope q 2^(1/k), k = 2,
+    4, 6, 10 (time against breakpoint degree; ``--quick``: 2 and 4); a closed
+    part of six cubic Bezier arcs at mu = 1/4 (breakpoints of degree 5); a
+    hexagon with coordinates in sqrt 2, 3, 5, 7 at mu = 1/10 (degree 4, in
+    several fields).  Each dual runs in a child under ``--budget`` CPU
+    seconds (default 120); "total s" then includes the child's CPU time, and
+    a row over the budget says so.
 
 Timing: ``time.process_time`` (CPU; the machine is shared, wall clock is
 not a measure).  Gamma_d is timed on its own; ``dual()`` is timed as a
@@ -457,8 +465,8 @@ def main(argv=None):
     ap.add_argument("n", nargs="*", type=int, help="n of family (a) (default 10 30 100 300 1000)")
     ap.add_argument("--quick", action="store_true", help="small sizes of every family (under a minute)")
     ap.add_argument("--plot", metavar="FILE.png", help="two-panel plot: CPU vs pieces, max bits vs pieces")
-    ap.add_argument("--budget", type=float, default=300, help="CPU s for one dual with irrational breakpoints "
-                                                                   "(family f; default 300)")
+    ap.add_argument("--budget", type=float, default=120, help="CPU s for one dual with irrational breakpoints "
+                                                                   "(family f; default 120)")
     ap.add_argument("--only", default="abcdef", help="families to run, e.g. 'ac' (default all; b includes b')")
     args = ap.parse_args(argv)
     quick = args.quick
@@ -532,12 +540,16 @@ def main(argv=None):
         section("(e) arc-chain vs projection-chain (forced), at most 10 pieces", rs)
     if "f" in args.only:
         degs = (2, 4) if quick else (2, 4, 6, 10)
-        rs = [run_case("f", k, f"step-ramp N=3, slopes in Q(2^(1/{k}))", None,
-                       lambda k=k: algebraic_stepramp(3, k, 7), budget=args.budget) for k in degs]
-        rs.append(run_case("f", None, "6-arc cubic Bezier part", Q(1, 4),
-                           lambda: gamma_d_of(part_from_dict(six_arc_cubic_part()), Q(1, 4)), budget=args.budget))
-        rs.append(run_case("f", None, "hexagon in sqrt 2, 3, 5, 7", tenth,
-                           lambda: gamma_d_of(part_from_dict(SQRT_HEXAGON), tenth), budget=args.budget))
+        cases = [("f", k, f"step-ramp N=3, slopes in Q(2^(1/{k}))", None,
+                  lambda k=k: algebraic_stepramp(3, k, 7)) for k in degs]
+        cases.append(("f", None, "6-arc cubic Bezier part", Q(1, 4),
+                      lambda: gamma_d_of(part_from_dict(six_arc_cubic_part()), Q(1, 4))))
+        cases.append(("f", None, "hexagon in sqrt 2, 3, 5, 7", tenth,
+                      lambda: gamma_d_of(part_from_dict(SQRT_HEXAGON), tenth)))
+        rs = []
+        for fam, n, lab, mu, make in cases:
+            rs.append(run_case(fam, n, lab, mu, make, budget=args.budget))
+            print("  row: " + " | ".join(rs[-1].cells()), file=sys.stderr, flush=True)
         section("(f) algebraic breakpoints (curved parts, square-root polygons): the 'n' column is the breakpoint "
                 "degree", rs)
     growth_summary(rows)

@@ -96,25 +96,23 @@ def _check_dual(g):
 
 # ------------------------------------------------------------------ tests
 
-@pytest.mark.parametrize("seed", [0, 2])
+# The dual cases below are the cheap members of their families (a few CPU
+# seconds each); the expensive ones (quartic arches with breakpoints of
+# degree 7, cubic ones of degree 5 with 8 or more pieces: minutes of CPU) run
+# in proofs/check_duality.py and benchmarks/bench_duality.py, family (f).
+
+@pytest.mark.parametrize("seed", [2])
 def test_cubic_bezier_family_dual_verified(seed):
-    """Cubic Bezier arches: breakpoints of degree 4 or 5 under friction
-    (refused before issue 13); the arc-chain dual is verified."""
+    """Cubic Bezier arches: breakpoints of degree 4 under friction (refused
+    before issue 13); the arc-chain dual is verified."""
     g = _gamma(bezier_part(seed, 3), "1/4")
-    assert breakpoint_degree(g) >= 4
+    assert breakpoint_degree(g) == 4
     r = _check_dual(g)
     assert r.construction == "arc-chain"
-    assert r.sizes["max_degree"] >= 2 * 4 - 1  # one square root over the slopes' field
+    assert r.sizes["max_degree"] == 2 * 4  # one square root over the slopes' field
 
 
-@pytest.mark.parametrize("seed", [0, 3])
-def test_quartic_bezier_family_dual_verified(seed):
-    g = _gamma(bezier_part(seed, 4), "1/4")
-    assert breakpoint_degree(g) >= 2
-    _check_dual(g)
-
-
-@pytest.mark.parametrize("seed", [0, 1])
+@pytest.mark.parametrize("seed", [1])
 def test_square_root_polygons_dual_verified(seed):
     """Polygons with coordinates a + b sqrt(2): breakpoints in quadratic
     fields of many kinds (refused or over budget before)."""
@@ -123,9 +121,12 @@ def test_square_root_polygons_dual_verified(seed):
     _check_dual(g)
 
 
-@pytest.mark.parametrize("seed", [0, 1])
-def test_circle_arc_facing_a_cubic_dual_verified(seed):
+@pytest.mark.parametrize("seed", [4])
+def test_circular_arc_and_cubic_in_one_part_dual_verified(seed):
+    """Arcs and a cubic in one part (each facing vertices): quadratic
+    breakpoints from the circle's tangents, the cubic's own normals."""
     g = _gamma(mixed_part(seed), "1/4")
+    assert breakpoint_degree(g) == 2
     _check_dual(g)
 
 
