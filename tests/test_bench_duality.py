@@ -76,4 +76,4 @@ def test_cpu_clock_is_restored(bench):
     g = bench.random_stepramp(3, 1)
     with bench._cpu_clock():
         r = dual(g)
-    assert r.verified and set(r.timings) == {"checks_s", "construct_s", "verify_s"}
+    assert r.verified and set(r.timings) == {"checks_s", "construct_s", "verify_s", "cpu_s"}
