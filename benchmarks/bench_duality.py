@@ -32,7 +32,7 @@ Families
 (d) curved parts: ellipses 3 x 2 and 5 x 2 and a stadium at mu 1/10, 1/4.
 (e) arc-chain against projection-chain (forced) on inputs of at most 10
     pieces (the projection-chain is slow on more).
-(f) algebraic breakpoints (issue 13): synthetic step-ramp functions with 3
+(f) algebraic breakpoints (docs/duality.md): synthetic step-ramp functions with 3
     pieces per half turn whose every direction has slope q 2^(1/k), k = 2,
     4, 6, 10 (time against breakpoint degree; ``--quick``: 2 and 4); a closed
     part of six cubic Bezier arcs at mu = 1/4 (breakpoints of degree 5); a

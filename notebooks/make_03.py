@@ -404,7 +404,7 @@ md(r"""
 A cam whose top is one cubic Bezier arc (control points $(-6, 0), (-16/3, 3), (-1, 3/2), (5, 0)$: no
 symmetry) over three base vertices. At $\mu = 1/4$ its $\Gamma_d$ has breakpoints that are
 **algebraic of degree 4** (the normal-line equation of a cubic meets the friction cone's edges in
-quartic slopes); before issue 13 `dual` refused such inputs. Now the arc-chain is built on the
+quartic slopes); `dual` used to refuse such inputs. Now the arc-chain is built on the
 breakpoint rays exactly as for polygons -- every support point is $t_w\,n(w)$ with $t_w$ rational and
 $n(w)$ the input's own algebraic direction -- and the dual is verified from its written part file
 (coordinates written as `root(...)` literals that the loader reads back). The construction and

@@ -5,7 +5,7 @@
 On seeded random families -- convex polygons with rational vertices, conic
 parts (ellipses with random rational axes, plus random points), random
 step-ramp functions written directly (valid ones, some with no zero-friction
-part), and the curved and algebraic families of issue 13 (cubic and quartic
+part), and the curved and algebraic families (cubic and quartic
 Bezier arches over a polygonal base: breakpoints of degree 4 to 7; polygons
 with coordinates a + b sqrt(2); a flat cubic and a circular arc in one part)
 -- and random rational mu, the script takes Gamma_d ("path" reading) or

@@ -1,4 +1,4 @@
-"""Duals of any breakpoint degree (issue 13, "Duals of any degree").
+"""Duals of any breakpoint degree (docs/duality.md, "Algebraic breakpoints").
 
 Seeded random families -- cubic and quartic Bezier arches over a polygonal
 base, polygons with square-root coordinates, a circular arc next to a cubic
@@ -104,7 +104,7 @@ def _check_dual(g):
 @pytest.mark.parametrize("seed", [2])
 def test_cubic_bezier_family_dual_verified(seed):
     """Cubic Bezier arches: breakpoints of degree 4 under friction (refused
-    before issue 13); the arc-chain dual is verified."""
+    in earlier versions); the arc-chain dual is verified."""
     g = _gamma(bezier_part(seed, 3), "1/4")
     assert breakpoint_degree(g) == 4
     r = _check_dual(g)
