@@ -1,8 +1,8 @@
 """The command line's shared code is public modules (exactgrasp/cli/options.py,
 progress.py, analysis.py, output.py, interrupt.py): no module of
 exactgrasp/cli imports a private name (a leading underscore) from another
-module, by ``from X import _y`` or as ``X._y``, and none imports the
-transitional cli/common.py, which only maps the old names to the new ones."""
+module, by ``from X import _y`` or as ``X._y``, and the former shared
+module cli/common.py is gone (nothing may bring it back as an import)."""
 from __future__ import annotations
 
 import ast
@@ -20,7 +20,7 @@ def _tree(f):
         return ast.parse(fh.read())
 
 
-@pytest.mark.parametrize("f", [m for m in MODULES if m != "common.py"])
+@pytest.mark.parametrize("f", MODULES)
 def test_no_private_names_across_modules(f):
     tree = _tree(f)
     siblings = set()
@@ -43,9 +43,5 @@ def test_no_private_names_across_modules(f):
     assert not bad, f"{f}: " + "; ".join(bad)
 
 
-def test_transitional_common_maps_old_names():
-    from exactgrasp.cli import analysis, common, options, output, progress
-
-    assert common._analyse is analysis.analyse and common._render is output.render
-    assert common._parse_mu is options.parse_mu_option and common.progress is progress.stage
-    assert common.Progress is progress.Progress
+def test_no_shared_common_module():
+    assert not os.path.exists(os.path.join(CLI, "common.py"))
