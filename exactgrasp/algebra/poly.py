@@ -22,7 +22,7 @@ __all__ = [
     "real_roots_irreducible", "real_roots", "real_roots_between", "real_roots_between_irreducible", "refine_interval", "irreducible_factors",
     "BIVARIATE", "to_bivariate", "from_bivariate_x", "resultant_y",
     "fq", "to_fraction", "arb_interval", "ROOT_BALLS", "subs_x", "degree_y", "canonical_interval",
-    "fmpq_poly", "mpoly_context", "TRIVARIATE",
+    "fmpq_poly", "mpoly_context", "TRIVARIATE", "rational_poly", "clear_denominators",
 ]
 
 fmpz_poly = flint.fmpz_poly
@@ -55,6 +55,27 @@ def to_fraction(q) -> Fraction:
     if isinstance(q, flint.fmpq):
         return Fraction(int(q.p), int(q.q))
     return Fraction(int(q))
+
+
+def rational_poly(coeffs) -> fmpq_poly:
+    """The polynomial over Q with the given coefficients (ints, Fractions,
+    ``fmpq``; constant term first; an empty list is 0).
+
+    >>> rational_poly([Fraction(1, 2), 0, 3]) * 2 == rational_poly([1, 0, 6])
+    True
+    """
+    return fmpq_poly([c if isinstance(c, (int, flint.fmpq, flint.fmpz)) else fq(c) for c in coeffs])
+
+
+def clear_denominators(p: fmpq_poly) -> fmpz_poly:
+    """The integer polynomial d p, d the least common denominator of the
+    coefficients of p (same roots, same signs).
+
+    >>> clear_denominators(rational_poly([Fraction(1, 2), Fraction(-1, 3)]))
+    (-2)*x + 3
+    """
+    d = p.denom()
+    return fmpz_poly([int(c * d) for c in p.coeffs()])
 
 
 def poly_from_fractions(coeffs) -> fmpz_poly:

@@ -46,12 +46,11 @@ from __future__ import annotations
 import math
 from fractions import Fraction
 
-import flint
-
 from ..errors import UnsupportedError
 from ..numbers import Orientation, Real
 from ..numbers.orientation import ccw_between
-from ..numbers.real import rational_between
+from ..algebra.poly import clear_denominators, fq, rational_poly
+from ..numbers.real import atan2_ball, rational_between, to_ball, working_precision
 from ..parts.mass import CentreOfMass, LinearForm, centre_of_mass
 from .steps import Piece, StepRampFunction, STEP, RAMP
 
@@ -96,12 +95,8 @@ class CriticalPoint:
         wx, wy = self.w[0].ball(prec), self.w[1].ball(prec)
         if self.kind == "min":
             wx, wy = -wx, -wy
-        old = flint.ctx.prec
-        flint.ctx.prec = prec + 16
-        try:
-            return flint.arb.atan2(wx, wy)
-        finally:
-            flint.ctx.prec = old
+        with working_precision(prec + 16, exactly=True):
+            return atan2_ball(wx, wy)
 
     def degrees(self) -> float:
         v = float(self.angle_ball(80).mid()) * 180 / math.pi
@@ -216,7 +211,7 @@ class _Lazy:
     def exact_direction(self, kind):
         """The exact direction of the critical point (max: w straight up, min:
         straight down) for a rational centre of mass and point, in integers
-        (one common denominator, one flint gcd), or None."""
+        (one common denominator, one integer gcd), or None."""
         ints = self._balls.get("ints")
         if ints is None:
             ints = self._balls["ints"] = _integer_moments(self.com)
@@ -229,7 +224,7 @@ class _Lazy:
         wy = a * int(Y * Z) - my * Z
         if kind == "min":
             wx, wy = -wx, -wy
-        g = int(flint.fmpz(wx).gcd(flint.fmpz(wy)))
+        g = math.gcd(wx, wy)
         o = Orientation.__new__(Orientation)
         o.x, o.y, o._canon, o._pi = wy // g, wx // g, None, None
         return o
@@ -242,13 +237,9 @@ class _Lazy:
             cb = self._balls.get(prec)
             if cb is None:
                 cb = self._balls[prec] = self.com.ball(prec)
-            old = flint.ctx.prec
-            flint.ctx.prec = prec + 16
-            try:
+            with working_precision(prec + 16, exactly=True):
                 v = ((to_ball(self.P[0], prec) - cb[0]) * to_ball(theta.x, prec)
                      - (to_ball(self.P[1], prec) - cb[1]) * to_ball(theta.y, prec))
-            finally:
-                flint.ctx.prec = old
             if v > 0:
                 return 1
             if v < 0:
@@ -315,16 +306,12 @@ def _neg(v):
     return -v
 
 
-def _fq(p):
-    return flint.fmpq_poly(p)
-
-
 def _curve_piece(com: CentreOfMass, piece):
     """Sub-intervals of a rational-arc piece: critical parameters where c lies
     on the normal, (X - cx W)(X'W - XW') + (Y - cy W)(Y'W - YW') = 0, found
     exactly when that polynomial factors out of its transcendental parts."""
     g = piece.feature
-    X, Y, W = (flint.fmpq_poly([int(c) for c in cs]) for cs in (g.arc.X, g.arc.Y, g.arc.W))
+    X, Y, W = (rational_poly([int(c) for c in cs]) for cs in (g.arc.X, g.arc.Y, g.arc.W))
     dX, dY, dW = X.derivative(), Y.derivative(), W.derivative()
     ux, uy = dX * W - X * dW, dY * W - Y * dW
     g0, g1, g2 = X * ux + Y * uy, W * ux, W * uy
@@ -338,7 +325,7 @@ def _curve_piece(com: CentreOfMass, piece):
         q = _to_frac(coef)
         if q == 0:
             return
-        comps[key] = comps.get(key, flint.fmpq_poly(0)) + poly * flint.fmpq(q.numerator, q.denominator)
+        comps[key] = comps.get(key, rational_poly([])) + poly * fq(q)
     for form, poly, sg in ((A2, g0, 1), (MX, g1, -1), (MY, g2, -1)):
         put(None, form.const * sg, poly)
         for k, (c, _) in form.terms.items():
@@ -359,7 +346,7 @@ def _curve_piece(com: CentreOfMass, piece):
     lo_t, hi_t = (ts, te) if ts < te else (te, ts)
     roots = []
     if gcd.degree() > 0:
-        num = _z(gcd)
+        num = clear_denominators(gcd)
         for r in Real.roots(num):
             if lo_t < r < hi_t:
                 roots.append(r)
@@ -395,9 +382,6 @@ def _curve_piece(com: CentreOfMass, piece):
     return [tuple(x) for x in merged]
 
 
-def _z(p):
-    d = p.denom()
-    return flint.fmpz_poly([int(c * d) for c in p.coeffs()])
 
 
 def _is_rational(v):
@@ -496,10 +480,7 @@ def radius_ball(com: CentreOfMass, hull, theta: Orientation, prec: int = 128):
     only (rational-arc contact points are algebraic: left to the float)."""
     p = _piece_at(hull, theta)
     f = p.feature
-    old = flint.ctx.prec
-    flint.ctx.prec = prec + 16
-    try:
-        from ..numbers.real import to_ball
+    with working_precision(prec + 16, exactly=True):
         nx, ny = to_ball(theta.y, prec), to_ball(theta.x, prec)
         norm = (nx * nx + ny * ny).sqrt()
         if p.is_arc:
@@ -512,8 +493,6 @@ def radius_ball(com: CentreOfMass, hull, theta: Orientation, prec: int = 128):
             base = to_ball(f.point[0], prec) * nx + to_ball(f.point[1], prec) * ny
         cx, cy = com.ball(prec)
         return (base - cx * nx - cy * ny) / norm
-    finally:
-        flint.ctx.prec = old
 
 
 def _piece_at(hull, theta):

@@ -32,7 +32,7 @@ from .rationals import simplest_between
 
 __all__ = ["Real", "FILTER_STATS", "as_real", "is_exact_number", "simplify_number", "certified_sign", "expression_sign", "to_ball", "poly_sign_at",
            "rational_between", "ball_to_float", "working_precision", "elimination_cost",
-           "horner_ball", "common_root_possible", "ball_sign"]
+           "horner_ball", "common_root_possible", "ball_sign", "pi_ball", "atan2_ball"]
 
 #: Counts of decisions taken by the ball filter and by exact fallback.
 FILTER_STATS = {"filter": 0, "exact": 0}
@@ -649,16 +649,31 @@ class Real:
 class working_precision:
     """Run arb arithmetic at ``bits`` of working precision (python-flint's
     arithmetic uses the global ``flint.ctx.prec``; a filter that asks for
-    more precision must raise it, or its balls stop shrinking)."""
+    more precision must raise it, or its balls stop shrinking).
 
-    __slots__ = ("bits", "old")
+    By default the precision is only raised (an enclosing context asking for
+    more keeps it); ``exactly=True`` sets it to ``bits`` either way, for
+    callers whose result (not only its certification) depends on the balls'
+    width, such as a rational picked near a ball's midpoint.
 
-    def __init__(self, bits: int):
+    >>> with working_precision(200):
+    ...     with working_precision(100):
+    ...         a = current_precision()
+    ...     with working_precision(100, exactly=True):
+    ...         b = current_precision()
+    >>> a, b
+    (200, 100)
+    """
+
+    __slots__ = ("bits", "old", "exactly")
+
+    def __init__(self, bits: int, exactly: bool = False):
         self.bits = bits
+        self.exactly = exactly
 
     def __enter__(self):
         self.old = flint.ctx.prec
-        if self.bits > self.old:
+        if self.exactly or self.bits > self.old:
             flint.ctx.prec = self.bits
         return self
 
@@ -684,6 +699,38 @@ class _unlimited_int_str:
 
 
 _Prec = working_precision  # the one precision context (old private name)
+
+
+def current_precision() -> int:
+    """The working precision (bits) arb arithmetic runs at now."""
+    return flint.ctx.prec
+
+
+def pi_ball() -> flint.arb:
+    """An arb ball of pi at the working precision (:class:`working_precision`).
+
+    >>> with working_precision(64):
+    ...     b = pi_ball()
+    >>> b.contains(to_ball(Fraction(314159265358979, 10 ** 14))), b > 3
+    (False, True)
+    """
+    return flint.arb.pi()
+
+
+def atan2_ball(y, x) -> flint.arb:
+    """An arb ball of atan2(y, x) in (-pi, pi] at the working precision;
+    ``y``, ``x``: arb balls or exact numbers (:func:`to_ball`).
+
+    >>> with working_precision(64):
+    ...     b = atan2_ball(1, -1) * 4 / pi_ball()
+    >>> b.contains(3), abs(b - 3) < to_ball(Fraction(1, 10 ** 15))
+    (True, True)
+    """
+    if not isinstance(y, flint.arb):
+        y = to_ball(y)
+    if not isinstance(x, flint.arb):
+        x = to_ball(x)
+    return flint.arb.atan2(y, x)
 
 
 def _horner(coeffs, q):
@@ -984,10 +1031,12 @@ def _quadratic_str(x: Real) -> str:
 
 
 def to_ball(x, prec: int = 64) -> flint.arb:
-    """An arb enclosure of an exact number (int, Fraction or Real)."""
+    """An arb enclosure of an exact number (int, Fraction or Real); a float
+    is taken as the dyadic rational it is (an exact, zero-radius ball).
+    Rationals are rounded at the working precision, Reals to ``prec`` bits."""
     if isinstance(x, Real):
         return x._ball(prec)
-    if isinstance(x, int):
+    if isinstance(x, (int, float)):
         return flint.arb(x)
     return flint.arb(P.fq(x))
 

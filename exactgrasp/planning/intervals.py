@@ -36,6 +36,7 @@ from dataclasses import dataclass
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
 from ..numbers.orientation import measure_cmp
+from ..numbers.real import atan2_ball, pi_ball, working_precision
 from .nice import nice_direction
 
 __all__ = ["IntervalPlan", "interval_plan", "applies", "ramp_lower_bound"]
@@ -56,33 +57,23 @@ def _ball_bounds(b):
 
 def _angle_bounds(o: Orientation):
     """Certified integer bounds of 2^P times the angle of o in [0, 2 pi)."""
-    import flint
-    old = flint.ctx.prec
-    flint.ctx.prec = _P + 64
-    try:
+    with working_precision(_P + 64, exactly=True):
         if o.is_rational():
-            b = flint.arb.atan2(flint.arb(o.y), flint.arb(o.x))
+            b = atan2_ball(o.y, o.x)
         else:
             b = o.angle_ball(_P + 32)
         h = o.half()
-        pi = flint.arb.pi()
+        pi = pi_ball()
         if (h == 0 and b.mid() < -1) or (h == 1 and b.mid() < 1.5):
             b = b + 2 * pi
         lo, hi = _ball_bounds(b)
-    finally:
-        flint.ctx.prec = old
     # the representative lies in its half: clamp (keeps the bounds certified)
     return lo, hi
 
 
 def _two_pi_bounds():
-    import flint
-    old = flint.ctx.prec
-    flint.ctx.prec = _P + 64
-    try:
-        return _ball_bounds(2 * flint.arb.pi())
-    finally:
-        flint.ctx.prec = old
+    with working_precision(_P + 64, exactly=True):
+        return _ball_bounds(2 * pi_ball())
 
 
 def applies(amap) -> str:

@@ -37,6 +37,7 @@ from fractions import Fraction
 
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
+from ..numbers.real import pi_ball, to_ball, working_precision
 
 __all__ = ["Slack", "MarginCertificate", "certify_margin", "certify_typed", "hull_ends", "action_windows",
            "UNBOUNDED_DEG"]
@@ -578,26 +579,16 @@ def _two_sided(amap, g, p, k, r, i, s, det, what):
 
 def _deg_ball(q: Fraction, prec=128):
     """An arb ball of q degrees in radians."""
-    import flint
-    old = flint.ctx.prec
-    flint.ctx.prec = prec
-    try:
-        return flint.arb(flint.fmpq(q.numerator, q.denominator)) * flint.arb.pi() / 180
-    finally:
-        flint.ctx.prec = old
+    with working_precision(prec, exactly=True):
+        return to_ball(q) * pi_ball() / 180
 
 
 def _ball_mod(x, prec=128):
     """x reduced to [0, 2 pi) (a ball; may straddle 0 when x is near 2 pi k)."""
-    import flint
-    old = flint.ctx.prec
-    flint.ctx.prec = prec
-    try:
-        tp = 2 * flint.arb.pi()
+    with working_precision(prec, exactly=True):
+        tp = 2 * pi_ball()
         k = (x / tp).mid().floor()
         return x - tp * k
-    finally:
-        flint.ctx.prec = old
 
 
 def _ang(o: Orientation, prec=128):
@@ -691,23 +682,17 @@ def certify_typed(amap, degrees, prec: int = 128) -> MarginCertificate:
     degrees (``Fraction``/``str``/int; the first may be anything), on arb
     balls only (module docstring).  Monotone deterministic or non-deterministic
     maps; the hull ends are tracked as for exact actions."""
-    import flint
     from .verify import as_action_map
     amap = as_action_map(amap)
     qs = [Fraction(str(d)) if not isinstance(d, Fraction) else d for d in degrees]
     if amap.period is None or not amap.monotone:
         return MarginCertificate(False, None, 0.0, Fraction(0), False,
                                  reason="typed plans are certified on monotone maps only")
-    old = flint.ctx.prec
-    flint.ctx.prec = prec
-    try:
+    with working_precision(prec, exactly=True):
         return _typed(amap, qs, prec)
-    finally:
-        flint.ctx.prec = old
 
 
 def _typed(amap, qs, prec):
-    import flint
     A = [_deg_ball(q, prec) for q in qs]
     first = amap.image_full()
     ends = hull_ends(amap, first)
@@ -751,7 +736,7 @@ def _typed(amap, qs, prec):
                 if least is None or v < least:
                     least = v
                 elif not (v > least):
-                    least = flint.arb(min(float(v.lower()), float(least.lower())))
+                    least = to_ball(min(float(v.lower()), float(least.lower())))
             rel.append(r)
             pcs.append((k, p))
             new.append(e if (p.kind == RAMP and not p.full) else (p.fixed, i, "closed"))
@@ -762,7 +747,7 @@ def _typed(amap, qs, prec):
                                  reason="the typed plan's hull does not collapse to one point (it does not orient robustly)")
     if least is None:
         return MarginCertificate(True, None, float(UNBOUNDED_DEG), Fraction(UNBOUNDED_DEG), False)
-    half = least * 90 / flint.arb.pi()           # degrees, halved
+    half = least * 90 / pi_ball()           # degrees, halved
     lo_b = half.lower()
     m, e = lo_b.man_exp()
     q = Fraction(int(m)) * (Fraction(2) ** int(e))

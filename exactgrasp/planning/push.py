@@ -41,6 +41,7 @@ from ..errors import ExactGraspError
 from ..mechanics.push import PushFunction
 from ..numbers import Orientation
 from ..numbers.orientation import maybe_multiple_of_2pi, sums_equal
+from ..numbers.real import pi_ball
 from .maps import period_of
 from .nice import nice_direction
 from .search import action_classes
@@ -389,14 +390,12 @@ class MarginCertificate:
 
 
 def _ball_deg(x):
-    import flint
-    return x * 180 / flint.arb.pi()
+    return x * 180 / pi_ball()
 
 
 def _ccw_ball(a_ball, b_ball):
     """(b - a) reduced into [0, 2 pi) as a ball (a, b: angle balls, radians)."""
-    import flint
-    two_pi = 2 * flint.arb.pi()
+    two_pi = 2 * pi_ball()
     v = b_ball - a_ball
     k = math.floor(float(v.mid()) / float(two_pi.mid()))
     return v - k * two_pi

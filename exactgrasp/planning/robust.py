@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from ..numbers import Orientation
+from ..numbers.real import pi_ball, to_ball, working_precision
 from .margin import MarginCertificate, Tracker, certify_margin, certify_typed
 from .nice import nice_direction
 
@@ -56,15 +57,10 @@ def _ball_deg(o: Orientation, prec=128):
 def _direction_near(theta_lo, theta_hi):
     """The simplest rational direction strictly between two angles given as
     arb balls in radians (the sub-arc is taken inside the balls' inner ends)."""
-    import flint
-    old = flint.ctx.prec
-    flint.ctx.prec = 160
-    try:
+    with working_precision(160, exactly=True):
         a, b = theta_lo.upper(), theta_hi.lower()
         oa = _dir(a)
         ob = _dir(b)
-    finally:
-        flint.ctx.prec = old
     if oa == ob:
         return oa
     return nice_direction(oa, ob)
@@ -72,8 +68,7 @@ def _direction_near(theta_lo, theta_hi):
 
 def _dir(x):
     """A rational direction at angle about x (an arb)."""
-    import flint
-    c, s = flint.arb(x).cos(), flint.arb(x).sin()
+    c, s = x.cos(), x.sin()
     fc = Fraction(*_pq(c.mid()))
     fs = Fraction(*_pq(s.mid()))
     if fc == 0 and fs == 0:
@@ -91,7 +86,6 @@ def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None):
     class windows (module docstring).  Returns (actions, certificate,
     classes); falls back to the given actions when centring does not certify
     a larger margin."""
-    import flint
     base = certify_margin(amap, actions, classes, check_exact=False)
     if classes is None:
         classes = base.classes
@@ -116,10 +110,8 @@ def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None):
         down = [s.slack for s in sl if s.step == i + 1 and s.side == "up"]       # a may decrease by these
         phi = ref
         if up or down:
-            old = flint.ctx.prec
-            flint.ctx.prec = 160
-            try:
-                big = flint.arb.pi()             # an unbounded side: at most pi/2 each way
+            with working_precision(160, exactly=True):
+                big = pi_ball()             # an unbounded side: at most pi/2 each way
                 u = min((_rad(x) for x in up), key=lambda b: b.mid(), default=big / 2)
                 d = min((_rad(x) for x in down), key=lambda b: b.mid(), default=big / 2)
                 if up and not down:
@@ -131,8 +123,6 @@ def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None):
                 lo, hi = centre - w * float(band), centre + w * float(band)
                 if w > 0:
                     phi = _direction_near(lo, hi)
-            finally:
-                flint.ctx.prec = old
         sl2, new2, cls2 = tr.look(phi, cls)
         if sl2 is None:
             phi, new2, cls2 = ref, new, cls_i
@@ -153,15 +143,12 @@ def typed_degrees(actions, cert: MarginCertificate, max_digits: int = 12):
     digits within min(margin / 100, 0.0005) degrees of it (certified on balls):
     at most 3 decimals, more only when the margin is below 0.05 degrees.
     Returns (decimals, tol)."""
-    import flint
     tol = min(Fraction(cert.lower_deg) / 100, Fraction(1, 2000)) if cert.ok and cert.slack is not None \
         else Fraction(1, 2000)
     if cert.ok and cert.slack is None:
         tol = Fraction(1, 2)
     out = []
-    old = flint.ctx.prec
-    flint.ctx.prec = 160
-    try:
+    with working_precision(160, exactly=True):
         for a in actions:
             b = _ball_deg(a, 160)
             m = Fraction(*_pq(b.mid()))
@@ -170,8 +157,8 @@ def typed_degrees(actions, cert: MarginCertificate, max_digits: int = 12):
                 scale = 10 ** digits
                 q = Fraction(int(m * scale), scale)
                 for cand in (q, q + Fraction(1, scale), q - Fraction(1, scale)):
-                    err = abs(flint.arb(flint.fmpq(cand.numerator, cand.denominator)) - b)
-                    if err < flint.arb(flint.fmpq(tol.numerator, tol.denominator)):
+                    err = abs(to_ball(cand) - b)
+                    if err < to_ball(tol):
                         chosen = cand
                         break
                 if chosen is not None:
@@ -181,8 +168,6 @@ def typed_degrees(actions, cert: MarginCertificate, max_digits: int = 12):
             if chosen >= 360:
                 chosen -= 360
             out.append(chosen)
-    finally:
-        flint.ctx.prec = old
     return out, tol
 
 
@@ -210,7 +195,6 @@ def _coordinate_centre(amap, acts, cert, passes: int = 3):
     move one action at a time to (a simple rational direction near) the
     middle of its own safe window, keeping a move only when the certified
     margin grows."""
-    import flint
     from .margin import action_windows
     from .verify import verify_plan
     acts = list(acts)
@@ -222,15 +206,11 @@ def _coordinate_centre(amap, acts, cert, passes: int = 3):
             dn, up = action_windows(cert, acts)[i]
             if dn is None or up is None:
                 continue
-            old = flint.ctx.prec
-            flint.ctx.prec = 160
-            try:
-                pi = flint.arb.pi()
-                centre = acts[i]._turn_ball(160) + (flint.arb(up) - flint.arb(dn)) / 2 * pi / 180
-                w = (flint.arb(up) + flint.arb(dn)) * pi / 180
+            with working_precision(160, exactly=True):
+                pi = pi_ball()
+                centre = acts[i]._turn_ball(160) + (to_ball(up) - to_ball(dn)) / 2 * pi / 180
+                w = (to_ball(up) + to_ball(dn)) * pi / 180
                 phi = _direction_near(centre - w / 100, centre + w / 100)
-            finally:
-                flint.ctx.prec = old
             trial = acts[:i] + [phi] + acts[i + 1:]
             c2 = certify_margin(amap, trial)
             if c2.ok and c2.slack is not None and cert.slack < c2.slack and verify_plan(amap, trial).ok:
