@@ -21,10 +21,9 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-import flint
-
 from ..algebra import poly as P
 from ..numbers import Real, certified_sign, to_ball
+from ..numbers.real import horner_ball
 from ..parts.model import RationalArc
 from .exact import add, div, mul, neg, sq, sub
 from .outline import Bezier, Circular, Conic, DrawingProblem, Line, sgn
@@ -121,13 +120,6 @@ def _ball_box(pts):
             min(float(y.lower()) for y in ys), max(float(y.upper()) for y in ys))
 
 
-def _horner(coeffs, t):
-    acc = flint.arb(0)
-    for c in reversed(coeffs):
-        acc = acc * t + c
-    return acc
-
-
 def _boxes(p, k=8):
     """Certified boxes (floats rounded outwards a little) covering the piece."""
     if p.kind == "line":
@@ -151,8 +143,8 @@ def _boxes(p, k=8):
         lo = a.t0 + (a.t1 - a.t0) * Fraction(i, k)
         hi = a.t0 + (a.t1 - a.t0) * Fraction(i + 1, k)
         t = P.arb_interval(lo, hi)
-        w = _horner(a.W, t)
-        x, y = _horner(a.X, t) / w, _horner(a.Y, t) / w
+        w = horner_ball(a.W, t)
+        x, y = horner_ball(a.X, t) / w, horner_ball(a.Y, t) / w
         out.append((float(x.lower()), float(x.upper()), float(y.lower()), float(y.upper())))
     return out
 
@@ -380,7 +372,7 @@ def _curve_quadratic_circle(cv, arc, shared):
         raise _Fallback
     D, ((a1, b1), (a2, b2), (a3, b3)) = parts
     a = cv.arc
-    X, Y, W = (flint.fmpq_poly(list(f)) for f in (a.X, a.Y, a.W))
+    X, Y, W = (P.rational_poly(list(f)) for f in (a.X, a.Y, a.W))
     q = P.fq
     U, V = X - W * q(a1), Y - W * q(a2)
     A = U * U + V * V + W * W * q(b1 * b1 * D + b2 * b2 * D - a3)
@@ -407,7 +399,7 @@ def _den(coeffs):
 def _scaled(terms):
     """sum c_i * f_i (rational c_i, integer polynomials f_i) times the lcm of the denominators."""
     d = _den([c for c, _ in terms])
-    acc = flint.fmpz_poly([])
+    acc = P.poly_from_fractions([])  # the zero integer polynomial
     for c, f in terms:
         c = Fraction(c) * d
         acc += int(c) * f
