@@ -40,6 +40,11 @@ precision until the sign is certain (up to ``MAX_PREC`` bits, then
 ``atan(3/17)``, one arc's angle) a nonzero form is never zero (Lindemann), so
 the loop always ends.
 
+The number kernels live in the number floor: :class:`LinearForm` and
+:class:`Transcendental` in exactgrasp/numbers/forms.py, the certified
+integral of a rational function (:func:`rational_integral`) in
+exactgrasp/numbers/integrals.py; this module walks the hull and adds up.
+
 References
 ----------
 Rao & Goldberg 1994, section 3, assumption 5 and Figure 9; R. C. Brost,
@@ -53,339 +58,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
-import flint
-
+from ..algebra.poly import rational_poly
 from ..errors import UnsupportedError
 from ..numbers import Real
-from ..numbers.real import to_ball
+from ..numbers.forms import (MAX_PREC, LinearForm, Transcendental, UndecidedSignError, exact_add as _add,
+                             exact_div as _div, exact_is_zero as _is_zero, exact_mul as _mul, exact_neg as _neg,
+                             exact_sign as _sgn)
+from ..numbers.integrals import rational_integral
+from ..numbers.real import pi_ball, simplify_number as _simp
 
 __all__ = ["LinearForm", "Transcendental", "CentreOfMass", "centre_of_mass", "UndecidedSignError", "MAX_PREC",
            "rational_integral"]
-
-#: the largest ball precision (bits) a sign is tried at before giving up
-MAX_PREC = 1 << 13
-
-
-class UndecidedSignError(UnsupportedError):
-    """A sign that certified balls could not decide up to MAX_PREC bits (a
-    transcendental form that may be exactly zero)."""
-
-
-# ----------------------------------------------------------- exact numbers
-
-def _is_zero(v) -> bool:
-    if isinstance(v, Real):
-        return v.sign() == 0
-    return v == 0
-
-
-def _sgn(v) -> int:
-    if isinstance(v, Real):
-        return v.sign()
-    return (v > 0) - (v < 0)
-
-
-def _simp(v):
-    if isinstance(v, Real) and v.is_rational():
-        q = v.to_fraction()
-        return q.numerator if q.denominator == 1 else q
-    if isinstance(v, Fraction) and v.denominator == 1:
-        return v.numerator
-    return v
-
-
-def _mul(a, b):
-    if _is_zero(a) or _is_zero(b):
-        return 0
-    if isinstance(a, Real) or isinstance(b, Real):
-        return _simp(Real(a) * Real(b) if not isinstance(a, Real) else a * (b if isinstance(b, Real) else Real(b)))
-    return _simp(Fraction(a) * Fraction(b))
-
-
-def _add(a, b):
-    if _is_zero(a):
-        return b
-    if _is_zero(b):
-        return a
-    if isinstance(a, Real) or isinstance(b, Real):
-        return _simp((a if isinstance(a, Real) else Real(a)) + (b if isinstance(b, Real) else Real(b)))
-    return _simp(Fraction(a) + Fraction(b))
-
-
-def _neg(a):
-    return _mul(-1, a)
-
-
-def _div(a, b):
-    if isinstance(a, Real) or isinstance(b, Real):
-        return _simp((a if isinstance(a, Real) else Real(a)) / (b if isinstance(b, Real) else Real(b)))
-    return _simp(Fraction(a) / Fraction(b))
-
-
-# -------------------------------------------------- transcendental constants
-
-class Transcendental:
-    """A real constant known only through certified balls: ``ball(prec)``
-    returns an arb containing it.  ``key`` identifies it (equal keys are the
-    same constant, so their coefficients may be added exactly)."""
-
-    __slots__ = ("key", "_ball", "label")
-
-    def __init__(self, key, ball, label):
-        self.key, self._ball, self.label = key, ball, label
-
-    def ball(self, prec: int) -> flint.arb:
-        old = flint.ctx.prec
-        flint.ctx.prec = prec + 16
-        try:
-            return self._ball(prec)
-        finally:
-            flint.ctx.prec = old
-
-    def __repr__(self):
-        return f"Transcendental({self.label})"
-
-
-class LinearForm:
-    """``const + sum coeff_k * tau_k``: exact algebraic ``const`` and
-    coefficients, transcendental ``tau_k`` (:class:`Transcendental`).
-    Immutable; exact when no coefficient is left."""
-
-    __slots__ = ("const", "terms")
-
-    def __init__(self, const=0, terms=None):
-        self.const = const
-        self.terms = {k: v for k, v in (terms or {}).items() if not _is_zero(v[0])}
-
-    @classmethod
-    def of(cls, x) -> "LinearForm":
-        return x if isinstance(x, LinearForm) else cls(x)
-
-    def __add__(self, other):
-        other = LinearForm.of(other)
-        terms = dict(self.terms)
-        for k, (c, t) in other.terms.items():
-            if k in terms:
-                terms[k] = (_add(terms[k][0], c), t)
-            else:
-                terms[k] = (c, t)
-        return LinearForm(_add(self.const, other.const), terms)
-
-    __radd__ = __add__
-
-    def __neg__(self):
-        return self.scale(-1)
-
-    def __sub__(self, other):
-        return self + (-LinearForm.of(other))
-
-    def scale(self, q) -> "LinearForm":
-        """q times the form, q exact."""
-        return LinearForm(_mul(q, self.const), {k: (_mul(q, c), t) for k, (c, t) in self.terms.items()})
-
-    def is_exact(self) -> bool:
-        return not self.terms
-
-    def exact_value(self):
-        if self.terms:
-            raise ValueError("the form has transcendental terms")
-        return self.const
-
-    def ball(self, prec: int = 64) -> flint.arb:
-        old = flint.ctx.prec
-        flint.ctx.prec = prec + 16
-        try:
-            acc = to_ball(self.const, prec)
-            for c, t in self.terms.values():
-                acc = acc + to_ball(c, prec) * t.ball(prec)
-            return acc
-        finally:
-            flint.ctx.prec = old
-
-    def sign(self) -> int:
-        """The exact sign: exact arithmetic when there is no transcendental
-        term, else certified balls at rising precision (never a tolerance)."""
-        if not self.terms:
-            return _sgn(self.const)
-        prec = 64
-        while prec <= MAX_PREC:
-            b = self.ball(prec)
-            if b > 0:
-                return 1
-            if b < 0:
-                return -1
-            prec *= 2
-        raise UndecidedSignError(f"the sign of {self} is not decided by balls of {MAX_PREC} bits "
-                                 f"(it may be exactly zero: a relation between transcendental constants)")
-
-    def __float__(self):
-        return float(self.ball(80).mid())
-
-    def __repr__(self):
-        body = [str(self.const)] + [f"({c})*{t.label}" for c, t in self.terms.values()]
-        return " + ".join(body)
-
-
-# ---------------------------------------------------- integrals of t-functions
-
-def _fq_list(p):
-    """Coefficient list (Fractions, constant first) of an fmpq/fmpz poly."""
-    return [Fraction(int(c.p), int(c.q)) if hasattr(c, "q") else Fraction(int(c)) for c in p.coeffs()]
-
-
-def _eval(p, t):
-    """Exact value of the flint polynomial p at t (Fraction or Real)."""
-    cs = _fq_list(flint.fmpq_poly(p))
-    if isinstance(t, Real) and not t.is_rational():
-        return _simp(Real.eval_poly(cs, t)) if cs else 0
-    t = t.to_fraction() if isinstance(t, Real) else Fraction(t)
-    acc = Fraction(0)
-    for c in reversed(cs):
-        acc = acc * t + c
-    return _simp(acc)
-
-
-def _arb_poly_at(cs, b):
-    acc = flint.arb(0)
-    for c in reversed(cs):
-        acc = acc * b + flint.arb(flint.fmpq(c.numerator, c.denominator))
-    return acc
-
-
-def _hermite(N, D):
-    """Hermite reduction of N/D (fmpq_poly, deg N < deg D): (P, Q, A, S) with
-    N/D = (P/Q)' + A/S, S square-free, deg A < deg S."""
-    import sympy
-    t = sympy.Symbol("t")
-    from sympy.integrals.rationaltools import ratint_ratpart
-
-    def sp(p):
-        return sympy.Poly([sympy.Rational(c.numerator, c.denominator) for c in reversed(_fq_list(p))] or [0], t,
-                          domain="QQ")
-    rp, rem = ratint_ratpart(sp(N), sp(D), t)
-
-    def back(e):
-        num, den = sympy.fraction(sympy.together(e))
-        pn, pd = sympy.Poly(num, t, domain="QQ"), sympy.Poly(den, t, domain="QQ")
-        to = lambda q: flint.fmpq_poly([flint.fmpq(int(sympy.numer(c)), int(sympy.denom(c)))
-                                        for c in reversed(q.all_coeffs())])
-        return to(pn), to(pd)
-    P, Q = back(rp)
-    A, S = back(rem)
-    return P, Q, A, S
-
-
-def _atan_ball(v, prec):
-    return to_ball(v, prec).atan()
-
-
-def _log_abs_ball(v, prec):
-    return abs(to_ball(v, prec)).log()
-
-
-def rational_integral(N, D, a, b, tag="") -> LinearForm:
-    """The integral of N(t)/D(t) over [a, b] (D without zero on [a, b]) as a
-    :class:`LinearForm`: exact rational part, logarithmic part as
-    transcendental terms with exact coefficients (see the module docstring).
-    ``N``, ``D``: fmpq_poly; ``a``, ``b``: Fraction or Real."""
-    N, D = flint.fmpq_poly(N), flint.fmpq_poly(D)
-    if N.is_zero():
-        return LinearForm(0)
-    if D.degree() == 0:
-        F = (N / D.coeffs()[0]).integral()
-        return LinearForm(_add(_eval(F, b), _neg(_eval(F, a))))
-    Qp, R = divmod(N, D)
-    out = LinearForm(0)
-    if not Qp.is_zero():
-        F = Qp.integral()
-        out = out + LinearForm(_add(_eval(F, b), _neg(_eval(F, a))))
-    if R.is_zero():
-        return out
-    P, Q, A, S = _hermite(R, D)
-    if not P.is_zero():
-        out = out + LinearForm(_add(_div(_eval(P, b), _eval(Q, b)), _neg(_div(_eval(P, a), _eval(Q, a)))))
-    if A.is_zero():
-        return out
-    # partial fractions of A/S over the irreducible factors of S
-    c0, facs = S.factor()
-    for f, m in facs:
-        f = flint.fmpq_poly(f)
-        f = f / f.leading_coefficient()
-        cof = S / (S.leading_coefficient() * f)
-        # A_j = A * cof^{-1} mod f, divided by lc(S)
-        g, s, _ = cof.xgcd(f)
-        Aj = (A * s) % f
-        Aj = Aj / S.leading_coefficient() / g.coeffs()[0]
-        if Aj.is_zero():
-            continue
-        key0 = (tuple(_fq_list(f)), _key_num(a), _key_num(b))
-        if f.degree() == 1:
-            r = -f.coeffs()[0]
-            r = Fraction(int(r.p), int(r.q))
-            c = Fraction(int(Aj.coeffs()[0].p), int(Aj.coeffs()[0].q))
-            va, vb = _add(a, -r), _add(b, -r)
-            if _sgn(va) * _sgn(vb) > 0 and _is_zero(_add(vb, _neg(va)) if _sgn(va) > 0 else _add(va, _neg(vb))):
-                continue
-            tau = Transcendental(("log",) + key0, lambda prec, va=va, vb=vb: _log_abs_ball(vb, prec) - _log_abs_ball(va, prec),
-                                 f"log|t-{r}|[{a},{b}]")
-            out = out + LinearForm(0, {tau.key: (c, tau)})
-            continue
-        if f.degree() == 2:
-            cs = _fq_list(f)
-            beta, gam = cs[1], cs[0]
-            delta = 4 * gam - beta * beta
-            if delta > 0:
-                ajs = _fq_list(Aj) + [Fraction(0)] * 2
-                q, p = ajs[0], ajs[1]
-                Da, Db = _eval(f, a), _eval(f, b)
-                if not _is_zero(p) and not _is_zero(_add(Db, _neg(Da))):
-                    tau = Transcendental(("logq",) + key0,
-                                         lambda prec, Da=Da, Db=Db: _log_abs_ball(Db, prec) - _log_abs_ball(Da, prec),
-                                         f"log({_poly_label(cs)})[{a},{b}]")
-                    out = out + LinearForm(0, {tau.key: (p / 2, tau)})
-                k = q - p * beta / 2
-                if k != 0:
-                    sd = Real.sqrt(delta)
-                    coef = _div(2 * k, sd)
-                    ua = _div(_add(_mul(2, a), beta), sd)
-                    ub = _div(_add(_mul(2, b), beta), sd)
-                    tau = Transcendental(("atan",) + key0,
-                                         lambda prec, ua=ua, ub=ub: _atan_ball(ub, prec) - _atan_ball(ua, prec),
-                                         f"atan[{_poly_label(cs)}]({a},{b})")
-                    out = out + LinearForm(0, {tau.key: (coef, tau)})
-                continue
-        tau = Transcendental(("roots",) + key0 + (tuple(_fq_list(Aj)),),
-                             lambda prec, f=f, Aj=Aj, a=a, b=b: _roots_log_ball(f, Aj, a, b, prec),
-                             f"logsum[{_poly_label(_fq_list(f))}]({a},{b})")
-        out = out + LinearForm(0, {tau.key: (1, tau)})
-    return out
-
-
-def _key_num(v):
-    return v.to_fraction() if isinstance(v, Real) and v.is_rational() else (str(v) if isinstance(v, Real) else Fraction(v))
-
-
-def _poly_label(cs):
-    return " + ".join(f"{c}*t^{i}" for i, c in enumerate(cs) if c)
-
-
-def _roots_log_ball(f, Aj, a, b, prec):
-    """Re sum over the complex roots z of f of Aj(z)/f'(z) (log(b - z) - log(a - z)):
-    the log part of the integral of Aj/f over [a, b] (f has no root on [a, b];
-    t - z never crosses the branch cut there, so the difference is continuous)."""
-    df = f.derivative()
-    A, B = flint.acb(to_ball(a, prec)), flint.acb(to_ball(b, prec))
-    acc = flint.acb(0)
-    ac, dc = _fq_list(Aj), _fq_list(df)
-    for z, _ in f.complex_roots():
-        def at(cs):
-            v = flint.acb(0)
-            for c in reversed(cs):
-                v = v * z + flint.acb(flint.fmpq(c.numerator, c.denominator))
-            return v
-        acc += at(ac) / at(dc) * ((B - z).log() - (A - z).log())
-    return acc.real
-
 
 # --------------------------------------------------------------- the centre
 
@@ -433,7 +116,7 @@ def _seg(P, Q):
 
 
 def _fz(cs):
-    return flint.fmpq_poly([flint.fmpq(int(c)) for c in cs])
+    return rational_poly([int(c) for c in cs])
 
 
 def _rational_arc(g, t_from, t_to):
@@ -474,7 +157,7 @@ def _circle_arc(arc, th_start, th_end):
 
     def delta_ball(prec, a=th_start, b=th_end):
         v = b.angle_ball(prec) - a.angle_ball(prec)
-        two_pi = 2 * flint.arb.pi()
+        two_pi = 2 * pi_ball()
         # reduce into [0, 2 pi): the measure of the piece
         k = (v / two_pi).floor()
         return v - k * two_pi
