@@ -1,5 +1,6 @@
 """parts/envelope: the support-envelope pieces shared by hull and circles,
-below both (no import cycle); the parts floor imports no python-flint."""
+below both (no import cycle).  That no module outside the number floor
+imports python-flint is checked package-wide in tests/test_architecture.py."""
 import ast
 import pathlib
 
@@ -24,12 +25,10 @@ def _imports(path):
     return out
 
 
-def test_no_cycle_between_hull_and_circles_and_no_flint_in_parts():
+def test_no_cycle_between_hull_and_circles():
     assert not any("hull" in m for m in _imports(PARTS / "circles.py"))
     env = _imports(PARTS / "envelope.py")
     assert not any("hull" in m or "circles" in m for m in env)
-    for f in PARTS.glob("*.py"):
-        assert not any(m == "flint" or m.startswith("flint.") for m in _imports(f)), f.name
 
 
 def test_locate_and_overlap_on_a_square_envelope():
