@@ -1,8 +1,7 @@
 """The package's floors, checked on the source (ast, every import statement,
 including those inside functions and classes): python-flint is sealed inside
 the number floor (exactgrasp/algebra and exactgrasp/numbers), and the number
-floor imports no geometry (brief and STYLE.md: "the number layer free of
-geometry"; issue 13, "the number floor sealed")."""
+floor imports no geometry (docs/backends.md, "Where python-flint is used")."""
 import ast
 import pathlib
 
