@@ -54,12 +54,13 @@ from fractions import Fraction
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation, Real, certified_sign
 from ..numbers.orientation import ccw_between
+from ..numbers.rationals import simplest_between
 from ..numbers.real import as_real, simplify_number as _q
 from .chain import ConstructionFailed
 from .closure import dot, half_turn, low_degree_vector
 from .stepramp import step_kind, INTERIOR, DECREASING, INCREASING
 
-__all__ = ["ArcChain", "arc_chain", "simplest_between", "pythagorean_between"]
+__all__ = ["ArcChain", "arc_chain", "pythagorean_between"]
 
 NAME = "arc-chain"
 
@@ -110,27 +111,6 @@ def _scale(k, p):
 
 def _padd(p, r):
     return (_add(p[0], r[0]), _add(p[1], r[1]))
-
-
-def simplest_between(lo: Fraction, hi: Fraction) -> Fraction:
-    """The rational with the smallest denominator in the closed interval
-    [lo, hi] (0 < lo <= hi), by continued fractions (Stern-Brocot).
-
-    >>> simplest_between(Fraction(31, 100), Fraction(34, 100))
-    Fraction(1, 3)
-    >>> simplest_between(Fraction(2), Fraction(3))
-    Fraction(2, 1)
-    """
-    lo, hi = Fraction(lo), Fraction(hi)
-    if lo > hi:
-        lo, hi = hi, lo
-    fl = lo.numerator // lo.denominator
-    if fl == lo:
-        return Fraction(fl)
-    if fl + 1 <= hi:
-        return Fraction(fl + 1)
-    # lo and hi share the integer part fl: recurse on the reciprocals
-    return fl + 1 / simplest_between(1 / (hi - fl), 1 / (lo - fl))
 
 
 class _Dir:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from ..numbers import Orientation
 from ..numbers.orientation import ccw_between, simplest_slope_between
+from ..numbers.rationals import simplest_by_comparison
 
 __all__ = ["nice_direction"]
 
@@ -50,47 +51,24 @@ def nice_direction(lo: Orientation, hi: Orientation) -> Orientation:
         for _ in range(q):
             o = _quarter(o, 1)
         return o
-    # ... else the Stern-Brocot descent with galloping runs on exact comparisons
-    a, b = (0, 1), (1, 0)          # left bound p/q = 0/1, right bound 1/0 (as (p, q))
+    # ... else the Stern-Brocot descent of numbers.rationals on exact comparisons
 
-    def cmp(p, qq):
-        """-1 if direction (qq, p) is clockwise of the arc (below lo), 1 if
-        counter-clockwise of it (at or above hi), 0 if inside."""
-        o = Orientation(qq, p)
+    def where(t):
+        """-1 if the direction of slope t is clockwise of the arc (at or
+        below lo), 1 if counter-clockwise of it (at or above hi), 0 inside."""
+        if t <= 0:
+            return -1
+        o = Orientation(t.denominator, t.numerator)
         if _inside(lo, o, hi):
             return 0
         return -1 if (o < lo or o == lo) else 1
 
-    while True:
-        m = (a[0] + b[0], a[1] + b[1])
-        c = cmp(*m)
-        if c == 0:
-            break
-        if c < 0:      # too small: move the left bound right, by as many steps as possible
-            k = _gallop(lambda k: cmp(a[0] + k * b[0], a[1] + k * b[1]) < 0)
-            a = (a[0] + k * b[0], a[1] + k * b[1])
-        else:
-            k = _gallop(lambda k: cmp(b[0] + k * a[0], b[1] + k * a[1]) > 0)
-            b = (b[0] + k * a[0], b[1] + k * a[1])
+    m = simplest_by_comparison(where)
+    m = (m.numerator, m.denominator)
     o = Orientation(m[1], m[0])
     for _ in range(q):
         o = _quarter(o, 1)
     return o
-
-
-def _gallop(ok):
-    """Largest k >= 1 with ok(k) (ok is monotone: true then false)."""
-    k = 1
-    while ok(2 * k):
-        k *= 2
-    lo, hi = k, 2 * k  # ok(lo), not ok(hi)
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if ok(mid):
-            lo = mid
-        else:
-            hi = mid
-    return lo
 
 
 def _quarter(o: Orientation, s: int) -> Orientation:
