@@ -7,18 +7,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import nbformat
-from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+import sys
 
-CELLS = []
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from nbcells import Cells  # noqa: E402  (notebooks/nbcells.py: shared by the generators)
 
-
-def md(text):
-    CELLS.append(new_markdown_cell(text.strip("\n")))
-
-
-def code(text):
-    CELLS.append(new_code_cell(text.strip("\n")))
+CELLS = Cells()
+md, code = CELLS.md, CELLS.code
 
 
 md(r"""
@@ -172,9 +167,4 @@ md(r"""
 """)
 
 if __name__ == "__main__":
-    out = Path(__file__).resolve().parent / "06-robust-plans.ipynb"
-    nb = new_notebook(cells=CELLS, metadata={
-        "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
-        "language_info": {"name": "python"}})
-    nbformat.write(nb, out)
-    print(f"wrote {out} ({len(CELLS)} cells)")
+    CELLS.write(Path(__file__).resolve().parent / "06-robust-plans.ipynb")

@@ -2,31 +2,19 @@
 """Generate notebooks/06p-push-grasp.ipynb (saved without outputs).
 
 Usage: ``python notebooks/make_06p.py``.  Edit the cells here, not in the notebook
-(tests/test_notebook_06p.py checks that the notebook matches this script).
+(tests/test_notebooks.py checks that the notebook matches this script).
 """
 from __future__ import annotations
 
 from pathlib import Path
 
-import nbformat
-from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+import sys
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from nbcells import Cells  # noqa: E402  (notebooks/nbcells.py: shared by the generators)
 
-def build(cells):
-    return new_notebook(cells=cells, metadata={
-        "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
-        "language_info": {"name": "python"}})
-
-
-CELLS = []
-
-
-def md(text):
-    CELLS.append(new_markdown_cell(text.strip("\n")))
-
-
-def code(text):
-    CELLS.append(new_code_cell(text.strip("\n")))
+CELLS = Cells()
+md, code = CELLS.md, CELLS.code
 
 
 md(r"""
@@ -109,6 +97,4 @@ Image("pie-push-plan.png")
 """)
 
 if __name__ == "__main__":
-    here = Path(__file__).resolve().parent
-    nbformat.write(build(CELLS), here / "06p-push-grasp.ipynb")
-    print("wrote 06p-push-grasp.ipynb")
+    CELLS.write(Path(__file__).resolve().parent / "06p-push-grasp.ipynb")

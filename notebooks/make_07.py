@@ -8,18 +8,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import nbformat
-from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+import sys
 
-CELLS = []
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from nbcells import Cells  # noqa: E402  (notebooks/nbcells.py: shared by the generators)
 
-
-def md(text):
-    CELLS.append(new_markdown_cell(text.strip("\n")))
-
-
-def code(text):
-    CELLS.append(new_code_cell(text.strip("\n")))
+CELLS = Cells()
+md, code = CELLS.md, CELLS.code
 
 
 # ---------------------------------------------------------------- intro
@@ -395,13 +390,7 @@ On random families: `python proofs/check_open_problems.py`.
 
 
 def main():
-    nb = new_notebook(cells=CELLS, metadata={
-        "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
-        "language_info": {"name": "python"},
-    })
-    out = Path(__file__).resolve().parent / "07-open-problems.ipynb"
-    nbformat.write(nb, out)
-    print(f"wrote {out} ({len(CELLS)} cells)")
+    CELLS.write(Path(__file__).resolve().parent / "07-open-problems.ipynb")
 
 
 if __name__ == "__main__":
