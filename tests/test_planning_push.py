@@ -276,3 +276,34 @@ def test_cli_push_grasp_nondeterministic_squeezes(capsys):
                  "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["feasible"] and out["verified"] and out["model"] == "nondeterministic"
+
+
+def test_printed_decimals_are_safe():
+    """The printed degrees are short decimals within the stated tolerance of
+    the exact actions (checked at 50 digits with mpmath, independently of the
+    ball certificate), the stated margin of the decimals is the exact margin
+    minus that tolerance, and the independent float model orients the pie from
+    every grid start with every printed action moved by +-0.9 of it."""
+    import mpmath
+    h = convex_hull(load_builtin("pie-40"))
+    g, pf = grasp_function(h), push_function(h)
+    res = plan_push_grasp(g, pf)
+    assert res.typed_degrees and len(res.typed_degrees) == res.length
+    def mp(v):  # the pie's actions are rational directions
+        v = Fraction(v)
+        return mpmath.mpf(v.numerator) / v.denominator
+    with mpmath.workdps(50):
+        for q, a in zip(res.typed_degrees, res.actions):
+            assert (q * 1000).denominator == 1                       # at most 3 decimals
+            exact = mpmath.degrees(mpmath.atan2(mp(a.y), mp(a.x)))
+            gap = abs(((mp(q) - exact) + 180) % 360 - 180)
+            assert gap <= mp(res.typed_tol)
+    assert res.margin_lower_deg == res.margin - res.typed_tol > 0
+    run = float_model(h)
+    m = 0.9 * float(res.margin_lower_deg)
+    final = res.final.degrees()
+    for signs in ((1, 1, 1, 1), (-1, -1, -1, -1), (1, -1, 1, -1), (-1, 1, -1, 1))[: 2 ** res.length]:
+        acts = [d + s * m for d, s in zip(res.actions_deg, signs)]
+        bad = [psi for psi in range(0, 360, 10)
+               if _dist(run(psi + 0.37, acts, res.action_kinds), final) > 0.2 + m]
+        assert bad == [], (signs, bad)

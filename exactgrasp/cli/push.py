@@ -26,6 +26,7 @@ def push_plan_report(name, result, model, reading, mu, pf) -> dict:
            "margin_deg": None if result.margin is None else float(result.margin),
            "margin_kind": None if result.margin is None else "certified lower bound",
            "margin_reason": result.margin_reason or None,
+           "margin_lower_deg": None if result.margin is None else decimal_string_floor(result.margin_lower_deg),
            "centre_of_mass": _com_json(pf.com),
            "push_function": pf.to_json()}
     if not result.feasible:
@@ -34,11 +35,26 @@ def push_plan_report(name, result, model, reading, mu, pf) -> dict:
     return out
 
 
+def decimal_string_floor(q, digits: int = 6) -> str:
+    """The exact rational q rounded down to ``digits`` decimals, as a decimal
+    string (a lower bound stays a lower bound)."""
+    from fractions import Fraction
+    scale = 10 ** digits
+    return decimal_string(Fraction(q.numerator * scale // q.denominator, scale))
+
+
 def _com_json(com):
     ex = com.exact
     x, y = com.floats()
     return {"x": x, "y": y, "exact": None if ex is None else [str(ex[0]), str(ex[1])],
             "certified": ex is None}
+
+
+def _printed(result):
+    """The printed degrees: the safe short decimals (exact strings)."""
+    if result.typed_degrees:
+        return [decimal_string(q) for q in result.typed_degrees]
+    return [f"{a.degrees():.4f}" for a in result.actions]
 
 
 def push_plan_text(name, result, model, reading, mu, pf) -> str:
@@ -61,14 +77,17 @@ def push_plan_text(name, result, model, reading, mu, pf) -> str:
     if result.margin is not None:
         lines.append(f"margin: >= {decimal_string(result.margin)} deg (certified lower bound: every execution with each action "
                      f"off by at most this much orients the part)")
+        if result.typed_degrees:
+            lines.append(f"printed degrees: each within {decimal_string(result.typed_tol)} deg of its exact action, "
+                         f"so typed in they keep a margin of >= {decimal_string_floor(result.margin_lower_deg)} deg")
     else:
         lines.append(f"margin: not certified ({result.margin_reason})")
     lines.append("")
     lines.append("actions (world frame; the first may be at any angle):")
     per = list(result.margin_per_action_deg) + [None] * result.length
-    for i, (a, k) in enumerate(zip(result.actions, result.action_kinds), 1):
+    for i, (a, k, deg) in enumerate(zip(result.actions, result.action_kinds, _printed(result)), 1):
         room = "" if per[i - 1] is None else f"   (its windows allow {per[i - 1]:.4f} deg)"
-        lines.append(f"  {i:>3}  {k:<10}  {a.degrees():10.4f} deg   {a}{room}")
+        lines.append(f"  {i:>3}  {k:<10}  {deg:>10} deg   {a}{room}")
     return "\n".join(lines)
 
 

@@ -202,6 +202,8 @@ class MixedPlanResult:
     margin: Fraction | None = None        # certified lower bound on the margin, degrees (exact rational)
     margin_reason: str = ""
     margin_per_action_deg: tuple = ()
+    typed_degrees: tuple = ()             # the printed decimals (Fractions), each within typed_tol of its action
+    typed_tol: Fraction = Fraction(0)
 
     @property
     def length(self) -> int:
@@ -209,7 +211,21 @@ class MixedPlanResult:
 
     @property
     def actions_deg(self):
+        """The printed degrees: short decimals inside the safe windows when
+        the plan has them (:attr:`typed_degrees`), else the exact actions'
+        floats."""
+        if self.typed_degrees:
+            return [float(q) for q in self.typed_degrees]
         return [a.degrees() for a in self.actions]
+
+    @property
+    def margin_lower_deg(self):
+        """A certified lower bound of the printed decimals' margin (degrees,
+        exact): the exact plan's margin minus how far a decimal may be from
+        its exact action."""
+        if self.margin is None:
+            return None
+        return max(Fraction(0), self.margin - self.typed_tol)
 
     @property
     def action_kinds(self):
@@ -325,10 +341,14 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 1500, max_levels: int = 
     ver = verify_mixed_plan(sq, pa, acts, kinds)
     if not ver.ok:  # pragma: no cover - centred_plan keeps verified plans only
         raise ExactGraspError(f"internal error: the centred plan does not verify ({ver.reason})")
+    from .robust import decimal_degrees
+    margin = cert.lower_deg
+    tol = min(Fraction(margin) / 100, Fraction(1, 2000)) if margin else Fraction(1, 2000)
     return MixedPlanResult(True, actions=acts, kinds=kinds, final=ver.final, optimal=optimal, verified=True,
                            algorithm=algorithm, optimality=why, states=ver.states, nodes=len(ids),
-                           margin=cert.lower_deg, margin_reason=cert.reason,
-                           margin_per_action_deg=cert.per_action_deg, **base)
+                           margin=margin, margin_reason=cert.reason,
+                           margin_per_action_deg=cert.per_action_deg,
+                           typed_degrees=tuple(decimal_degrees(acts, tol)), typed_tol=tol, **base)
 
 
 def _hull_measure(state: State, T: Orientation, k: int) -> float:

@@ -147,6 +147,16 @@ def typed_degrees(actions, cert: MarginCertificate, max_digits: int = 12):
         else Fraction(1, 2000)
     if cert.ok and cert.slack is None:
         tol = Fraction(1, 2)
+    return decimal_degrees(actions, tol, max_digits), tol
+
+
+def decimal_degrees(actions, tol: Fraction, max_digits: int = 12):
+    """For each exact action (an Orientation) the decimal number of degrees
+    in [0, 360) with the fewest digits that lies within ``tol`` degrees of it,
+    certified on arb balls (never by a float comparison).  A plan with
+    certified margin m printed this way keeps the margin m - tol: a
+    perturbation e of a printed decimal is one of the exact action by at most
+    e + tol."""
     out = []
     with working_precision(160, exactly=True):
         for a in actions:
@@ -168,7 +178,7 @@ def typed_degrees(actions, cert: MarginCertificate, max_digits: int = 12):
             if chosen >= 360:
                 chosen -= 360
             out.append(chosen)
-    return out, tol
+    return out
 
 
 def robust_plan(amap, actions, typed: bool = True) -> RobustPlan:
