@@ -67,7 +67,8 @@ the error of the float conversion -- are taken as distinct; closer ones are
 compared exactly).
 
 Usage: ``python proofs/check_friction.py [SEED ...] [--polygons N]
-[--curved M] [--mus K]`` (default seed 0).  Prints one summary line per check
+[--curved M] [--mus K] [--workers W]`` (default seed 0; ``--workers`` runs
+the seeds on a local Dask cluster, the ``sweep`` extra, with the same report).  Prints one summary line per check
 family and seed, then "all checks passed" or the failures; exits 1 on a
 failure of a must-hold check.
 """
@@ -717,14 +718,42 @@ def run(seed, n_polygons=12, n_curved=8, n_mus=3, out=print):
     return fails
 
 
+def run_seed(job):
+    """One seed's checks with its report lines collected (for --workers):
+    ``job`` = (seed, polygons, curved, mus); returns (lines, failures)."""
+    seed, n_polygons, n_curved, n_mus = job
+    lines = []
+    fails = run(seed, n_polygons, n_curved, n_mus, out=lines.append)
+    return lines, fails
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("seeds", nargs="*", type=int, default=[0], help="random seeds (default: 0)")
     ap.add_argument("--polygons", type=int, default=12, help="polygons per seed (default 12)")
     ap.add_argument("--curved", type=int, default=8, help="curved parts per seed (default 8)")
     ap.add_argument("--mus", type=int, default=3, help="random rational mu per part (default 3)")
+    ap.add_argument("--workers", type=int, default=None,
+                    help="run the seeds on a local Dask cluster of N workers (exactgrasp.sweep; the sweep "
+                         "extra); the same report, printed in seed order")
     args = ap.parse_args(argv)
     fails = []
+    if args.workers:
+        from exactgrasp.sweep.runner import map_on_cluster
+        from exactgrasp.sweep.tasks import Status
+        jobs = [(seed, args.polygons, args.curved, args.mus) for seed in args.seeds]
+        done = {}
+        for i, status, value in map_on_cluster(run_seed, jobs, workers=args.workers):
+            if status == Status.OK.value:
+                done[i] = value
+            else:
+                fails.append(f"seed {args.seeds[i]}: the cluster task ended with {status}: {value}")
+        for i in sorted(done):
+            lines, f = done[i]
+            for line in lines:
+                print(line)
+            fails += f
+        return report(fails)
     for seed in args.seeds:
         fails += run(seed, args.polygons, args.curved, args.mus)
     return report(fails)

@@ -281,6 +281,23 @@ def test_proofs_script_runs_its_family_on_the_cluster():
     assert len(strip(dask.stdout)) == 6
 
 
+def test_friction_proofs_run_their_seeds_on_the_cluster():
+    """proofs/check_friction.py --workers: the seeds run on the cluster and
+    the report is the serial one, line for line (timings aside)."""
+    import re
+    script = os.path.join(ROOT, "proofs", "check_friction.py")
+    argv = [sys.executable, script, "0", "1", "--polygons", "2", "--curved", "1", "--mus", "1"]
+    serial = subprocess.run(argv, capture_output=True, text=True, env=_env(), timeout=180)
+    dask = subprocess.run(argv + ["--workers", "2"], capture_output=True, text=True, env=_env(), timeout=180)
+    assert serial.returncode == 0 and dask.returncode == 0, dask.stderr
+
+    def strip(text):
+        return [re.sub(r" \[seed \d+, [0-9.]+ s\]", "", line) for line in text.splitlines()]
+    assert strip(serial.stdout) == strip(dask.stdout)
+    assert sum(line.startswith("Lemma 1:") for line in strip(dask.stdout)) == 2   # one per seed, in order
+    assert "all checks passed" in dask.stdout
+
+
 def test_timeout_kills_what_the_task_started(tmp_path):
     """A task over its limit is killed with its whole process group (a
     subprocess it started too)."""
