@@ -37,12 +37,13 @@ from dataclasses import dataclass, field, replace
 from ..errors import UnsupportedError
 
 __all__ = ["PYMUNK_MISSING", "SqueezeSettings", "SqueezeRun", "ConvergedSqueeze", "require_pymunk",
-           "squeeze", "converged_squeeze", "angle_difference_deg"]
+           "squeeze", "converged_squeeze", "angle_difference_deg", "part_space", "add_jaw", "JAW_HALF_WIDTH",
+           "JAW_THICKNESS"]
 
 PYMUNK_MISSING = "pymunk is not installed: pip install 'exactgrasp[simulate]'"
 
-_JAW_HALF_WIDTH = 4.0   # R: the jaws are 8 part radii wide
-_JAW_THICKNESS = 0.5    # R
+JAW_HALF_WIDTH = 4.0   # R: the jaws are 8 part radii wide
+JAW_THICKNESS = 0.5    # R
 _JAW_MASS = 10.0        # part masses
 
 
@@ -166,6 +167,47 @@ def _height(verts, angle):
     return max(ys) - min(ys)
 
 
+def part_space(verts, start_deg: float, iterations: int, damping: float):
+    """A pymunk space (no gravity: the table is the plane of the space) with
+    the part: the polygon ``verts`` (centred at its centroid, radius 1)
+    turned to ``start_deg``, a unit-mass dynamic body.  Returns
+    ``(pymunk, space, body, rot)``, ``rot`` the turned vertices."""
+    pymunk = require_pymunk()
+    th = math.radians(start_deg)
+    c, s = math.cos(th), math.sin(th)
+    rot = [(c * x - s * y, s * x + c * y) for x, y in verts]
+    space = pymunk.Space()
+    space.iterations = iterations
+    space.collision_slop = 1e-4
+    space.damping = damping
+    space.gravity = (0.0, 0.0)
+    body = pymunk.Body(1.0, pymunk.moment_for_poly(1.0, rot))
+    shape = pymunk.Poly(body, rot, radius=0.0)
+    shape.friction, shape.elasticity = 1.0, 0.0
+    space.add(body, shape)
+    return pymunk, space, body, rot
+
+
+def add_jaw(pymunk, space, surface: float, sign: int, mu: float, force: float, reach: float):
+    """One jaw, a wide box whose contact surface is the line y = surface,
+    above the part (``sign`` 1) or below it (-1), with friction ``mu``; it
+    slides on a vertical groove of half-length ``reach`` and is driven by a
+    kinematic body through a pure velocity servo capped at ``force`` (set
+    the driver's velocity to move it).  Returns ``(jaw, driver)``."""
+    jaw = pymunk.Body(_JAW_MASS, float("inf"))
+    jaw.position = (0.0, surface + sign * JAW_THICKNESS / 2)
+    box = pymunk.Poly.create_box(jaw, (2 * JAW_HALF_WIDTH, JAW_THICKNESS))
+    box.friction, box.elasticity = float(mu), 0.0
+    driver = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+    driver.position = jaw.position
+    servo = pymunk.PivotJoint(driver, jaw, (0.0, 0.0), (0.0, 0.0))
+    servo.max_bias = 0.0          # a pure velocity servo ...
+    servo.max_force = force       # ... with a force cap
+    groove = pymunk.GrooveJoint(space.static_body, jaw, (0.0, -reach), (0.0, reach), (0.0, 0.0))
+    space.add(jaw, box, driver, servo, groove)
+    return jaw, driver
+
+
 def squeeze(verts, start_deg: float, mu: float, speed: float, settings: SqueezeSettings = SqueezeSettings(),
             record_every: int | None = None) -> SqueezeRun:
     """Squeeze the convex polygon ``verts`` starting at orientation ``start_deg``.
@@ -184,35 +226,13 @@ def squeeze(verts, start_deg: float, mu: float, speed: float, settings: SqueezeS
     record_every : int, optional
         Record a frame every this many steps (for animations).
     """
-    pymunk = require_pymunk()
-    th = math.radians(start_deg)
-    c, s = math.cos(th), math.sin(th)
-    rot = [(c * x - s * y, s * x + c * y) for x, y in verts]
-    space = pymunk.Space()
-    space.iterations = settings.iterations
-    space.collision_slop = 1e-4
-    space.damping = settings.damping
-    space.gravity = (0.0, 0.0)
-    body = pymunk.Body(1.0, pymunk.moment_for_poly(1.0, rot))
-    shape = pymunk.Poly(body, rot, radius=0.0)
-    shape.friction, shape.elasticity = 1.0, 0.0
-    space.add(body, shape)
+    pymunk, space, body, rot = part_space(verts, start_deg, settings.iterations, settings.damping)
     ys = [p[1] for p in rot]
-    half = _JAW_THICKNESS / 2
+    half = JAW_THICKNESS / 2
     jaws = []
     for sign, surface in ((1, max(ys) + settings.margin), (-1, min(ys) - settings.margin)):
-        jaw = pymunk.Body(_JAW_MASS, float("inf"))
-        jaw.position = (0.0, surface + sign * half)
-        box = pymunk.Poly.create_box(jaw, (2 * _JAW_HALF_WIDTH, _JAW_THICKNESS))
-        box.friction, box.elasticity = float(mu), 0.0
-        driver = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-        driver.position = jaw.position
+        jaw, driver = add_jaw(pymunk, space, surface, sign, mu, settings.squeeze_force, 100.0)
         driver.velocity = (0.0, -sign * speed)
-        servo = pymunk.PivotJoint(driver, jaw, (0.0, 0.0), (0.0, 0.0))
-        servo.max_bias = 0.0          # a pure velocity servo ...
-        servo.max_force = settings.squeeze_force   # ... with a force cap
-        groove = pymunk.GrooveJoint(space.static_body, jaw, (0.0, -100.0), (0.0, 100.0), (0.0, 0.0))
-        space.add(jaw, box, driver, servo, groove)
         jaws.append(jaw)
     top, bottom = jaws
 
@@ -240,7 +260,7 @@ def squeeze(verts, start_deg: float, mu: float, speed: float, settings: SqueezeS
         if n % check:
             continue
         x, y = body.position
-        if abs(x) > _JAW_HALF_WIDTH - 1.0 or not (bottom.position.y < y < top.position.y):
+        if abs(x) > JAW_HALF_WIDTH - 1.0 or not (bottom.position.y < y < top.position.y):
             escaped = True
             break
         g = gap()

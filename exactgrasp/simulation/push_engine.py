@@ -31,7 +31,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .engine import _JAW_HALF_WIDTH, _JAW_MASS, _JAW_THICKNESS, require_pymunk
+from .engine import JAW_HALF_WIDTH, JAW_THICKNESS, add_jaw, part_space
 
 __all__ = ["PushSettings", "PushRun", "push_grasp"]
 
@@ -77,33 +77,12 @@ def push_grasp(verts, start_deg: float, mu: float, settings: PushSettings = Push
                close: bool = True) -> PushRun:
     """Push the convex polygon ``verts`` (centred at its centroid, radius 1)
     with the upper jaw from orientation ``start_deg``, then close the lower jaw."""
-    pymunk = require_pymunk()
-    th = math.radians(start_deg)
-    c, s = math.cos(th), math.sin(th)
-    rot = [(c * x - s * y, s * x + c * y) for x, y in verts]
-    space = pymunk.Space()
-    space.iterations = settings.iterations
-    space.collision_slop = 1e-4
-    space.damping = settings.damping
-    body = pymunk.Body(1.0, pymunk.moment_for_poly(1.0, rot))
-    shape = pymunk.Poly(body, rot, radius=0.0)
-    shape.friction, shape.elasticity = 1.0, 0.0
-    space.add(body, shape)
+    pymunk, space, body, rot = part_space(verts, start_deg, settings.iterations, settings.damping)
     ys = [p[1] for p in rot]
-    half = _JAW_THICKNESS / 2
+    half = JAW_THICKNESS / 2
     jaws, drivers = [], []
     for sign, surface in ((1, max(ys) + settings.margin), (-1, min(ys) - settings.close_gap)):
-        jaw = pymunk.Body(_JAW_MASS, float("inf"))
-        jaw.position = (0.0, surface + sign * half)
-        box = pymunk.Poly.create_box(jaw, (2 * _JAW_HALF_WIDTH, _JAW_THICKNESS))
-        box.friction, box.elasticity = float(mu), 0.0
-        driver = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-        driver.position = jaw.position
-        servo = pymunk.PivotJoint(driver, jaw, (0.0, 0.0), (0.0, 0.0))
-        servo.max_bias = 0.0
-        servo.max_force = settings.force
-        groove = pymunk.GrooveJoint(space.static_body, jaw, (0.0, -1000.0), (0.0, 1000.0), (0.0, 0.0))
-        space.add(jaw, box, driver, servo, groove)
+        jaw, driver = add_jaw(pymunk, space, surface, sign, mu, settings.force, 1000.0)
         jaws.append(jaw)
         drivers.append(driver)
     top, bottom = jaws
@@ -119,7 +98,7 @@ def push_grasp(verts, start_deg: float, mu: float, settings: PushSettings = Push
         travel += v * dt
         if n % check:
             continue
-        if abs(body.position.x) > _JAW_HALF_WIDTH - 1.0:
+        if abs(body.position.x) > JAW_HALF_WIDTH - 1.0:
             escaped = True
             break
         hist.append((travel, body.angle))
