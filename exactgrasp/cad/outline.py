@@ -70,11 +70,8 @@ def to_float(v) -> float:
 
 # ------------------------------------------------------------- segments
 
-@dataclass(frozen=True)
-class Line:
-    p0: tuple
-    p1: tuple
-    where: str = ""
+class _Chord:
+    """Segments stored by their end points ``p0`` and ``p1``: start and end."""
 
     @property
     def start(self):
@@ -84,6 +81,13 @@ class Line:
     def end(self):
         return self.p1
 
+
+@dataclass(frozen=True)
+class Line(_Chord):
+    p0: tuple
+    p1: tuple
+    where: str = ""
+
     def reversed(self):
         return Line(self.p1, self.p0, self.where)
 
@@ -92,7 +96,7 @@ class Line:
 
 
 @dataclass(frozen=True)
-class Circular:
+class Circular(_Chord):
     """The arc of the circle about ``center`` from ``p0`` to ``p1``
     (``|p0 - center| = |p1 - center|`` exactly), counter-clockwise when
     ``ccw``; ``full`` for the whole circle (then ``p0 == p1``)."""
@@ -103,14 +107,6 @@ class Circular:
     ccw: bool = True
     full: bool = False
     where: str = ""
-
-    @property
-    def start(self):
-        return self.p0
-
-    @property
-    def end(self):
-        return self.p1
 
     def reversed(self):
         return Circular(self.center, self.p1, self.p0, not self.ccw, self.full, self.where)
