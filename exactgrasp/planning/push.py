@@ -202,6 +202,9 @@ class MixedPlanResult:
     margin: Fraction | None = None        # certified lower bound on the margin, degrees (exact rational)
     margin_reason: str = ""
     margin_per_action_deg: tuple = ()
+    lower_bound: int | None = None        # proven: every plan has at least this many actions
+    best_margin_upper_deg: float | None = None  # proven: no plan of this length has a larger class margin
+    margin_note: str = ""
     typed_degrees: tuple = ()             # the printed decimals (Fractions), each within typed_tol of its action
     typed_tol: Fraction = Fraction(0)
 
@@ -256,6 +259,10 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 1500, max_levels: int = 
         kinds_maps.insert(0, (ActionKind.SQUEEZE, sq, sq.starts))
     exact_classes = pa.pf.exact and all(not getattr(m, "has_ramps", False) and m.deterministic
                                         for _, m, _ in kinds_maps)
+    if exact_classes:
+        fast = _plan_by_intervals(sq, pa, kinds_maps, T, k, base, allow_squeeze, progress)
+        if fast is not None:
+            return fast
     ids = {}
     parent = {}
     queue = deque()
@@ -348,6 +355,56 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 1500, max_levels: int = 
                            algorithm=algorithm, optimality=why, states=ver.states, nodes=len(ids),
                            margin=margin, margin_reason=cert.reason,
                            margin_per_action_deg=cert.per_action_deg,
+                           typed_degrees=tuple(decimal_degrees(acts, tol)), typed_tol=tol, **base)
+
+
+def _plan_by_intervals(sq, pa, kinds_maps, T, k, base, allow_squeeze, progress):
+    """The mixed Algorithm A (:mod:`~exactgrasp.planning.push_intervals`):
+    the shortest plan, proven, then the largest class margin among the plans
+    of that length (bisection, with its proven upper bound); None when the
+    interval argument does not apply (the caller searches states)."""
+    from .push_intervals import best_mixed_plan, mixed_applies, mixed_interval_plan
+    from .robust import decimal_degrees
+    maps = [(kind, m.g if kind is ActionKind.SQUEEZE else pa.pf.step_ramp()) for kind, m, _ in kinds_maps]
+    if mixed_applies(maps, k):
+        return None
+    algorithm = ("Algorithm A over squeezes and push-grasps (interval lower bound)" if allow_squeeze else
+                 "Algorithm A over push-grasps (interval lower bound)")
+    ia = mixed_interval_plan(maps, k, progress=progress)
+    if ia.actions is None:
+        return MixedPlanResult(False, algorithm=algorithm, proven=True,
+                               reason="no plan exists: the widths of the interval argument stop growing below "
+                                      "the hull of every first action's fixed points (proven)", **base)
+    L = len(ia.actions)
+    acts, kinds = list(ia.actions), list(ia.kinds)
+    best = best_mixed_plan(maps, k, L) if L >= 2 else None
+    upper, note = None, ""
+    if best is not None:
+        if verify_mixed_plan(sq, pa, best.actions, best.kinds).ok:
+            acts, kinds = list(best.actions), list(best.kinds)
+            upper = best.upper_deg
+            note = (f"the largest class margin among all {L}-action plans is below {upper:.6f} deg (proven: no chain "
+                    f"of class windows that wide); this plan's certified margin is below it by the bisection's "
+                    f"relative step and the centring")
+    ver = verify_mixed_plan(sq, pa, acts, kinds)
+    if not ver.ok:  # pragma: no cover - never hand out an unverified plan
+        raise ExactGraspError(f"internal error: the interval plan does not verify ({ver.reason})")
+    cert = certified_margin(sq, pa, acts, kinds)
+    lower, per, reason = cert.lower_deg, cert.per_action_deg, cert.reason
+    if best is not None and acts == list(best.actions):
+        cc = best.certificate
+        if lower is None or cc.lower_deg > lower:
+            lower, per, reason = cc.lower_deg, cc.per_action_deg, ""
+    if L == 1:
+        why = "proven: one action (no action leaves every orientation possible)"
+    else:
+        why = (f"proven by the interval lower bound (Algorithm A over squeezes and push-grasps): every plan has at "
+               f"least {ia.lower_bound} actions")
+    tol = min(Fraction(lower) / 100, Fraction(1, 2000)) if lower else Fraction(1, 2000)
+    return MixedPlanResult(True, actions=acts, kinds=kinds, final=ver.final, optimal=True, verified=True,
+                           algorithm=algorithm, optimality=why, states=ver.states, nodes=0,
+                           margin=lower, margin_reason=reason, margin_per_action_deg=per,
+                           lower_bound=ia.lower_bound, best_margin_upper_deg=upper, margin_note=note,
                            typed_degrees=tuple(decimal_degrees(acts, tol)), typed_tol=tol, **base)
 
 
