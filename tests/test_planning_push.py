@@ -211,10 +211,14 @@ def test_beam_fallback_finds_a_verified_plan():
         pts.append((Fraction(round(rr * math.cos(a) * 10 ** 6), 10 ** 6), Fraction(round(rr * math.sin(a) * 10 ** 6), 10 ** 6)))
     h = convex_hull(PartSpec("p10", points=tuple(pts)))
     g, pf = grasp_function(h), push_function(h)
-    res = plan_push_grasp(g, pf, max_nodes=30)
+    res = plan_push_grasp(g, pf, max_nodes=30, intervals=False)
     assert res.feasible and res.verified and not res.optimal and "beam" in res.algorithm
     assert verify_mixed_plan(g, pf, res.actions, res.kinds).ok
     assert _grid_check(h, res) == []
+    # the mixed Algorithm A: proven shortest, never longer than the beam's plan
+    best = plan_push_grasp(g, pf)
+    assert best.optimal and best.lower_bound == best.length <= res.length and "Algorithm A" in best.algorithm
+    assert _grid_check(h, best) == []
 
 
 def _perturbed(actions, eps_deg, rnd):

@@ -21,12 +21,14 @@ def push_plan_report(name, result, model, reading, mu, pf) -> dict:
            "final_deg": None if result.final is None else result.final.degrees(),
            "final": None if result.final is None else str(result.final),
            "period_deg": result.period_deg, "optimal": result.optimal, "verified": result.verified,
-           "algorithm": result.algorithm, "optimality": result.optimality,
+           "algorithm": result.algorithm, "optimality": result.optimality, "lower_bound": result.lower_bound,
            "margin": None if result.margin is None else decimal_string(result.margin),
            "margin_deg": None if result.margin is None else float(result.margin),
            "margin_kind": None if result.margin is None else "certified lower bound",
            "margin_reason": result.margin_reason or None,
            "margin_lower_deg": None if result.margin is None else decimal_string_floor(result.margin_lower_deg),
+           "best_margin_upper_deg": result.best_margin_upper_deg,
+           "margin_note": result.margin_note or None,
            "centre_of_mass": _com_json(pf.com),
            "push_function": pf.to_json()}
     if not result.feasible:
@@ -80,6 +82,9 @@ def push_plan_text(name, result, model, reading, mu, pf) -> str:
         if result.typed_degrees:
             lines.append(f"printed degrees: each within {decimal_string(result.typed_tol)} deg of its exact action, "
                          f"so typed in they keep a margin of >= {decimal_string_floor(result.margin_lower_deg)} deg")
+        if result.best_margin_upper_deg is not None:
+            lines.append(f"best margin: no {result.length}-action plan has a class margin of "
+                         f"{result.best_margin_upper_deg:.6f} deg or more (proven upper bound)")
     else:
         lines.append(f"margin: not certified ({result.margin_reason})")
     lines.append("")

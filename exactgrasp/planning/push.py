@@ -78,10 +78,20 @@ class PushGraspAction:
         self.pf = pf
         self._default = [None if m.exact is not None else nice_direction(m.lo, m.hi) for m in pf.maxima]
         self.starts = [m.exact if m.exact is not None else p for m, p in zip(pf.maxima, self._default)]
+        self._exact_g = pf.step_ramp() if pf.exact else None
+
+    def step_function(self, proxies=None):
+        """P as a step function (cached when its maxima are exact; else with
+        these proxies for the bracketed maxima)."""
+        if self._exact_g is not None:
+            return self._exact_g
+        return self.pf.step_ramp(proxies)
 
     def map_for(self, xs):
         """The exact step function equal to P on every orientation of xs
         (bracketed maxima replaced by refined proxies)."""
+        if self._exact_g is not None:
+            return self._exact_g
         proxies = []
         for m in self.pf.maxima:
             if m.exact is not None:
@@ -240,10 +250,17 @@ def _open_reps(state, starts, T, k):
 
 
 def plan_push_grasp(squeeze_map, push, max_nodes: int = 1500, max_levels: int = 12, progress=None,
-                    allow_squeeze: bool = True, beam_width: int = 6, beam_levels: int = 60) -> MixedPlanResult:
+                    allow_squeeze: bool = True, beam_width: int = 6, beam_levels: int = 60,
+                    intervals: bool = True) -> MixedPlanResult:
     """A shortest plan (breadth first over exact states and open action
     classes of both kinds) that orients the part modulo its rotational
     symmetry with squeezes and push-grasps; verified exactly.
+
+    Exact step functions (polygons with an exact centre of mass, zero
+    friction) go to the mixed Algorithm A (``intervals``; proven shortest,
+    with ``lower_bound``, and the largest class margin among the shortest
+    plans by bisection, with ``best_margin_upper_deg``).  Otherwise (ramps,
+    bracketed maxima, non-deterministic squeezes, or ``intervals=False``):
 
     When the breadth-first search passes ``max_nodes`` states, a beam search
     (``beam_width`` states per level, ranked by the float measure of the
@@ -259,7 +276,7 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 1500, max_levels: int = 
         kinds_maps.insert(0, (ActionKind.SQUEEZE, sq, sq.starts))
     exact_classes = pa.pf.exact and all(not getattr(m, "has_ramps", False) and m.deterministic
                                         for _, m, _ in kinds_maps)
-    if exact_classes:
+    if exact_classes and intervals:
         fast = _plan_by_intervals(sq, pa, kinds_maps, T, k, base, allow_squeeze, progress)
         if fast is not None:
             return fast
@@ -365,7 +382,7 @@ def _plan_by_intervals(sq, pa, kinds_maps, T, k, base, allow_squeeze, progress):
     interval argument does not apply (the caller searches states)."""
     from .push_intervals import best_mixed_plan, mixed_applies, mixed_interval_plan
     from .robust import decimal_degrees
-    maps = [(kind, m.g if kind is ActionKind.SQUEEZE else pa.pf.step_ramp()) for kind, m, _ in kinds_maps]
+    maps = [(kind, m.g if kind is ActionKind.SQUEEZE else pa.step_function()) for kind, m, _ in kinds_maps]
     if mixed_applies(maps, k):
         return None
     algorithm = ("Algorithm A over squeezes and push-grasps (interval lower bound)" if allow_squeeze else
@@ -525,8 +542,8 @@ def certified_margin(squeeze_map, push, actions, kinds, prec: int = 128) -> Marg
             else:
                 mx = pa.pf.maxima
                 proxies = _starts_of(pa, rel)
-                piece = pa.pf.step_ramp([None if m.exact is not None else pr
-                                         for m, pr in zip(mx, proxies)]).piece_at(rel)
+                piece = pa.step_function([None if m.exact is not None else pr
+                                          for m, pr in zip(mx, proxies)]).piece_at(rel)
                 t = next(t for t, pr in enumerate(proxies) if pr == piece.start)
                 lo_b, hi_b = mx[t].angle_ball(prec), mx[(t + 1) % len(mx)].angle_ball(prec)
                 out = (piece.fixed + phi, i)
@@ -612,8 +629,8 @@ def centred_plan(squeeze_map, push, actions, kinds):
             else:
                 mx = pa.pf.maxima
                 proxies = _starts_of(pa, rel)
-                piece = pa.pf.step_ramp([None if m.exact is not None else pr
-                                         for m, pr in zip(mx, proxies)]).piece_at(rel)
+                piece = pa.step_function([None if m.exact is not None else pr
+                                          for m, pr in zip(mx, proxies)]).piece_at(rel)
                 t = next(t for t, pr in enumerate(proxies) if pr == piece.start)
                 a_b, b_b = mx[t].angle_ball(64), mx[(t + 1) % len(mx)].angle_ball(64)
             r_b = rel.angle_ball(64)

@@ -83,8 +83,14 @@ class _Map:
         self.n = len(ps)
         self.N = 1 if self.single else self.n // copies
         if not self.single:
+            import numpy as np
+            from .intervals import _P
             self.lift = _Lift(g)
             self.SL, self.FL = self.lift.SL, self.lift.FL
+            sc = float(2 ** _P)
+            # float64 radians of the lifted values (enclosure midpoints, error below 1e-14): a filter only
+            self.S = np.array([(lo + hi) / 2 / sc for lo, hi in self.SL], dtype=float)
+            self.F = np.array([(lo + hi) / 2 / sc for lo, hi in self.FL], dtype=float)
 
     def st(self, i):
         return self.lift.start(i)
@@ -166,9 +172,61 @@ class _Family:
                     best = w
         return best
 
+    #: float comparisons closer than this (radians) are settled by the exact predicates
+    TOL = 1e-9
+
     def level(self, w, E=None, eb=None):
         """The widest run of any kind whose image is below w (E: whose image
-        plus E is at most w): a two-pointer sweep per map; None if none."""
+        plus E is at most w), or None: per map one vectorised binary search on
+        the float lift, every comparison closer than ``TOL`` decided by the
+        exact predicate instead, so the answer is :meth:`level_exact`'s."""
+        import numpy as np
+        tol = self.TOL
+        c, a, e = w
+        mw = self.maps[c]
+        X = mw.S[e] - mw.S[a]
+        Ef = 0.0 if E is None else (eb[0] + eb[1]) / 2 / float(2 ** 64)
+        best = None
+        for b, m in enumerate(self.maps):
+            if m.single:
+                continue
+            N, F, S = m.N, m.F, m.S
+
+            def ok(j, i):
+                cc = self.image_cmp(b, j, i, w, E, eb)
+                return cc < 0 if E is None else cc <= 0
+            i = np.arange(N)
+            target = F[i] + X - Ef
+            j = np.searchsorted(F, target, side="left" if E is None else "right") - 1
+            j = np.minimum(j, i + N - 2)
+            unsure = np.abs(F[np.clip(j, 0, len(F) - 1)] - target) < tol
+            nxt = np.clip(j + 1, 0, len(F) - 1)
+            unsure |= (j + 1 <= i + N - 2) & (np.abs(F[nxt] - target) < tol)
+            jj = j.tolist()
+            for t in np.nonzero(unsure)[0].tolist():
+                lo, hi = t - 1, t + N - 2           # the last j in [t, t + N - 2] with ok(j, t); t - 1: none
+                while hi > lo:
+                    mid = (lo + hi + 1) // 2
+                    if ok(mid, t):
+                        lo = mid
+                    else:
+                        hi = mid - 1
+                jj[t] = lo
+            j = np.array(jj)
+            valid = j >= i
+            if not valid.any():
+                continue
+            Wd = np.where(valid, S[np.clip(j + 1, 0, len(S) - 1)] - S[i], -np.inf)
+            top = Wd.max()
+            for t in np.nonzero(Wd >= top - tol)[0].tolist():
+                cand = (b, t, int(j[t]) + 1)
+                if best is None or self.width_cmp(best, cand) < 0:
+                    best = cand
+        return best
+
+    def level_exact(self, w, E=None, eb=None):
+        """:meth:`level` by a two-pointer sweep per map on the exact
+        predicates alone (the reference the tests compare with)."""
         best = None
         for b, m in enumerate(self.maps):
             if m.single:
