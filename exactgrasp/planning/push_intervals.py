@@ -296,7 +296,7 @@ def chain_actions(fam, first, runs, centre=True):
     """A plan through the chain: the first action of map ``first`` at 0, then
     for each run (b, a, e) an action in its window (hi - S_e, lo - S_a] of
     the virtual hull [lo, hi] (the run's end fixed points, moved by the
-    previous action): its centre (a simple rational direction within 1 % of
+    previous action): its centre (a simple rational direction within 0.05 % of
     the window of the exact centre) or the simplest direction inside."""
     m0 = fam.maps[first]
     acts, kinds = [_ZERO], [m0.kind]
@@ -317,7 +317,7 @@ def chain_actions(fam, first, runs, centre=True):
 
 
 def _centre(c_lo: Orientation, c_hi: Orientation):
-    """A rational direction within 1 % of the window of the centre of the ccw
+    """A rational direction within 0.05 % of the window of the centre of the ccw
     arc (c_lo, c_hi), inside it (checked exactly); None if the arc is too thin
     for floats."""
     from ..numbers.orientation import ccw_between
@@ -325,7 +325,7 @@ def _centre(c_lo: Orientation, c_hi: Orientation):
     w = float(_ccw(c_lo.angle_ball(128), c_hi.angle_ball(128)).mid())
     if not w > 1e-9:
         return None
-    mid, band = a + w / 2, w / 100
+    mid, band = a + w / 2, w / 2000
 
     def o(t):
         return Orientation(Fraction(math.cos(t)).limit_denominator(10 ** 12),
