@@ -9,7 +9,13 @@ certified margin and centring) for the pie and random pentagons to
 octagons, and for the n-gons up to --plan-max-n (the exact search stops at
 1500 states and falls back to the beam search: plans are verified either way).
 
+Mixed plans of near-regular n-gons (--plan-ngons, default 10,30,100): the
+mixed Algorithm A (proven shortest, best class margin with its proven upper
+bound) and, up to --states-max-n (default 30), the exact-state search with
+its beam fallback that preceded it (``intervals=False``), side by side.
+
 Usage: python benchmarks/bench_push.py [--max-n 10000] [--plan-max-n 10]
+           [--plan-ngons 10,30,100] [--states-max-n 30]
 """
 import argparse
 import math
@@ -55,7 +61,10 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--max-n", type=int, default=10000)
     ap.add_argument("--plan-max-n", type=int, default=10)
+    ap.add_argument("--plan-ngons", default="10,30,100")
+    ap.add_argument("--states-max-n", type=int, default=30)
     a = ap.parse_args()
+    ngon_plans([int(x) for x in a.plan_ngons.split(",") if x], a.states_max_n)
     print("centre of mass and push function (CPU s, median of 3)")
     print(f"{'part':>14} {'pieces':>7} {'com':>9} {'push':>9} {'steps':>6}")
     n = 10
@@ -86,6 +95,27 @@ def main():
         m = "-" if r.margin is None else f"{float(r.margin):.4f}"
         print(f"{name:>22}: {dt:7.2f} s, {r.length:>3} actions ({sum(k == 'push-grasp' for k in r.action_kinds)} push), "
               f"margin {m}, {'optimal' if r.optimal else 'not proven optimal'}, {r.nodes} states")
+
+
+def ngon_plans(ns, states_max_n):
+    """plan --push-grasp on near-regular n-gons: the mixed Algorithm A, and
+    the exact-state search (with its beam fallback) for n <= states_max_n."""
+    print("mixed plans of near-regular n-gons (wall s, including the push function and the margin)")
+    for n in ns:
+        h = ngon(n)
+        runs = [("Algorithm A", True)] + ([("state search", False)] if n <= states_max_n else [])
+        for label, iv in runs:
+            t = time.perf_counter()
+            g, pf = grasp_function(h), push_function(h)
+            r = plan_push_grasp(g, pf, intervals=iv)
+            dt = time.perf_counter() - t
+            m = "-" if r.margin is None else f"{float(r.margin):.6f}"
+            up = "-" if r.best_margin_upper_deg is None else f"{r.best_margin_upper_deg:.6f}"
+            print(f"{n:>5}-gon {label:>13}: {dt:8.2f} s, {r.length:>4} actions "
+                  f"({sum(k == 'push-grasp' for k in r.action_kinds)} push), lower bound {r.lower_bound}, "
+                  f"margin >= {m} deg, best below {up}, {'optimal' if r.optimal else 'not proven optimal'}",
+                  flush=True)
+    print()
 
 
 if __name__ == "__main__":

@@ -492,7 +492,11 @@ def _ccw_ball(a_ball, b_ball):
     two_pi = 2 * pi_ball()
     v = b_ball - a_ball
     k = math.floor(float(v.mid()) / float(two_pi.mid()))
-    return v - k * two_pi
+    v = v - k * two_pi
+    if v.upper() >= two_pi.lower():
+        # straddles 2 pi: the true value may be just above 0; never overstate it
+        v = v - two_pi
+    return v
 
 
 def _breakpoint_ball(x, prec):
