@@ -287,3 +287,39 @@ def test_printed_plan_survives_errors_in_float_simulation(n, seed):
         typed_off = float(res.typed_degrees[-1]) - res.actions[-1].degrees()
         got = part.run(psi + 0.123, acts, res.action_kinds)
         assert _dist(got, final + d[-1] + typed_off) < 1e-5, (psi, got, final)
+
+
+# ------------------------------------------- A' bound (ramps, bracketed maxima)
+
+def test_ramp_bound_meets_the_exact_length_on_polygons():
+    """The over-estimated A' bound (enclosures, ramps allowed) is a lower
+    bound; on polygons it meets the exact interval length."""
+    from exactgrasp.planning.push_intervals import mixed_ramp_lower_bound, push_table, squeeze_table
+    for n, seed in SEEDS:
+        h = random_polygon(n, seed)
+        g, pf, sq, pa = problem(h)
+        res = plan_push_grasp(g, pf)
+        lb, _ = mixed_ramp_lower_bound([squeeze_table(sq, 1), push_table(pf, 1)])
+        assert lb == res.length, (n, seed)
+
+
+def test_pie_gets_a_proven_lower_bound():
+    """The pie (a ramp in its squeeze map, two transcendental push maxima):
+    4 actions found, not proven optimal, every plan has at least 3;
+    consistent with a search over every class (boundaries from proxies of the
+    bracketed maxima, so not itself a proof) finding no 2-action plan."""
+    from exactgrasp.parts.builtin import load_builtin
+    h = convex_hull(load_builtin("pie-40"))
+    g, pf, sq, pa = problem(h)
+    res = plan_push_grasp(g, pf)
+    assert res.length == 4 and res.lower_bound == 3 and not res.optimal and "lower bound 3" in res.optimality
+    assert brute_force_length(sq, pa, 2) is None
+
+
+def test_cli_json_reports_bounds(capsys):
+    import json
+    from exactgrasp.cli import main
+    assert main(["plan", "triangle", "--push-grasp", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["optimal"] and out["lower_bound"] == out["length"] == 3
+    assert out["margin_deg"] <= out["best_margin_upper_deg"] and "largest class margin" in out["margin_note"]

@@ -360,6 +360,16 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 1500, max_levels: int = 
     else:
         optimal, why = False, ("not proven optimal: shortest found over one action per open class (a map with "
                                "ramps, or push maxima known by certified brackets, makes the classes approximate)")
+    lower = len(acts) if optimal else None
+    if not optimal:
+        lb = _ramp_bound(sq, pa, k, allow_squeeze)
+        if lb is not None and lb >= len(acts):
+            optimal, lower = True, len(acts)
+            why = ("proven by the interval lower bound over both kinds (Algorithm A' on certified enclosures): "
+                   f"every plan has at least {lb} actions")
+        elif lb is not None:
+            lower = lb
+            why += (f"; proven lower bound {lb} actions (Algorithm A' over both kinds, on certified enclosures)")
     # the actions towards the centres of their windows (same length, larger certified margin)
     acts, cert = centred_plan(sq, pa, acts, kinds)
     ver = verify_mixed_plan(sq, pa, acts, kinds)
@@ -371,8 +381,23 @@ def plan_push_grasp(squeeze_map, push, max_nodes: int = 1500, max_levels: int = 
     return MixedPlanResult(True, actions=acts, kinds=kinds, final=ver.final, optimal=optimal, verified=True,
                            algorithm=algorithm, optimality=why, states=ver.states, nodes=len(ids),
                            margin=margin, margin_reason=cert.reason,
-                           margin_per_action_deg=cert.per_action_deg,
+                           margin_per_action_deg=cert.per_action_deg, lower_bound=lower,
                            typed_degrees=tuple(decimal_degrees(acts, tol)), typed_tol=tol, **base)
+
+
+def _ramp_bound(sq, pa, k, allow_squeeze):
+    """The mixed A' lower bound (:func:`~exactgrasp.planning.push_intervals.mixed_ramp_lower_bound`)
+    for parts without rotational symmetry and deterministic squeezes, or None."""
+    from .push_intervals import mixed_ramp_lower_bound, push_table, squeeze_table
+    if k != 1 or not sq.deterministic or not getattr(sq, "monotone", False):
+        return None
+    tables = [push_table(pa.pf, 1)]
+    if allow_squeeze:
+        tables.append(squeeze_table(sq, 1))
+    if any(t is None for t in tables):
+        return None
+    lb, _ = mixed_ramp_lower_bound(tables)
+    return lb
 
 
 def _plan_by_intervals(sq, pa, kinds_maps, T, k, base, allow_squeeze, progress):

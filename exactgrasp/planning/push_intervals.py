@@ -481,3 +481,170 @@ def best_mixed_plan(maps, copies: int, k: int, rel: float = 1e-5, iters: int = 4
         up = hi_deg / 4
     upper = math.nextafter(up, math.inf)
     return BestMixedPlan(acts, kinds, cert, upper, first, runs)
+
+
+# ------------------------------------- step-ramp maps and bracketed maxima (A')
+
+class _Table:
+    """One kind's pieces as certified integer enclosures of the lifted
+    angles (2^64 rad): ``S[i]`` for every start, ``F[i]`` for the steps'
+    fixed points (lifted into their own piece), ``ramp[i]``; ``n`` pieces over
+    the full turn, ``N`` per period, ``L1`` a lower bound of the hull of the
+    image of the circle."""
+
+    def __init__(self, sb, fb, ramp, copies, L1):
+        from .intervals import _two_pi_bounds
+        tp = _two_pi_bounds()
+        n = len(sb)
+        S, c = [], 0
+        for k, b in enumerate(sb):
+            if k and b[1] < sb[k - 1][0]:
+                c += 1
+            elif k and not b[0] > sb[k - 1][1]:
+                raise ValueError("overlapping start enclosures")
+            S.append((b[0] + c * tp[0], b[1] + c * tp[1]))
+        if c > 1:
+            raise ValueError("the starts wrap more than once")
+        F = {}
+        for k, f in fb.items():
+            # the lift of F_k in [S_k, S_k + 2 pi): F_k lies in its own piece, shorter than a turn
+            q = 0
+            while f[1] + q * tp[1] < S[k][0] - 2 ** 24:
+                q += 1
+            F[k] = (f[0] + q * tp[0], f[1] + q * tp[1])
+        self.n, self.N, self.tp, self.ramp, self.L1 = n, n // copies, tp, ramp, L1
+        self._S, self._F = S, F
+
+    def S(self, i):
+        q, k = divmod(i, self.n)
+        b = self._S[k]
+        return b[0] + q * self.tp[0], b[1] + q * self.tp[1]
+
+    def F(self, i):
+        q, k = divmod(i, self.n)
+        b = self._F[k]
+        return b[0] + q * self.tp[0], b[1] + q * self.tp[1]
+
+    def is_ramp(self, i):
+        return self.ramp[i % self.n]
+
+
+def _ball_int_bounds(ball):
+    from .intervals import _ball_bounds
+    from ..numbers.real import working_precision
+    with working_precision(160, exactly=True):
+        two_pi = 2 * pi_ball()
+        if float(ball.mid()) < 0:
+            ball = ball + two_pi
+        return _ball_bounds(ball)
+
+
+def squeeze_table(amap, copies: int):
+    """The squeeze map's table (exact breakpoints; ramps allowed), or None."""
+    from .search import hulls_of
+    g = amap.g
+    ps = g.pieces
+    if any(p.full for p in ps) or len(ps) % copies:
+        return None
+    if any(p.kind != RAMP and not p.contains(p.fixed) for p in ps):
+        return None
+    sb = [_angle_bounds(p.start) for p in ps]
+    fb = {k: _angle_bounds(p.fixed) for k, p in enumerate(ps) if p.kind != RAMP}
+    T = Orientation(1, 0) if copies == 1 else None
+    if T is None:
+        return None
+    L1 = _hull_lo(hulls_of(amap.image_full(), T, 1))
+    try:
+        return _Table(sb, fb, [p.kind == RAMP for p in ps], copies, L1)
+    except ValueError:
+        return None
+
+
+def push_table(pf, copies: int, prec: int = 128):
+    """The push function's table: maxima from certified balls (exact or
+    bracketed), minima exact; None if its enclosures overlap."""
+    if len(pf.maxima) < 2 or len(pf.maxima) % copies:
+        return None
+    sb = [_ball_int_bounds(m.angle_ball(prec)) for m in pf.maxima]
+    fx = pf.fixed_points()
+    fb = {k: _angle_bounds(o) for k, o in enumerate(fx)}
+    try:
+        t = _Table(sb, fb, [False] * len(sb), copies, 0)
+    except ValueError:
+        return None
+    N = t.N
+    t.L1 = min(t.F(i + N - 1)[0] - t.F(i)[1] for i in range(N))
+    return t
+
+
+def _hull_lo(hs):
+    from .intervals import _two_pi_bounds
+    if not hs:
+        return None
+    tp = _two_pi_bounds()
+    out = None
+    for h in hs:
+        if h.is_point():
+            return 0
+        lo, hi = _angle_bounds(h.lo), _angle_bounds(h.hi)
+        wrap = 1 if h.hi < h.lo else 0
+        v = hi[0] + wrap * tp[0] - lo[1]
+        out = v if out is None else min(out, v)
+    return out
+
+
+def mixed_ramp_lower_bound(tables, max_levels: int = 200):
+    """A proven lower bound on the length of every mixed plan when some map
+    has ramps or bracketed breakpoints (Algorithm A' of docs/planning.md over
+    several kinds): each width ``W_(m+1)`` is over-estimated on the upper
+    ends of certified enclosures as the widest preimage of an arc of width
+    ``W_m`` under any kind's pieces (runs whose first and last pieces may be
+    partial ramps), which only weakens the bound.  Every plan has at least
+    ``1 + min {m : min_K L_K <= W_m}`` actions.  Returns (k, reason)."""
+    tables = [t for t in tables if t is not None]
+    if not tables or any(t.L1 is None for t in tables):
+        return None, "no table"
+    L1 = min(t.L1 for t in tables)
+    if L1 <= 0:
+        return 1, ""
+    Whi = None
+    for t in tables:
+        for i in range(t.n):
+            if not t.is_ramp(i):
+                w = t.S(i + 1)[1] - t.S(i)[0]
+                Whi = w if Whi is None else max(Whi, w)
+    if Whi is None:
+        return None, "no step"
+    m = 1
+    for _ in range(max_levels):
+        if L1 <= Whi:
+            return m + 1, ""
+        best = Whi
+        for t in tables:
+            N = t.N
+            for i in range(t.n):
+                for j in range(i, i + N):
+                    ri, rj = t.is_ramp(i), t.is_ramp(j)
+                    if not ri and not rj:
+                        if not t.F(j)[0] - t.F(i)[1] < Whi:
+                            continue
+                        w = t.S(j + 1)[1] - t.S(i)[0]
+                    elif ri and not rj:
+                        x = max(t.S(i)[0], t.F(j)[0] - Whi)
+                        if not x < t.S(i + 1)[1]:
+                            continue
+                        w = t.S(j + 1)[1] - x
+                    elif not ri and rj:
+                        if j == i or not t.F(i)[1] + Whi > t.S(j)[0]:
+                            continue
+                        w = min(t.S(j + 1)[1], t.F(i)[1] + Whi) - t.S(i)[0]
+                    else:
+                        w = Whi
+                    if j == i + N - 1:
+                        return m + 2, ""          # a whole period may fit at the next level
+                    best = max(best, w)
+        if best <= Whi:
+            return None, "the over-estimated widths stall"
+        Whi = best
+        m += 1
+    return None, "no bound within the level budget"
