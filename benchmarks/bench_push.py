@@ -94,7 +94,7 @@ def main():
         dt = time.perf_counter() - t
         m = "-" if r.margin is None else f"{float(r.margin):.4f}"
         print(f"{name:>22}: {dt:7.2f} s, {r.length:>3} actions ({sum(k == 'push-grasp' for k in r.action_kinds)} push), "
-              f"margin {m}, {'optimal' if r.optimal else 'not proven optimal'}, {r.nodes} states")
+              f"margin {m}, lower bound {r.lower_bound}, {'optimal' if r.optimal else 'not proven optimal'}, {r.nodes} states")
 
 
 def ngon_plans(ns, states_max_n):
