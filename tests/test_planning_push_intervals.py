@@ -323,3 +323,23 @@ def test_cli_json_reports_bounds(capsys):
     out = json.loads(capsys.readouterr().out)
     assert out["optimal"] and out["lower_bound"] == out["length"] == 3
     assert out["margin_deg"] <= out["best_margin_upper_deg"] and "largest class margin" in out["margin_note"]
+
+
+def test_float_simulator_sees_errors_beyond_the_margin():
+    """The replay above is not vacuous: errors of up to 3 times the margin
+    send some grid starts elsewhere for this polygon's plan (the class margin
+    is close to the plan's true margin)."""
+    h = random_polygon(6, 1)
+    g, pf, sq, pa = problem(h)
+    res = plan_push_grasp(g, pf)
+    part = FloatPart(_vertices(h))
+    eps = 3 * float(res.margin_lower_deg)
+    rnd = random.Random(1)
+    final = res.final.degrees()
+    typed_off = float(res.typed_degrees[-1]) - res.actions[-1].degrees()
+    bad = 0
+    for psi in range(0, 360, 7):
+        d = [rnd.uniform(-eps, eps) for _ in res.actions_deg]
+        got = part.run(psi + 0.123, [a + e for a, e in zip(res.actions_deg, d)], res.action_kinds)
+        bad += _dist(got, final + d[-1] + typed_off) > 1e-5
+    assert bad > 0

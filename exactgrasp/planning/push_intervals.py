@@ -43,6 +43,7 @@ from ..numbers.orientation import measure_cmp
 from ..numbers.real import pi_ball
 from .intervals import _Lift, _angle_bounds
 from .nice import nice_direction
+from .robust import _angle_of_deg
 
 __all__ = ["mixed_applies", "MixedIntervalPlan", "mixed_interval_plan", "mixed_margin_chain",
            "chain_actions", "chain_certificate", "ChainCertificate", "best_mixed_plan"]
@@ -416,11 +417,6 @@ def chain_certificate(fam: _Family, first, runs, actions, prec: int = 128) -> Ch
     deg = math.degrees(best)
     q = Fraction(math.floor(deg * 1e6 * (1 - 1e-9)), 10 ** 6)
     return ChainCertificate(max(q, Fraction(0)), tuple(per))
-
-
-def _angle_of_deg(deg: float) -> Orientation:
-    t = Fraction(math.tan(math.radians(deg) / 2)).limit_denominator(10 ** 12)
-    return Orientation(1 - t * t, 2 * t)
 
 
 @dataclass
