@@ -212,7 +212,10 @@ def test_beam_fallback_finds_a_verified_plan():
     h = convex_hull(PartSpec("p10", points=tuple(pts)))
     g, pf = grasp_function(h), push_function(h)
     res = plan_push_grasp(g, pf, max_nodes=30, intervals=False)
-    assert res.feasible and res.verified and not res.optimal and "beam" in res.algorithm
+    assert res.feasible and res.verified and "beam" in res.algorithm
+    # the beam's plan is optimal only when the A' bound (enclosures) meets its length
+    assert res.lower_bound is not None and res.optimal == (res.lower_bound == res.length)
+    assert not res.optimal or "Algorithm A'" in res.optimality
     assert verify_mixed_plan(g, pf, res.actions, res.kinds).ok
     assert _grid_check(h, res) == []
     # the mixed Algorithm A: proven shortest, never longer than the beam's plan
