@@ -53,3 +53,27 @@ def test_irrational_ends_by_comparison():
     c = Real.root([-2, 0, 0, 1], 1, 2)
     assert c < r < c + Fraction(1, 10 ** 6)
     assert r.denominator < 10 ** 4  # the simplest one: a continued-fraction convergent
+
+
+big = st.fractions(min_value=-10 ** 12, max_value=10 ** 12, max_denominator=10 ** 15)
+
+
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(a=big, b=big, closed=st.booleans(), snap=st.sampled_from(["none", "lo", "hi", "both", "near"]))
+def test_continued_fraction_equals_comparison_descent(a, b, closed, snap):
+    """simplest_between computes from the ends' continued fractions; the
+    comparison descent (simplest_by_comparison, the definition by the
+    Stern-Brocot tree) must give the same rational on every interval,
+    with integer ends, huge ends and tiny widths."""
+    lo, hi = min(a, b), max(a, b)
+    if snap in ("lo", "both"):
+        lo = Fraction(math.floor(lo))
+    if snap in ("hi", "both"):
+        hi = Fraction(math.ceil(hi))
+    if snap == "near":
+        hi = lo + Fraction(1, 10 ** 20)
+    if not closed and lo == hi:
+        hi = lo + 1
+    ref = simplest_by_comparison(lambda q: -1 if (q < lo if closed else q <= lo) else
+                                 (1 if (q > hi if closed else q >= hi) else 0))
+    assert simplest_between(lo, hi, closed=closed) == ref

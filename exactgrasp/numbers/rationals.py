@@ -27,9 +27,42 @@ def simplest_between(lo, hi, closed: bool = True) -> Fraction:
     lo, hi = Fraction(lo), Fraction(hi)
     if lo > hi or (not closed and lo == hi):
         raise ValueError("simplest_between: an empty interval")
-    if closed:
-        return simplest_by_comparison(lambda q: -1 if q < lo else (1 if q > hi else 0))
-    return simplest_by_comparison(lambda q: -1 if q <= lo else (1 if q >= hi else 0))
+    # the same answer as the comparison descent (simplest_by_comparison) on these ends, computed from the
+    # ends' continued fractions directly: O(log) integer divisions instead of O(log^2) comparisons
+    if lo < 0 < hi or (closed and (lo == 0 or hi == 0)):
+        return Fraction(0)
+    if hi <= 0:
+        return -_simplest_pos(-hi, -lo, closed)
+    return _simplest_pos(lo, hi, closed)
+
+
+def _simplest_pos(lo: Fraction, hi: Fraction, closed: bool) -> Fraction:
+    """simplest_between for 0 <= lo <= hi (lo < hi when open; lo > 0 when
+    closed): the continued-fraction recursion, unrolled.  With fl the integer
+    part of lo: the smallest integer of the interval if there is one, else
+    fl + 1/x with x the simplest rational of the reciprocal interval
+    (1/(hi - fl), 1/(lo - fl)) (closed ends stay closed)."""
+    # convergent matrix: the result is (p0 * x + p1) / (q0 * x + q1) for the x still to find
+    p0, q0, p1, q1 = 1, 0, 0, 1
+    inf_hi = False                       # hi = +infinity (after the reciprocal of a 0 gap)
+    while True:
+        fl = lo.numerator // lo.denominator
+        if closed and lo == fl:
+            x = Fraction(fl)
+            break
+        if inf_hi or fl + 1 < hi or (closed and fl + 1 == hi):
+            x = Fraction(fl + 1)
+            break
+        # lo and hi lie in [fl, fl + 1] with no integer strictly inside (open) / inside (closed)
+        a, b = hi - fl, lo - fl          # the reciprocal interval (1/a, 1/b); b = 0: (1/a, infinity)
+        p0, q0, p1, q1 = p0 * fl + p1, q0 * fl + q1, p0, q0
+        if b == 0:
+            # open at lo: x in (1/a, infinity); its simplest member is the least integer above 1/a
+            r = 1 / a
+            x = Fraction(r.numerator // r.denominator + 1)
+            break
+        lo, hi = 1 / a, 1 / b
+    return Fraction(p0 * x.numerator + p1 * x.denominator, q0 * x.numerator + q1 * x.denominator)
 
 
 def simplest_by_comparison(where) -> Fraction:

@@ -150,6 +150,20 @@ class _Lift:
         return self.f[i % self.n]
 
 
+_LIFTS = {}
+
+
+def lift_of(g) -> _Lift:
+    """The :class:`_Lift` of a step function, built once per function (Algorithm A and the
+    margin-optimal class search of :mod:`~exactgrasp.planning.robust` share it)."""
+    hit = _LIFTS.get(id(g))
+    if hit is None or hit[0] is not g:
+        if len(_LIFTS) > 16:
+            _LIFTS.clear()
+        hit = _LIFTS[id(g)] = (g, _Lift(g))
+    return hit[1]
+
+
 def _lt(x, y, u, v, exact):
     """x - y < u - v for lifted enclosures (x, y, u, v: (lo, hi) pairs),
     i.e. x + v < u + y; ``exact()`` decides (-1/0/1 for x - y vs u - v) when
@@ -170,7 +184,7 @@ def interval_plan(amap, progress=None) -> IntervalPlan:
     when the widths stop growing below the hull: no plan exists (proven)."""
     g = amap.g
     k = amap.copies
-    lift = _Lift(g)
+    lift = lift_of(g)
     n = lift.n
     N = n // k
     SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed

@@ -311,15 +311,15 @@ def margin_chain(amap, k: int, E: Orientation):
     iff the hull of the fixed points plus E fits in ``X_{k-1}``
     (docs/planning.md, "Margins").  Every comparison exact (enclosures first)."""
     from ..numbers.orientation import measure_cmp
-    from .intervals import _angle_bounds, _Lift
+    from .intervals import _angle_bounds, lift_of
     g = amap.g
     copies = amap.copies
-    base = _CHAIN_BASE.get(id(g))
-    if base is None or base[0] is not g:
-        if len(_CHAIN_BASE) > 16:
-            _CHAIN_BASE.clear()
-        base = _CHAIN_BASE[id(g)] = (g, _Lift(g), {})
-    lift, memo = base[1], base[2]
+    if k < 2:
+        return None
+    base = _chain_memo(amap)
+    if base is None:
+        return None
+    lift, memo = base
     n = lift.n
     N = n // copies
     SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed
@@ -351,29 +351,12 @@ def margin_chain(amap, k: int, E: Orientation):
             return False
         return measure_cmp(st(a), st(e), st(c), st(d)) < 0
 
-    def img_lt_img(j, i, b, a):
-        x, y, u, v = FL[j], FL[i], FL[b], FL[a]
-        if x[1] + v[1] < u[0] + y[0]:
-            return True
-        if x[0] + v[0] > u[1] + y[1]:
-            return False
-        return measure_cmp(fx(i), fx(j), fx(a), fx(b)) < 0
-
-    if k < 2 or N == 1:
-        return None
-    if "hi0" not in memo:
-        hi0 = 0
-        for i in range(1, N):
-            if img_lt_img(i + N - 1, i, hi0 + N - 1, hi0):
-                hi0 = i
-        best = 0
-        for i in range(1, N):
-            if wider(best, best + 1, i, i + 1):
-                best = i
-        memo["hi0"], memo["best"] = hi0, best
     hi0, best = memo["hi0"], memo["best"]
     levels = [(best, best + 1)]
-    flt = _FloatLift(lift, E)
+    flt = memo.get("float")
+    if flt is None:
+        flt = memo["float"] = _FloatLift(lift)
+    flt.set_E(E)
     for _ in range(k - 2):
         a, e = levels[-1]
         got = flt.level(a, e, N, fits, wider)
@@ -398,15 +381,63 @@ class _FloatLift:
 
     TOL = 1e-9
 
-    def __init__(self, lift, E):
+    def __init__(self, lift):
         import numpy as np
-        from .intervals import _P, _angle_bounds
+        from .intervals import _P
         sc = float(2 ** _P)
         self.np = np
         self.S = np.array([(lo + hi) / 2 / sc for lo, hi in lift.SL], dtype=float)
         self.F = np.array([(lo + hi) / 2 / sc for lo, hi in lift.FL], dtype=float)
+        self.E = 0.0
+
+    def set_E(self, E):
+        from .intervals import _P, _angle_bounds
         eb = _angle_bounds(E)
-        self.E = (eb[0] + eb[1]) / 2 / sc
+        self.E = (eb[0] + eb[1]) / 2 / float(2 ** _P)
+
+    def guide(self, k, N, hull, best, Es):
+        """Which of the window widths ``Es`` (radians, a numpy array) admit a
+        chain of :func:`margin_chain`, in float64 arithmetic for all of them
+        at once: a *guide* for the bisection, which decides every width it
+        reports by the exact :func:`margin_chain` (the floats only choose
+        which widths to try).  Each level is one lookup in the staircase
+        ``G(Y)`` = the widest run whose image is at most Y
+        (:meth:`staircase`).  Returns a boolean array."""
+        np, S, F = self.np, self.S, self.F
+        img, wid = self.staircase(N)
+        X = np.full(len(Es), S[best + 1] - S[best])
+        for _ in range(k - 2):
+            idx = np.searchsorted(img, X - Es, side="right") - 1
+            X = np.where(idx >= 0, wid[np.maximum(idx, 0)], -np.inf)
+        return F[hull + N - 1] - F[hull] + Es <= X
+
+    def staircase(self, N, chunk: int = 256):
+        """The upper staircase of the runs i..j (i < N, fewer than N steps):
+        images ``F_j - F_i`` increasing and the widest ``S_{j+1} - S_i`` of
+        the runs with at most that image (float64; built once, by chunks)."""
+        st = getattr(self, "_stair", None)
+        if st is not None and st[0] == N:
+            return st[1], st[2]
+        np, S, F = self.np, self.S, self.F
+        imgs, wids = [], []
+        d = np.arange(N - 1)
+        for i0 in range(0, N, chunk):
+            i = np.arange(i0, min(N, i0 + chunk))[:, None]
+            j = i + d[None, :]
+            im = (F[j] - F[i]).ravel()
+            wd = (S[j + 1] - S[i]).ravel()
+            o = np.argsort(im, kind="stable")
+            im, wd = im[o], np.maximum.accumulate(wd[o])
+            keep = np.ones(len(wd), dtype=bool)
+            keep[1:] = wd[1:] > wd[:-1]           # where the running maximum first reaches each value
+            imgs.append(im[keep])
+            wids.append(wd[keep])
+        im = np.concatenate(imgs)
+        wd = np.concatenate(wids)
+        o = np.argsort(im, kind="stable")
+        im, wd = im[o], np.maximum.accumulate(wd[o])
+        self._stair = (N, im, wd)
+        return im, wd
 
     def level(self, a, e, N, fits, wider):
         """The widest run (i, j + 1) with F_j - F_i + E <= S_e - S_a (runs of
@@ -498,22 +529,108 @@ def best_step_plan(amap, k: int, rel: float = 1e-5, iters: int = 40):
     lo_deg = 0.0
     hi_deg = min(180.0, max(display_measure_degrees(p.start, p.end) for p in ps) * 1.001 + 1e-9)
     best = None
+    probe = False
+    # a float64 guide brackets the best width first, for many widths at once; only the two exact calls
+    # just outside its bracket decide anything (and the bisection below goes on when the guide was wrong)
+    gb = _guide_bracket(amap, k, hi_deg, rel / 8)
+    if gb is not None:
+        for mid, want in ((gb[0] * (1 - rel / 4), True), (gb[1] * (1 + rel / 4), False)):
+            if mid <= lo_deg or mid >= hi_deg:
+                continue
+            E = _angle_of_deg(mid)
+            ch = margin_chain(amap, k, E)
+            if ch is not None:
+                best = ch
+                lo_deg = max(E.degrees(), min(_chain_width_deg(amap, ch) * (1 - 1e-9), hi_deg * (1 - 1e-12)))
+            else:
+                hi_deg = E.degrees()
+            if (ch is not None) != want:
+                break
     for _ in range(iters):
         if lo_deg > 0 and hi_deg / lo_deg < 1 + rel:
             break
-        mid = (lo_deg + hi_deg) / 2 if (lo_deg > 0 and hi_deg / lo_deg < 8) else \
-            math.sqrt(max(lo_deg, hi_deg * 1e-9) * hi_deg)
+        if probe:
+            # the chain found is usually the best one: test just above its least window first (one call
+            # then closes the bracket); a bisection step follows when it is not
+            mid = lo_deg * (1 + rel / 2)
+        else:
+            mid = (lo_deg + hi_deg) / 2 if (lo_deg > 0 and hi_deg / lo_deg < 8) else \
+                math.sqrt(max(lo_deg, hi_deg * 1e-9) * hi_deg)
         E = _angle_of_deg(mid)
         ch = margin_chain(amap, k, E)
         if ch is not None:
             best = ch
             lo_deg = max(E.degrees(), min(_chain_width_deg(amap, ch) * (1 - 1e-9), hi_deg * (1 - 1e-12)))
+            probe = not probe
         else:
             hi_deg = E.degrees()
+            probe = False
     if best is None:
         return None
     acts, classes = chain_plan(amap, best)
     return acts, classes, lo_deg, hi_deg
+
+
+def _guide_bracket(amap, k: int, hi_deg: float, rel: float, B: int = 48):
+    """(lo_deg, hi_deg) with lo feasible and hi infeasible for the float64
+    guide (:meth:`_FloatLift.guide`) and hi / lo < 1 + rel, or None.  Not a
+    decision: :func:`best_step_plan` tests both ends exactly."""
+    import math
+    base = _chain_memo(amap)
+    if base is None:
+        return None
+    lift, memo = base
+    np_ = __import__("numpy")
+    flt = memo.get("float")
+    if flt is None:
+        flt = memo["float"] = _FloatLift(lift)
+    N = lift.n // amap.copies
+    lo, hi = hi_deg * 1e-9, hi_deg
+    grid = np_.geomspace(lo, hi, B)
+    for _ in range(12):
+        ok = flt.guide(k, N, memo["hi0"], memo["best"], np_.radians(grid))
+        f = np_.nonzero(ok)[0]
+        if len(f) == 0:
+            return None
+        t = int(f.max())
+        if t == B - 1:
+            return None
+        lo, hi = float(grid[t]), float(grid[t + 1])
+        if hi / lo < 1 + rel:
+            return lo, hi
+        grid = np_.linspace(lo, hi, B)
+    return None
+
+
+def _chain_memo(amap):
+    """(lift, memo) for :func:`margin_chain` with the hull of the fixed points
+    (``memo["hi0"]``) and the widest step (``memo["best"]``) found exactly."""
+    from ..numbers.orientation import measure_cmp
+    from .intervals import _lt, lift_of
+    g = amap.g
+    base = _CHAIN_BASE.get(id(g))
+    if base is None or base[0] is not g:
+        if len(_CHAIN_BASE) > 16:
+            _CHAIN_BASE.clear()
+        base = _CHAIN_BASE[id(g)] = (g, lift_of(g), {})
+    lift, memo = base[1], base[2]
+    N = lift.n // amap.copies
+    if N <= 1:
+        return None
+    if "hi0" not in memo:
+        SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed
+        hi0 = 0
+        for i in range(1, N):
+            if _lt(FL[i + N - 1], FL[i], FL[hi0 + N - 1], FL[hi0],
+                   lambda: measure_cmp(fx(i), fx(i + N - 1), fx(hi0), fx(hi0 + N - 1))):
+                hi0 = i
+        best = 0
+        for i in range(1, N):
+            if _lt(SL[best + 1], SL[best], SL[i + 1], SL[i],
+                   lambda: measure_cmp(st(best), st(best + 1), st(i), st(i + 1))):
+                best = i
+        memo["hi0"], memo["best"] = hi0, best
+    return lift, memo
 
 
 # --------------------------------------------------- frontier and --margin
