@@ -42,27 +42,28 @@ def _simplest_pos(lo: Fraction, hi: Fraction, closed: bool) -> Fraction:
     part of lo: the smallest integer of the interval if there is one, else
     fl + 1/x with x the simplest rational of the reciprocal interval
     (1/(hi - fl), 1/(lo - fl)) (closed ends stay closed)."""
-    # convergent matrix: the result is (p0 * x + p1) / (q0 * x + q1) for the x still to find
+    # convergent matrix: the result is (p0 * x + p1) / (q0 * x + q1) for the x still to find; the ends
+    # as integer pairs ln/ld, hn/hd (positive denominators; no gcd on the way)
     p0, q0, p1, q1 = 1, 0, 0, 1
-    inf_hi = False                       # hi = +infinity (after the reciprocal of a 0 gap)
+    ln, ld, hn, hd = lo.numerator, lo.denominator, hi.numerator, hi.denominator
     while True:
-        fl = lo.numerator // lo.denominator
-        if closed and lo == fl:
-            x = Fraction(fl)
+        fl = ln // ld
+        if closed and ln == fl * ld:
+            xn, xd = fl, 1
             break
-        if inf_hi or fl + 1 < hi or (closed and fl + 1 == hi):
-            x = Fraction(fl + 1)
+        c = (fl + 1) * hd
+        if c < hn or (closed and c == hn):
+            xn, xd = fl + 1, 1
             break
         # lo and hi lie in [fl, fl + 1] with no integer strictly inside (open) / inside (closed)
-        a, b = hi - fl, lo - fl          # the reciprocal interval (1/a, 1/b); b = 0: (1/a, infinity)
+        an, bn = hn - fl * hd, ln - fl * ld          # hi - fl = an/hd, lo - fl = bn/ld
         p0, q0, p1, q1 = p0 * fl + p1, q0 * fl + q1, p0, q0
-        if b == 0:
-            # open at lo: x in (1/a, infinity); its simplest member is the least integer above 1/a
-            r = 1 / a
-            x = Fraction(r.numerator // r.denominator + 1)
+        if bn == 0:
+            # open at lo: x in (hd/an, infinity); its simplest member is the least integer above hd/an
+            xn, xd = hd // an + 1, 1
             break
-        lo, hi = 1 / a, 1 / b
-    return Fraction(p0 * x.numerator + p1 * x.denominator, q0 * x.numerator + q1 * x.denominator)
+        ln, ld, hn, hd = hd, an, ld, bn               # (1/(hi - fl), 1/(lo - fl))
+    return Fraction(p0 * xn + p1 * xd, q0 * xn + q1 * xd)
 
 
 def simplest_by_comparison(where) -> Fraction:

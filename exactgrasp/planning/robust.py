@@ -353,13 +353,17 @@ def margin_chain(amap, k: int, E: Orientation):
 
     hi0, best = memo["hi0"], memo["best"]
     levels = [(best, best + 1)]
-    flt = memo.get("float")
-    if flt is None:
-        flt = memo["float"] = _FloatLift(lift)
-    flt.set_E(E)
+    if N >= NUMPY_STEPS:
+        flt = memo.get("float")
+        if flt is None:
+            flt = memo["float"] = _FloatLift(lift)
+        flt.set_E(E)
+        level = flt.level
+    else:
+        level = _exact_level
     for _ in range(k - 2):
         a, e = levels[-1]
-        got = flt.level(a, e, N, fits, wider)
+        got = level(a, e, N, fits, wider)
         if got is None:
             return None
         levels.append(got)
@@ -370,6 +374,25 @@ def margin_chain(amap, k: int, E: Orientation):
 
 
 _CHAIN_BASE = {}
+#: step functions with at least this many steps per period use numpy (the float filter and the guide);
+#: smaller ones decide every comparison exactly in pure Python (no numpy import)
+NUMPY_STEPS = 256
+
+
+def _exact_level(a, e, N, fits, wider):
+    """:meth:`_FloatLift.level` without floats: the two-pointer sweep of
+    Algorithm A (the last fitting j never decreases as i grows), every
+    comparison on the exact predicates; the earliest widest run wins."""
+    bi = be = None
+    j = -1
+    for i in range(N):
+        if j < i - 1:
+            j = i - 1
+        while j + 1 <= i + N - 2 and fits(j + 1, i, a, e):
+            j += 1
+        if j >= i and (bi is None or wider(bi, be, i, j + 1)):
+            bi, be = i, j + 1
+    return None if bi is None else (bi, be)
 
 
 class _FloatLift:
@@ -580,6 +603,8 @@ def _guide_bracket(amap, k: int, hi_deg: float, rel: float, B: int = 48):
     if base is None:
         return None
     lift, memo = base
+    if lift.n // amap.copies < NUMPY_STEPS:
+        return _small_guide_bracket(amap, k, hi_deg, rel, lift, memo)
     np_ = __import__("numpy")
     flt = memo.get("float")
     if flt is None:
@@ -599,6 +624,54 @@ def _guide_bracket(amap, k: int, hi_deg: float, rel: float, B: int = 48):
         if hi / lo < 1 + rel:
             return lo, hi
         grid = np_.linspace(lo, hi, B)
+    return None
+
+
+def _small_guide_bracket(amap, k, hi_deg, rel, lift, memo):
+    """:func:`_guide_bracket` in pure Python (no numpy) for small step
+    functions: the staircase as sorted lists, one width at a time."""
+    import bisect
+    import math
+    from .intervals import _P
+    sc = float(2 ** _P)
+    S = [(lo + hi) / 2 / sc for lo, hi in lift.SL]
+    F = [(lo + hi) / 2 / sc for lo, hi in lift.FL]
+    N = lift.n // amap.copies
+    st = memo.get("small-stair")
+    if st is None:
+        pairs = sorted((F[j] - F[i], S[j + 1] - S[i]) for i in range(N) for j in range(i, i + N - 1))
+        img, wid, top = [], [], -math.inf
+        for x, w in pairs:
+            if w > top:
+                top = w
+                img.append(x)
+                wid.append(w)
+        st = memo["small-stair"] = (img, wid)
+    img, wid = st
+    hull = F[memo["hi0"] + N - 1] - F[memo["hi0"]]
+    X0 = S[memo["best"] + 1] - S[memo["best"]]
+
+    def ok(deg):
+        E = math.radians(deg)
+        X = X0
+        for _ in range(k - 2):
+            t = bisect.bisect_right(img, X - E) - 1
+            if t < 0:
+                return False
+            X = wid[t]
+        return hull + E <= X
+
+    lo, hi = hi_deg * 1e-9, hi_deg
+    if not ok(lo) or ok(hi):
+        return None
+    for _ in range(200):
+        if hi / lo < 1 + rel:
+            return lo, hi
+        mid = math.sqrt(lo * hi) if hi / lo > 8 else (lo + hi) / 2
+        if ok(mid):
+            lo = mid
+        else:
+            hi = mid
     return None
 
 
