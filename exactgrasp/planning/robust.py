@@ -193,6 +193,8 @@ def robust_plan(amap, actions, typed: bool = True) -> RobustPlan:
     return RobustPlan(acts, cert, degs, tc, classes, tol)
 
 
+#: maps with ramps: the margin-aware re-search is skipped when the plan is within this of the proven bound
+RAMP_BOUND_REL = 1e-3
 #: step functions with at most this many pieces get the margin-optimal class sequence (bisection)
 STEP_BISECT_PIECES = 2000
 #: maps with ramps: the margin-aware hull search runs for plans of at most this many squeezes, within this budget
@@ -256,7 +258,22 @@ def add_margin(result):
                               f"A's plan, centred")
     if rp is None:
         rp = robust_plan(amap, result.actions, typed=False)
-    if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps:
+    near_bound = False
+    if k >= 2 and amap.deterministic and amap.monotone and amap.has_ramps:
+        got = best_ramp_plan(amap, k)
+        if got is not None:
+            acts, cert, cls, U = got
+            c1 = rp.certificate
+            if acts is not None and (not c1.ok or (c1.slack is not None and c1.slack < cert.slack)):
+                degs, tol = typed_degrees(acts, cert)
+                rp = RobustPlan(acts, cert, degs, None, cls, tol)
+            result.best_margin_upper_deg = U
+            m = rp.certificate.margin_deg if rp.certificate.ok else 0.0
+            near_bound = m >= U * (1 - RAMP_BOUND_REL)
+            result.margin_note = (f"the largest class margin among all plans of at most {k} squeezes is below "
+                                  f"{U:.6f} deg (proven: the levels with ramps); this plan's is {m:.6f} deg")
+    if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps \
+            and not near_bound:
         # a knife edge or a small margin: the hull search acting only inside open classes
         from .search import search_hulls, search_hulls_margin
         alts = [search_hulls(amap, max_levels=k, open_only=True)]
@@ -269,8 +286,13 @@ def add_margin(result):
             c1, c2 = rp.certificate, rp2.certificate
             if c2.ok and (not c1.ok or (c2.slack is None) or (c1.slack is not None and c1.slack < c2.slack)):
                 rp = rp2
-                result.margin_note = ("plan re-searched inside open action classes for a larger margin (same "
-                                      "length; not proven the largest)")
+                note = "plan re-searched inside open action classes for a larger margin (same length"
+                if result.best_margin_upper_deg is not None:
+                    note += (f"; no plan of at most {k} squeezes has a class margin of "
+                             f"{result.best_margin_upper_deg:.6f} deg or more, proven")
+                else:
+                    note += "; not proven the largest"
+                result.margin_note = note + ")"
     ver = verify_plan(amap, rp.actions)
     if not ver.ok:  # pragma: no cover - centring keeps the classes; never print an unverified plan
         c = certify_margin(amap, result.actions)
@@ -706,6 +728,61 @@ def _chain_memo(amap):
     return lift, memo
 
 
+# ------------------------------------------- step-ramp maps: towards the bound
+
+def best_ramp_plan(amap, k: int, rel: float = 1e-4, iters: int = 24):
+    """For a monotone deterministic step-ramp map: the proven upper bound
+    ``U`` on the class margin of every plan of at most k squeezes
+    (:func:`~exactgrasp.planning.marginbound.ramp_margin_upper_deg`) and the
+    best plan the levels construct (:func:`~exactgrasp.planning.marginbound.ramp_margin_plan`),
+    centred and certified exactly: a bisection on the window E in (0, 4 U]
+    keeps the largest E whose proposed plan verifies and certifies a class
+    margin of at least E / 4.  Returns (actions, certificate, classes, U) --
+    actions None when no proposal certified -- or None when the bound does
+    not apply."""
+    import math
+    from .marginbound import ramp_margin_plan, ramp_margin_upper_deg
+    from .verify import verify_plan
+    if k < 2:
+        return None
+    U = ramp_margin_upper_deg(amap, k)
+    if U is None:
+        return None
+    best = None
+
+    def attempt(e_deg):
+        out = ramp_margin_plan(amap, k, math.radians(e_deg))
+        if out is None:
+            return None
+        acts = [_angle_of_deg(math.degrees(a) % 360.0) for a in out[0]]
+        acts[0] = _ZERO
+        cert = certify_margin(amap, acts, out[1], check_exact=False)
+        if not cert.ok or cert.slack is None or not verify_plan(amap, acts).ok:
+            return None
+        return acts, cert, out[1]
+
+    lo, hi = 0.0, 4 * U
+    for t in range(iters):
+        if lo > 0 and hi / lo < 1 + rel:
+            break
+        mid = hi * (1 - 1e-6) if t == 0 else ((lo + hi) / 2 if lo > 0 and hi / lo < 8 else
+                                               math.sqrt(max(lo, hi * 1e-9) * hi))
+        got = attempt(mid)
+        if got is not None and got[1].margin_deg * 4 >= mid * (1 - 1e-9):
+            lo = max(mid, got[1].margin_deg * 4)
+            if best is None or best[1].slack < got[1].slack:
+                best = got
+        else:
+            hi = mid
+    if best is None:
+        return None, None, None, U
+    acts, cert, cls = best
+    a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 6), classes=cls)
+    if c2.ok and c2.slack is not None and not (c2.slack < cert.slack) and verify_plan(amap, a2).ok:
+        return a2, c2, cls, U
+    return acts, certify_margin(amap, acts, cls), cls, U
+
+
 # --------------------------------------------------- frontier and --margin
 
 @dataclass
@@ -771,8 +848,18 @@ def frontier(amap, min_length: int, max_length: int, progress=None):
         best = None
         for L in range(min_length, max_length + 1):
             cand = []
+            upper = None
+            if amap.deterministic:
+                got = best_ramp_plan(amap, L)
+                if got is not None:
+                    upper = got[3]
+                    if got[0] is not None:
+                        degs, tol = typed_degrees(got[0], got[1])
+                        typed = certify_typed(amap, degs)
+                        rp = RobustPlan(got[0], got[1], degs, typed, got[2], tol)
+                        cand.append(FrontierRow(L, got[0], degs, got[1], upper, rp.typed_lower_deg))
             if L in found:
-                r = _row(amap, L, found[L], None, None)
+                r = _row(amap, L, found[L], None, upper)
                 cand.append(r)
             if base.feasible and base.length == L and base.margin is not None and base.margin.ok:
                 cand.append(FrontierRow(L, list(base.actions), list(base.typed_degrees), base.margin, None,
@@ -785,6 +872,7 @@ def frontier(amap, min_length: int, max_length: int, progress=None):
                 continue
             r = max(cand, key=lambda x: x.margin_deg)
             r.length = L
+            r.upper_deg = upper
             rows.append(r)
             best = r
     # monotone in the length: a shorter plan padded with free squeezes (deterministic maps only: under
@@ -820,7 +908,7 @@ def plan_with_margin(amap, margin_deg: Fraction, min_length: int, max_length: in
     for r in rows:
         if r.certificate.ok and min(r.certificate.lower_deg, r.typed_lower_deg) >= margin_deg:
             return r, "", ""
-    bounded = (bool(rows) and not applies(amap) and rows[0].length == min_length
+    bounded = (bool(rows) and rows[0].length == min_length
                and all(r.upper_deg is not None for r in rows) and len(rows) == max_length - min_length + 1)
     if bounded and all(r.upper_deg <= float(margin_deg) for r in rows):
         return None, "bounded", (f"no plan of at most {max_length} squeezes has a class margin of {margin_deg} deg "
