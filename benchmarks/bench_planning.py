@@ -99,6 +99,10 @@ def main(argv=None):
 def bench_margin(max_n):
     """Robust (default) against plain planning on near-regular n-gons."""
     print("robust planning (margin-optimal classes, centred, certified) against plain planning:", flush=True)
+    # one-time costs (module imports, constant balls) paid once on a small part, outside the timings
+    g0 = grasp_function(ngon(12, seed=99))
+    plan(g0, margin=False)
+    plan(g0)
     for n in (10, 30, 100, 300, 1000, 3000, 10000):
         if n > max_n:
             break

@@ -151,6 +151,18 @@ def hull_ends(amap, state):
     return (h.lo, "closed" if h.lc else "open"), (h.hi, "closed" if h.hc else "open")
 
 
+def first_hull_ends(amap):
+    """:func:`hull_ends` of the state after the first squeeze (computed once per map)."""
+    hit = getattr(amap, "_first_hull_ends", False)
+    if hit is False:
+        hit = hull_ends(amap, amap.image_full())
+        try:
+            amap._first_hull_ends = hit
+        except AttributeError:  # pragma: no cover - a map without a __dict__
+            pass
+    return hit
+
+
 class _Key:
     __slots__ = ("o",)
 
@@ -213,7 +225,7 @@ class Tracker:
     def __init__(self, amap, first_action=_ZERO):
         self.amap = amap
         self.acts = [first_action]
-        ends = hull_ends(amap, amap.image_full())
+        ends = first_hull_ends(amap)
         self.done = ends is None
         self.collapsed = self.done
         if ends is not None:

@@ -81,12 +81,14 @@ def _pq(m):
     return _man_exp_to_pq(m)
 
 
-def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None):
+def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None, compare: bool = True):
     """Re-choose the actions 2..k of a verified plan at the centres of their
     class windows (module docstring).  Returns (actions, certificate,
     classes); falls back to the given actions when centring does not certify
-    a larger margin."""
-    base = certify_margin(amap, actions, classes, check_exact=False)
+    a larger margin (``compare``; without it, only when centring does not
+    certify at all -- the given actions are mere references inside their
+    classes, as for :func:`chain_plan`)."""
+    base = certify_margin(amap, actions, classes, check_exact=False) if (compare or classes is None) else None
     if classes is None:
         classes = base.classes
     acts = list(actions)
@@ -129,7 +131,8 @@ def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None):
         out.append(phi)
         tr.advance(phi, new2, cls2)
     cert = certify_margin(amap, out, classes)
-    if not cert.ok or (base.ok and base.slack is not None and cert.slack is not None and cert.slack < base.slack):
+    if not cert.ok or (base is not None and base.ok and base.slack is not None and cert.slack is not None
+                       and cert.slack < base.slack):
         return list(actions), certify_margin(amap, actions, classes), classes
     return out, cert, classes
 
@@ -245,7 +248,7 @@ def add_margin(result):
         out = best_step_plan(amap, k)
         if out is not None:
             acts, cls, elo, ehi = out
-            a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 9), classes=cls)
+            a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 9), classes=cls, compare=False)
             if c2.ok:
                 degs, tol = typed_degrees(a2, c2)
                 rp = RobustPlan(a2, c2, degs, None, cls, tol)
@@ -536,11 +539,33 @@ def chain_plan(amap, chain):
     for a, e in chain["runs"]:
         S_a, S_e = ps[a % n].start, ps[e % n].start
         c_lo, c_hi = hi - S_e, lo - S_a
-        phi = nice_direction(c_lo, c_hi) if not c_lo == c_hi else c_hi
+        phi = _mid_direction(c_lo, c_hi) if not c_lo == c_hi else c_hi
         acts.append(phi)
         classes.append((a % n, (e - 1) % n))
         lo, hi = ps[a % n].fixed + phi, ps[(e - 1) % n].fixed + phi
     return acts, classes
+
+
+def _mid_direction(lo: Orientation, hi: Orientation) -> Orientation:
+    """A rational direction near the middle of the open ccw arc (lo, hi),
+    checked inside it exactly (else the simplest one): a reference for
+    :func:`centre_plan`, which re-chooses it."""
+    from ..numbers.orientation import ccw_between
+    with working_precision(160, exactly=True):
+        a = lo._turn_ball(160)
+        w = _measure_ball(lo, hi)
+        phi = _dir(a + w / 2)
+    if not phi == lo and not phi == hi and ccw_between(lo, phi, hi):
+        return phi
+    return nice_direction(lo, hi)
+
+
+def _measure_ball(lo, hi):
+    """The ccw measure of (lo, hi) as a ball in [0, 2 pi)."""
+    d = hi._turn_ball(160) - lo._turn_ball(160)
+    if d < 0:
+        d = d + 2 * pi_ball()
+    return d
 
 
 def _chain_width_deg(amap, chain) -> float:
