@@ -155,10 +155,13 @@ def _levels(lift, k: int, E: int):
                 continue
             rp = ramp(p)
             sp = s(p)
+            g_p = s(p + 1)[1] - eh if rp else f(p)[1]        # the largest image of an admissible lower end
             for q in range(p, p + 2 * N):     # a class may lie up to a turn beyond its end (ccw slacks)
+                rq = ramp(q)
+                if q > p and (s(q)[0] + eh if rq else f(q)[0]) - g_p > X:
+                    break                     # the images only grow with q (Gamma is monotone): none fits
                 if not ok_hi[q]:
                     continue
-                rq = ramp(q)
                 if not rp and not rq:
                     if p != q and f(q)[0] - f(p)[1] > X:
                         continue

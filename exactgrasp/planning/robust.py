@@ -199,7 +199,7 @@ def robust_plan(amap, actions, typed: bool = True) -> RobustPlan:
 #: maps with ramps: the margin-aware re-search is skipped when the plan is within this of the proven bound
 RAMP_BOUND_REL = 1e-3
 #: step functions with at most this many pieces get the margin-optimal class sequence (bisection)
-STEP_BISECT_PIECES = 2000
+STEP_BISECT_PIECES = 6000
 #: maps with ramps: the margin-aware hull search runs for plans of at most this many squeezes, within this budget
 MARGIN_SEARCH_MAX_LENGTH = 12
 MARGIN_SEARCH_BUDGET = 8000
