@@ -31,8 +31,13 @@ from exactgrasp.planning.marginbound import ramp_margin_infeasible, ramp_margin_
 from exactgrasp.planning.status import MarginKind
 from exactgrasp.planning.verify import as_action_map
 
-mpmath.mp.dps = 30
-TWO_PI = 2 * mpmath.pi
+
+
+@pytest.fixture(autouse=True)
+def _digits():
+    """30 digits here, whatever other test modules set globally."""
+    with mpmath.workdps(30):
+        yield
 
 
 def hexagon(seed):
@@ -70,6 +75,7 @@ class Pieces:
     def __init__(self, m):
         ps = m.pieces
         self.n = len(ps)
+        self.tp = TWO_PI = 2 * mpmath.pi
         self.T = TWO_PI / as_action_map(m).copies
         self.kind = [p.kind for p in ps]
         st = [rad(p.start) % TWO_PI for p in ps]
@@ -89,19 +95,19 @@ class Pieces:
 
     def start(self, j):
         q, k = divmod(j, self.n)
-        return self.st[k] + q * TWO_PI
+        return self.st[k] + q * self.tp
 
     def fixed(self, j):
         q, k = divmod(j, self.n)
-        return self.fx[k] + q * TWO_PI
+        return self.fx[k] + q * self.tp
 
     def ramp(self, j):
         return self.kind[j % self.n] == RAMP
 
     def index(self, x):
         """The lifted j with S_j <= x < S_{j+1}."""
-        q = mpmath.floor((x - self.st[0]) / TWO_PI)
-        y = x - q * TWO_PI
+        q = mpmath.floor((x - self.st[0]) / self.tp)
+        y = x - q * self.tp
         j = max(k for k in range(self.n) if self.st[k] <= y)
         return int(j + q * self.n)
 
@@ -141,7 +147,7 @@ def float_class_margin(P, actions_rad, reach=2):
             return
         a = actions_rad[i]
         x = lo_w - a
-        x -= TWO_PI * mpmath.floor((x - P.st[0]) / TWO_PI)
+        x -= P.tp * mpmath.floor((x - P.st[0]) / P.tp)
         y = x + (hi_w - lo_w)
         jl, jh = P.index(x), P.index(y)
         lows = [(jl, None)] + [(jl - t, "virtual") for t in range(1, reach + 1)]
@@ -178,12 +184,12 @@ def float_orients(P, actions_rad):
     to its fixed point, a ramp keeps it); True when one orientation modulo T
     is left (arcs of positive length or two distinct points: False)."""
     tol = mpmath.mpf(10) ** -18
-    state = [(mpmath.mpf(0), TWO_PI)]
+    state = [(mpmath.mpf(0), P.tp)]
     for a in actions_rad:
         new = []
         for u, v in state:
             x0 = u - a
-            x0s = x0 - TWO_PI * mpmath.floor((x0 - P.st[0]) / TWO_PI)
+            x0s = x0 - P.tp * mpmath.floor((x0 - P.st[0]) / P.tp)
             x1s = x0s + (v - u)
             j = P.index(x0s)
             while True:
