@@ -108,13 +108,14 @@ def bench_margin(max_n):
             break
         h = ngon(n)
         g = grasp_function(h)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         r0 = plan(g, margin=False)
-        t1 = time.perf_counter()
+        t1, c1 = time.perf_counter(), time.process_time()
         r = plan(g)
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.process_time()
         print(f"{n:6d}-gon: {len(g.pieces):6d} pieces, length {r.length:4d} (plain {r0.length}), plain "
-              f"{t1 - t0:8.3f} s, robust {t2 - t1:8.3f} s ({(t2 - t1) / max(t1 - t0, 1e-9):5.1f}x), margin "
+              f"{t1 - t0:8.3f} s, robust {t2 - t1:8.3f} s ({(t2 - t1) / max(t1 - t0, 1e-9):5.1f}x; CPU "
+              f"{c1 - c0:.3f} s against {c2 - c1:.3f} s, {(c2 - c1) / max(c1 - c0, 1e-9):4.2f}x), margin "
               f"{r.margin_deg:.6f} deg ({r.margin_kind.value}), best below {r.best_margin_upper_deg}, "
               f"printed >= {float(r.margin_lower_deg):.6f}", flush=True)
 

@@ -443,6 +443,13 @@ def certify_margin(amap, actions, classes=None, check_exact: bool = True) -> Mar
     if not amap.monotone:
         return _certify_states(amap, acts)
     slacks, ok, reason, used = _track(amap, acts, classes)
+    return certificate_of(amap, acts, slacks, ok, reason, used, check_exact)
+
+
+def certificate_of(amap, acts, slacks, ok, reason, used, check_exact: bool = True) -> MarginCertificate:
+    """The certificate of a monotone map's plan from its tracked slacks
+    (what :func:`_track` returns; :func:`~exactgrasp.planning.robust.centre_plan`
+    collects the same slacks while it chooses the actions)."""
     if not ok:
         return MarginCertificate(False, _ZERO, 0.0, Fraction(0), True, slacks, used, reason)
     if not slacks:

@@ -20,7 +20,7 @@ from fractions import Fraction
 
 from ..numbers import Orientation
 from ..numbers.real import pi_ball, to_ball, working_precision
-from .margin import MarginCertificate, Tracker, certify_margin, certify_typed
+from .margin import MarginCertificate, Tracker, certificate_of, certify_margin, certify_typed
 from .nice import nice_direction
 
 __all__ = ["RobustPlan", "centre_plan", "typed_degrees", "robust_plan"]
@@ -94,6 +94,7 @@ def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None, 
     acts = list(actions)
     tr = Tracker(amap, acts[0])
     out = [acts[0]]
+    slacks = []
     for i in range(1, len(acts)):
         if tr.point():
             out.append(_ZERO)
@@ -127,10 +128,17 @@ def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None, 
                     phi = _direction_near(lo, hi)
         sl2, new2, cls2 = tr.look(phi, cls)
         if sl2 is None:
-            phi, new2, cls2 = ref, new, cls_i
+            phi, sl2, new2, cls2 = ref, sl, new, cls_i
         out.append(phi)
+        slacks += sl2
         tr.advance(phi, new2, cls2)
-    cert = certify_margin(amap, out, classes)
+    if amap.monotone and amap.period is not None:
+        # the slacks of the chosen actions, collected above: the same tracking certify_margin does
+        ok = tr.final_ok()
+        reason = "" if ok else "the plan's final ends come from different squeezes (a knife edge)"
+        cert = certificate_of(amap, out, slacks, ok, reason, tr.used)
+    else:
+        cert = certify_margin(amap, out, classes)
     if not cert.ok or (base is not None and base.ok and base.slack is not None and cert.slack is not None
                        and cert.slack < base.slack):
         return list(actions), certify_margin(amap, actions, classes), classes
@@ -199,7 +207,7 @@ def robust_plan(amap, actions, typed: bool = True) -> RobustPlan:
 #: maps with ramps: the margin-aware re-search is skipped when the plan is within this of the proven bound
 RAMP_BOUND_REL = 1e-3
 #: step functions with at most this many pieces get the margin-optimal class sequence (bisection)
-STEP_BISECT_PIECES = 6000
+STEP_BISECT_PIECES = 20000
 #: maps with ramps: the margin-aware hull search runs for plans of at most this many squeezes, within this budget
 MARGIN_SEARCH_MAX_LENGTH = 12
 MARGIN_SEARCH_BUDGET = 8000
