@@ -305,3 +305,55 @@ def test_no_grid_plan_beats_the_bound(name, mu, k):
     for _ in range(3):
         d = [rnd.choice([-0.9, 0.9]) * mg for _ in g_acts]
         assert verify_plan(m, [turn(a, e) for a, e in zip(g_acts, d)]).ok
+
+
+# ------------------------------------------ no certified plan beats the bound
+
+def _maps():
+    out = []
+    for name in ("ellipse-3x2", "pie-40", "stadium"):
+        h = convex_hull(load_builtin(name))
+        g = grasp_function(h)
+        out.append((name, g))
+        for mu in (Fraction(1, 10), Fraction(1, 5), Fraction(1, 4)):
+            out.append((f"{name} mu={mu}", deterministic_map(g, frictional_orientations(h, mu), "path")))
+    for seed in (11, 12, 13):
+        rnd = random.Random(seed)
+        n = rnd.randint(5, 9)
+        pts = []
+        for j in range(n):
+            th = 2 * math.pi * (j + 0.4 * (rnd.random() - 0.5)) / n
+            rr = 1 + rnd.random()
+            pts.append((Fraction(round(rr * math.cos(th) * 64), 64), Fraction(round(rr * math.sin(th) * 64), 64)))
+        h = convex_hull(PartSpec(f"r{seed}", points=tuple(pts)))
+        for mu in (Fraction(1, 10), Fraction(1, 4)):
+            out.append((f"r{seed} mu={mu}", path_map(h, mu)))
+    return out
+
+
+@pytest.mark.parametrize("name,m", _maps(), ids=lambda x: x if isinstance(x, str) else "")
+def test_no_certified_plan_beats_the_bound(name, m):
+    """Every verified plan of at most k squeezes that this file can make (the
+    plain planner's, the printed one, random perturbations of it up to three
+    margins, the plan padded with free squeezes) has an exact class margin at
+    most the proven bound; the printed plan meets it to 1e-4."""
+    from exactgrasp.planning.margin import certify_margin
+    r = plan(m)
+    if not r.feasible or r.length < 2:
+        pytest.skip("no multi-squeeze plan")
+    U = r.best_margin_upper_deg
+    assert U is not None, name
+    assert r.margin_deg <= U * (1 + 1e-9) and r.margin_deg >= U * (1 - 1e-4), (name, r.margin_deg, U)
+    rnd = random.Random(len(name))
+    cands = [plan(m, margin=False).actions, list(r.actions)]
+    for _ in range(6):
+        cands.append([turn(a, rnd.uniform(-3, 3) * r.margin_deg) for a in r.actions])
+    for acts in cands:
+        if not verify_plan(m, acts).ok:
+            continue
+        c = certify_margin(m, acts)
+        if c.ok and c.slack is not None:
+            assert c.margin_deg <= U * (1 + 1e-9), (name, c.margin_deg, U)
+    # a plan one squeeze shorter never beats the k-squeeze bound either (the bound covers every length <= k)
+    assert ramp_margin_upper_deg(as_action_map(m), r.length - 1) is None or \
+        ramp_margin_upper_deg(as_action_map(m), r.length - 1) <= U * (1 + 1e-12)

@@ -140,12 +140,12 @@ def _levels(lift, k: int, E: int):
     if y1 is None or y1 < 0:
         return []
     out = [min(y1, T_hi)]
-    # admissibility of pieces as lower / upper ends (permissive: on the enclosures)
+    # a ramp class holds its end with E/2 to spare on both sides: it must be E wide (permissive: on the
+    # enclosures); a step class may be virtual (the end beyond it), so any step qualifies
     ok_lo = {}
     ok_hi = {}
     for p in range(r, r + 3 * N):
-        w_hi = s(p + 1)[1] - s(p)[0]
-        ok_lo[p] = w_hi >= (2 * eh if ramp(p) else eh)
+        ok_lo[p] = not ramp(p) or s(p + 1)[1] - s(p)[0] >= 2 * eh
         ok_hi[p] = ok_lo[p]
     for _ in range(k - 2):
         X = out[-1]
@@ -158,8 +158,10 @@ def _levels(lift, k: int, E: int):
             g_p = s(p + 1)[1] - eh if rp else f(p)[1]        # the largest image of an admissible lower end
             for q in range(p, p + 2 * N):     # a class may lie up to a turn beyond its end (ccw slacks)
                 rq = ramp(q)
-                if q > p and (s(q)[0] + eh if rq else f(q)[0]) - g_p > X:
-                    break                     # the images only grow with q (Gamma is monotone): none fits
+                if q > p and (s(q)[0] if rq else f(q)[0]) - g_p > X:
+                    # every upper end in q or beyond has an image at least Gamma(S_q) (Gamma is monotone):
+                    # no later pair fits
+                    break
                 if not ok_hi[q]:
                     continue
                 if not rp and not rq:
@@ -180,6 +182,8 @@ def _levels(lift, k: int, E: int):
                     w = ymax - sp[0] - eh
                 else:
                     w = min(X, s(q + 1)[1] - sp[0] - 2 * eh)
+                if w < 0:
+                    continue                  # no x <= y with both ends admissible
                 if best is None or w > best:
                     best = w
         if best is None or best < 0:
