@@ -162,8 +162,10 @@ md(r"""
 * Every printed plan has a certified margin; the planner never makes a plan longer to get one.
 * For polygons at zero friction the class sequence is chosen for margin, and the printed bound says how
   close to the best it is (here within $10^{-5}$ relative).
-* Friction and curved parts: the margins are certified lower bounds of plans found by a margin-aware
-  search, not proven best; the frontier shows how much one more squeeze buys.
+* Friction and curved parts (monotone deterministic maps with ramps): the levels with ramps prove an
+  upper bound on the class margin of every plan of that length, and the plans built from the same levels
+  meet it (docs/planning.md, "An upper bound with ramps"); the frontier shows how much one more squeeze
+  buys. Non-deterministic margins are certified lower bounds only.
 """)
 
 if __name__ == "__main__":

@@ -273,6 +273,57 @@ def _hull_deg(lift, i, N):
 
 # ------------------------------------------------- step-ramp functions (A')
 
+class RampLift:
+    """Lifted piece starts and fixed points of a monotone step-ramp map with
+    certified integer enclosures, anchored at a ramp so that a ramp's values
+    are its own points (the value lift): :func:`ramp_lower_bound` and the
+    margin bound of :mod:`~exactgrasp.planning.marginbound` use it.  Raises
+    ValueError when the values do not lift consistently."""
+
+    def __init__(self, amap):
+        g = amap.g
+        ps = g.pieces
+        self.n = n = len(ps)
+        self.N = n // amap.copies
+        self.ps = ps
+        self.tp = _two_pi_bounds()
+        self.sb = [_angle_bounds(p.start) for p in ps]
+        self.r = r = next(k for k, p in enumerate(ps) if p.kind == RAMP)
+        fmult = {}
+        prev_o = ps[(r + 1) % n].start
+        prev_m = (r + 1) // n
+        for k in range(r + 1, r + n):
+            p = ps[k % n]
+            if p.kind == RAMP:
+                m = prev_m + (1 if p.start < prev_o else 0)
+                if m != k // n:
+                    raise ValueError("the value lift of a ramp does not match its domain")
+                prev_o, prev_m = ps[(k + 1) % n].start, (k + 1) // n
+            else:
+                m = prev_m + (1 if p.fixed < prev_o else 0)
+                fmult[k % n] = m - k // n
+                prev_o, prev_m = p.fixed, m
+        if prev_m + (1 if ps[r].start < prev_o else 0) != 1:
+            raise ValueError("the map does not wrap exactly once")
+        self.fmult = fmult
+        self.fb = {k: _angle_bounds(ps[k].fixed) for k in fmult}
+
+    def s(self, i):
+        q, k = divmod(i, self.n)
+        lo, hi = self.sb[k]
+        return lo + q * self.tp[0], hi + q * self.tp[1]
+
+    def f(self, i):
+        q, k = divmod(i, self.n)
+        c = q + self.fmult[k]
+        lo, hi = self.fb[k]
+        return lo + c * self.tp[0], hi + c * self.tp[1]
+
+    def ramp(self, i):
+        return self.ps[i % self.n].kind == RAMP
+
+
+
 def ramp_lower_bound(amap):
     """A proven lower bound on the length of every plan for a monotone
     step-ramp map with at least one ramp (Algorithm A' setting), or (None,
@@ -295,37 +346,12 @@ def ramp_lower_bound(amap):
     if n % amap.copies:
         return None, "the period does not divide the pieces"
     N = n // amap.copies
-    tp = _two_pi_bounds()
-    sb = [_angle_bounds(p.start) for p in ps]
-    r = next(k for k, p in enumerate(ps) if p.kind == RAMP)
-    # value lift, anchored at ramp r (its values are its own points)
-    dom_mult = lambda k: k // n                                   # noqa: E731
-    fmult = {}
-    prev_o = ps[(r + 1) % n].start
-    prev_m = dom_mult(r + 1)
-    for k in range(r + 1, r + n):
-        p = ps[k % n]
-        if p.kind == RAMP:
-            m = prev_m + (1 if p.start < prev_o else 0)
-            if m != dom_mult(k):
-                return None, "the value lift of a ramp does not match its domain"
-            prev_o, prev_m = ps[(k + 1) % n].start, dom_mult(k + 1)
-        else:
-            m = prev_m + (1 if p.fixed < prev_o else 0)
-            fmult[k % n] = m - dom_mult(k)        # lifted F_k = rep + 2 pi (m) for the lifted index k
-            prev_o, prev_m = p.fixed, m
-    if prev_m + (1 if ps[r].start < prev_o else 0) != 1:
-        return None, "the map does not wrap exactly once"
-    fb = {k: _angle_bounds(ps[k].fixed) for k in fmult}
-
-    def start_lim(i):
-        q, k = divmod(i, n)
-        return sb[k][0] + q * tp[0], sb[k][1] + q * tp[1]
-
-    def fixed_lim(i):
-        q, k = divmod(i, n)
-        c = q + fmult[k]
-        return fb[k][0] + c * tp[0], fb[k][1] + c * tp[1]
+    try:
+        lift = RampLift(amap)
+    except ValueError as e:
+        return None, str(e)
+    r = lift.r
+    start_lim, fixed_lim = lift.s, lift.f
 
     def kind(i):
         return ps[i % n].kind

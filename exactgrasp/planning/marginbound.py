@@ -38,7 +38,7 @@ from __future__ import annotations
 import math
 
 from ..mechanics.steps import RAMP
-from .intervals import _P, _angle_bounds, _two_pi_bounds, hull_length_lo
+from .intervals import _P, RampLift, hull_length_lo
 
 __all__ = ["ramp_margin_infeasible", "ramp_margin_upper_deg", "MAX_PIECES"]
 
@@ -46,56 +46,8 @@ __all__ = ["ramp_margin_infeasible", "ramp_margin_upper_deg", "MAX_PIECES"]
 MAX_PIECES = 400
 
 
-class _RampLift:
-    """Lifted piece starts and fixed points of a monotone step-ramp map with
-    certified integer enclosures, anchored at a ramp so that a ramp's values
-    are its own points (the value lift of :func:`~exactgrasp.planning.intervals.ramp_lower_bound`)."""
-
-    def __init__(self, amap):
-        g = amap.g
-        ps = g.pieces
-        self.n = n = len(ps)
-        self.N = n // amap.copies
-        self.ps = ps
-        self.tp = _two_pi_bounds()
-        self.sb = [_angle_bounds(p.start) for p in ps]
-        self.r = r = next(k for k, p in enumerate(ps) if p.kind == RAMP)
-        fmult = {}
-        prev_o = ps[(r + 1) % n].start
-        prev_m = (r + 1) // n
-        for k in range(r + 1, r + n):
-            p = ps[k % n]
-            if p.kind == RAMP:
-                m = prev_m + (1 if p.start < prev_o else 0)
-                if m != k // n:
-                    raise ValueError("the value lift of a ramp does not match its domain")
-                prev_o, prev_m = ps[(k + 1) % n].start, (k + 1) // n
-            else:
-                m = prev_m + (1 if p.fixed < prev_o else 0)
-                fmult[k % n] = m - k // n
-                prev_o, prev_m = p.fixed, m
-        if prev_m + (1 if ps[r].start < prev_o else 0) != 1:
-            raise ValueError("the map does not wrap exactly once")
-        self.fmult = fmult
-        self.fb = {k: _angle_bounds(ps[k].fixed) for k in fmult}
-
-    def s(self, i):
-        q, k = divmod(i, self.n)
-        lo, hi = self.sb[k]
-        return lo + q * self.tp[0], hi + q * self.tp[1]
-
-    def f(self, i):
-        q, k = divmod(i, self.n)
-        c = q + self.fmult[k]
-        lo, hi = self.fb[k]
-        return lo + c * self.tp[0], hi + c * self.tp[1]
-
-    def ramp(self, i):
-        return self.ps[i % self.n].kind == RAMP
-
-
 def _lift_of(amap):
-    """The :class:`_RampLift` of a map (cached on the map), or None when the
+    """The :class:`~exactgrasp.planning.intervals.RampLift` of a map (cached on the map), or None when the
     bound does not apply (not deterministic and monotone, no ramp, a full
     piece, the period does not divide the pieces, too many pieces)."""
     hit = getattr(amap, "_margin_ramp_lift", False)
@@ -107,7 +59,7 @@ def _lift_of(amap):
             and any(p.kind == RAMP for p in ps) and not any(p.full for p in ps) and len(ps) % amap.copies == 0
             and len(ps) // amap.copies <= MAX_PIECES):
         try:
-            out = _RampLift(amap)
+            out = RampLift(amap)
         except ValueError:
             out = None
     try:

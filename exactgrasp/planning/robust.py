@@ -812,8 +812,28 @@ def best_ramp_plan(amap, k: int, rel: float = 1e-4, iters: int = 24):
     acts, cert, cls = best
     a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 6), classes=cls)
     if c2.ok and c2.slack is not None and not (c2.slack < cert.slack) and verify_plan(amap, a2).ok:
-        return a2, c2, cls, U
-    return acts, certify_margin(amap, acts, cls), cls, U
+        acts, cert = a2, c2
+    else:
+        cert = certify_margin(amap, acts, cls)
+    acts, cert = _simplify(amap, acts, cert, cls)
+    return acts, cert, cls, U
+
+
+def _simplify(amap, acts, cert, cls, rel: float = 1e-6):
+    """Each action 2..k replaced by the simplest rational direction within
+    ``rel`` times the margin of it (short ``atan2`` forms), kept when the
+    plan still verifies and certifies at least (1 - 10 rel) of the margin."""
+    from .verify import verify_plan
+    if not cert.ok or cert.slack is None:
+        return acts, cert
+    d = _angle_of_deg(cert.margin_deg * rel)
+    if d == _ZERO:
+        return acts, cert
+    new = [acts[0]] + [nice_direction(a - d, a + d) for a in acts[1:]]
+    c = certify_margin(amap, new, cls)
+    if c.ok and c.slack is not None and c.margin_deg >= cert.margin_deg * (1 - 10 * rel) and verify_plan(amap, new).ok:
+        return new, c
+    return acts, cert
 
 
 # --------------------------------------------------- frontier and --margin
