@@ -27,9 +27,43 @@ def simplest_between(lo, hi, closed: bool = True) -> Fraction:
     lo, hi = Fraction(lo), Fraction(hi)
     if lo > hi or (not closed and lo == hi):
         raise ValueError("simplest_between: an empty interval")
-    if closed:
-        return simplest_by_comparison(lambda q: -1 if q < lo else (1 if q > hi else 0))
-    return simplest_by_comparison(lambda q: -1 if q <= lo else (1 if q >= hi else 0))
+    # the same answer as the comparison descent (simplest_by_comparison) on these ends, computed from the
+    # ends' continued fractions directly: O(log) integer divisions instead of O(log^2) comparisons
+    if lo < 0 < hi or (closed and (lo == 0 or hi == 0)):
+        return Fraction(0)
+    if hi <= 0:
+        return -_simplest_pos(-hi, -lo, closed)
+    return _simplest_pos(lo, hi, closed)
+
+
+def _simplest_pos(lo: Fraction, hi: Fraction, closed: bool) -> Fraction:
+    """simplest_between for 0 <= lo <= hi (lo < hi when open; lo > 0 when
+    closed): the continued-fraction recursion, unrolled.  With fl the integer
+    part of lo: the smallest integer of the interval if there is one, else
+    fl + 1/x with x the simplest rational of the reciprocal interval
+    (1/(hi - fl), 1/(lo - fl)) (closed ends stay closed)."""
+    # convergent matrix: the result is (p0 * x + p1) / (q0 * x + q1) for the x still to find; the ends
+    # as integer pairs ln/ld, hn/hd (positive denominators; no gcd on the way)
+    p0, q0, p1, q1 = 1, 0, 0, 1
+    ln, ld, hn, hd = lo.numerator, lo.denominator, hi.numerator, hi.denominator
+    while True:
+        fl = ln // ld
+        if closed and ln == fl * ld:
+            xn, xd = fl, 1
+            break
+        c = (fl + 1) * hd
+        if c < hn or (closed and c == hn):
+            xn, xd = fl + 1, 1
+            break
+        # lo and hi lie in [fl, fl + 1] with no integer strictly inside (open) / inside (closed)
+        an, bn = hn - fl * hd, ln - fl * ld          # hi - fl = an/hd, lo - fl = bn/ld
+        p0, q0, p1, q1 = p0 * fl + p1, q0 * fl + q1, p0, q0
+        if bn == 0:
+            # open at lo: x in (hd/an, infinity); its simplest member is the least integer above hd/an
+            xn, xd = hd // an + 1, 1
+            break
+        ln, ld, hn, hd = hd, an, ld, bn               # (1/(hi - fl), 1/(lo - fl))
+    return Fraction(p0 * xn + p1 * xd, q0 * xn + q1 * xd)
 
 
 def simplest_by_comparison(where) -> Fraction:

@@ -151,6 +151,18 @@ def hull_ends(amap, state):
     return (h.lo, "closed" if h.lc else "open"), (h.hi, "closed" if h.hc else "open")
 
 
+def first_hull_ends(amap):
+    """:func:`hull_ends` of the state after the first squeeze (computed once per map)."""
+    hit = getattr(amap, "_first_hull_ends", False)
+    if hit is False:
+        hit = hull_ends(amap, amap.image_full())
+        try:
+            amap._first_hull_ends = hit
+        except AttributeError:  # pragma: no cover - a map without a __dict__
+            pass
+    return hit
+
+
 class _Key:
     __slots__ = ("o",)
 
@@ -213,7 +225,7 @@ class Tracker:
     def __init__(self, amap, first_action=_ZERO):
         self.amap = amap
         self.acts = [first_action]
-        ends = hull_ends(amap, amap.image_full())
+        ends = first_hull_ends(amap)
         self.done = ends is None
         self.collapsed = self.done
         if ends is not None:
@@ -431,6 +443,13 @@ def certify_margin(amap, actions, classes=None, check_exact: bool = True) -> Mar
     if not amap.monotone:
         return _certify_states(amap, acts)
     slacks, ok, reason, used = _track(amap, acts, classes)
+    return certificate_of(amap, acts, slacks, ok, reason, used, check_exact)
+
+
+def certificate_of(amap, acts, slacks, ok, reason, used, check_exact: bool = True) -> MarginCertificate:
+    """The certificate of a monotone map's plan from its tracked slacks
+    (what :func:`_track` returns; :func:`~exactgrasp.planning.robust.centre_plan`
+    collects the same slacks while it chooses the actions)."""
     if not ok:
         return MarginCertificate(False, _ZERO, 0.0, Fraction(0), True, slacks, used, reason)
     if not slacks:

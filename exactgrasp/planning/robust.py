@@ -20,7 +20,7 @@ from fractions import Fraction
 
 from ..numbers import Orientation
 from ..numbers.real import pi_ball, to_ball, working_precision
-from .margin import MarginCertificate, Tracker, certify_margin, certify_typed
+from .margin import MarginCertificate, Tracker, certificate_of, certify_margin, certify_typed
 from .nice import nice_direction
 
 __all__ = ["RobustPlan", "centre_plan", "typed_degrees", "robust_plan"]
@@ -81,17 +81,20 @@ def _pq(m):
     return _man_exp_to_pq(m)
 
 
-def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None):
+def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None, compare: bool = True):
     """Re-choose the actions 2..k of a verified plan at the centres of their
     class windows (module docstring).  Returns (actions, certificate,
     classes); falls back to the given actions when centring does not certify
-    a larger margin."""
-    base = certify_margin(amap, actions, classes, check_exact=False)
+    a larger margin (``compare``; without it, only when centring does not
+    certify at all -- the given actions are mere references inside their
+    classes, as for :func:`chain_plan`)."""
+    base = certify_margin(amap, actions, classes, check_exact=False) if (compare or classes is None) else None
     if classes is None:
         classes = base.classes
     acts = list(actions)
     tr = Tracker(amap, acts[0])
     out = [acts[0]]
+    slacks = []
     for i in range(1, len(acts)):
         if tr.point():
             out.append(_ZERO)
@@ -125,11 +128,19 @@ def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None):
                     phi = _direction_near(lo, hi)
         sl2, new2, cls2 = tr.look(phi, cls)
         if sl2 is None:
-            phi, new2, cls2 = ref, new, cls_i
+            phi, sl2, new2, cls2 = ref, sl, new, cls_i
         out.append(phi)
+        slacks += sl2
         tr.advance(phi, new2, cls2)
-    cert = certify_margin(amap, out, classes)
-    if not cert.ok or (base.ok and base.slack is not None and cert.slack is not None and cert.slack < base.slack):
+    if amap.monotone and amap.period is not None:
+        # the slacks of the chosen actions, collected above: the same tracking certify_margin does
+        ok = tr.final_ok()
+        reason = "" if ok else "the plan's final ends come from different squeezes (a knife edge)"
+        cert = certificate_of(amap, out, slacks, ok, reason, tr.used)
+    else:
+        cert = certify_margin(amap, out, classes)
+    if not cert.ok or (base is not None and base.ok and base.slack is not None and cert.slack is not None
+                       and cert.slack < base.slack):
         return list(actions), certify_margin(amap, actions, classes), classes
     return out, cert, classes
 
@@ -193,8 +204,10 @@ def robust_plan(amap, actions, typed: bool = True) -> RobustPlan:
     return RobustPlan(acts, cert, degs, tc, classes, tol)
 
 
+#: maps with ramps: the margin-aware re-search is skipped when the plan is within this of the proven bound
+RAMP_BOUND_REL = 1e-3
 #: step functions with at most this many pieces get the margin-optimal class sequence (bisection)
-STEP_BISECT_PIECES = 2000
+STEP_BISECT_PIECES = 20000
 #: maps with ramps: the margin-aware hull search runs for plans of at most this many squeezes, within this budget
 MARGIN_SEARCH_MAX_LENGTH = 12
 MARGIN_SEARCH_BUDGET = 8000
@@ -243,7 +256,7 @@ def add_margin(result):
         out = best_step_plan(amap, k)
         if out is not None:
             acts, cls, elo, ehi = out
-            a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 9), classes=cls)
+            a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 9), classes=cls, compare=False)
             if c2.ok:
                 degs, tol = typed_degrees(a2, c2)
                 rp = RobustPlan(a2, c2, degs, None, cls, tol)
@@ -256,7 +269,22 @@ def add_margin(result):
                               f"A's plan, centred")
     if rp is None:
         rp = robust_plan(amap, result.actions, typed=False)
-    if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps:
+    near_bound = False
+    if k >= 2 and amap.deterministic and amap.monotone and amap.has_ramps:
+        got = best_ramp_plan(amap, k)
+        if got is not None:
+            acts, cert, cls, U = got
+            c1 = rp.certificate
+            if acts is not None and (not c1.ok or (c1.slack is not None and c1.slack < cert.slack)):
+                degs, tol = typed_degrees(acts, cert)
+                rp = RobustPlan(acts, cert, degs, None, cls, tol)
+            result.best_margin_upper_deg = U
+            m = rp.certificate.margin_deg if rp.certificate.ok else 0.0
+            near_bound = m >= U * (1 - RAMP_BOUND_REL)
+            result.margin_note = (f"the largest class margin among all plans of at most {k} squeezes is below "
+                                  f"{U:.6f} deg (proven: the levels with ramps); this plan's is {m:.6f} deg")
+    if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps \
+            and not near_bound:
         # a knife edge or a small margin: the hull search acting only inside open classes
         from .search import search_hulls, search_hulls_margin
         alts = [search_hulls(amap, max_levels=k, open_only=True)]
@@ -269,8 +297,13 @@ def add_margin(result):
             c1, c2 = rp.certificate, rp2.certificate
             if c2.ok and (not c1.ok or (c2.slack is None) or (c1.slack is not None and c1.slack < c2.slack)):
                 rp = rp2
-                result.margin_note = ("plan re-searched inside open action classes for a larger margin (same "
-                                      "length; not proven the largest)")
+                note = "plan re-searched inside open action classes for a larger margin (same length"
+                if result.best_margin_upper_deg is not None:
+                    note += (f"; no plan of at most {k} squeezes has a class margin of "
+                             f"{result.best_margin_upper_deg:.6f} deg or more, proven")
+                else:
+                    note += "; not proven the largest"
+                result.margin_note = note + ")"
     ver = verify_plan(amap, rp.actions)
     if not ver.ok:  # pragma: no cover - centring keeps the classes; never print an unverified plan
         c = certify_margin(amap, result.actions)
@@ -311,15 +344,15 @@ def margin_chain(amap, k: int, E: Orientation):
     iff the hull of the fixed points plus E fits in ``X_{k-1}``
     (docs/planning.md, "Margins").  Every comparison exact (enclosures first)."""
     from ..numbers.orientation import measure_cmp
-    from .intervals import _angle_bounds, _Lift
+    from .intervals import _angle_bounds, lift_of
     g = amap.g
     copies = amap.copies
-    base = _CHAIN_BASE.get(id(g))
-    if base is None or base[0] is not g:
-        if len(_CHAIN_BASE) > 16:
-            _CHAIN_BASE.clear()
-        base = _CHAIN_BASE[id(g)] = (g, _Lift(g), {})
-    lift, memo = base[1], base[2]
+    if k < 2:
+        return None
+    base = _chain_memo(amap)
+    if base is None:
+        return None
+    lift, memo = base
     n = lift.n
     N = n // copies
     SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed
@@ -351,32 +384,19 @@ def margin_chain(amap, k: int, E: Orientation):
             return False
         return measure_cmp(st(a), st(e), st(c), st(d)) < 0
 
-    def img_lt_img(j, i, b, a):
-        x, y, u, v = FL[j], FL[i], FL[b], FL[a]
-        if x[1] + v[1] < u[0] + y[0]:
-            return True
-        if x[0] + v[0] > u[1] + y[1]:
-            return False
-        return measure_cmp(fx(i), fx(j), fx(a), fx(b)) < 0
-
-    if k < 2 or N == 1:
-        return None
-    if "hi0" not in memo:
-        hi0 = 0
-        for i in range(1, N):
-            if img_lt_img(i + N - 1, i, hi0 + N - 1, hi0):
-                hi0 = i
-        best = 0
-        for i in range(1, N):
-            if wider(best, best + 1, i, i + 1):
-                best = i
-        memo["hi0"], memo["best"] = hi0, best
     hi0, best = memo["hi0"], memo["best"]
     levels = [(best, best + 1)]
-    flt = _FloatLift(lift, E)
+    if N >= NUMPY_STEPS:
+        flt = memo.get("float")
+        if flt is None:
+            flt = memo["float"] = _FloatLift(lift)
+        flt.set_E(E)
+        level = flt.level
+    else:
+        level = _exact_level
     for _ in range(k - 2):
         a, e = levels[-1]
-        got = flt.level(a, e, N, fits, wider)
+        got = level(a, e, N, fits, wider)
         if got is None:
             return None
         levels.append(got)
@@ -387,6 +407,25 @@ def margin_chain(amap, k: int, E: Orientation):
 
 
 _CHAIN_BASE = {}
+#: step functions with at least this many steps per period use numpy (the float filter and the guide);
+#: smaller ones decide every comparison exactly in pure Python (no numpy import)
+NUMPY_STEPS = 256
+
+
+def _exact_level(a, e, N, fits, wider):
+    """:meth:`_FloatLift.level` without floats: the two-pointer sweep of
+    Algorithm A (the last fitting j never decreases as i grows), every
+    comparison on the exact predicates; the earliest widest run wins."""
+    bi = be = None
+    j = -1
+    for i in range(N):
+        if j < i - 1:
+            j = i - 1
+        while j + 1 <= i + N - 2 and fits(j + 1, i, a, e):
+            j += 1
+        if j >= i and (bi is None or wider(bi, be, i, j + 1)):
+            bi, be = i, j + 1
+    return None if bi is None else (bi, be)
 
 
 class _FloatLift:
@@ -398,15 +437,63 @@ class _FloatLift:
 
     TOL = 1e-9
 
-    def __init__(self, lift, E):
+    def __init__(self, lift):
         import numpy as np
-        from .intervals import _P, _angle_bounds
+        from .intervals import _P
         sc = float(2 ** _P)
         self.np = np
         self.S = np.array([(lo + hi) / 2 / sc for lo, hi in lift.SL], dtype=float)
         self.F = np.array([(lo + hi) / 2 / sc for lo, hi in lift.FL], dtype=float)
+        self.E = 0.0
+
+    def set_E(self, E):
+        from .intervals import _P, _angle_bounds
         eb = _angle_bounds(E)
-        self.E = (eb[0] + eb[1]) / 2 / sc
+        self.E = (eb[0] + eb[1]) / 2 / float(2 ** _P)
+
+    def guide(self, k, N, hull, best, Es):
+        """Which of the window widths ``Es`` (radians, a numpy array) admit a
+        chain of :func:`margin_chain`, in float64 arithmetic for all of them
+        at once: a *guide* for the bisection, which decides every width it
+        reports by the exact :func:`margin_chain` (the floats only choose
+        which widths to try).  Each level is one lookup in the staircase
+        ``G(Y)`` = the widest run whose image is at most Y
+        (:meth:`staircase`).  Returns a boolean array."""
+        np, S, F = self.np, self.S, self.F
+        img, wid = self.staircase(N)
+        X = np.full(len(Es), S[best + 1] - S[best])
+        for _ in range(k - 2):
+            idx = np.searchsorted(img, X - Es, side="right") - 1
+            X = np.where(idx >= 0, wid[np.maximum(idx, 0)], -np.inf)
+        return F[hull + N - 1] - F[hull] + Es <= X
+
+    def staircase(self, N, chunk: int = 256):
+        """The upper staircase of the runs i..j (i < N, fewer than N steps):
+        images ``F_j - F_i`` increasing and the widest ``S_{j+1} - S_i`` of
+        the runs with at most that image (float64; built once, by chunks)."""
+        st = getattr(self, "_stair", None)
+        if st is not None and st[0] == N:
+            return st[1], st[2]
+        np, S, F = self.np, self.S, self.F
+        imgs, wids = [], []
+        d = np.arange(N - 1)
+        for i0 in range(0, N, chunk):
+            i = np.arange(i0, min(N, i0 + chunk))[:, None]
+            j = i + d[None, :]
+            im = (F[j] - F[i]).ravel()
+            wd = (S[j + 1] - S[i]).ravel()
+            o = np.argsort(im, kind="stable")
+            im, wd = im[o], np.maximum.accumulate(wd[o])
+            keep = np.ones(len(wd), dtype=bool)
+            keep[1:] = wd[1:] > wd[:-1]           # where the running maximum first reaches each value
+            imgs.append(im[keep])
+            wids.append(wd[keep])
+        im = np.concatenate(imgs)
+        wd = np.concatenate(wids)
+        o = np.argsort(im, kind="stable")
+        im, wd = im[o], np.maximum.accumulate(wd[o])
+        self._stair = (N, im, wd)
+        return im, wd
 
     def level(self, a, e, N, fits, wider):
         """The widest run (i, j + 1) with F_j - F_i + E <= S_e - S_a (runs of
@@ -460,11 +547,33 @@ def chain_plan(amap, chain):
     for a, e in chain["runs"]:
         S_a, S_e = ps[a % n].start, ps[e % n].start
         c_lo, c_hi = hi - S_e, lo - S_a
-        phi = nice_direction(c_lo, c_hi) if not c_lo == c_hi else c_hi
+        phi = _mid_direction(c_lo, c_hi) if not c_lo == c_hi else c_hi
         acts.append(phi)
         classes.append((a % n, (e - 1) % n))
         lo, hi = ps[a % n].fixed + phi, ps[(e - 1) % n].fixed + phi
     return acts, classes
+
+
+def _mid_direction(lo: Orientation, hi: Orientation) -> Orientation:
+    """A rational direction near the middle of the open ccw arc (lo, hi),
+    checked inside it exactly (else the simplest one): a reference for
+    :func:`centre_plan`, which re-chooses it."""
+    from ..numbers.orientation import ccw_between
+    with working_precision(160, exactly=True):
+        a = lo._turn_ball(160)
+        w = _measure_ball(lo, hi)
+        phi = _dir(a + w / 2)
+    if not phi == lo and not phi == hi and ccw_between(lo, phi, hi):
+        return phi
+    return nice_direction(lo, hi)
+
+
+def _measure_ball(lo, hi):
+    """The ccw measure of (lo, hi) as a ball in [0, 2 pi)."""
+    d = hi._turn_ball(160) - lo._turn_ball(160)
+    if d < 0:
+        d = d + 2 * pi_ball()
+    return d
 
 
 def _chain_width_deg(amap, chain) -> float:
@@ -498,22 +607,233 @@ def best_step_plan(amap, k: int, rel: float = 1e-5, iters: int = 40):
     lo_deg = 0.0
     hi_deg = min(180.0, max(display_measure_degrees(p.start, p.end) for p in ps) * 1.001 + 1e-9)
     best = None
+    probe = False
+    # a float64 guide brackets the best width first, for many widths at once; only the two exact calls
+    # just outside its bracket decide anything (and the bisection below goes on when the guide was wrong)
+    gb = _guide_bracket(amap, k, hi_deg, rel / 8)
+    if gb is not None:
+        for mid, want in ((gb[0] * (1 - rel / 4), True), (gb[1] * (1 + rel / 4), False)):
+            if mid <= lo_deg or mid >= hi_deg:
+                continue
+            E = _angle_of_deg(mid)
+            ch = margin_chain(amap, k, E)
+            if ch is not None:
+                best = ch
+                lo_deg = max(E.degrees(), min(_chain_width_deg(amap, ch) * (1 - 1e-9), hi_deg * (1 - 1e-12)))
+            else:
+                hi_deg = E.degrees()
+            if (ch is not None) != want:
+                break
     for _ in range(iters):
         if lo_deg > 0 and hi_deg / lo_deg < 1 + rel:
             break
-        mid = (lo_deg + hi_deg) / 2 if (lo_deg > 0 and hi_deg / lo_deg < 8) else \
-            math.sqrt(max(lo_deg, hi_deg * 1e-9) * hi_deg)
+        if probe:
+            # the chain found is usually the best one: test just above its least window first (one call
+            # then closes the bracket); a bisection step follows when it is not
+            mid = lo_deg * (1 + rel / 2)
+        else:
+            mid = (lo_deg + hi_deg) / 2 if (lo_deg > 0 and hi_deg / lo_deg < 8) else \
+                math.sqrt(max(lo_deg, hi_deg * 1e-9) * hi_deg)
         E = _angle_of_deg(mid)
         ch = margin_chain(amap, k, E)
         if ch is not None:
             best = ch
             lo_deg = max(E.degrees(), min(_chain_width_deg(amap, ch) * (1 - 1e-9), hi_deg * (1 - 1e-12)))
+            probe = not probe
         else:
             hi_deg = E.degrees()
+            probe = False
     if best is None:
         return None
     acts, classes = chain_plan(amap, best)
     return acts, classes, lo_deg, hi_deg
+
+
+def _guide_bracket(amap, k: int, hi_deg: float, rel: float, B: int = 48):
+    """(lo_deg, hi_deg) with lo feasible and hi infeasible for the float64
+    guide (:meth:`_FloatLift.guide`) and hi / lo < 1 + rel, or None.  Not a
+    decision: :func:`best_step_plan` tests both ends exactly."""
+    import math
+    base = _chain_memo(amap)
+    if base is None:
+        return None
+    lift, memo = base
+    if lift.n // amap.copies < NUMPY_STEPS:
+        return _small_guide_bracket(amap, k, hi_deg, rel, lift, memo)
+    np_ = __import__("numpy")
+    flt = memo.get("float")
+    if flt is None:
+        flt = memo["float"] = _FloatLift(lift)
+    N = lift.n // amap.copies
+    lo, hi = hi_deg * 1e-9, hi_deg
+    grid = np_.geomspace(lo, hi, B)
+    for _ in range(12):
+        ok = flt.guide(k, N, memo["hi0"], memo["best"], np_.radians(grid))
+        f = np_.nonzero(ok)[0]
+        if len(f) == 0:
+            return None
+        t = int(f.max())
+        if t == B - 1:
+            return None
+        lo, hi = float(grid[t]), float(grid[t + 1])
+        if hi / lo < 1 + rel:
+            return lo, hi
+        grid = np_.linspace(lo, hi, B)
+    return None
+
+
+def _small_guide_bracket(amap, k, hi_deg, rel, lift, memo):
+    """:func:`_guide_bracket` in pure Python (no numpy) for small step
+    functions: the staircase as sorted lists, one width at a time."""
+    import bisect
+    import math
+    from .intervals import _P
+    sc = float(2 ** _P)
+    S = [(lo + hi) / 2 / sc for lo, hi in lift.SL]
+    F = [(lo + hi) / 2 / sc for lo, hi in lift.FL]
+    N = lift.n // amap.copies
+    st = memo.get("small-stair")
+    if st is None:
+        pairs = sorted((F[j] - F[i], S[j + 1] - S[i]) for i in range(N) for j in range(i, i + N - 1))
+        img, wid, top = [], [], -math.inf
+        for x, w in pairs:
+            if w > top:
+                top = w
+                img.append(x)
+                wid.append(w)
+        st = memo["small-stair"] = (img, wid)
+    img, wid = st
+    hull = F[memo["hi0"] + N - 1] - F[memo["hi0"]]
+    X0 = S[memo["best"] + 1] - S[memo["best"]]
+
+    def ok(deg):
+        E = math.radians(deg)
+        X = X0
+        for _ in range(k - 2):
+            t = bisect.bisect_right(img, X - E) - 1
+            if t < 0:
+                return False
+            X = wid[t]
+        return hull + E <= X
+
+    lo, hi = hi_deg * 1e-9, hi_deg
+    if not ok(lo) or ok(hi):
+        return None
+    for _ in range(200):
+        if hi / lo < 1 + rel:
+            return lo, hi
+        mid = math.sqrt(lo * hi) if hi / lo > 8 else (lo + hi) / 2
+        if ok(mid):
+            lo = mid
+        else:
+            hi = mid
+    return None
+
+
+def _chain_memo(amap):
+    """(lift, memo) for :func:`margin_chain` with the hull of the fixed points
+    (``memo["hi0"]``) and the widest step (``memo["best"]``) found exactly."""
+    from ..numbers.orientation import measure_cmp
+    from .intervals import _lt, lift_of
+    g = amap.g
+    base = _CHAIN_BASE.get(id(g))
+    if base is None or base[0] is not g:
+        if len(_CHAIN_BASE) > 16:
+            _CHAIN_BASE.clear()
+        base = _CHAIN_BASE[id(g)] = (g, lift_of(g), {})
+    lift, memo = base[1], base[2]
+    N = lift.n // amap.copies
+    if N <= 1:
+        return None
+    if "hi0" not in memo:
+        SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed
+        hi0 = 0
+        for i in range(1, N):
+            if _lt(FL[i + N - 1], FL[i], FL[hi0 + N - 1], FL[hi0],
+                   lambda: measure_cmp(fx(i), fx(i + N - 1), fx(hi0), fx(hi0 + N - 1))):
+                hi0 = i
+        best = 0
+        for i in range(1, N):
+            if _lt(SL[best + 1], SL[best], SL[i + 1], SL[i],
+                   lambda: measure_cmp(st(best), st(best + 1), st(i), st(i + 1))):
+                best = i
+        memo["hi0"], memo["best"] = hi0, best
+    return lift, memo
+
+
+# ------------------------------------------- step-ramp maps: towards the bound
+
+def best_ramp_plan(amap, k: int, rel: float = 1e-4, iters: int = 24):
+    """For a monotone deterministic step-ramp map: the proven upper bound
+    ``U`` on the class margin of every plan of at most k squeezes
+    (:func:`~exactgrasp.planning.marginbound.ramp_margin_upper_deg`) and the
+    best plan the levels construct (:func:`~exactgrasp.planning.marginbound.ramp_margin_plan`),
+    centred and certified exactly: a bisection on the window E in (0, 4 U]
+    keeps the largest E whose proposed plan verifies and certifies a class
+    margin of at least E / 4.  Returns (actions, certificate, classes, U) --
+    actions None when no proposal certified -- or None when the bound does
+    not apply."""
+    import math
+    from .marginbound import ramp_margin_plan, ramp_margin_upper_deg
+    from .verify import verify_plan
+    if k < 2:
+        return None
+    U = ramp_margin_upper_deg(amap, k)
+    if U is None:
+        return None
+    best = None
+
+    def attempt(e_deg):
+        out = ramp_margin_plan(amap, k, math.radians(e_deg))
+        if out is None:
+            return None
+        acts = [_angle_of_deg(math.degrees(a) % 360.0) for a in out[0]]
+        acts[0] = _ZERO
+        cert = certify_margin(amap, acts, out[1], check_exact=False)
+        if not cert.ok or cert.slack is None or not verify_plan(amap, acts).ok:
+            return None
+        return acts, cert, out[1]
+
+    lo, hi = 0.0, 4 * U
+    for t in range(iters):
+        if lo > 0 and hi / lo < 1 + rel:
+            break
+        mid = hi * (1 - 1e-6) if t == 0 else ((lo + hi) / 2 if lo > 0 and hi / lo < 8 else
+                                               math.sqrt(max(lo, hi * 1e-9) * hi))
+        got = attempt(mid)
+        if got is not None and got[1].margin_deg * 4 >= mid * (1 - 1e-9):
+            lo = max(mid, got[1].margin_deg * 4)
+            if best is None or best[1].slack < got[1].slack:
+                best = got
+        else:
+            hi = mid
+    if best is None:
+        return None, None, None, U
+    acts, cert, cls = best
+    a2, c2, _ = centre_plan(amap, acts, band=Fraction(1, 10 ** 6), classes=cls)
+    if c2.ok and c2.slack is not None and not (c2.slack < cert.slack) and verify_plan(amap, a2).ok:
+        acts, cert = a2, c2
+    else:
+        cert = certify_margin(amap, acts, cls)
+    acts, cert = _simplify(amap, acts, cert, cls)
+    return acts, cert, cls, U
+
+
+def _simplify(amap, acts, cert, cls, rel: float = 1e-6):
+    """Each action 2..k replaced by the simplest rational direction within
+    ``rel`` times the margin of it (short ``atan2`` forms), kept when the
+    plan still verifies and certifies at least (1 - 10 rel) of the margin."""
+    from .verify import verify_plan
+    if not cert.ok or cert.slack is None:
+        return acts, cert
+    d = _angle_of_deg(cert.margin_deg * rel)
+    if d == _ZERO:
+        return acts, cert
+    new = [acts[0]] + [nice_direction(a - d, a + d) for a in acts[1:]]
+    c = certify_margin(amap, new, cls)
+    if c.ok and c.slack is not None and c.margin_deg >= cert.margin_deg * (1 - 10 * rel) and verify_plan(amap, new).ok:
+        return new, c
+    return acts, cert
 
 
 # --------------------------------------------------- frontier and --margin
@@ -581,8 +901,18 @@ def frontier(amap, min_length: int, max_length: int, progress=None):
         best = None
         for L in range(min_length, max_length + 1):
             cand = []
+            upper = None
+            if amap.deterministic:
+                got = best_ramp_plan(amap, L)
+                if got is not None:
+                    upper = got[3]
+                    if got[0] is not None:
+                        degs, tol = typed_degrees(got[0], got[1])
+                        typed = certify_typed(amap, degs)
+                        rp = RobustPlan(got[0], got[1], degs, typed, got[2], tol)
+                        cand.append(FrontierRow(L, got[0], degs, got[1], upper, rp.typed_lower_deg))
             if L in found:
-                r = _row(amap, L, found[L], None, None)
+                r = _row(amap, L, found[L], None, upper)
                 cand.append(r)
             if base.feasible and base.length == L and base.margin is not None and base.margin.ok:
                 cand.append(FrontierRow(L, list(base.actions), list(base.typed_degrees), base.margin, None,
@@ -595,6 +925,7 @@ def frontier(amap, min_length: int, max_length: int, progress=None):
                 continue
             r = max(cand, key=lambda x: x.margin_deg)
             r.length = L
+            r.upper_deg = upper
             rows.append(r)
             best = r
     # monotone in the length: a shorter plan padded with free squeezes (deterministic maps only: under
@@ -630,7 +961,7 @@ def plan_with_margin(amap, margin_deg: Fraction, min_length: int, max_length: in
     for r in rows:
         if r.certificate.ok and min(r.certificate.lower_deg, r.typed_lower_deg) >= margin_deg:
             return r, "", ""
-    bounded = (bool(rows) and not applies(amap) and rows[0].length == min_length
+    bounded = (bool(rows) and rows[0].length == min_length
                and all(r.upper_deg is not None for r in rows) and len(rows) == max_length - min_length + 1)
     if bounded and all(r.upper_deg <= float(margin_deg) for r in rows):
         return None, "bounded", (f"no plan of at most {max_length} squeezes has a class margin of {margin_deg} deg "
