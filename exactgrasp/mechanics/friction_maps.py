@@ -241,6 +241,11 @@ class NondeterministicMap:
                 return (_rule_gamma, False) if moving_to_max else (_rule_path, True)
         return _build(self.gamma, self.F, choose)
 
+    def breakpoints(self):
+        """Where the outcome set of a single start can change besides the
+        pieces of Gamma_1 and Gamma_2: the ends of the arcs of F."""
+        return [] if self.F.full else [x for a, b in self.F.intervals for x in (a, b)]
+
     def outcomes(self, theta: Orientation):
         """The outcome set of a start theta: a list of closed arcs (lo, hi),
         counter-clockwise from lo to hi (a point is (x, x))."""

@@ -108,10 +108,7 @@ class NondeterministicAction:
                 self.period = _rotation(k)
         starts = [p.start for m in (g, up, lo) for p in m.pieces]
         starts += [p.fixed for m in (g, up, lo) for p in m.pieces if p.kind == STEP]
-        F = nmap.F
-        if not F.full:
-            for a, b in F.intervals:
-                starts += [a, b]
+        starts += nmap.breakpoints()
         self.starts = starts
         self.monotone = is_monotone(up) and is_monotone(lo)
         self.has_ramps = True

@@ -163,12 +163,9 @@ class _Key:
 
 def _breaks(amap, g):
     """Sorted breakpoints of a non-deterministic end map: its piece starts and
-    the ends of F (where the outcome set of a single start can change)."""
-    pts = [p.start for p in g.pieces]
-    F = amap.nmap.F
-    if not F.full:
-        for a, b in F.intervals:
-            pts += [a, b]
+    the map's own breakpoints (the ends of F, where the outcome set of a
+    single start can change)."""
+    pts = [p.start for p in g.pieces] + list(amap.nmap.breakpoints())
     out = []
     for x in sorted(pts):
         if not out or not out[-1] == x:
@@ -226,7 +223,7 @@ class Tracker:
         deterministic: nothing can split it any more.  (Under
         non-deterministic friction a later squeeze can spread a point again,
         so the point is pushed on like any hull.)"""
-        return self.collapsed and self.amap.deterministic
+        return self.collapsed and (self.amap.deterministic or _pointwise(self.amap))
 
     def look(self, a, cls=None, germ=None):
         """(slacks, new ends, classes) of squeezing at a, without moving on."""
@@ -265,14 +262,19 @@ class Tracker:
             if germ is None:
                 out += _slacks_of(amap, g, p, k, r, tag, kind, i, s, amap.deterministic)
             new.append(e if (p.kind == RAMP and not p.full) else (p.fixed, i, "closed"))
-        new.append(_collapses(amap.g_hi, pcs[0], pcs[1], cls_i[1], rel[0], rel[1]))
+        if getattr(amap, "is_mu_range", False) and germ is None:
+            # friction range: collapsed for every mu when the hull lies in one step run of Gamma_d(HI)
+            # (docs/planning.md, "Uncertain friction"); the two-sided slacks keep each end in its piece of it
+            new.append(amap.collapses(rel[0], rel[1], self.hi[2] == "open"))
+        else:
+            new.append(_collapses(amap.g_hi, pcs[0], pcs[1], cls_i[1], rel[0], rel[1]))
         return out, new, tuple(cls_i)
 
     def advance(self, a, new, cls_i):
         self.acts.append(a)
         if not self.done:
             self.lo, self.hi, col = new
-            self.collapsed = (self.collapsed or col) if self.amap.deterministic else col
+            self.collapsed = (self.collapsed or col) if (self.amap.deterministic or _pointwise(self.amap)) else col
             self.used.append(cls_i)
 
     def final_ok(self, same=None) -> bool:
@@ -280,6 +282,13 @@ class Tracker:
         both ends landed on steps whose run (on the lift) is steps with one
         fixed point, so the whole hull went to one orientation."""
         return self.collapsed
+
+
+def _pointwise(amap) -> bool:
+    """A map deterministic for each fixed value of its unknown (a friction
+    range, :mod:`~exactgrasp.planning.mu_range`): once the hull has collapsed
+    for every value it stays one orientation for each."""
+    return getattr(amap, "is_mu_range", False)
 
 
 def _collapses(g_hi, p_lo, p_hi, k_hi, r_lo, r_hi) -> bool:
@@ -704,7 +713,7 @@ def _typed(amap, qs, prec):
     det = amap.deterministic
     collapsed = False
     for i in range(1, len(qs)):
-        if collapsed and det:
+        if collapsed and (det or _pointwise(amap)):
             break
         new, rel, pcs = [], [], []
         for tag, e, g in (("lo", lo, amap.g_lo), ("hi", hi, amap.g_hi)):
@@ -741,7 +750,13 @@ def _typed(amap, qs, prec):
             pcs.append((k, p))
             new.append(e if (p.kind == RAMP and not p.full) else (p.fixed, i, "closed"))
         lo, hi = new
-        collapsed = _typed_collapses(amap.g_hi, pcs[0][1], pcs[1][1], pcs[1][0], rel[0], rel[1], prec)
+        if _pointwise(amap):
+            gc = amap.g_collapse
+            kl, kh = _typed_piece(gc, rel[0], prec), _typed_piece(gc, rel[1], prec)
+            collapsed = kl is not None and kh is not None and _typed_collapses(
+                gc, gc.pieces[kl], gc.pieces[kh], kh, rel[0], rel[1], prec)
+        else:
+            collapsed = _typed_collapses(amap.g_hi, pcs[0][1], pcs[1][1], pcs[1][0], rel[0], rel[1], prec)
     if not collapsed:
         return MarginCertificate(False, Fraction(0), 0.0, Fraction(0), False,
                                  reason="the typed plan's hull does not collapse to one point (it does not orient robustly)")

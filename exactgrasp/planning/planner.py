@@ -183,6 +183,9 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
 def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_nodes, verify=True) -> PlanResult:
     method = Method.parse(method).value
     amap = as_action_map(m)
+    if getattr(amap, "is_mu_range", False):   # one plan for every mu of a range (planning/mu_range.py)
+        from .mu_range import range_result
+        return range_result(amap, max_levels, progress)
     period_deg = 360.0 / amap.copies if amap.copies else 0.0
     base = dict(period=amap.period, period_deg=period_deg, map=amap)
     if amap.period is None:

@@ -256,7 +256,8 @@ def add_margin(result):
                               f"A's plan, centred")
     if rp is None:
         rp = robust_plan(amap, result.actions, typed=False)
-    if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps:
+    if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps \
+            and not getattr(amap, "is_mu_range", False):
         # a knife edge or a small margin: the hull search acting only inside open classes
         from .search import search_hulls, search_hulls_margin
         alts = [search_hulls(amap, max_levels=k, open_only=True)]

@@ -31,6 +31,9 @@ class NoPlanKind(str, Enum):
     HULL_STALLS = "hull-stalls"      # the hull search stalls (not a proof)
     BUDGET = "budget"                # search budget exhausted (undecided)
     MARGIN = "margin"                # no plan with the requested margin (within the stated length bound)
+    RANGE_TOP = "range-top"          # friction range: no plan at mu = HI (HI >= mu_disk), so none for the range
+    RANGE_SPREAD = "range-spread"    # friction range: the over-approximation leaves everything possible (undecided)
+    RANGE_LITERAL = "range-literal"  # friction range, literal reading: the extreme maps are not monotone
 
 
 NO_PLAN_TEXT = {
@@ -48,6 +51,13 @@ NO_PLAN_TEXT = {
     NoPlanKind.EXHAUSTED: "no plan exists: every state reachable by squeezing was searched exactly and none is a "
                           "single orientation",
     NoPlanKind.BUDGET: "no plan found within the search budget (the search was not exhaustive: undecided)",
+    NoPlanKind.RANGE_TOP: "no plan exists for the range: at mu = HI (>= mu_disk) Gamma_d has no step (every "
+                          "orientation wedges), so no plan works at mu = HI",
+    NoPlanKind.RANGE_SPREAD: "no plan found: one squeeze of the range's over-approximation leaves every orientation "
+                             "possible for some mu; not a proof that no plan exists for every mu",
+    NoPlanKind.RANGE_LITERAL: "no plan searched: under the literal reading the range's extreme maps Gamma_1 and "
+                              "Gamma_2 are not monotone here (a start in F stays while its neighbours jump to the "
+                              "fixed point), so the hull certificate behind range plans does not apply",
 }
 
 

@@ -33,6 +33,9 @@ def as_action_map(m):
     already wrapped."""
     if isinstance(m, (DeterministicAction, NondeterministicAction)):
         return m
+    if getattr(m, "mu_range", None) is not None and hasattr(m, "outcomes_of_interval"):
+        from .mu_range import MuRangeAction      # a friction range (docs/planning.md, "Uncertain friction")
+        return MuRangeAction(m)
     if hasattr(m, "outcomes_of_interval"):
         return NondeterministicAction(m)
     return DeterministicAction(m)
@@ -66,6 +69,9 @@ def verify_plan(m, actions, start: State = FULL) -> Verification:
     True
     """
     amap = as_action_map(m)
+    if getattr(amap, "is_mu_range", False):
+        rv = amap.verify_actions(actions, start)
+        return Verification(rv.ok, rv.final, rv.states, rv.reason)
     if amap.period is None:
         return Verification(False, None, (), "the map is a single full ramp: the part behaves like a disk")
     s = start

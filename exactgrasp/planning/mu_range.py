@@ -1,0 +1,292 @@
+"""Plans for an uncertain friction coefficient: one plan that orients the part
+for *every* mu of a closed range [LO, HI] under deterministic friction
+(beyond the paper; docs/planning.md, "Uncertain friction").
+
+The set-valued map is :class:`~exactgrasp.mechanics.friction_range.FrictionRangeMap`:
+for every mu in the range a start theta ends in the arc
+``[Gamma_2(theta), Gamma_1(theta)]`` between its Gamma_d(HI) and Gamma_d(LO)
+outcomes.  The hull of the orientations possible for *some* mu is pushed
+through the plan with Gamma_2 (lower end) and Gamma_1 (upper end), as for
+non-deterministic friction.  The plan is done when, at some squeeze, that
+whole hull lies in one step of Gamma_d(HI) (a run of steps with one fixed
+point): such a step lies in one step of Gamma_d(mu) for every mu <= HI
+(docs/planning.md proves it), so for each mu the part ends at one
+orientation, and squeezes after that keep it one.  The final orientation
+may move with mu (a smooth part's stops are ends of F(mu), which move with
+mu); ``final_range`` bounds it.
+
+:func:`plan_mu_range` is the front door; :class:`MuRangeAction` is the map
+the planner's searches, verification and margin certificate work on
+(``g_collapse`` = Gamma_d(HI) tells them when the hull has collapsed for
+every mu).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..mechanics.friction_range import FrictionRangeMap, MuRange
+from ..mechanics.steps import RAMP
+from ..numbers import Orientation
+from .maps import NondeterministicAction
+from .state import FULL, State
+
+__all__ = ["MuRangeAction", "range_map", "plan_mu_range", "verify_range", "RangeVerification"]
+
+_ZERO = Orientation(1, 0)
+
+
+def range_map(hull, mu_range, reading: str = "path", gamma=None) -> FrictionRangeMap:
+    """The set-valued map of a deterministic reading over ``mu_range`` (a
+    :class:`~exactgrasp.mechanics.friction_range.MuRange`, ``"LO..HI"`` or
+    a pair)."""
+    from ..mechanics import frictional_orientations, grasp_function
+    r = MuRange.of(mu_range)
+    gamma = grasp_function(hull) if gamma is None else gamma
+    F_lo = frictional_orientations(hull, r.lo)
+    F_hi = F_lo if r.hi == r.lo else frictional_orientations(hull, r.hi)
+    return FrictionRangeMap(gamma, F_lo, F_hi, r, reading)
+
+
+class MuRangeAction(NondeterministicAction):
+    """A :class:`FrictionRangeMap` as a planner map (module docstring)."""
+
+    is_mu_range = True
+
+    def __init__(self, rmap: FrictionRangeMap):
+        super().__init__(rmap)
+        self.rmap = rmap
+        self.mu_range = rmap.mu_range
+        self.g_collapse = rmap.gamma_hi
+        self.g_bottom = rmap.gamma_lo
+        # a class boundary also wherever the collapse test against Gamma_d(HI) changes
+        self.starts = list(self.starts) + [p.start for p in self.g_collapse.pieces if not p.full]
+
+    def collapses(self, lo: Orientation, hi: Orientation, hi_open: bool) -> bool:
+        """Does the relative arc [lo, hi] lie in one run of steps of
+        Gamma_d(HI) with one fixed point (``hi_open``: hi itself excluded)?"""
+        from .margin import _collapses, _piece_index
+        g = self.g_collapse
+        if len(g.pieces) == 1 and g.pieces[0].full:
+            return False
+        p_lo = g.piece_at(lo)
+        p_hi = g._piece_left_of(hi) if (hi_open and not lo == hi) else g.piece_at(hi)
+        return _collapses(g, p_lo, p_hi, _piece_index(g, p_hi), lo, hi)
+
+    def state_collapses(self, state: State, phi: Orientation) -> bool:
+        """Does the squeeze at phi collapse the state, for every mu (some hull
+        of one period's copy inside one step run of Gamma_d(HI))?"""
+        from .search import hulls_of
+        if state.full:
+            return False
+        for h in hulls_of(state, self.period, self.copies):
+            if self.collapses(h.lo - phi, h.hi - phi, not h.hc):
+                return True
+        return False
+
+    def verify_actions(self, actions, start: State = FULL):
+        return verify_range(self, actions, start)
+
+
+@dataclass(frozen=True)
+class RangeVerification:
+    """``ok``: for every mu in the range every start ends at one orientation
+    modulo the period; ``collapsed_at``: the squeeze (1-based) whose image is
+    one orientation for every mu; ``final``: the orientation when it is the
+    same for every mu, else None; ``final_range``: (lo, hi), an exact arc
+    holding every final orientation (every mu); ``states``: the orientations
+    possible for some mu after each squeeze."""
+
+    ok: bool
+    final: Orientation | None
+    states: tuple
+    reason: str = ""
+    collapsed_at: int | None = None
+    final_range: tuple | None = None
+
+
+def verify_range(amap: MuRangeAction, actions, start: State = FULL) -> RangeVerification:
+    """Exact verification of a plan for every mu of the range (module
+    docstring): the state of every orientation possible for some mu is
+    pushed through the plan exactly; the plan orients when before some
+    squeeze that state lies in one step run of Gamma_d(HI), or when it ends
+    as one orientation modulo the period."""
+    from .search import hulls_of
+    from .verify import _as_orientation
+    if amap.period is None:
+        return RangeVerification(False, None, (), "the map is a single full ramp: the part behaves like a disk")
+    s = start
+    states = []
+    at = None
+    for i, a in enumerate(actions):
+        a = _as_orientation(a)
+        if at is None and i > 0 and amap.state_collapses(s, a):
+            at = i + 1
+        s = amap.image(s, a)
+        states.append(s)
+    k = max(amap.copies, 1)
+    hs = [] if s.full else hulls_of(s, amap.period, amap.copies)
+    rng = None
+    if hs:
+        h = min(hs, key=lambda hh: _Key(hh.length))
+        rng = (h.lo, h.hi)
+    if s.is_points() and len(s.points) == k:
+        final = min(s.points)
+        return RangeVerification(True, final, tuple(states), "", at or len(actions), (final, final))
+    if at is not None:
+        return RangeVerification(True, None, tuple(states), "", at, rng)
+    return RangeVerification(False, None, tuple(states), "no squeeze puts every orientation possible for some mu "
+                             "into one step of Gamma_d(HI)")
+
+
+class _Key:
+    __slots__ = ("o",)
+
+    def __init__(self, o):
+        self.o = o
+
+    def __lt__(self, other):
+        return self.o < other.o
+
+
+def search_range(amap: MuRangeAction, max_levels: int | None = None, progress=None, open_only: bool = True):
+    """Level-by-level search over the hulls of the orientations possible for
+    some mu (Gamma_2 moves the lower end, Gamma_1 the upper end, as
+    :func:`~exactgrasp.planning.search.hull_image`), non-dominated hulls
+    only; a hull is a goal when some action class puts it into one step run
+    of Gamma_d(HI).  Among the goal classes the widest open one is taken (its
+    centre is then chosen by the margin step).  Sound, not complete."""
+    import networkx as nx
+    from ..numbers.orientation import display_measure_degrees
+    from .nice import nice_direction
+    from .search import (SearchOutcome, _cheap_rep, _edge_attrs, _non_dominated, action_classes, hull_image,
+                         hulls_of)
+    T, k = amap.period, amap.copies
+    G = nx.DiGraph()
+    G.add_node(0, label="S^1", depth=0, goal=False)
+    if T is None:
+        return SearchOutcome(None, True, G, exhausted=True)
+    first = amap.image_full()
+    if first.full:
+        return SearchOutcome(None, False, G, exhausted=True, levels=1)
+    if first.is_points() and len(first.points) == max(k, 1):
+        return SearchOutcome([_ZERO], False, G, levels=1)
+    n = len(amap.g_lo.pieces) + len(amap.g_hi.pieces)
+    max_levels = max_levels or (2 * n + 8)
+    frontier = []
+    for h in hulls_of(first, T, k):
+        nid = G.number_of_nodes()
+        G.add_node(nid, label=h.label(), depth=1, goal=False, measure_deg=h.length.degrees())
+        G.add_edge(0, nid, **_edge_attrs(("any", _ZERO, _ZERO, _ZERO), _ZERO))
+        frontier.append((h, nid, [_ZERO]))
+    seen = [h for h, _, _ in frontier]
+    for level in range(1, max_levels + 1):
+        if progress is not None:
+            progress(level, G.number_of_nodes())
+        goal = None
+        cands = []
+        for h, nid, acts in frontier:
+            feats = [h.lo] if h.is_point() else [h.lo, h.hi]
+            for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep):
+                if open_only and cls[0] == "at":
+                    continue
+                phi = cls[3]
+                if amap.collapses(h.lo - phi, h.hi - phi, not h.hc):
+                    w = 0.0 if cls[0] == "at" else display_measure_degrees(cls[1], cls[2]) if not \
+                        cls[1] == cls[2] else 360.0
+                    if goal is None or w > goal[0]:
+                        goal = (w, nid, acts, cls)
+                    continue
+                cands.append((hull_image(amap, h, phi), nid, acts + [phi], cls))
+        if goal is not None:
+            _, nid, acts, cls = goal
+            phi = cls[3]
+            if cls[0] == "open" and not cls[1] == cls[2]:
+                nice = nice_direction(cls[1], cls[2])
+                phi = nice
+            nid2 = G.number_of_nodes()
+            G.add_node(nid2, label="one orientation for every mu", depth=level + 1, goal=True, measure_deg=0.0)
+            G.add_edge(nid, nid2, **_edge_attrs((cls[0], cls[1], cls[2], phi), phi))
+            return SearchOutcome(acts + [phi], False, G, levels=level)
+        cands = [c for c in cands if not any(o.at_least_as_good(c[0]) for o in seen)]
+        keep = _non_dominated([c[0] for c in cands])
+        if not keep:
+            return SearchOutcome(None, False, G, exhausted=True, levels=level)
+        nxt = []
+        for h2 in keep:
+            for c in cands:
+                if c[0] is h2:
+                    nid2 = G.number_of_nodes()
+                    G.add_node(nid2, label=h2.label(), depth=level + 1, goal=False, measure_deg=h2.length.degrees())
+                    G.add_edge(c[1], nid2, **_edge_attrs(c[3], c[3][3]))
+                    nxt.append((h2, nid2, c[2]))
+                    break
+        seen = _non_dominated(seen + keep)
+        frontier = nxt
+    return SearchOutcome(None, False, G, levels=max_levels)
+
+
+def range_result(amap: MuRangeAction, max_levels=None, progress=None):
+    """The planner's answer for a friction range (a PlanResult; called by
+    :func:`~exactgrasp.planning.plan`): no plan proven when Gamma_d(HI) has
+    no step; refused (undecided) when the extreme maps are not monotone;
+    else the range hull search, the plan verified for every mu
+    (:func:`verify_range`) and, as a cross-check, by the ordinary exact
+    verifier at mu = LO and mu = HI."""
+    from ..errors import ExactGraspError
+    from .planner import PlanResult
+    from .status import NO_PLAN_TEXT, NoPlanKind
+    from .verify import verify_plan
+    period_deg = 360.0 / amap.copies if amap.copies else 0.0
+    base = dict(period=amap.period, period_deg=period_deg, map=amap)
+    algorithm = ("friction-range hull search: the hull of the orientations possible for some mu in the range "
+                 "(Gamma_2 moves the lower end, Gamma_1 the upper end) until one step of Gamma_d(HI) holds it")
+    if not amap.g_collapse.steps():
+        return PlanResult(False, reason=NO_PLAN_TEXT[NoPlanKind.RANGE_TOP], proven=True, algorithm="none", **base)
+    if amap.period is None:
+        return PlanResult(False, reason=NO_PLAN_TEXT[NoPlanKind.DISK], proven=True, algorithm="none", **base)
+    if not amap.monotone:
+        return PlanResult(False, reason=NO_PLAN_TEXT[NoPlanKind.RANGE_LITERAL], proven=False, algorithm="none",
+                          **base)
+    out = search_range(amap, max_levels=max_levels, progress=progress, open_only=True)
+    if out.actions is None:
+        out2 = search_range(amap, max_levels=max_levels, progress=progress, open_only=False)
+        if out2.actions is not None:
+            out = out2
+    if out.actions is None:
+        if out.levels == 1 and out.exhausted:
+            why = NO_PLAN_TEXT[NoPlanKind.RANGE_SPREAD]
+        elif out.exhausted:
+            why = NO_PLAN_TEXT[NoPlanKind.HULL_STALLS]
+        else:
+            why = NO_PLAN_TEXT[NoPlanKind.BUDGET]
+        return PlanResult(False, reason=why, proven=False, algorithm=algorithm, graph=out.graph, **base)
+    ver = verify_range(amap, out.actions)
+    if not ver.ok:  # pragma: no cover - never print an unverified plan
+        raise ExactGraspError(f"internal error: the friction-range plan does not verify ({ver.reason})")
+    for g in (amap.g_bottom, amap.g_collapse):
+        if not verify_plan(g, out.actions).ok:  # pragma: no cover - the range argument is a proof
+            raise ExactGraspError("internal error: the friction-range plan fails at an end of the range")
+    n_act = len(out.actions)
+    optimal = n_act == 1
+    why = ("proven: one squeeze" if optimal else
+           "not proven optimal: shortest found by the friction-range hull search (one action per class)")
+    return PlanResult(True, actions=list(out.actions), final=ver.final, optimal=optimal, verified=True,
+                      algorithm=algorithm, optimality=why, graph=out.graph, states=ver.states, **base)
+
+
+def plan_mu_range(hull, mu_range, reading: str = "path", gamma=None, **kw):
+    """One plan for every mu of ``mu_range`` (deterministic friction, the
+    given reading), with its certified margin: a
+    :class:`~exactgrasp.planning.PlanResult` whose ``map`` is the
+    :class:`MuRangeAction` (``map.mu_range``)."""
+    from .planner import plan
+    return plan(range_map(hull, mu_range, reading, gamma), **kw)
+
+
+def final_range(result):
+    """(lo, hi): an exact arc holding the final orientation of every mu (lo ==
+    hi when it does not depend on mu), or None without a plan."""
+    if not result.feasible:
+        return None
+    rv = verify_range(result.map, result.actions)
+    return rv.final_range
