@@ -128,8 +128,11 @@ def plan_text(name, result, model, reading, mu) -> str:
         return "\n".join(lines)
     lines.append(f"plan: {result.length} squeeze{'s' if result.length != 1 else ''}, "
                  f"{'optimal: ' + result.optimality if result.optimal else result.optimality}")
-    lines.append("verified: every start (up to measure zero) ends at "
-                 f"{result.final.degrees():.4f} deg = {result.final} modulo {result.period_deg:g} deg")
+    if result.final is not None:
+        lines.append("verified: every start (up to measure zero) ends at "
+                     f"{result.final.degrees():.4f} deg = {result.final} modulo {result.period_deg:g} deg")
+    else:
+        lines.append("verified")
     mf = margin_fields(result)
     if mf["margin"] is not None:
         kind = mf["margin_kind"]
@@ -172,7 +175,31 @@ def _margin_arg(text):
     return q
 
 
+def _mu_range_arg(args):
+    """``--mu LO..HI`` (a friction range, docs/planning.md "Uncertain friction"): the MuRange, checked
+    before any work, or None for a single mu."""
+    text = getattr(args, "mu", None)
+    if text is None or ".." not in text:
+        return None
+    from ..mechanics.friction_range import MuRange, MuRangeError
+    try:
+        rng = MuRange.parse(text)
+    except MuRangeError as e:
+        raise UsageError(f"--mu {text}: {str(e).split(': ', 1)[-1]}") from None
+    if args.model != "deterministic":
+        raise UsageError(f"--mu {text}: a friction range needs --model deterministic (reading path or literal)")
+    for opt, given in (("--via-dual", args.via_dual), ("--push-grasp", getattr(args, "push_grasp", False)),
+                       ("--frontier", args.frontier), ("--margin", getattr(args, "margin", None) is not None),
+                       ("--plot", args.plot)):
+        if given:
+            raise UsageError(f"--mu {text}: {opt} is not available with a friction range (give one mu)")
+    return rng
+
+
 def _cmd_plan(args, out):
+    rng = _mu_range_arg(args)
+    if rng is not None:
+        return _cmd_plan_range(args, out, rng)
     model, reading, mu = check_model(args)
     target = _margin_arg(getattr(args, "margin", None))
     if args.max_length is not None and args.max_length < 1:
@@ -225,6 +252,62 @@ def _cmd_plan(args, out):
         text += "no plot: there is no plan to draw\n"
     out.write(text)
     return 0
+
+
+def _cmd_plan_range(args, out, rng):
+    """``plan PART --model deterministic --mu LO..HI``: one plan for every mu of the range."""
+    import argparse
+    from ..planning.mu_range import final_range, range_map
+    model, reading, _ = check_model(argparse.Namespace(**{**vars(args), "mu": str(rng.lo)}))
+    gfmt = None
+    if args.graph:
+        gfmt = _graph_format(args.graph)
+        check_writable(args.graph)
+    spec, hull, gamma = analyse(args.part)
+    name = part_name(spec, hull)
+    where = getattr(spec, "source", None) or args.part
+    from ..mechanics.friction_range import FrictionRangeMap
+    from ..planning import plan
+    F_lo = friction_set(hull, rng.lo, where)
+    F_hi = F_lo if rng.hi == rng.lo else friction_set(hull, rng.hi, where)
+    m = FrictionRangeMap(gamma, F_lo, F_hi, rng, reading)
+    progress.stage("plan search (friction range)")
+    result = plan(m, progress=_search_progress)
+    fr = final_range(result)
+    rep = plan_report(name, result, model, reading, None)
+    rep["mu_range"] = rng.strings()
+    rep["final_range"] = None if fr is None else [str(fr[0]), str(fr[1])]
+    rep["final_range_deg"] = None if fr is None else [fr[0].degrees(), fr[1].degrees()]
+    rep["final_depends_on_mu"] = None if fr is None else not fr[0] == fr[1]
+    if args.json:
+        text = json_text(rep)
+    else:
+        text = _range_text(name, result, reading, rng, fr) + "\n"
+    if args.graph:
+        atomic_write(args.graph, _graph_bytes(result.graph, gfmt))
+        if not args.json:
+            text += output.written_line("plan-search graph", args.graph) + "\n"
+    out.write(text)
+    return 0
+
+
+def _range_text(name, result, reading, rng, fr) -> str:
+    lines = [f"part: {name}", f"model: deterministic friction, reading {reading}, every mu in [{rng.lo}, {rng.hi}]",
+             f"search: {result.algorithm}"]
+    if not result.feasible:
+        lines.append(f"no plan: {result.reason}")
+        return "\n".join(lines)
+    body = plan_text(name, result, "deterministic", reading, rng.lo).split("\n")
+    lines.append(body[3])
+    if fr[0] == fr[1]:
+        lines.append(f"verified for every mu in the range: every start ends at {fr[0].degrees():.4f} deg = {fr[0]} "
+                     f"modulo {result.period_deg:g} deg, whatever mu")
+    else:
+        lines.append(f"verified for every mu in the range: for each mu every start ends at one orientation modulo "
+                     f"{result.period_deg:g} deg; it moves with mu within [{fr[0].degrees():.4f}, "
+                     f"{fr[1].degrees():.4f}] deg")
+    lines += body[5:]
+    return "\n".join(lines)
 
 
 def _with_target(m, result, target, max_length):
@@ -349,7 +432,8 @@ def register(sub):
                                    "start (up to its symmetry), and verify it exactly.")
     g.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
     g.add_argument("--model", choices=MODELS, default="zero", help="friction model (default: zero)")
-    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {MU_HELP}")
+    g.add_argument("--mu", metavar="MU", help=f"friction coefficient, {MU_HELP}; or a range LO..HI (deterministic "
+                                              "model): one plan for every mu in [LO, HI]")
     g.add_argument("--reading", choices=sorted({r for rs in READINGS.values() for r in rs}),
                    help="deterministic: path (default) or literal; nondeterministic: wedge (default) or interval")
     g.add_argument("--via-dual", action="store_true",

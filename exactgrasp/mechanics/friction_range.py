@@ -83,7 +83,10 @@ class MuRange:
                 raise MuRangeError(f"friction range {text!r}: mu must be >= 0")
             raise MuRangeError(f"friction range {text!r}: give LO..HI with exact rationals 0 <= LO <= HI, "
                                f"such as 1/5..1/4 or 0.2..0.25")
-        lo, hi = (Fraction(g) for g in m.groups())
+        try:
+            lo, hi = (Fraction(g) for g in m.groups())
+        except ZeroDivisionError:
+            raise MuRangeError(f"friction range {text!r}: division by zero") from None
         return cls(lo, hi)
 
     @classmethod

@@ -260,6 +260,17 @@ def range_result(amap: MuRangeAction, max_levels=None, progress=None):
         else:
             why = NO_PLAN_TEXT[NoPlanKind.BUDGET]
         return PlanResult(False, reason=why, proven=False, algorithm=algorithm, graph=out.graph, **base)
+    note = ""
+    if len(out.actions) > 1:
+        # the margin-aware search of the same length (actions near class middles); keep the larger margin
+        from .margin import certify_margin
+        alt = search_range_margin(amap, max_levels=len(out.actions) - 1)
+        if alt.actions is not None and len(alt.actions) <= len(out.actions) and verify_range(amap, alt.actions).ok:
+            c0, c1 = certify_margin(amap, out.actions), certify_margin(amap, alt.actions)
+            better = c1.ok and (not c0.ok or c1.slack is None or (c0.slack is not None and c0.slack < c1.slack))
+            if better or len(alt.actions) < len(out.actions):
+                out = alt
+                note = "plan from the margin-aware friction-range search (same length; not proven the largest margin)"
     ver = verify_range(amap, out.actions)
     if not ver.ok:  # pragma: no cover - never print an unverified plan
         raise ExactGraspError(f"internal error: the friction-range plan does not verify ({ver.reason})")
@@ -271,7 +282,8 @@ def range_result(amap: MuRangeAction, max_levels=None, progress=None):
     why = ("proven: one squeeze" if optimal else
            "not proven optimal: shortest found by the friction-range hull search (one action per class)")
     return PlanResult(True, actions=list(out.actions), final=ver.final, optimal=optimal, verified=True,
-                      algorithm=algorithm, optimality=why, graph=out.graph, states=ver.states, **base)
+                      algorithm=algorithm, optimality=why, graph=out.graph, states=ver.states, margin_note=note,
+                      **base)
 
 
 def plan_mu_range(hull, mu_range, reading: str = "path", gamma=None, **kw):
@@ -290,3 +302,58 @@ def final_range(result):
         return None
     rv = verify_range(result.map, result.actions)
     return rv.final_range
+
+
+def search_range_margin(amap: MuRangeAction, max_levels: int | None = None, width: int = 24, budget: int = 12000,
+                        progress=None):
+    """The range hull search aiming for margin (as
+    :func:`~exactgrasp.planning.search.search_hulls_margin`): actions near the
+    middle of *open* classes, each level keeping the Pareto front of (hull,
+    least class width so far); the goal is the first level where some open
+    class puts a hull into one step run of Gamma_d(HI), and of those the
+    widest is returned.  Sound, not complete; None when none is found."""
+    from .search import SearchOutcome, _WKey, _spread, action_classes, hull_image, hulls_of, _cheap_rep
+    import networkx as nx
+    T, k = amap.period, amap.copies
+    G = nx.DiGraph()
+    if T is None:
+        return SearchOutcome(None, True, G, exhausted=True)
+    first = amap.image_full()
+    if first.full:
+        return SearchOutcome(None, False, G, exhausted=True, levels=1)
+    n = len(amap.g_lo.pieces) + len(amap.g_hi.pieces)
+    max_levels = max_levels or (2 * n + 8)
+    front = [(h, None, [_ZERO]) for h in hulls_of(first, T, k)]
+    for level in range(1, max_levels + 1):
+        if progress is not None:
+            progress(level, len(front))
+        cands, goals = [], []
+        for h, w, acts in front:
+            for cls in action_classes([h.lo, h.hi], amap.starts, T, k, rep=_cheap_rep):
+                if cls[0] != "open":
+                    continue
+                budget -= 3
+                if budget < 0:
+                    return SearchOutcome(None, False, G, levels=level)
+                for phi, cw in _spread(cls[1], cls[2]):
+                    w2 = cw if w is None or cw < w else w
+                    if amap.collapses(h.lo - phi, h.hi - phi, not h.hc):
+                        goals.append((w2, acts + [phi]))
+                    else:
+                        cands.append((hull_image(amap, h, phi), w2, acts + [phi]))
+        if goals:
+            best = max(goals, key=lambda gl: _WKey(gl[0]))
+            return SearchOutcome(best[1], False, G, levels=level)
+        cands.sort(key=lambda c: _WKey(c[1]), reverse=True)
+        keep = []
+        for c in cands:
+            if any(o[0].at_least_as_good(c[0]) and not _WKey(o[1]) < _WKey(c[1]) for o in keep):
+                continue
+            keep.append(c)
+        if len(keep) > width:
+            step = (len(keep) - 1) / (width - 1)
+            keep = [keep[round(j * step)] for j in range(width)]
+        if not keep:
+            return SearchOutcome(None, False, G, exhausted=True, levels=level)
+        front = keep
+    return SearchOutcome(None, False, G, levels=max_levels)
