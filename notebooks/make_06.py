@@ -166,5 +166,54 @@ md(r"""
   search, not proven best; the frontier shows how much one more squeeze buys.
 """)
 
+md(r"""
+## Uncertain friction: one plan for every $\mu$ in a range
+
+The friction coefficient of a real gripper is known only roughly. `plan --model deterministic --mu LO..HI`
+looks for one plan that orients the part for *every* $\mu \in [LO, HI]$, with a margin against angle errors
+that holds for every such $\mu$ (docs/planning.md, "Uncertain friction"). For each start the stop moves
+monotonically with $\mu$, so every outcome lies between the $\Gamma_d(HI)$ and $\Gamma_d(LO)$ outcomes; the
+hull of what is possible for *some* $\mu$ is pushed through the plan until one step of $\Gamma_d(HI)$ holds
+it, which then collapses it for every $\mu$. On the smooth ellipse the final orientation moves with $\mu$
+(every stop is an end of $F(\mu)$); the plan still orients for each $\mu$. Below: the plan, and the ordinary
+exact verifier at several rational $\mu$ of the range.
+""")
+code(r"""
+from exactgrasp.planning.mu_range import plan_mu_range, final_range
+lo, hi = Fraction(1, 5), Fraction(1, 4)
+rr = plan_mu_range(ell, (lo, hi), "path", gamma=ge)
+fr = final_range(rr)
+print(rr.length, "squeezes:", rr.actions_deg, "margin", rr.margin_lower_deg, "deg (certified, every mu)")
+print("final orientation moves with mu within", round(fr[0].degrees(), 3), "..", round(fr[1].degrees(), 3), "deg")
+for mu in [lo, Fraction(21, 100), Fraction(9, 40), Fraction(6, 25), hi]:
+    gmu = deterministic_map(ge, frictional_orientations(ell, mu), "path")
+    v = verify_plan(gmu, rr.actions)
+    assert v.ok
+    print(f"mu = {mu}: verified, every start ends at {v.final.degrees():.4f} deg")
+""")
+md(r"""
+## The margin falls to zero at the exact $\mu^*$
+
+For deterministic friction $\mu^* = \mu_{disk}$ (docs/critical.md): above it every orientation wedges and no plan
+exists. The best certified margin found at each $\mu$ (the default plan and the margin frontier of the next
+length) falls towards 0 as $\mu \to \mu^*$. A few points here; `benchmarks/plot_margin_mu.py` draws the full
+curves of docs/margin-vs-mu.png.
+""")
+code(r"""
+from exactgrasp.mechanics.bounds import mu_disk
+from exactgrasp.planning.mu_range import margin_against_mu
+from exactgrasp.plotting.planning import plot_margin_mu
+curves = {}
+for name in ("ellipse-3x2", "rectangle-2x1"):
+    hp = convex_hull(load_builtin(name))
+    ms = mu_disk(hp)
+    msq = Fraction(str(ms))
+    rows = margin_against_mu(hp, [msq * t for t in (Fraction(1, 10), Fraction(1, 2), Fraction(3, 4))], extra=1)
+    curves[name] = (ms, rows)
+    print(name, "mu* =", ms, [(str(r.mu), r.length, float(r.margin_lower_deg)) for r in rows])
+plot_margin_mu(curves, "margin-vs-mu.png")
+Image("margin-vs-mu.png")
+""")
+
 if __name__ == "__main__":
     CELLS.write(Path(__file__).resolve().parent / "06-robust-plans.ipynb")

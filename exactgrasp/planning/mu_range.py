@@ -357,3 +357,52 @@ def search_range_margin(amap: MuRangeAction, max_levels: int | None = None, widt
             return SearchOutcome(None, False, G, exhausted=True, levels=level)
         front = keep
     return SearchOutcome(None, False, G, levels=max_levels)
+
+
+@dataclass(frozen=True)
+class MarginAtMu:
+    """The best certified margin found at one mu (deterministic friction):
+    ``margin_lower_deg`` (a certified rational lower bound in degrees, for
+    the exact actions and the printed decimals; 0 when only knife-edge plans
+    were found), the plan's ``length``, the shortest length found, and the
+    seconds it took."""
+
+    mu: object
+    feasible: bool
+    length: int
+    shortest: int
+    margin_lower_deg: object
+    seconds: float
+
+
+def margin_against_mu(hull, mus, reading: str = "path", extra: int = 2, gamma=None, max_levels: int = 400,
+                      progress=None):
+    """For each mu (exact rationals): the best certified margin over the
+    default plan and the margin frontier of lengths shortest .. shortest +
+    ``extra`` (:func:`~exactgrasp.planning.robust.frontier`).  The curve the
+    docs plot against mu up to mu* = mu_disk (docs/planning.md)."""
+    import time
+    from fractions import Fraction
+    from ..mechanics import deterministic_map, frictional_orientations, grasp_function
+    from .planner import plan
+    from .robust import frontier
+    from .verify import as_action_map
+    gamma = grasp_function(hull) if gamma is None else gamma
+    out = []
+    for mu in mus:
+        t0 = time.perf_counter()
+        m = as_action_map(deterministic_map(gamma, frictional_orientations(hull, mu), reading))
+        r = plan(m, max_levels=max_levels)
+        if not r.feasible:
+            out.append(MarginAtMu(mu, False, 0, 0, Fraction(0), time.perf_counter() - t0))
+            continue
+        best, blen = (r.margin_lower_deg or Fraction(0)), r.length
+        if extra > 0 and m.monotone:
+            for row in frontier(m, r.length, r.length + extra):
+                low = min(row.certificate.lower_deg, row.typed_lower_deg) if row.certificate.ok else Fraction(0)
+                if low > best:
+                    best, blen = low, row.length
+        out.append(MarginAtMu(mu, True, blen, r.length, Fraction(best), time.perf_counter() - t0))
+        if progress is not None:
+            progress(len(out), len(mus))
+    return out

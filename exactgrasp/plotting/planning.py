@@ -140,3 +140,31 @@ def plot_frontier(report, path, title=None, format=None):
         ax.set_title(title, fontsize=10)
     fig.tight_layout()
     fig.savefig(path, format=format)
+
+
+def plot_margin_mu(curves, path, title=None, format=None):
+    """The best certified margin against mu (display only): ``curves`` maps a
+    part name to ``(mu_star, rows)`` with rows of
+    :class:`~exactgrasp.planning.mu_range.MarginAtMu`; each part is drawn
+    against mu / mu* with its exact mu* in the legend and marked at 1."""
+    fig = Figure(figsize=(7.0, 3.9), dpi=DPI)
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot(1, 1, 1)
+    marks = ["o-", "s-", "^-", "D-"]
+    for j, (name, (mu_star, rows)) in enumerate(curves.items()):
+        ms = float(mu_star)
+        xs = [float(r.mu) / ms for r in rows] + [1.0]
+        ys = [float(r.margin_lower_deg) for r in rows] + [0.0]
+        ax.plot(xs, ys, marks[j % len(marks)], ms=4, label=f"{name}: \u03bc* = {mu_star}")
+    ax.axvline(1.0, color="#6b7280", lw=0.8, ls="--")
+    ax.text(1.0, ax.get_ylim()[1] * 0.95, " \u03bc* (exact, no plan)", fontsize=8, color="#374151", va="top")
+    ax.set_xlabel("\u03bc / \u03bc*   (\u03bc* = \u03bc_disk: above it every orientation wedges)")
+    ax.set_ylabel("best certified margin (degrees)")
+    ax.set_xlim(0, 1.08)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(clean(title or "Best certified margin against friction (deterministic, path reading)"),
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, format=format)
