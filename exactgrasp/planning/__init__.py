@@ -19,9 +19,12 @@ from .intervals import IntervalPlan, interval_plan
 from .planner import PlanResult, plan
 from .margin import MarginCertificate, certify_margin, certify_typed
 from .status import PlanStatus, NoPlanKind, MarginKind
+from .mu_range import MuRangeAction, plan_mu_range, range_map, verify_range
+from ..mechanics.friction_range import MuRange
 
 __all__ = ["State", "FULL", "image", "image_full", "DeterministicAction", "NondeterministicAction",
            "is_monotone", "period_of", "action_classes", "search_states", "search_hulls",
            "Hull", "Verification", "verify_plan", "nice_direction", "PlanResult", "plan",
            "IntervalPlan", "interval_plan", "MarginCertificate", "certify_margin", "certify_typed",
-           "PlanStatus", "NoPlanKind", "MarginKind"]
+           "PlanStatus", "NoPlanKind", "MarginKind", "MuRange", "MuRangeAction", "plan_mu_range", "range_map",
+           "verify_range"]

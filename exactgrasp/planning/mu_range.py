@@ -272,6 +272,8 @@ def range_result(amap: MuRangeAction, max_levels=None, progress=None):
                 out = alt
                 note = "plan from the margin-aware friction-range search (same length; not proven the largest margin)"
     ver = verify_range(amap, out.actions)
+    if note:
+        out.graph = _path_graph(amap, out.actions, ver)
     if not ver.ok:  # pragma: no cover - never print an unverified plan
         raise ExactGraspError(f"internal error: the friction-range plan does not verify ({ver.reason})")
     for g in (amap.g_bottom, amap.g_collapse):
@@ -406,3 +408,19 @@ def margin_against_mu(hull, mus, reading: str = "path", extra: int = 2, gamma=No
         if progress is not None:
             progress(len(out), len(mus))
     return out
+
+
+def _path_graph(amap, actions, ver):
+    """The plan as a path graph: each node the hull of the orientations
+    possible for some mu after that squeeze (exact labels)."""
+    import networkx as nx
+    from .search import _edge_attrs, hulls_of
+    G = nx.DiGraph()
+    G.add_node(0, label="S^1", depth=0, goal=False)
+    for d, (a, st) in enumerate(zip(actions, ver.states), 1):
+        hs = [] if st.full else hulls_of(st, amap.period, amap.copies)
+        label = "S^1" if not hs else hs[0].label()
+        goal = ver.collapsed_at is not None and d >= ver.collapsed_at
+        G.add_node(d, label=label, depth=d, goal=goal)
+        G.add_edge(d - 1, d, **_edge_attrs(("any", a, a, a) if d == 1 else ("at", a, a, a), a))
+    return G
