@@ -6,11 +6,14 @@ built-in triangle and the 2 x 1 rectangle (deterministic friction, path
 reading).  At each rational mu: the default plan and the margin frontier of
 the next two lengths (exactgrasp.planning.mu_range.margin_against_mu); the
 margin is a certified rational lower bound for the printed plan.  Writes
-docs/margin-vs-mu.png and prints a table with the time of each point.
+docs/margin-vs-mu.png (and the numbers beside it, docs/margin-vs-mu.json) and
+prints a table with the time of each point.
 
 Usage: PYTHONPATH=. python benchmarks/plot_margin_mu.py [OUT.png] [--quick]"""
 from __future__ import annotations
 
+import json
+import os
 import sys
 import time
 from fractions import Fraction
@@ -51,6 +54,11 @@ def main(argv):
             print(f"  {str(r.mu):>8} {float(r.mu / mdq):7.3f} {r.length:>6} {r.shortest:>8} "
                   f"{float(r.margin_lower_deg):12.6f} {r.seconds:8.2f}")
     plot_margin_mu(curves, out)
+    with open(os.path.splitext(out)[0] + ".json", "w") as f:   # the numbers behind the plot
+        json.dump({n: {"mu_star": str(md), "rows": [{"mu": str(r.mu), "length": r.length, "shortest": r.shortest,
+                                                     "margin_lower_deg": str(r.margin_lower_deg),
+                                                     "seconds": round(r.seconds, 2)} for r in rows]}
+                   for n, (md, rows) in curves.items()}, f, indent=1)
     print(f"plot written to {out} ({time.perf_counter() - t_all:.1f} s in all)")
 
 

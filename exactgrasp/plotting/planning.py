@@ -151,11 +151,17 @@ def plot_margin_mu(curves, path, title=None, format=None):
     FigureCanvasAgg(fig)
     ax = fig.add_subplot(1, 1, 1)
     marks = ["o-", "s-", "^-", "D-"]
+    knife = False
     for j, (name, (mu_star, rows)) in enumerate(curves.items()):
         ms = float(mu_star)
         xs = [float(r.mu) / ms for r in rows] + [1.0]
         ys = [float(r.margin_lower_deg) for r in rows] + [0.0]
-        ax.plot(xs, ys, marks[j % len(marks)], ms=4, label=f"{name}: \u03bc* = {mu_star}")
+        line = ax.plot(xs, ys, marks[j % len(marks)], ms=4, label=f"{name}: \u03bc* = {mu_star}")[0]
+        zs = [float(r.mu) / ms for r in rows if r.feasible and r.margin_lower_deg == 0]
+        if zs:     # a plan was found, but no certified margin (only knife-edge plans): not a margin of zero
+            ax.plot(zs, [0.0] * len(zs), "x", ms=7, color=line.get_color(),
+                    label=None if knife else "plans found, no margin certified")
+            knife = True
     ax.axvline(1.0, color="#6b7280", lw=0.8, ls="--")
     ax.text(1.0, ax.get_ylim()[1] * 0.95, " \u03bc* (exact, no plan)", fontsize=8, color="#374151", va="top")
     ax.set_xlabel("\u03bc / \u03bc*   (\u03bc* = \u03bc_disk: above it every orientation wedges)")
