@@ -342,3 +342,16 @@ def test_cli_range_negative_and_wrong_model(capsys):
                          "--frontier")
     assert code == 2
     assert_one_line_error(err, "--frontier")
+
+
+def test_literal_reading_where_monotone():
+    """The built-in triangle's literal extreme maps are monotone on [1/5, 1/4]:
+    the range plan verifies with the literal Gamma_d at every sampled mu."""
+    h, g = builtin("triangle")
+    lo, hi = Fraction(1, 5), Fraction(1, 4)
+    r = plan_mu_range(h, (lo, hi), "literal", gamma=g)
+    assert r.feasible and r.margin.ok
+    for mu in inside(lo, hi, 3):
+        gd = deterministic_map(g, frictional_orientations(h, mu), "literal")
+        assert verify_plan(gd, r.actions).ok, mu
+        assert verify_plan(gd, [turn(x, (-1) ** i * 0.9 * r.margin_deg) for i, x in enumerate(r.actions)]).ok, mu
