@@ -284,7 +284,7 @@ def add_margin(result):
             result.margin_note = (f"the largest class margin among all plans of at most {k} squeezes is below "
                                   f"{U:.6f} deg (proven: the levels with ramps); this plan's is {m:.6f} deg")
     if (not rp.certificate.ok or rp.certificate.slack is not None) and amap.monotone and amap.has_ramps \
-            and not near_bound:
+            and not near_bound and not getattr(amap, "is_mu_range", False):
         # a knife edge or a small margin: the hull search acting only inside open classes
         from .search import search_hulls, search_hulls_margin
         alts = [search_hulls(amap, max_levels=k, open_only=True)]
