@@ -349,3 +349,27 @@ def test_nondeterministic_certificate_follows_a_point_through_later_squeezes():
             assert v.ok
         seen_fail |= not v.ok
     assert seen_fail          # some extra squeeze does spread the point: the case is exercised
+
+
+def test_no_certificate_for_non_monotone_nondeterministic_maps():
+    """The state-tracking certificate follows single outcomes, so it must not
+    certify a non-deterministic map whose extremes are not monotone (the
+    interval reading gives such maps: seed 19 at mu = 1/2 below)."""
+    import random as _random
+    from exactgrasp.mechanics import grasp_function, frictional_orientations
+    from exactgrasp.mechanics.friction_maps import NondeterministicMap
+    from exactgrasp.parts import PartSpec, convex_hull
+    from exactgrasp.planning.maps import NondeterministicAction
+    from exactgrasp.planning.margin import certify_margin
+    from exactgrasp.numbers import Orientation
+    rnd = _random.Random(19)
+    n = rnd.randint(3, 7)
+    pts = tuple((Fraction(rnd.randint(-50, 50)), Fraction(rnd.randint(-50, 50))) for _ in range(n))
+    h = convex_hull(PartSpec("r19", points=pts))
+    nm = NondeterministicMap(grasp_function(h), frictional_orientations(h, Fraction(1, 2)), "interval")
+    a = NondeterministicAction(nm)
+    assert a.period is not None and not a.monotone
+    acts = [Orientation.from_degrees(0) if hasattr(Orientation, "from_degrees") else Orientation(1, 0),
+            Orientation(1, 1), Orientation(0, 1)]
+    cert = certify_margin(a, acts)
+    assert not cert.ok and "not monotone" in cert.reason

@@ -523,6 +523,14 @@ def _certify_states(amap, acts) -> MarginCertificate:
     keep its piece, two-sided; the final features must be point masses with
     one source and one orientation modulo T."""
     _R = RAMP
+    if not amap.deterministic:
+        # the propagation below follows single outcomes (p.fixed, ramps keep
+        # their points): sound for deterministic maps only.  A non-deterministic
+        # map with non-monotone extremes (the interval reading at some mu) gets
+        # no certificate rather than a wrong one.
+        return MarginCertificate(False, _ZERO, 0.0, Fraction(0), False,
+                                 reason="no margin certificate for a non-deterministic map whose Gamma_1 or "
+                                        "Gamma_2 is not monotone")
     T, copies = amap.period, amap.copies
     first = amap.image_full()
     if first.full:
