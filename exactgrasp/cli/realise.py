@@ -11,15 +11,19 @@ from .output import atomic_write, json_text
 
 def realise_report(res, source) -> dict:
     """The JSON object of ``realise --json``."""
-    out = {"input": source, "feasible": res.feasible, "model": "deterministic", "reading": "path"}
-    if res.feasible:
+    out = {"input": source, "feasible": res.feasible, "model": "deterministic", "reading": "path",
+           "decided": res.feasible is not None, "decided_by": res.decided_by}
+    if res.feasible and res.polygon is None:
+        out.update({"verified": False, "witness": None, "reason": res.reason})
+        if res.mu is not None:
+            out["mu"] = str(res.mu)
+    elif res.feasible:
         out.update({"mu": str(res.mu), "verified": res.verified, "literal_reading_too": res.literal_too,
                     "vertices": len(res.polygon),
                     "polygon": [[str(x), str(y)] for x, y in res.polygon],
                     "max_bits": max(max(abs(v.numerator).bit_length(), v.denominator.bit_length())
                                     for p in res.polygon for v in p)})
     else:
-        out["decided"] = res.feasible is False
         out["reason"] = res.reason
         out["condition"] = res.condition.value if res.condition is not None else None
         out["pieces_named"] = list(res.pieces)
@@ -44,7 +48,7 @@ def _cmd_realise(args, out):
     g = load_pieces(args.pieces)
     res = realise(g, mu, source=args.pieces, progress=progress.stage)
     png = None
-    if args.plot and res.feasible:
+    if args.plot and res.polygon is not None:
         from ..parts.hull import convex_hull
         from ..parts.loader import loads_part
         from ..mechanics import frictional_orientations, grasp_function
@@ -53,7 +57,7 @@ def _cmd_realise(args, out):
         png = output.render(plot_friction_map, hull, grasp_function(hull), frictional_orientations(hull, res.mu),
                              {"\u0393_d": res.gamma}, format=fmt,
                              title=f"realised: the witness's \u0393_d at \u03bc = {res.mu} is the input")
-    if res.feasible and args.output:
+    if res.polygon is not None and args.output:
         atomic_write(args.output, res.part_json(name="realised"))
     if png is not None:
         atomic_write(args.plot, png)
@@ -62,7 +66,9 @@ def _cmd_realise(args, out):
         return 0
     lines = [f"input: {args.pieces}: {len(res.gamma.pieces)} pieces ({len(res.gamma.steps())} steps, "
              f"{len(res.gamma.ramps())} ramps)"]
-    if res.feasible:
+    if res.feasible and res.polygon is None:
+        lines.append("realisable, no witness built: " + res.reason)
+    elif res.feasible:
         lines.append(f"realised: a centrally symmetric polygon with {len(res.polygon)} rational vertices at "
                      f"mu = {res.mu}; verified: its Gamma_d (reading path) equals the input exactly"
                      + ("; so does the literal reading's" if res.literal_too else ""))

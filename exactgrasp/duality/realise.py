@@ -45,6 +45,7 @@ from ..errors import ExactGraspError
 from ..mechanics.steps import STEP, RAMP, StepRampFunction
 from ..numbers import Orientation
 from ..numbers.orientation import measure_cmp
+from .balance import width_balance
 from .stepramp import DECREASING, INCREASING, INTERIOR, step_kind, validate
 
 __all__ = ["Condition", "RealiseResult", "realise", "check_conditions", "structure", "balance_range",
@@ -59,13 +60,14 @@ class Condition(Enum):
     N2_ALTERNATE = "N2"
     N3_SMOOTH_RAMP_WIDTH = "N3"
     N4_WIDTH_RETURNS = "N4"
+    N5_WIDTH_BALANCES = "N5"
     SCOPE_RATIONAL = "scope"
 
 
 @dataclass
 class RealiseResult:
     gamma: StepRampFunction
-    feasible: bool | None           # None: conditions hold but no witness was found (searched)
+    feasible: bool | None           # decided: True (a witness, or the theorem when none was built) or False
     reason: str | None = None
     condition: Condition | None = None
     pieces: tuple = ()              # indices of the pieces named by the reason
@@ -75,6 +77,16 @@ class RealiseResult:
     literal_too: bool = False       # the witness's literal-reading Gamma_d equals the input too
     tries: int = 0
     timings: dict = field(default_factory=dict)
+
+    @property
+    def decided_by(self) -> str | None:
+        """"witness" (a verified polygon), "theorem" (the conditions hold,
+        docs/realise.md, but no witness was built), "condition" (refused)."""
+        if self.feasible is None:
+            return None
+        if self.feasible is False:
+            return "condition"
+        return "witness" if self.verified else "theorem"
 
     def part_json(self, name="realised") -> str:
         pts = [[_q(x), _q(y)] for x, y in self.polygon]
@@ -143,7 +155,34 @@ def check_conditions(g: StepRampFunction, mu: Fraction | None = None):
             return _fail(g, Condition.N4_WIDTH_RETURNS,
                          f"N4: every step is {side}, so the width can return after half a turn only if the ramps "
                          f"measure more than the steps; they measure {tot:.6g} deg of 360", ramps)
+    if mu is not None:
+        bad = _check_n5(g, ps, kinds, mu)
+        if bad is not None:
+            return bad
     return None
+
+
+def _check_n5(g, ps, kinds, mu):
+    """N5 at mu, exactly (exactgrasp.duality.balance): None when it holds."""
+    bal = width_balance(ps, kinds, mu)
+    if bal.holds:
+        return None
+    n = len(ps)
+    half = bal.culprits()
+    named = sorted(set(half) | {i + n // 2 for i in half})
+    low = bal.lo_sign is not None and bal.lo_sign >= 0
+    sign = bal.lo_sign if low else bal.hi_sign
+    tot = bal.total("lo" if low else "hi")
+    value = "exactly 0" if sign == 0 else f"{tot.float_value():.6g}"
+    if low:
+        what = (f"even the least shares of the integral of tan psi over half a turn sum to {value} >= 0 (the width "
+                "would fall for good); the pieces with a positive least share")
+    else:
+        what = (f"even the largest shares of the integral of tan psi over half a turn sum to {value} <= 0 (the width "
+                "would grow for good); the pieces with a negative largest share")
+    return _fail(g, Condition.N5_WIDTH_BALANCES,
+                 f"N5: at mu = {mu} the width cannot return after half a turn: {what} are "
+                 + ", ".join(f"{i} {_deg(ps[i])}" for i in named), named)
 
 
 def _total_ramp_degrees(ps):
@@ -215,7 +254,7 @@ def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1, l
     E, X = entry[0] == "cont", exit_[0] == "cont"
     p0 = entry[1] if E else None
     q1 = exit_[1] if X else None
-    if not E and X:  # one event from the exact flush to the smooth end, when it fits
+    if not E and X and lmax is None:  # one event from the exact flush to the smooth end, when it fits
         m = q1 - length
         if nmin <= 1 and lo + margin <= m:
             out.append(_Ev(x0, m, entry[1], exit_[2]))
@@ -223,7 +262,7 @@ def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1, l
     kmin = max(1, nmin - 1)
     if lmax is not None:
         kmin = max(kmin, math.ceil(length / lmax))
-    for K in range(kmin, 400):
+    for K in range(kmin, kmin + 400):
         # L(m) = (length - [E](m - p0) - [X](q1 - m)) / K = (L_A + L_B m)
         L_A = (length + (p0 if E else 0.0) - (q1 if X else 0.0)) / K
         L_B = ((-1.0 if E else 0.0) + (1.0 if X else 0.0)) / K
@@ -256,7 +295,10 @@ def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1, l
 
 def _design(ps, kinds, alpha_o, lams, start_index, fine=None):
     """The float psi profile over one half turn starting at the ramp
-    ps[start_index]; returns the events (cyclic)."""
+    ps[start_index]; returns the events (cyclic).  ``fine`` (a fraction of
+    alpha) caps the teeth's length and shrinks the margins kept from the
+    bands' edges, so that the profile's share of each piece comes as close
+    to its least or largest share (docs/realise.md, N5) as needed."""
     n = len(ps)
     m = n // 2
     a = math.atan2(alpha_o.y, alpha_o.x)
@@ -271,7 +313,7 @@ def _design(ps, kinds, alpha_o, lams, start_index, fine=None):
 
     evs = []
     x = base
-    margin = min(a, 0.3) * 0.08
+    margin = min(a, 0.3) * 0.08 * (1.0 if fine is None else min(1.0, fine))
     lmax = None if fine is None else fine * a
     top = math.pi / 2 - 0.05
     for k in range(m):
@@ -318,7 +360,27 @@ def _balance(ps, kinds, alpha_o, start_index, fine=None):
     def f(lams):
         return _log_mismatch(_design(ps, kinds, alpha_o, lams, start_index, fine))
 
-    mid = [0.5, 0.5, 0.5]
+    # one level for every piece: from all pieces at their lowest hovering (the
+    # profile's total near the sum of least shares) to all at their highest
+    # (near the sum of largest shares); the total is continuous in the level
+    # (the subdivision does not depend on it), so it brackets 0 when the
+    # subdivision is fine enough for N5's slack
+    try:
+        lo, hi = 0.0, 1.0
+        flo, fhi = f([lo] * 3), f([hi] * 3)
+    except (_Walk, ValueError):
+        flo = fhi = None
+    if flo is not None and flo != fhi and (flo > 0) != (fhi > 0):
+        for _ in range(100):
+            c = (lo + hi) / 2
+            fc = f([c] * 3)
+            if (fc > 0) == (flo > 0):
+                lo, flo = c, fc
+            else:
+                hi = c
+            if hi - lo < 1e-15:
+                break
+        return [lo] * 3
     for which in (0, 1, 2):
         for others in (0.5, 0.05, 0.95):
             lo, hi = [others] * 3, [others] * 3
@@ -450,6 +512,11 @@ def _choose_mu(ps, kinds):
     return Fraction(max(1, math.floor(t * 10 ** 9)), 10 ** 9)
 
 
+#: the search's subdivisions: None (fewest teeth), then teeth of at most
+#: this fraction of alpha (with margins shrunk alike)
+_FINENESS = (None, 1.0, 0.5, 0.25, 0.12, 0.06, 0.03, 0.015)
+
+
 def realise(g: StepRampFunction, mu=None, source=None, progress=None) -> RealiseResult:
     """Decide the necessary conditions exactly, then construct and verify a
     witness polygon (docs/realise.md)."""
@@ -471,25 +538,28 @@ def realise(g: StepRampFunction, mu=None, source=None, progress=None) -> Realise
     ps, kinds = structure(g)
     irr = [i for i, p in enumerate(ps) if not (p.start.is_rational() and (p.fixed is None or p.fixed.is_rational()))]
     if irr:
-        return RealiseResult(g, None, f"piece {irr[0]} has an algebraic (not rational-direction) breakpoint: "
-                                      "outside the construction's scope (docs/realise.md)",
-                             Condition.SCOPE_RATIONAL, (irr[0],), mu)
+        held = "N1-N5 hold at the given mu" if mu is not None else "N1, N2 and N4 hold"
+        return RealiseResult(g, True, f"{held}, so a polygon exists (docs/realise.md, Theorem); no witness is built: "
+                                      f"piece {irr[0]} has an algebraic (not rational-direction) breakpoint, outside "
+                                      "the construction's scope", Condition.SCOPE_RATIONAL, (irr[0],), mu,
+                             timings={"conditions": time.perf_counter() - t0})
     mus = [mu] if mu is not None else [_choose_mu(ps, kinds)]
-    if mu is None:
-        mus += [mus[0] / 2, mus[0] / 4]
+    if mu is None:   # N5 (exact) at the candidates: the theorem promises it below some mu
+        mus += [mus[0] / 2, mus[0] / 4, mus[0] / 16]
+        mus = [m for m in mus if width_balance(ps, kinds, m).holds][:3]
     t1 = time.perf_counter()
     tries = 0
     ramp_starts = [i for i, p in enumerate(ps) if p.kind == RAMP][: len(ps) // 4 + 1]
     for m in mus:
         alpha_o = Orientation.atan(m)
         for si in ramp_starts:
-            for fine in (None, 1.0, 0.5, 0.25):
+            for fine in _fineness(ps, kinds, alpha_o, si):
                 try:
                     lams = _balance(ps, kinds, alpha_o, si, fine)
                     if lams is None:
                         continue
                     evs = _design(ps, kinds, alpha_o, lams, si, fine)
-                except _Walk:
+                except (_Walk, ValueError):
                     continue
                 # the closing edge must not be an exact flush: rotate to a free one
                 free = [k for k, e in enumerate(evs) if e.exact_c is None]
@@ -517,9 +587,42 @@ def realise(g: StepRampFunction, mu=None, source=None, progress=None) -> Realise
                         res.verified = True
                         res.timings = {"conditions": t1 - t0, "construction_and_verification": time.perf_counter() - t1}
                         return res
-    return RealiseResult(g, None, "the necessary conditions N1-N4 hold but the construction found no verified "
-                                  f"witness in {tries} tries (searched, not decided)", None, (), mu, tries=tries,
+    held = "N1-N5 hold at the given mu" if mu is not None else "N1, N2 and N4 hold"
+    return RealiseResult(g, True, f"{held}, so a polygon exists (docs/realise.md, Theorem), but the construction "
+                                  f"found no verified witness in {tries} tries", None, (), mu, tries=tries,
                          timings={"conditions": t1 - t0, "search": time.perf_counter() - t1})
+
+
+def _fineness(ps, kinds, alpha_o, si, max_events=6000):
+    """The subdivisions to try: the fixed ladder, then finer ones aimed at
+    N5's slack: the profile's total at the lowest (highest) level tends to
+    minus the sum of least (largest) shares about linearly in the teeth's
+    length, so the next fineness is extrapolated from the last two."""
+    yield from _FINENESS
+    a = math.atan2(alpha_o.y, alpha_o.x)
+    lo, hi = balance_range(ps, kinds, a)
+    if not (lo < 0 < hi):
+        return
+    fine = _FINENESS[-1]
+    for _ in range(4):
+        try:
+            f0 = _log_mismatch(_design(ps, kinds, alpha_o, [0.0] * 3, si, fine))
+            f1 = _log_mismatch(_design(ps, kinds, alpha_o, [1.0] * 3, si, fine))
+        except (_Walk, ValueError):
+            return
+        if f0 > 0 > f1:
+            return                      # brackets already: the ladder's last level failed for another reason
+        # f1 -> -hi and f0 -> -lo as fine -> 0, linearly
+        need = 1.0
+        if f1 >= 0:
+            need = min(need, 0.5 * hi / max(f1 + hi, 1e-300))
+        if f0 <= 0:
+            need = min(need, 0.5 * -lo / max(-lo - f0, 1e-300))
+        fine *= need
+        n = len(_design(ps, kinds, alpha_o, [0.5] * 3, si, _FINENESS[-1])) * _FINENESS[-1] / fine
+        if n > max_events:
+            return
+        yield fine
 
 
 #: the smallest zero-friction grasp function that is Gamma_d of no polygon at
