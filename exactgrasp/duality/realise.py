@@ -515,6 +515,9 @@ def _choose_mu(ps, kinds):
 #: the search's subdivisions: None (fewest teeth), then teeth of at most
 #: this fraction of alpha (with margins shrunk alike)
 _FINENESS = (None, 1.0, 0.5, 0.25, 0.12, 0.06, 0.03, 0.015)
+#: the search's effort: events per half turn of one design, and vertices
+#: verified in all (a search that spends them says so; it never refuses)
+_MAX_EVENTS, _BUDGET = 6000, 60000
 
 
 def realise(g: StepRampFunction, mu=None, source=None, progress=None) -> RealiseResult:
@@ -548,13 +551,17 @@ def realise(g: StepRampFunction, mu=None, source=None, progress=None) -> Realise
         mus += [mus[0] / 2, mus[0] / 4, mus[0] / 16]
         mus = [m for m in mus if width_balance(ps, kinds, m).holds][:3]
     t1 = time.perf_counter()
-    tries = 0
+    tries = spent = 0
     ramp_starts = [i for i, p in enumerate(ps) if p.kind == RAMP][: len(ps) // 4 + 1]
     for m in mus:
         alpha_o = Orientation.atan(m)
         for si in ramp_starts:
             for fine in _fineness(ps, kinds, alpha_o, si):
+                if spent > _BUDGET:
+                    break
                 try:
+                    if len(_design(ps, kinds, alpha_o, [0.5] * 3, si, fine)) > _MAX_EVENTS:
+                        break                   # finer levels only grow
                     lams = _balance(ps, kinds, alpha_o, si, fine)
                     if lams is None:
                         continue
@@ -573,6 +580,7 @@ def realise(g: StepRampFunction, mu=None, source=None, progress=None) -> Realise
                     if progress:
                         progress(f"realise: try {tries} (mu = {m}, {len(evs)} vertices per half turn, 1/{den} grid)")
                     pts = _polygon(evs, den)
+                    spent += len(pts)
                     res = RealiseResult(g, True, mu=m, polygon=pts, tries=tries)
                     try:
                         hull = convex_hull(loads_part(res.part_json(), source="<witness>"))
@@ -593,7 +601,7 @@ def realise(g: StepRampFunction, mu=None, source=None, progress=None) -> Realise
                          timings={"conditions": t1 - t0, "search": time.perf_counter() - t1})
 
 
-def _fineness(ps, kinds, alpha_o, si, max_events=6000):
+def _fineness(ps, kinds, alpha_o, si, max_events=_MAX_EVENTS):
     """The subdivisions to try: the fixed ladder, then finer ones aimed at
     N5's slack: the profile's total at the lowest (highest) level tends to
     minus the sum of least (largest) shares about linearly in the teeth's
