@@ -10,7 +10,8 @@ import math
 import time
 from fractions import Fraction
 
-from exactgrasp.duality.realise import realise
+from exactgrasp.duality.balance import width_balance
+from exactgrasp.duality.realise import realise, structure
 from exactgrasp.duality.stepramp import gamma_d_of
 from exactgrasp.parts.hull import convex_hull
 from exactgrasp.parts.loader import loads_part
@@ -29,13 +30,22 @@ def polygon(n, seed=1):
 
 
 def main():
-    for n, mu in ((25, Fraction(1, 20)), (40, Fraction(1, 40))):
+    for n, mu in ((25, Fraction(1, 20)), (40, Fraction(1, 40)), (40, Fraction(1, 10)), (60, Fraction(1, 60))):
         h = polygon(n)
         g = gamma_d_of(h, mu)
+        for given in (mu, None):
+            t = time.perf_counter()
+            r = realise(g, given)
+            print(f"realise: {n}-gon at mu = {mu}, {'given' if given else 'free'}: {len(g.pieces)} pieces, "
+                  f"decided by {r.decided_by}, {len(r.polygon or [])} vertices (mu = {r.mu}), "
+                  f"{time.perf_counter() - t:.2f} s")
+    # N5 alone, exactly, on a 60-piece function (the width balance of every piece)
+    g = gamma_d_of(polygon(60), Fraction(1, 60))
+    ps, kinds = structure(g)
+    for mu in (Fraction(1, 60), Fraction(1, 2), Fraction(3)):
         t = time.perf_counter()
-        r = realise(g, mu)
-        print(f"realise: {n}-gon at mu = {mu}: {len(g.pieces)} pieces, feasible {r.feasible}, "
-              f"{len(r.polygon or [])} vertices, {time.perf_counter() - t:.2f} s")
+        b = width_balance(ps, kinds, mu)
+        print(f"N5: {len(ps)} pieces at mu = {mu}: holds {b.holds}, {time.perf_counter() - t:.3f} s")
     h = polygon(20)
     t = time.perf_counter()
     c = exact_critical_friction(h)

@@ -56,26 +56,23 @@ def _random_hull(rng):
 
 @pytest.mark.parametrize("seed", [1, 2, 3, 4])
 def test_gamma_d_of_random_polygons_is_realised_and_verified(seed):
+    # at several given mu: N1-N5 hold (decided exactly) and a witness is built and verified every time
     rng = random.Random(seed)
-    found = tried = 0
+    tried = 0
     for _ in range(3):
         hull = _random_hull(rng)
-        for mu in (Fraction(1, 10), Fraction(1, 3)):
+        for mu in (Fraction(1, 10), Fraction(1, 3), Fraction(1), Fraction(5, 2)):
             g = gamma_d_of(hull, mu)
             if len(g.pieces) == 1:
                 continue
-            assert check_conditions(g, mu) is None     # a real polygon's Gamma_d meets N1-N4
+            assert check_conditions(g, mu) is None     # a real polygon's Gamma_d meets N1-N5
             lo, hi = balance_range(*structure(g), math.atan(mu))
-            assert lo < 0 < hi                         # and N5 (its width does return)
+            assert lo < 0 < hi                         # N5 in floats too (its width does return)
             res = realise(g, mu)
             tried += 1
-            if res.feasible:
-                assert res.mu == mu
-                _independent_check(res, g)
-                found += 1
-            else:
-                assert res.feasible is None            # never refused: it is realisable
-    assert tried and found >= tried - 1
+            assert res.mu == mu and res.decided_by == "witness"
+            _independent_check(res, g)
+    assert tried >= 6
 
 
 @pytest.mark.parametrize("name,mu", [("triangle", "1/4"), ("rectangle-2x1", "1/2"), ("pie-40", "1/3"),
@@ -153,11 +150,19 @@ def test_one_sided_decreasing_realised():
     _independent_check(realise(g), g)
 
 
-def test_scope_algebraic_breakpoints_are_not_searched():
+def test_scope_algebraic_breakpoints_are_decided_not_constructed():
+    # the hexagon's Gamma_d has sqrt(3) breakpoints: N1-N5 are decided exactly (feasible, by the
+    # theorem), no witness is built; at mu = 1/5 and with mu free
+    for mu in (Fraction(1, 5), Fraction(1, 2)):
+        g = gamma_d_of(convex_hull(builtin_part("hexagon")), mu)
+        assert any(not p.start.is_rational() for p in g.pieces)
+        for given in (mu, None):
+            res = realise(g, given)
+            assert res.feasible is True and res.decided_by == "theorem" and res.polygon is None
+            assert res.condition is Condition.SCOPE_RATIONAL
+    # and refused by N3 where the smooth ramps are too narrow
     g = gamma_d_of(convex_hull(builtin_part("hexagon")), Fraction(1, 5))
-    res = realise(g)
-    if any(not p.start.is_rational() for p in g.pieces):
-        assert res.feasible is None and res.condition is Condition.SCOPE_RATIONAL
+    assert realise(g, Fraction(3)).feasible is False
 
 
 @pytest.fixture
@@ -201,6 +206,25 @@ def test_cli_realise_refusal_and_bad_input(tmp_path, run):
     assert rc == 2 and err.count("\n") == 1
     rc, _, err = run(["realise", str(ce), "--mu", "0"])
     assert rc == 2 and "mu > 0" in err
+
+
+def test_cli_realise_n5_refusal_names_the_pieces(tmp_path, run):
+    # ramp [0, 90 + atan(1/2)) and an increasing step, turned by 180 deg: the largest shares sum to 0
+    # exactly at mu = 1/2 (docs/realise.md, N5), realised at 1/5
+    pieces = tmp_path / "n5.json"
+    rows = [("ramp", "atan2(0, 1)", "atan2(2, -1)", None), ("step", "atan2(2, -1)", "atan2(0, -1)", "atan2(2, -1)")]
+    pieces.write_text(json.dumps(_pieces(rows).to_json()))
+    out = tmp_path / "never.json"
+    rc, text, err = run(["realise", str(pieces), "--mu", "1/2", "--json", "-o", str(out)])
+    assert rc == 0, err
+    rep = json.loads(text)
+    assert rep["feasible"] is False and rep["decided"] and rep["condition"] == "N5" and rep["pieces_named"] == [1, 3]
+    assert "exactly 0" in rep["reason"] and not out.exists()
+    rc, text, err = run(["realise", str(pieces), "--mu", "1/5", "--json", "-o", str(out)])
+    rep = json.loads(text)
+    assert rep["feasible"] is True and rep["decided_by"] == "witness" and rep["verified"] and out.exists()
+    rc, text, _ = run(["realise", str(pieces), "--mu", "1/2"])
+    assert rc == 0 and text.count("\n") == 2 and "no polygon at mu = 1/2: N5" in text
 
 
 def test_cli_realise_plot(tmp_path, run):

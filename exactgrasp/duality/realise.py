@@ -313,7 +313,7 @@ def _design(ps, kinds, alpha_o, lams, start_index, fine=None):
 
     evs = []
     x = base
-    margin = min(a, 0.3) * 0.08 * (1.0 if fine is None else min(1.0, fine))
+    margin = min(a, 0.3) * 0.08 * (1.0 if fine is None else min(1.0, fine / 0.25))
     lmax = None if fine is None else fine * a
     top = math.pi / 2 - 0.05
     for k in range(m):
@@ -360,7 +360,26 @@ def _balance(ps, kinds, alpha_o, start_index, fine=None):
     def f(lams):
         return _log_mismatch(_design(ps, kinds, alpha_o, lams, start_index, fine))
 
-    # one level for every piece: from all pieces at their lowest hovering (the
+    for which in ((0, 1, 2) if fine is None or fine >= 0.25 else ()):     # one level type at a time
+        for others in (0.5, 0.05, 0.95):
+            lo, hi = [others] * 3, [others] * 3
+            lo[which], hi[which] = 0.01, 0.99
+            try:
+                flo, fhi = f(lo), f(hi)
+            except (_Walk, ValueError):
+                continue
+            if flo == fhi or (flo > 0) == (fhi > 0):
+                continue
+            for _ in range(80):
+                c = list(lo)
+                c[which] = (lo[which] + hi[which]) / 2
+                fc = f(c)
+                if (fc > 0) == (flo > 0):
+                    lo, flo = c, fc
+                else:
+                    hi = c
+            return lo
+    # then one level for every piece: from all pieces at their lowest hovering (the
     # profile's total near the sum of least shares) to all at their highest
     # (near the sum of largest shares); the total is continuous in the level
     # (the subdivision does not depend on it), so it brackets 0 when the
@@ -381,25 +400,6 @@ def _balance(ps, kinds, alpha_o, start_index, fine=None):
             if hi - lo < 1e-15:
                 break
         return [lo] * 3
-    for which in (0, 1, 2):
-        for others in (0.5, 0.05, 0.95):
-            lo, hi = [others] * 3, [others] * 3
-            lo[which], hi[which] = 0.01, 0.99
-            try:
-                flo, fhi = f(lo), f(hi)
-            except (_Walk, ValueError):
-                continue
-            if flo == fhi or (flo > 0) == (fhi > 0):
-                continue
-            for _ in range(80):
-                c = list(lo)
-                c[which] = (lo[which] + hi[which]) / 2
-                fc = f(c)
-                if (fc > 0) == (flo > 0):
-                    lo, flo = c, fc
-                else:
-                    hi = c
-            return lo
     return None
 
 
