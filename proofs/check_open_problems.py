@@ -15,14 +15,22 @@ On seeded random families:
   same kind; N4: every step's fixed point at the same end and the ramps
   measuring at most 180 of 360 degrees, by float measure with a 1e-9 guard),
   or return a witness that re-verifies;
+* the N5-decided family: random alternating step-ramp functions (ramps and
+  steps of random kinds, rational directions) that meet N1, N2 and N4, at
+  given mu in {1/8, 1/2, 1, 3}: ``realise`` must refuse by N3 or N5 or say
+  feasible (N1-N5 hold, the theorem of docs/realise.md) with a witness that
+  re-verifies; every N5 verdict is re-checked against the float sums of
+  least and largest shares (``balance_range``) wherever they are farther
+  than 1e-9 from 0 (nearer: counted as a near tie, decided exactly only);
 * random a x b rectangles: ``exact_critical_friction`` must give mu* = a/b
   (hand-derived: the diagonal at atan(a/b) from the jaw normal) with no plan
   at mu* and a verified plan at mu*/2.
 
-A failure exits 1, printed in full; "searched" outcomes (no witness found,
-conditions holding) are counted, not failures.
+A failure exits 1, printed in full; "feasible, no witness" outcomes (the
+conditions hold, so a polygon exists by the theorem, but the search built
+none) are counted, not failures.
 
-Usage: python proofs/check_open_problems.py [--seed S] [--polygons N] [--synthetic N] [--rectangles N]
+Usage: python proofs/check_open_problems.py [--seed S] [--polygons N] [--synthetic N] [--n5 N] [--rectangles N]
 """
 from __future__ import annotations
 
@@ -35,7 +43,7 @@ import time
 from fractions import Fraction as Q
 
 from exactgrasp.duality import from_pieces_json
-from exactgrasp.duality.realise import Condition, realise
+from exactgrasp.duality.realise import Condition, balance_range, check_conditions, realise, structure
 from exactgrasp.duality.stepramp import gamma_d_of, step_kind
 from exactgrasp.errors import ExactGraspError
 from exactgrasp.parts.hull import convex_hull
@@ -82,6 +90,29 @@ def _synthetic(rng):
         return None
 
 
+def _alternating(rng):
+    """A random half turn of alternating ramps and steps (random step kinds,
+    rational directions), turned by 180 degrees for the other half."""
+    k = rng.randint(1, 3)
+    cots = set()
+    while len(cots) < 2 * k - 1:
+        cots.add(Q(rng.randint(-12, 12), rng.randint(1, 12)))
+    dirs = [(1, 0)] + [(c.numerator, c.denominator) for c in sorted(cots, reverse=True)] + [(-1, 0)]
+    fmt = lambda v: f"atan2({v[1]}, {v[0]})"  # noqa: E731
+    pieces = []
+    for i in range(2 * k):
+        a, b = dirs[i], dirs[i + 1]
+        if i % 2 == 0:
+            pieces.append({"kind": "ramp", "start": fmt(a), "end": fmt(b), "fixed": None})
+        else:
+            mid = (a[0] * abs(b[1]) + b[0] * abs(a[1]), a[1] * abs(b[1]) + b[1] * abs(a[1]))
+            pieces.append({"kind": "step", "start": fmt(a), "end": fmt(b), "fixed": fmt(rng.choice([a, b, mid]))})
+    neg = lambda s: None if s is None else "atan2({}, {})".format(*[-int(t) for t in s[6:-1].split(", ")])  # noqa
+    pieces += [{"kind": p["kind"], "start": neg(p["start"]), "end": neg(p["end"]), "fixed": neg(p["fixed"])}
+               for p in pieces]
+    return from_pieces_json({"pieces": pieces})
+
+
 def _expected_refusal(g):
     ps = list(g.pieces)
     n = len(ps)
@@ -101,6 +132,7 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--polygons", type=int, default=20)
     ap.add_argument("--synthetic", type=int, default=60)
+    ap.add_argument("--n5", type=int, default=40)
     ap.add_argument("--rectangles", type=int, default=4)
     args = ap.parse_args(argv)
     rng = random.Random(args.seed)
@@ -126,8 +158,8 @@ def main(argv=None):
             tag = "own mu" if given is not None else "free mu"
             if res.feasible is False:
                 fails.append(f"polygon {pts} at mu = {mu} ({tag}) refused: {res.reason}")
-            elif res.feasible is None:
-                count(f"polygon, {tag}: searched, no witness")
+            elif res.polygon is None:
+                count(f"polygon, {tag}: feasible, no witness built")
             elif not _reverify(res, g):
                 fails.append(f"polygon {pts} at mu = {mu} ({tag}): witness does not re-verify")
             else:
@@ -144,12 +176,39 @@ def main(argv=None):
             count(f"synthetic: refused {res.condition.value}")
         elif exp is not None:
             fails.append(f"synthetic {g.to_json()['pieces']}: not refused, expected {exp}")
-        elif res.feasible is None:
-            count("synthetic: searched, no witness")
+        elif res.polygon is None:
+            count("synthetic: feasible (N1, N2, N4), no witness built")
         elif not _reverify(res, g):
             fails.append(f"synthetic {g.to_json()['pieces']}: witness does not re-verify")
         else:
             count("synthetic: realised")
+    for _ in range(args.n5):
+        g = _alternating(rng)
+        if check_conditions(g) is not None:            # N1, N2 or N4: refused at every mu, counted above
+            count("N5 family: refused at every mu (N4)")
+            continue
+        ps, kinds = structure(g)
+        for mu in (Q(1, 8), Q(1, 2), Q(1), Q(3)):
+            res = realise(g, mu)
+            lo, hi = balance_range(ps, kinds, math.atan(mu))
+            clear = min(abs(lo), abs(hi)) > 1e-9
+            tag = f"alternating {g.to_json()['pieces']} at mu = {mu}"
+            if res.feasible is False and res.condition is Condition.N3_SMOOTH_RAMP_WIDTH:
+                count("N5 family: refused N3")
+            elif res.feasible is False and res.condition is Condition.N5_WIDTH_BALANCES:
+                if clear and lo < 0 < hi:
+                    fails.append(f"{tag}: refused by N5 but the float sums are {lo}, {hi}")
+                count("N5 family: refused N5" + ("" if clear else " (near tie, decided exactly)"))
+            elif res.feasible is False:
+                fails.append(f"{tag}: refused by {res.condition}: {res.reason}")
+            elif clear and not lo < 0 < hi:
+                fails.append(f"{tag}: not refused, but the float sums are {lo}, {hi}")
+            elif res.polygon is None:
+                count("N5 family: feasible (N1-N5), no witness built")
+            elif not _reverify(res, g):
+                fails.append(f"{tag}: witness does not re-verify")
+            else:
+                count("N5 family: realised at the given mu, verified")
     for _ in range(args.rectangles):
         b = Q(rng.randint(1, 9), rng.randint(1, 9))
         a = b * Q(rng.randint(11, 30), 10)

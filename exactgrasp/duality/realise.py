@@ -254,6 +254,8 @@ def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1, l
     E, X = entry[0] == "cont", exit_[0] == "cont"
     p0 = entry[1] if E else None
     q1 = exit_[1] if X else None
+    if E and X and length - (q1 - p0) > 0:   # the teeth share only what the rise from p0 to q1 leaves
+        margin = min(margin, (length - (q1 - p0)) / 4)
     if not E and X and lmax is None:  # one event from the exact flush to the smooth end, when it fits
         m = q1 - length
         if nmin <= 1 and lo + margin <= m:
@@ -262,7 +264,8 @@ def _walk(x0, x1, lo, hi, entry, exit_, lam, out, margin, tight=False, nmin=1, l
     kmin = max(1, nmin - 1)
     if lmax is not None:
         kmin = max(kmin, math.ceil(length / lmax))
-    for K in range(kmin, kmin + 400):
+    k0 = max(1, nmin - 1)
+    for K in list(range(kmin, kmin + 400)) + list(range(k0, min(kmin, k0 + 400))):
         # L(m) = (length - [E](m - p0) - [X](q1 - m)) / K = (L_A + L_B m)
         L_A = (length + (p0 if E else 0.0) - (q1 if X else 0.0)) / K
         L_B = ((-1.0 if E else 0.0) + (1.0 if X else 0.0)) / K
