@@ -30,7 +30,7 @@ Rao & Goldberg (1994) end with open problems. This notebook computes two of them
   gap $(\mu_1, \mu_2)$ where it is unknown whether a guaranteed plan exists; for deterministic friction
   the answer is $\mu^* = \mu_{disk} = \sup |d'|/d$ (a plan for every $\mu < \mu^*$, none at or above it).
 
-Sections: **(1)** the conditions N1-N4 and the counterexamples to the converse; **(2)** a realised
+Sections: **(1)** the conditions N1-N5 and the counterexamples to the converse; **(2)** a realised
 witness for a random polygon's $\Gamma_d$, drawn and checked breakpoint by breakpoint; **(3)** $\mu_1$,
 $\mu^*$, $\mu_2$ for the paper's parts, the closed forms for rectangles and ellipses, and a plot against
 the aspect ratio.
@@ -99,10 +99,15 @@ returns after half a turn, so $\int_0^\pi \tan\psi = 0$. From this (`docs/realis
   it is not *decreasing*, the step after it not *increasing*) measures at least $2\arctan\mu$.
 * **N4 — the width returns.** If every step is increasing (fixed point at its start), or every step is
   decreasing, the ramps must measure more than the steps (more than $180^\circ$ of $360^\circ$).
+* **N5 — the width balances** (at a given $\mu$). Each piece bounds its share of $\int_0^\pi \tan\psi$;
+  the sum $L$ of the least shares and the sum $H$ of the largest must satisfy $L < 0 < H$ strictly. Each
+  sum is $\mu A + \log B$ ($A$ exact angles, $B$ a product of cosine ratios), and it is $0$ only when
+  $A = 0$ and $B = 1$ (Gelfond–Schneider), so balls decide it with an exact test on ties.
 
 **Theorem** (converse of Theorem 2 for polygons, path reading): a valid step-ramp function is
-$\Gamma_d(P, \mu)$ of some convex polygon at some $\mu > 0$ iff N1, N2 and N4 hold. The conditions are
-decided exactly; the witness is searched (rational-direction breakpoints) and always verified.
+$\Gamma_d(P, \mu)$ of some convex polygon at some $\mu > 0$ iff N1, N2 and N4 hold; at a given $\mu$ iff
+N1, N2, N3 and N5 hold. The conditions are decided exactly; the witness is searched (rational-direction
+breakpoints) and always verified.
 
 ### The smallest counterexample
 
@@ -191,6 +196,30 @@ dm = dual(many)
 print(f"increasing steps, ramps 270 deg: realised at mu = {rm.mu} by a polygon with {len(rm.polygon)} vertices;"
       f" zero-friction dual: feasible {dm.feasible} ({dm.reason})")
 assert not dm.feasible
+print(f"cell time {time.perf_counter() - t0:.2f} s")
+""")
+
+md(r"""
+### N5 with equality
+
+`ramp [0, 90° + atan(1/2))` with an increasing step up to $180^\circ$: the ramps minus the steps measure
+exactly $2\arctan(1/2)$ per half turn, so at $\mu = 1/2$ the largest shares sum to exactly $0$ ($A = 0$, no
+logarithm): refused by N5, naming the steps. Below $1/2$ it is realised, above refused.
+""")
+
+code(r"""
+t0 = time.perf_counter()
+edge = half_turn([("ramp", "atan2(0, 1)", "atan2(2, -1)", None),
+                  ("step", "atan2(2, -1)", "atan2(0, -1)", "atan2(2, -1)")])
+assert check_conditions(edge) is None                 # realisable at some mu
+r5 = realise(edge, Q(1, 2))
+print("at mu = 1/2:", r5.condition.value, "--", r5.reason)
+assert r5.feasible is False and r5.condition is Condition.N5_WIDTH_BALANCES and "exactly 0" in r5.reason
+assert realise(edge, Q(3, 5)).condition is Condition.N5_WIDTH_BALANCES
+r25 = realise(edge, Q(2, 5))
+assert r25.feasible and r25.verified
+assert gamma_d_of(convex_hull(loads_part(r25.part_json())), Q(2, 5)) == edge
+print(f"at mu = 2/5: realised by a polygon with {len(r25.polygon)} vertices, verified")
 print(f"cell time {time.perf_counter() - t0:.2f} s")
 """)
 

@@ -22,16 +22,17 @@ atan(mu), and the part turns counter-clockwise where psi > 0.  From this
   total (the width must return after half a turn: the integral of tan psi
   over a half turn is 0).
 
-and, at a given mu, N5: the pieces' least and largest shares of that
-integral (:func:`balance_range`) straddle 0 (evaluated in floats, only to
-choose mu for the search; never used to refuse).
+and, at a given mu, N5: the sums of the pieces' least and largest shares
+of that integral straddle 0 strictly (decided exactly by
+:mod:`exactgrasp.duality.balance`; :func:`balance_range` is the same in
+floats, for the search's choices only).
 
-These are necessary; for inputs whose breakpoints are rational directions
-they are sufficient for the construction of :func:`realise` in the cases
-docs/realise.md lists, which builds a centrally symmetric polygon with small
-rational vertices from a designed psi profile and verifies it by computing
-Gamma_d from the written part file (the general machinery, independent of
-the construction).
+The theorem of docs/realise.md: N1, N2, N4 are necessary and sufficient
+with mu free, N1, N2, N3, N5 at a given mu, so every valid input is decided.
+For inputs whose breakpoints are rational directions :func:`realise` then
+searches a witness: a centrally symmetric polygon with small rational
+vertices from a designed psi profile, verified by computing Gamma_d from the
+written part file (the general machinery, independent of the construction).
 """
 from __future__ import annotations
 
