@@ -493,6 +493,32 @@ def balance_range(ps, kinds, a):
     return lo, hi
 
 
+def _tight_mu(ps, kinds):
+    """[tan(ell / 2)] for the narrowest smooth ramp (measure ell) when that is
+    rational (its ends' directions differ by a Pythagorean angle): the mu at
+    which that ramp is exactly one vertex pair, as it is in the Gamma_d of a
+    polygon at its own rational mu; else []."""
+    from math import isqrt
+    n = len(ps)
+    best = None
+    for i, p in enumerate(ps[: n // 2]):
+        if p.kind != RAMP or kinds[(i - 1) % n] == DECREASING or kinds[(i + 1) % n] == INCREASING:
+            continue
+        if not (p.start.is_rational() and p.end.is_rational()):
+            return []
+        w = p.end - p.start
+        if best is None or measure_cmp(p.start, p.end, best[0].start, best[0].end) < 0:
+            best = (p, w)
+    if best is None:
+        return []
+    wx, wy = best[1].x, best[1].y
+    r2 = wx * wx + wy * wy
+    r = isqrt(r2)
+    if r * r != r2 or r + wx <= 0:
+        return []
+    return [Fraction(wy, r + wx)]
+
+
 def _choose_mu(ps, kinds):
     """A rational mu with 2 atan(mu) below every smooth ramp (N3) at which
     the width can balance (N5, float estimate): the search's choice only,
@@ -551,9 +577,9 @@ def realise(g: StepRampFunction, mu=None, source=None, progress=None) -> Realise
                                       "the construction's scope", Condition.SCOPE_RATIONAL, (irr[0],), mu,
                              timings={"conditions": time.perf_counter() - t0})
     mus = [mu] if mu is not None else [_choose_mu(ps, kinds)]
-    if mu is None:   # N5 (exact) at the candidates: the theorem promises it below some mu
-        mus += [mus[0] / 2, mus[0] / 4, mus[0] / 16]
-        mus = [m for m in mus if width_balance(ps, kinds, m).holds][:3]
+    if mu is None:   # N3 and N5 (exact) at the candidates: the theorem promises them below some mu
+        mus = _tight_mu(ps, kinds) + mus + [mus[0] / 2, mus[0] / 4, mus[0] / 16]
+        mus = [m for k, m in enumerate(mus) if m not in mus[:k] and check_conditions(g, m) is None][:4]
     t1 = time.perf_counter()
     tries = spent = 0
     ramp_starts = [i for i, p in enumerate(ps) if p.kind == RAMP][: len(ps) // 4 + 1]
