@@ -240,3 +240,25 @@ def test_cli_realise_plot(tmp_path, run):
     never = tmp_path / "never.png"
     rc, _, _ = run(["realise", str(ce), "--plot", str(never)])
     assert rc == 0 and not never.exists()                 # nothing drawn for a refusal
+
+
+def test_mu_free_tries_the_tight_mu_first():
+    # in the Gamma_d of a polygon at its own rational mu every smooth ramp measures at least 2 atan(mu)
+    # (N3), exactly that when it is one vertex pair; tan of half the narrowest is then mu itself.  realise
+    # with mu free tries that mu first (a verified witness, not necessarily the same polygon)
+    from exactgrasp.duality.realise import _tight_mu
+    rng = random.Random(11)
+    hits = 0
+    for _ in range(6):
+        hull = _random_hull(rng)
+        mu = Fraction(rng.randint(1, 9), rng.randint(5, 20))
+        g = gamma_d_of(hull, mu)
+        if len(g.pieces) == 1:
+            continue
+        tight = _tight_mu(*structure(g))
+        if tight:
+            assert tight[0] >= mu
+            hits += tight[0] == mu
+        res = realise(g)
+        _independent_check(res, g)
+    assert hits >= 2
