@@ -15,8 +15,11 @@ otherwise.
   exists (zero friction); for every mu > 0 the outcome arcs of the starts
   just below each step end cover the step, so a squeeze leaves every
   orientation possible (docs/paper-claims.md, "Figure 11").
-* Non-deterministic "wedge" reading: not reached exactly here; the
-  certified bracket of :func:`~exactgrasp.planning.critical.critical_friction_plan`.
+* Non-deterministic "wedge" reading, polygons: exact, from the preimage
+  chain of :mod:`~exactgrasp.planning.wedge` (docs/critical.md): mu* is
+  tan(alpha*) with theta + K alpha* = 0 for a fixed angle theta; no plan
+  with a positive margin at mu* itself.  Other parts: the certified bracket
+  of :func:`~exactgrasp.planning.critical.critical_friction_plan`.
 
 Every exact answer is also checked on a ladder of rational mu below and
 above it with the planner (verified plans, proven non-existence).
@@ -44,6 +47,7 @@ class MuStar:
     mu2: object
     proof: dict
     ladder: list = field(default_factory=list)   # (mu, plan found: bool, proven: bool, squeezes)
+    wedge: object = None                         # the WedgeCritical of the wedge reading (polygons)
 
 
 def _map(hull, gamma, mu, model, reading):
@@ -114,11 +118,59 @@ def exact_critical_friction(hull, model="deterministic", reading="path", ladder=
                                       for m, f, p, _ in steps),
                  "at": "mu* = 0 is on the plan side"}
         return MuStar(model, reading, Fraction(0), "plan", None, mu1, mu2, proof, steps)
-    from .critical import critical_friction_plan
-    c = critical_friction_plan(hull, model, reading, gamma=gamma, max_levels=60)
-    proof = {"below": f"a verified plan at mu = {c.lo}", "above": c.proof_hi,
-             "at": "not decided: mu* lies in the bracket; the wedge reading has no exact answer here"}
-    return MuStar(model, reading, None, None, (c.lo, c.hi), mu1, mu2, proof, [])
+    from .wedge import NotPolygonal, critical_wedge
+    try:
+        w = critical_wedge(hull, gamma)
+    except NotPolygonal as e:
+        from .critical import critical_friction_plan
+        c = critical_friction_plan(hull, model, reading, gamma=gamma, max_levels=60)
+        proof = {"below": f"a verified plan at mu = {c.lo}", "above": c.proof_hi,
+                 "at": f"not decided exactly: the wedge preimage chain needs a polygon ({e}); mu* lies in the "
+                       f"bracket"}
+        return MuStar(model, reading, None, None, (c.lo, c.hi), mu1, mu2, proof, [])
+    return _wedge_result(hull, gamma, w, model, reading, mu1, mu2, max_levels)
+
+
+def _wedge_result(hull, gamma, w, model, reading, mu1, mu2, max_levels):
+    """MuStar of the wedge reading from :func:`~exactgrasp.planning.wedge.critical_wedge`,
+    with the planner's verified plan just below mu* and its stall just above on the ladder."""
+    lo, hi = w.below.mu, w.above.mu
+    steps = []
+    r = plan(_map(hull, gamma, lo, model, reading), max_levels=max_levels)
+    steps.append((lo, r.feasible and r.verified, r.proven, len(r.actions) if r.feasible else None))
+    r2 = plan(_map(hull, gamma, hi, model, reading), max_levels=max_levels, margin=False)
+    steps.append((hi, r2.feasible, r2.proven or not w.above.plan, None))
+    margin = ""
+    if r.feasible and r.margin is not None and r.margin.ok:
+        margin = f", margin {r.margin_deg:.3g} deg"
+    if w.kind == "mu_disk":
+        proof = {"below": f"the robust preimage chain finds plans up to mu_disk (at mu = {lo}: "
+                          f"{w.below.squeezes} squeezes)",
+                 "above": "for mu > mu_disk F is the whole circle and nothing ever rotates",
+                 "at": "mu* = mu_disk"}
+        return MuStar(model, reading, w.mu_star, "no plan", None, mu1, mu2, proof, steps, wedge=w)
+    poly = " + ".join(f"{c}*t^{j}" for j, c in enumerate(w.polynomial) if c)
+    proof = {
+        "below": (f"the preimage chain (docs/critical.md) at mu = {lo} reaches the first squeeze's hull: a plan "
+                  f"with positive margin of {w.below.squeezes} squeezes (the planner's verified plan: "
+                  + (f"{len(r.actions)} squeezes{margin})" if r.feasible else "NOT found)")
+                  + "; every comparison the chain makes is affine in alpha = atan(mu) and none changes sign "
+                    "between atan(" + str(lo) + ") and alpha*, so the same chain holds there; more friction only "
+                    "adds outcomes, so a plan at mu is a plan at every smaller mu"),
+        "above": (f"the generous chain (closed preimage hulls, which contain every exact preimage) at mu = {hi} "
+                  f"stalls below the first squeeze's hull: no plan at all, not even one acting on a set of "
+                  f"measure zero; its comparisons keep their signs from alpha* to atan({hi}), and more friction "
+                  f"only adds outcomes, so no plan for any mu > mu*"
+                  + ("" if steps[1][1] is False else "; NOTE: the planner found a plan there")),
+        "at": (f"alpha* = atan(mu*) is where the chain's critical comparison theta + {w.K} alpha = 0 changes "
+               f"sign, theta = {w.theta}; mu* = tan(alpha*) is the root of {poly} in ({float(w.interval[0]):.12g}, "
+               f"{float(w.interval[1]):.12g}); at mu* itself there is no plan with a positive margin (a plan with "
+               f"margin at mu* would survive a small increase of mu)"
+               + ("" if w.at is None else
+                  ("; the generous chain at mu* does not exclude a plan on a set of measure zero" if w.at[1]
+                   else "; the generous chain at mu* excludes every plan"))),
+    }
+    return MuStar(model, reading, w.mu_star, "no plan", None, mu1, mu2, proof, steps, wedge=w)
 
 
 def to_json(res: MuStar, part: str) -> dict:
@@ -128,6 +180,15 @@ def to_json(res: MuStar, part: str) -> dict:
            "mu1": None if res.mu1 is None else str(res.mu1), "mu2": None if res.mu2 is None else str(res.mu2),
            "proof": res.proof,
            "ladder": [{"mu": str(m), "plan": bool(f), "proven": bool(p), "squeezes": k} for m, f, p, k in res.ladder]}
+    w = res.wedge
+    if w is not None and w.kind == "interior":
+        out["mu_star_polynomial"] = [str(c) for c in w.polynomial]
+        out["mu_star_interval"] = [str(w.interval[0]), str(w.interval[1])]
+        out["critical_comparison"] = {"theta": str(w.theta), "K": w.K}
+        out["chain_below"] = {"mu": str(w.below.mu), "squeezes": w.below.squeezes,
+                              "widths_deg": w.below.widths_deg(), "hull_deg": w.below.h1.degrees()}
+        out["chain_above"] = {"mu": str(w.above.mu), "widths_deg": w.above.widths_deg(),
+                              "hull_deg": w.above.h1.degrees() if w.above.h1 is not None else None}
     if res.bracket is not None:
         out["bracket"] = [str(res.bracket[0]), str(res.bracket[1])]
         out["bracket_float"] = [float(res.bracket[0]), _float(res.bracket[1])]

@@ -685,7 +685,8 @@ def critical_wedge(hull, gamma=None, progress=None, max_evals: int = 400) -> Wed
     if isinstance(mu_star, Fraction):
         at = (wedge_chain(hull, mu_star, robust=True, gamma=gamma).plan,
               wedge_chain(hull, mu_star, robust=False, gamma=gamma).plan)
-    return WedgeCritical(mu_star, K, theta, poly, (tl, th), lo[1], gen, hi[1], at, evals + 3)
+    interval = root.isolating_interval()
+    return WedgeCritical(mu_star, K, theta, poly, interval, lo[1], gen, hi[1], at, evals + 3)
 
 
 def _finish_disk(hull, gamma, md, mdq, lo, evals):
