@@ -17,12 +17,18 @@ On seeded random families:
   or return a witness that re-verifies;
 * random a x b rectangles: ``exact_critical_friction`` must give mu* = a/b
   (hand-derived: the diagonal at atan(a/b) from the jaw normal) with no plan
-  at mu* and a verified plan at mu*/2.
+  at mu* and a verified plan at mu*/2;
+* random polygons in the wedge reading (``--wedge N``): the exact mu* of the
+  preimage chain (docs/critical.md); the planner, independently, must find a
+  plan of the chain's length at the rational just below mu* and none just
+  above; counted: how often mu* < mu1 (statement 1 of Theorem 3 fails
+  there), with the counterexample of fewest vertices printed.
 
 A failure exits 1, printed in full; "searched" outcomes (no witness found,
 conditions holding) are counted, not failures.
 
 Usage: python proofs/check_open_problems.py [--seed S] [--polygons N] [--synthetic N] [--rectangles N]
+       [--wedge N]
 """
 from __future__ import annotations
 
@@ -96,12 +102,53 @@ def _expected_refusal(g):
     return None
 
 
+def _wedge(rng, n, fails, count):
+    """mu* of the wedge reading on random polygons, cross-checked with the planner."""
+    from exactgrasp.mechanics import NondeterministicMap, frictional_orientations, grasp_function
+    from exactgrasp.mechanics.bounds import theorem3_bounds
+    from exactgrasp.planning.planner import plan
+    from exactgrasp.planning.wedge import critical_wedge
+    smallest = None
+    done = 0
+    while done < n:
+        pts = [[rng.randint(-12, 12), rng.randint(-12, 12)] for _ in range(rng.randint(3, 7))]
+        try:
+            hull = convex_hull(loads_part(json.dumps({"name": "r", "polygon": pts})))
+        except ExactGraspError:
+            continue
+        if len(hull.pieces) < 3:
+            continue
+        done += 1
+        try:
+            w = critical_wedge(hull)
+        except ValueError as e:
+            count(f"wedge: not isolated ({type(e).__name__})")
+            continue
+        g = grasp_function(hull)
+        for mu, want in ((w.below.mu, w.below.squeezes), (w.above.mu, None)):
+            r = plan(NondeterministicMap(g, frictional_orientations(hull, mu), "wedge"), max_levels=200,
+                     margin=False)
+            got = len(r.actions) if r.feasible else None
+            if got != want:
+                fails.append(f"wedge {pts}: mu* = {w.mu_star}; at mu = {mu} the chain says {want}, the planner {got}")
+        b = theorem3_bounds(hull)
+        if b.mu1 is not None and w.mu_star < b.mu1:
+            count("wedge: mu* < mu1 (Theorem 3 (1) fails)")
+            key = (len(hull.pieces), max(abs(c) for p in pts for c in p))
+            if smallest is None or key < smallest[0]:
+                smallest = (key, pts, w.mu_star, b.mu1)
+        else:
+            count("wedge: mu* >= mu1 or mu1 infinite")
+    return smallest
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--polygons", type=int, default=20)
     ap.add_argument("--synthetic", type=int, default=60)
     ap.add_argument("--rectangles", type=int, default=4)
+    ap.add_argument("--wedge", type=int, default=6)
     args = ap.parse_args(argv)
     rng = random.Random(args.seed)
     fails, counts = [], {}
@@ -161,8 +208,12 @@ def main(argv=None):
             fails.append(f"rectangle {a} x {b}: mu* = {res.mu_star}, ladder {res.ladder}")
         else:
             count("rectangle: mu* = a/b")
+    smallest = _wedge(rng, args.wedge, fails, count)
     for k in sorted(counts):
         print(f"{k}: {counts[k]}")
+    if smallest is not None:
+        print(f"wedge: smallest counterexample to Theorem 3 (1): {smallest[1]}, mu* = {smallest[2]} < mu1 = "
+              f"{smallest[3]}")
     print(f"time: {time.time() - t0:.1f} s")
     for f in fails:
         print("FAIL:", f)

@@ -138,3 +138,23 @@ def test_region_is_where_the_verdict_holds():
 def test_curved_parts_are_refused():
     with pytest.raises(NotPolygonal):
         wedge_chain(convex_hull(load_builtin("ellipse-3x2")), Fraction(1, 10))
+
+
+def test_smallest_theorem3_counterexample():
+    # docs/paper-claims.md: the triangle (0,0), (2,0), (1,2) at mu = 1/3 < mu1 = mu_critical = 1/2, no
+    # fixed point frictional, and no guaranteed plan in the wedge reading (the generous chain stalls:
+    # 26.565, 45 and again 45 deg, below the first image's hull of 161.565 deg); mu* = 2/11
+    from exactgrasp.mechanics.bounds import fixed_points_frictional, theorem3_bounds
+    h = _poly([(0, 0), (2, 0), (1, 2)])
+    b = theorem3_bounds(h)
+    assert b.mu1 == Fraction(1, 2) and b.mu_critical == Fraction(1, 2)
+    mu = Fraction(1, 3)
+    assert fixed_points_frictional(h, mu) == []
+    g = wedge_chain(h, mu, robust=False)
+    assert not g.plan and g.widths_deg() == pytest.approx([math.degrees(math.atan(0.5)), 45.0], abs=1e-9)
+    assert g.h1.degrees() == pytest.approx(161.56505117707798, abs=1e-9)
+    assert not _planner(h, mu).feasible
+    w = critical_wedge(h)
+    assert w.mu_star == Fraction(2, 11)
+    r = _planner(h, Fraction(1, 6))
+    assert r.feasible and len(r.actions) == wedge_chain(h, Fraction(1, 6)).squeezes == 6
