@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Time ``realise`` on the Gamma_d of a polygon with many vertices (about 50
-pieces) and ``exact_critical_friction`` on a 20-gon.
+pieces) and ``exact_critical_friction`` on a 20-gon (deterministic, and the
+wedge reading's exact mu* with its ladder).
 
 Usage: PYTHONPATH=. python benchmarks/bench_realise.py"""
 from __future__ import annotations
@@ -40,6 +41,13 @@ def main():
     t = time.perf_counter()
     c = exact_critical_friction(h)
     print(f"critical: 20-gon deterministic: mu* = {float(c.mu_star):.6g}, {time.perf_counter() - t:.2f} s")
+    for n in (8, 20):
+        h = polygon(n)
+        t, cpu = time.perf_counter(), time.process_time()
+        c = exact_critical_friction(h, "nondeterministic", "wedge")
+        print(f"critical: {n}-gon wedge: mu* = {float(c.mu_star):.6g} (degree {c.wedge.K if c.wedge.K > 0 else -c.wedge.K}, "
+              f"{c.wedge.evaluations} chains, plan of {c.wedge.below.squeezes} squeezes just below), "
+              f"{time.perf_counter() - t:.2f} s wall, {time.process_time() - cpu:.2f} s CPU")
 
 
 if __name__ == "__main__":

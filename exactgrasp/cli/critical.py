@@ -41,8 +41,9 @@ def register(sub):
     c = sub.add_parser("critical", help="the exact critical friction mu* (plans below, none above)",
                        description="The exact friction coefficient mu* such that a guaranteed plan exists for "
                                    "every mu < mu* and none for mu > mu*, with how each side is proven; exact for "
-                                   "deterministic friction (mu* = mu_disk) and the interval reading (mu* = 0), a "
-                                   "certified bracket for the wedge reading.")
+                                   "deterministic friction (mu* = mu_disk), the interval reading (mu* = 0) and the "
+                                   "wedge reading on polygons (the preimage chain, docs/critical.md); a certified "
+                                   "bracket for the wedge reading on curved parts.")
     c.add_argument("part", metavar="PART", help="part file (JSON) or built-in part name")
     c.add_argument("--model", choices=("deterministic", "nondeterministic"), required=True)
     c.add_argument("--reading", choices=("path", "literal", "wedge", "interval"))

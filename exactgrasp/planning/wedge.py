@@ -67,13 +67,42 @@ class _Recorder:
 _REC: list = []   # a stack of active recorders
 
 
-@dataclass(frozen=True)
 class Record:
-    """One comparison the chain made whose outcome depends on alpha:
-    ``diff`` (an :class:`LA`, the left side minus the right side at the
-    alpha of the run) and its sign there."""
-    diff: "LA"
-    sign: int
+    """One comparison the chain made whose outcome depends on alpha: the two
+    sides ``a`` and ``b`` (:class:`LA`) at the alpha of the run and the sign
+    of a - b there; ``diff`` = a - b (built only when asked for)."""
+
+    __slots__ = ("a", "b", "sign", "_diff")
+
+    def __init__(self, a, b, sign):
+        self.a, self.b, self.sign, self._diff = a, b, sign, None
+
+    @property
+    def diff(self) -> "LA":
+        if self._diff is None:
+            self._diff = self.a - self.b
+        return self._diff
+
+    @property
+    def k(self) -> int:
+        return self.a.k - self.b.k
+
+    def degrees(self) -> float:
+        """a - b in degrees from the two correctly rounded sides (error below 1e-12 degrees)."""
+        return self.a.degrees() - self.b.degrees()
+
+
+def _o_add(a: Orientation, b: Orientation) -> Orientation:
+    ax, ay, bx, by = a.x, a.y, b.x, b.y
+    if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
+        return Orientation._from_ints(ax * bx - ay * by, ax * by + ay * bx)
+    return a + b
+
+
+def _o_neg(a: Orientation) -> Orientation:
+    if type(a.x) is int and type(a.y) is int:
+        return Orientation._from_ints(a.x, -a.y)
+    return -a
 
 
 class LA:
@@ -82,22 +111,22 @@ class LA:
     Theta independent of mu.  Comparisons are exact; those whose two sides
     have different k are recorded (they may change with mu)."""
 
-    __slots__ = ("o", "w", "k")
+    __slots__ = ("o", "w", "k", "_d")
 
     def __init__(self, o: Orientation, w: int = 0, k: int = 0):
-        self.o, self.w, self.k = o, w, k
+        self.o, self.w, self.k, self._d = o, w, k, None
 
     def __add__(self, other: "LA") -> "LA":
         if other.o == _ZERO:
             return LA(self.o, self.w + other.w, self.k + other.k)
-        s = self.o + other.o
+        s = _o_add(self.o, other.o)
         carry = 1 if s < self.o else 0
         return LA(s, self.w + other.w + carry, self.k + other.k)
 
     def __neg__(self) -> "LA":
         if self.o == _ZERO:
             return LA(_ZERO, -self.w, -self.k)
-        return LA(-self.o, -self.w - 1, -self.k)
+        return LA(_o_neg(self.o), -self.w - 1, -self.k)
 
     def __sub__(self, other: "LA") -> "LA":
         return self + (-other)
@@ -105,12 +134,10 @@ class LA:
     def cmp(self, other: "LA") -> int:
         if self.w != other.w:
             c = -1 if self.w < other.w else 1
-        elif self.o == other.o:
-            c = 0
         else:
-            c = -1 if self.o < other.o else 1
+            c = self.o._cmp(other.o)
         if self.k != other.k and _REC:
-            _REC[-1].records.append(Record(self - other, c))
+            _REC[-1].records.append(Record(self, other, c))
         return c
 
     def __lt__(self, other):
@@ -137,7 +164,10 @@ class LA:
             return b + 2 * flint.arb.pi() * self.w
 
     def degrees(self) -> float:
-        return (self.o.degrees() if not self.o == _ZERO else 0.0) + 360.0 * self.w
+        d = self._d
+        if d is None:
+            d = self._d = (self.o.degrees() if not self.o == _ZERO else 0.0) + 360.0 * self.w
+        return d
 
     def __repr__(self):
         return f"LA({self.degrees():.6f} deg, k={self.k})"
@@ -262,7 +292,7 @@ class _Setup:
         for lo, hi in F.intervals:
             kl = 0 if lo in bounds else -1
             kh = 0 if hi in bounds else 1
-            if kl == -1 and (lo + alpha) not in starset:
+            if kl == -1 and _o_add(lo, alpha) not in starset:
                 raise NotPolygonal("an end of F is neither a breakpoint nor star - alpha")
             if kh == 1 and (hi - alpha) not in starset:
                 raise NotPolygonal("an end of F is neither a breakpoint nor star + alpha")
@@ -404,7 +434,7 @@ def _shape_records(S: _Setup):
     for e, star in zip(S.events, S.stars):
         for d in (_signed(star - e.start), _signed(e.end - star)):
             for v in (d - A, d + A):
-                out.append(Record(v, v.cmp(zero)))
+                out.append(Record(v, zero, v.cmp(zero)))
     return out
 
 
@@ -483,14 +513,16 @@ def _uniq(ys):
 
 def _flip(rec: Record, alpha_ball, prec=128):
     """The alpha at which a recorded comparison changes sign (a ball), or None."""
-    import flint
     from ..numbers.real import working_precision
-    K = rec.diff.k
+    K = rec.k
     if K == 0:
         return None
     with working_precision(prec + 16):
-        d0 = rec.diff.ball(prec)
+        d0 = rec.a.ball(prec) - rec.b.ball(prec)
         return alpha_ball - d0 / K
+
+
+_SLACK_DEG = 1e-7   # far above the 1e-12 degree error of the float filter
 
 
 def region(chain: WedgeChain, prec: int = 128):
@@ -498,29 +530,57 @@ def region(chain: WedgeChain, prec: int = 128):
     below and above atan(mu) where a recorded comparison changes sign (None:
     0 or pi/2), with the comparisons.  On the open alpha-interval between
     them every recorded comparison keeps its sign (each is affine in
-    alpha), so the chain -- and its verdict -- is the same."""
+    alpha), so the chain -- and its verdict -- is the same.
+
+    A certified filter first: each flip in degrees from the correctly
+    rounded sides (error below 1e-12 degrees); only the flips within
+    ``_SLACK_DEG`` of the nearest ones are enclosed in arb balls."""
+    import math
     import flint
     from ..numbers.real import working_precision
+    a0d = math.degrees(math.atan(chain.mu))
+    ups, downs = [], []
+    seen = set()
+    for r in chain.records:
+        K = r.k
+        if K == 0:
+            continue
+        key = (id(r.a), id(r.b))
+        if key in seen:
+            continue
+        seen.add(key)
+        if r.sign == 0:
+            raise ValueError("a comparison is tied at this mu: it is a breakpoint; choose another mu")
+        f = a0d - r.degrees() / K
+        if f > a0d - _SLACK_DEG and f < 90 + _SLACK_DEG:
+            ups.append((f, r))
+        if f < a0d + _SLACK_DEG and f > -_SLACK_DEG:
+            downs.append((f, r))
     with working_precision(prec + 16):
-        a0 = flint.arb(chain.mu.numerator) / chain.mu.denominator
-        a0 = a0.atan()
-        below = above = None
-        rb = ra = None
+        a0 = (flint.arb(chain.mu.numerator) / chain.mu.denominator).atan()
         half_pi = flint.arb.pi() / 2
-        for r in chain.records:
-            if r.sign == 0 and r.diff.k != 0:
-                raise ValueError("a comparison is tied at this mu: it is a breakpoint; choose another mu")
-            f = _flip(r, a0, prec)
-            if f is None:
-                continue
-            if f > a0 and f < half_pi:
-                if above is None or f < above:
-                    above, ra = f, r
-            elif f < a0 and f > 0:
-                if below is None or f > below:
-                    below, rb = f, r
-            elif not (f < a0 or f > a0):
-                raise ValueError("cannot separate a breakpoint from mu at this precision")
+
+        def pick(cands, above):
+            if not cands:
+                return None, None
+            # flips within the slack of mu itself are decided by balls; of the others, only those
+            # within the slack of the nearest can be the nearest
+            far = [f for f, _ in cands if abs(f - a0d) > _SLACK_DEG]
+            best_f = (min(far) if above else max(far)) if far else a0d
+            near = [r for f, r in cands if abs(f - best_f) <= _SLACK_DEG or abs(f - a0d) <= _SLACK_DEG]
+            best = rb = None
+            for r in near:
+                f = _flip(r, a0, prec)
+                if not (f > a0 or f < a0):
+                    raise ValueError("cannot separate a breakpoint from mu at this precision")
+                if above and f > a0 and f < half_pi and (best is None or f < best):
+                    best, rb = f, r
+                if not above and f < a0 and f > 0 and (best is None or f > best):
+                    best, rb = f, r
+            return best, rb
+
+        above, ra = pick(ups, True)
+        below, rb = pick(downs, False)
         return below, above, rb, ra
 
 
@@ -582,7 +642,7 @@ def _tan_bounds(a_ball):
 
 
 def _theta(rec: Record, mu: Fraction) -> Orientation:
-    return rec.diff.o - Orientation.atan(mu).times(rec.diff.k)
+    return rec.diff.o - Orientation.atan(mu).times(rec.k)
 
 
 def _same_flip(r1: Record, mu1, f1, r2: Record, mu2, f2) -> bool:
@@ -590,7 +650,7 @@ def _same_flip(r1: Record, mu1, f1, r2: Record, mu2, f2) -> bool:
     K2 theta1 == K1 theta2 modulo 2 pi, and the balls closer than
     2 pi / |K1 K2| (the only other solutions)."""
     import flint
-    k1, k2 = r1.diff.k, r2.diff.k
+    k1, k2 = r1.k, r2.k
     if not _theta(r1, mu1).times(k2) == _theta(r2, mu2).times(k1):
         return False
     gap = abs(f1 - f2)
@@ -668,7 +728,7 @@ def critical_wedge(hull, gamma=None, progress=None, max_evals: int = 400) -> Wed
     else:
         raise ValueError("mu* not isolated within the evaluation budget")
     rec = lo[3]
-    K = rec.diff.k
+    K = rec.k
     theta = _theta(rec, lo[0])
     poly = _tan_polynomial(theta, K)
     with working_precision(prec + 16):
