@@ -64,3 +64,21 @@ def test_cli_critical_json(capsys):
     assert rep["mu_star_side"] == "no plan" and set(rep["proof"]) == {"below", "above", "at"}
     rc = main(["critical", "rectangle-2x1", "--model", "deterministic", "--reading", "wedge"])
     assert rc == 2 and capsys.readouterr().err.count("\n") == 1
+
+
+def test_cli_critical_wedge_triangle_json(capsys):
+    # the wedge reading on a polygon is exact: the built-in triangle's mu* = 38/131 = tan(m3 - m2)
+    # (tests/test_wedge.py derives it from the step measures and checks it with the planner)
+    rc = main(["critical", "triangle", "--model", "nondeterministic", "--reading", "wedge", "--json"])
+    rep = json.loads(capsys.readouterr().out)
+    assert rc == 0 and rep["exact"] is True and rep["mu_star"] == "38/131" and rep["mu_star_side"] == "no plan"
+    assert rep["mu_star_polynomial"] == ["-38", "131"] and rep["mu1"] == "7/16"
+    assert rep["chain_below"]["squeezes"] == 7 and rep["ladder"][0]["plan"] is True
+    assert rep["ladder"][0]["squeezes"] == 7 and rep["ladder"][1]["plan"] is False
+    assert Fraction(rep["chain_below"]["mu"]) < Fraction(38, 131) < Fraction(rep["chain_above"]["mu"])
+    assert rep["chain_above"]["widths_deg"][-1] < rep["chain_above"]["hull_deg"]
+
+
+def test_wedge_on_a_curved_part_is_a_bracket():
+    res = exact_critical_friction(_hull({"ellipse": {"a": 3, "b": 2}}), "nondeterministic", "wedge")
+    assert res.mu_star is None and res.bracket is not None and "needs a polygon" in res.proof["at"]

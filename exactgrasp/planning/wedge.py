@@ -157,11 +157,10 @@ class LA:
 
     def ball(self, prec: int = 128):
         """An arb ball of the real value."""
-        import flint
-        from ..numbers.real import working_precision
+        from ..numbers.real import pi_ball, to_ball, working_precision
         with working_precision(prec + 16):
-            b = self.o._turn_ball(prec) if not self.o == _ZERO else flint.arb(0)
-            return b + 2 * flint.arb.pi() * self.w
+            b = self.o._turn_ball(prec) if not self.o == _ZERO else to_ball(0, prec)
+            return b + 2 * pi_ball() * self.w
 
     def degrees(self) -> float:
         d = self._d
@@ -536,8 +535,7 @@ def region(chain: WedgeChain, prec: int = 128):
     rounded sides (error below 1e-12 degrees); only the flips within
     ``_SLACK_DEG`` of the nearest ones are enclosed in arb balls."""
     import math
-    import flint
-    from ..numbers.real import working_precision
+    from ..numbers.real import pi_ball, to_ball, working_precision
     a0d = math.degrees(math.atan(chain.mu))
     ups, downs = [], []
     seen = set()
@@ -557,8 +555,8 @@ def region(chain: WedgeChain, prec: int = 128):
         if f < a0d + _SLACK_DEG and f > -_SLACK_DEG:
             downs.append((f, r))
     with working_precision(prec + 16):
-        a0 = (flint.arb(chain.mu.numerator) / chain.mu.denominator).atan()
-        half_pi = flint.arb.pi() / 2
+        a0 = to_ball(chain.mu, prec).atan()
+        half_pi = pi_ball() / 2
 
         def pick(cands, above):
             if not cands:
@@ -649,12 +647,12 @@ def _same_flip(r1: Record, mu1, f1, r2: Record, mu2, f2) -> bool:
     """Do two recorded comparisons change sign at the same alpha?  Exact:
     K2 theta1 == K1 theta2 modulo 2 pi, and the balls closer than
     2 pi / |K1 K2| (the only other solutions)."""
-    import flint
+    from ..numbers.real import pi_ball
     k1, k2 = r1.k, r2.k
     if not _theta(r1, mu1).times(k2) == _theta(r2, mu2).times(k1):
         return False
     gap = abs(f1 - f2)
-    return bool(gap < 2 * flint.arb.pi() / abs(k1 * k2))
+    return bool(gap < 2 * pi_ball() / abs(k1 * k2))
 
 
 def _tan_polynomial(theta: Orientation, K: int):
@@ -675,7 +673,6 @@ def critical_wedge(hull, gamma=None, progress=None, max_evals: int = 400) -> Wed
     bisection over the alpha-regions on which the robust chain's computation
     is constant, until the region with a plan and the region without one
     share their boundary; that boundary is theta + K alpha = 0."""
-    import flint
     from ..mechanics.bounds import mu_disk as _mu_disk
     from ..numbers import Real
     from ..numbers.real import to_ball, working_precision
@@ -691,7 +688,7 @@ def critical_wedge(hull, gamma=None, progress=None, max_evals: int = 400) -> Wed
     tie = None
     while evals < max_evals:
         with working_precision(prec + 16):
-            L = lo[2] if lo is not None else flint.arb(0)
+            L = lo[2] if lo is not None else to_ball(0, prec)
             U = hi[2] if hi is not None else a_md
             if lo is None and hi is None:
                 x, y = Fraction(0), _tan_bounds(a_md)[0] / 64
