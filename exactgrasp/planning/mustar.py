@@ -164,13 +164,17 @@ def _wedge_result(hull, gamma, w, model, reading, mu1, mu2, max_levels):
                   + ("" if steps[1][1] is False else "; NOTE: the planner found a plan there")),
         "at": (f"alpha* = atan(mu*) is where the chain's critical comparison theta + {w.K} alpha = 0 changes "
                f"sign, theta = {w.theta}; mu* = tan(alpha*) is the root of {poly} in ({float(w.interval[0]):.12g}, "
-               f"{float(w.interval[1]):.12g}); at mu* itself there is no plan with a positive margin (a plan with "
-               f"margin at mu* would survive a small increase of mu)"
+               f"{float(w.interval[1]):.12g}); "
+               + ("at mu* itself F changes shape (an arc of F reaches an event end), so which side mu* is on is "
+                  "not decided by the continuity argument" if w.shape else
+                  "at mu* itself there is no plan with a positive margin (F's shape is the same just above, its "
+                  "ends move by the increase of alpha, so a plan with margin at mu* would survive a small increase "
+                  "of mu)")
                + ("" if w.at is None else
                   ("; the generous chain at mu* does not exclude a plan on a set of measure zero" if w.at[1]
                    else "; the generous chain at mu* excludes every plan"))),
     }
-    return MuStar(model, reading, w.mu_star, "no plan", None, mu1, mu2, proof, steps, wedge=w)
+    return MuStar(model, reading, w.mu_star, None if w.shape else "no plan", None, mu1, mu2, proof, steps, wedge=w)
 
 
 def to_json(res: MuStar, part: str) -> dict:

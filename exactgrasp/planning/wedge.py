@@ -72,10 +72,11 @@ class Record:
     sides ``a`` and ``b`` (:class:`LA`) at the alpha of the run and the sign
     of a - b there; ``diff`` = a - b (built only when asked for)."""
 
-    __slots__ = ("a", "b", "sign", "_diff")
+    __slots__ = ("a", "b", "sign", "_diff", "shape")
 
-    def __init__(self, a, b, sign):
+    def __init__(self, a, b, sign, shape=False):
         self.a, self.b, self.sign, self._diff = a, b, sign, None
+        self.shape = shape      # one of the comparisons that fix F's shape (star -+ alpha against an event end)
 
     @property
     def diff(self) -> "LA":
@@ -433,7 +434,7 @@ def _shape_records(S: _Setup):
     for e, star in zip(S.events, S.stars):
         for d in (_signed(star - e.start), _signed(e.end - star)):
             for v in (d - A, d + A):
-                out.append(Record(v, zero, v.cmp(zero)))
+                out.append(Record(v, zero, v.cmp(zero), shape=True))
     return out
 
 
@@ -608,6 +609,7 @@ class WedgeCritical:
     at: tuple | None
     evaluations: int
     kind: str = "interior"       # "interior" (0 < mu* < mu_disk), "mu_disk", "zero"
+    shape: bool = False          # the critical comparison is one of F's shape comparisons
 
 
 def _q_of_arf(x) -> Fraction:
@@ -743,7 +745,7 @@ def critical_wedge(hull, gamma=None, progress=None, max_evals: int = 400) -> Wed
         at = (wedge_chain(hull, mu_star, robust=True, gamma=gamma).plan,
               wedge_chain(hull, mu_star, robust=False, gamma=gamma).plan)
     interval = root.isolating_interval()
-    return WedgeCritical(mu_star, K, theta, poly, interval, lo[1], gen, hi[1], at, evals + 3)
+    return WedgeCritical(mu_star, K, theta, poly, interval, lo[1], gen, hi[1], at, evals + 3, shape=rec.shape)
 
 
 def _finish_disk(hull, gamma, md, mdq, lo, evals):
