@@ -296,6 +296,38 @@ print(f"cell time {time.perf_counter() - t0:.2f} s")
 """)
 
 md(r"""
+### The wedge reading: $\mu^*$ exactly for polygons
+
+Non-deterministic friction, reading "wedge": the preimage chain (`exactgrasp.planning.wedge`,
+`docs/critical.md`) decides at each rational $\mu$ whether a guaranteed plan exists; every comparison it
+makes is affine in $\alpha = \operatorname{atan}\mu$, so $\alpha^*$ solves one equation
+$\theta + K\alpha = 0$ and $\mu^*$ is a root of a degree-$|K|$ polynomial. Where $\mu^* < \mu_1$,
+Theorem 3's first statement fails (`docs/paper-claims.md`).
+""")
+
+code(r"""
+from exactgrasp.planning.wedge import critical_wedge
+from exactgrasp.numbers import Real
+
+t0 = time.perf_counter()
+parts = {"triangle": convex_hull(load_builtin("triangle")), "square": convex_hull(load_builtin("square")),
+         "rectangle-2x1": convex_hull(load_builtin("rectangle-2x1")),
+         "triangle (0,0),(2,0),(1,2)": convex_hull(loads_part(json.dumps({"name": "t", "polygon": [[0, 0], [2, 0], [1, 2]]})))}
+wed = {}
+for name, h in parts.items():
+    w = critical_wedge(h)
+    wed[name] = w
+    mu1 = theorem3_bounds(h).mu1
+    print(f"{name:28} mu* = {str(w.mu_star):22} = {float(w.mu_star):.6f}  (degree {abs(w.K)}; plan of "
+          f"{w.below.squeezes} squeezes at mu = {w.below.mu}, none at {w.above.mu})  mu1 = {mu1}"
+          + ("  <- Theorem 3 (1) fails" if mu1 is not None and w.mu_star < mu1 else ""))
+assert wed["triangle"].mu_star == Q(38, 131) and wed["square"].mu_star == Real.sqrt(2) - 1
+assert wed["rectangle-2x1"].mu_star == (Real.sqrt(5) - 1) / 2
+assert wed["triangle (0,0),(2,0),(1,2)"].mu_star == Q(2, 11)
+print(f"cell time {time.perf_counter() - t0:.2f} s")
+""")
+
+md(r"""
 ### Closed forms
 
 * the $a \times b$ rectangle, $a > b$: the contact chord is a diagonal and $\tan\psi$ is largest, $a/b$, next to

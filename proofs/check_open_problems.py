@@ -132,6 +132,8 @@ def _wedge(rng, n, fails, count):
             if got != want:
                 fails.append(f"wedge {pts}: mu* = {w.mu_star}; at mu = {mu} the chain says {want}, the planner {got}")
         b = theorem3_bounds(hull)
+        print(f"wedge {done}: {len(hull.pieces)} vertices, mu* = {w.mu_star} ({float(w.mu_star):.6g}), "
+              f"mu1 = {b.mu1}", flush=True)
         if b.mu1 is not None and w.mu_star < b.mu1:
             count("wedge: mu* < mu1 (Theorem 3 (1) fails)")
             key = (len(hull.pieces), max(abs(c) for p in pts for c in p))
