@@ -121,12 +121,12 @@ def exact_critical_friction(hull, model="deterministic", reading="path", ladder=
     from .wedge import NotPolygonal, critical_wedge
     try:
         w = critical_wedge(hull, gamma)
-    except NotPolygonal as e:
+    except (NotPolygonal, ValueError) as e:    # not a polygon, or mu* not isolated within the budgets
         from .critical import critical_friction_plan
         c = critical_friction_plan(hull, model, reading, gamma=gamma, max_levels=60)
         proof = {"below": f"a verified plan at mu = {c.lo}", "above": c.proof_hi,
-                 "at": f"not decided exactly: the wedge preimage chain needs a polygon ({e}); mu* lies in the "
-                       f"bracket"}
+                 "at": f"not decided exactly: the wedge preimage chain needs a polygon and isolates mu* within "
+                       f"its budgets ({e}); mu* lies in the bracket"}
         return MuStar(model, reading, None, None, (c.lo, c.hi), mu1, mu2, proof, [])
     return _wedge_result(hull, gamma, w, model, reading, mu1, mu2, max_levels)
 

@@ -194,6 +194,7 @@ class WedgeChain:
     reason: str
     records: list = field(default_factory=list, repr=False)
     period: LA | None = None
+    undecided: bool = False    # the level budget ran out (near mu* the chain grows by tiny steps)
 
     def widths_deg(self):
         return [w.degrees() for w in self.widths]
@@ -498,7 +499,7 @@ def _run(S: _Setup, robust: bool, max_levels: int) -> WedgeChain:
         if fits(best):
             return WedgeChain(S.mu, robust, True, level + 2, widths, h1,
                               f"the preimage chain reaches the first image's hull after {level + 1} levels")
-    return WedgeChain(S.mu, robust, False, None, widths, h1, "level budget exhausted (undecided)")
+    return WedgeChain(S.mu, robust, False, None, widths, h1, "level budget exhausted (undecided)", undecided=True)
 
 
 def _uniq(ys):
@@ -670,7 +671,7 @@ def _tan_polynomial(theta: Orientation, K: int):
     return [comb(k, j) * (vx * s[j % 4] - vy * s[(j + 1) % 4]) for j in range(k + 1)]
 
 
-def critical_wedge(hull, gamma=None, progress=None, max_evals: int = 400) -> WedgeCritical:
+def critical_wedge(hull, gamma=None, progress=None, max_evals: int = 80, max_levels: int = 500) -> WedgeCritical:
     """The exact mu* of the wedge reading for a polygon (docs/critical.md):
     bisection over the alpha-regions on which the robust chain's computation
     is constant, until the region with a plan and the region without one
@@ -687,7 +688,7 @@ def critical_wedge(hull, gamma=None, progress=None, max_evals: int = 400) -> Wed
     evals = 0
     mdq = md if isinstance(md, Fraction) else (md.to_fraction() if hasattr(md, "is_rational") and md.is_rational()
                                                else None)
-    tie = None
+    tie = slow = None
     while evals < max_evals:
         with working_precision(prec + 16):
             L = lo[2] if lo is not None else to_ball(0, prec)
@@ -702,13 +703,18 @@ def critical_wedge(hull, gamma=None, progress=None, max_evals: int = 400) -> Wed
                     raise ValueError("internal: empty window between regions")
                 if tie is not None:      # the last pick was a breakpoint: move off it
                     x = tie
+                if slow is not None and x < slow < y:   # a chain there was too long (just below mu*): go lower,
+                    y = (x + slow) / 2                     # halving the distance each time
                 mu = _simplest_between(x, y) if (y - x) * 1000 > y else _simplest_between((3 * x + y) / 4,
                                                                                          (x + 3 * y) / 4)
         tie = None
         evals += 1
         if progress is not None:
             progress(evals, float(mu))
-        c = wedge_chain(hull, mu, robust=True, gamma=gamma)
+        c = wedge_chain(hull, mu, robust=True, gamma=gamma, max_levels=max_levels)
+        if c.undecided:
+            slow = mu
+            continue
         try:
             below, above, rb, ra = region(c, prec)
         except ValueError:
