@@ -210,7 +210,7 @@ def main(argv=None):
             fails.append(f"rectangle {a} x {b}: mu* = {res.mu_star}, ladder {res.ladder}")
         else:
             count("rectangle: mu* = a/b")
-    smallest = _wedge(rng, args.wedge, fails, count)
+    smallest = _wedge(random.Random(args.seed), args.wedge, fails, count)   # its own stream: --wedge alone reproduces it
     for k in sorted(counts):
         print(f"{k}: {counts[k]}")
     if smallest is not None:
