@@ -158,3 +158,23 @@ def test_smallest_theorem3_counterexample():
     assert w.mu_star == Fraction(2, 11)
     r = _planner(h, Fraction(1, 6))
     assert r.feasible and len(r.actions) == wedge_chain(h, Fraction(1, 6)).squeezes == 6
+
+
+def test_plan_proves_no_wedge_plan_by_the_chain(tmp_path, capsys):
+    """`plan` in the wedge reading: where its hull search stalls, the generous
+    chain turns "not a proof" into a proof (the triangle (0,0),(2,0),(1,2),
+    mu* = 2/11: no plan at 1/5 and 1/3, a plan at 1/6; at mu* itself it stays
+    undecided)."""
+    from support import run
+    part = tmp_path / "tri.json"
+    part.write_text(json.dumps({"name": "tri212", "points": [[0, 0], [2, 0], [1, 2]]}))
+    want = {"1/3": ("infeasible", "wedge-chain"), "1/5": ("infeasible", "wedge-chain"),
+            "2/11": ("undecided", "hull-stalls"), "1/6": ("feasible", "none")}
+    for mu, (status, kind) in want.items():
+        code, out, _ = run(capsys, "plan", str(part), "--model", "nondeterministic", "--mu", mu, "--json")
+        d = json.loads(out)
+        assert code == 0 and d["status"] == status, (mu, d["status"])
+        if status != "feasible":
+            assert d["no_plan_kind"] == kind and d["proven"] == (status == "infeasible")
+        else:
+            assert d["verified"] and d["length"] == 6

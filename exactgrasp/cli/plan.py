@@ -228,6 +228,9 @@ def _cmd_plan(args, out):
         m = build_map(hull, gamma, model, reading, mu, where)
         progress.stage("plan search")
         result = plan(m, progress=prog)
+        if not result.feasible and model == "nondeterministic" and reading == "wedge":
+            from ..planning.wedge import prove_no_plan
+            result = prove_no_plan(result, hull, mu)
     if args.frontier:
         return _frontier(args, out, name, hull, m, result, model, reading, mu, fmt, prog)
     if target is not None and result.feasible:

@@ -34,6 +34,7 @@ class NoPlanKind(str, Enum):
     RANGE_TOP = "range-top"          # friction range: no plan at mu = HI (HI >= mu_disk), so none for the range
     RANGE_SPREAD = "range-spread"    # friction range: the over-approximation leaves everything possible (undecided)
     RANGE_LITERAL = "range-literal"  # friction range, literal reading: the extreme maps are not monotone
+    WEDGE_CHAIN = "wedge-chain"      # wedge reading, polygon: the generous preimage chain stalls (proven)
 
 
 NO_PLAN_TEXT = {
@@ -55,6 +56,10 @@ NO_PLAN_TEXT = {
                           "orientation wedges), so no plan works at mu = HI",
     NoPlanKind.RANGE_SPREAD: "no plan found: one squeeze of the range's over-approximation leaves every orientation "
                              "possible for some mu; not a proof that no plan exists for every mu",
+    NoPlanKind.WEDGE_CHAIN: "no plan exists: in the wedge reading the generous preimage chain (every arc of starts "
+                            "surely landing in an arc of the previous width) stops growing below the hull of the "
+                            "first squeeze's image, so no sequence of squeezes reaches one orientation (proven, "
+                            "docs/critical.md)",
     NoPlanKind.RANGE_LITERAL: "no plan searched: under the literal reading the range's extreme maps Gamma_1 and "
                               "Gamma_2 are not monotone here (a start in F stays while its neighbours jump to the "
                               "fixed point), so the hull certificate behind range plans does not apply",

@@ -47,7 +47,7 @@ from ..mechanics.steps import RAMP
 from ..numbers import Orientation
 from .maps import period_of
 
-__all__ = ["LA", "WedgeChain", "wedge_chain", "Record", "region", "NotPolygonal"]
+__all__ = ["LA", "WedgeChain", "wedge_chain", "Record", "region", "NotPolygonal", "prove_no_plan"]
 
 _ZERO = Orientation(1, 0)
 
@@ -758,3 +758,23 @@ def _finish_disk(hull, gamma, md, mdq, lo, evals):
     """A plan up to mu_disk: mu* = mu_disk (above it F is the whole circle)."""
     above = wedge_chain(hull, mdq, robust=False, gamma=gamma) if mdq is not None else None
     return WedgeCritical(md, 0, _ZERO, [], (), lo[1], above, above, None, evals, kind="mu_disk")
+
+
+def prove_no_plan(result, hull, mu):
+    """A planner's undecided "no plan found" in the wedge reading, made a
+    proof where the generous chain stalls (polygons with rational-direction
+    breakpoints); any other result is returned unchanged.  Where the robust
+    chain says a plan exists the result stays undecided (the planner's search
+    missed it)."""
+    from dataclasses import replace
+    from .status import NO_PLAN_TEXT, NoPlanKind
+    if result.feasible or result.proven:
+        return result
+    try:
+        ch = wedge_chain(hull, Fraction(mu), robust=False)
+    except NotPolygonal:
+        return result
+    if ch.plan or ch.undecided:
+        return result
+    return replace(result, reason=NO_PLAN_TEXT[NoPlanKind.WEDGE_CHAIN], proven=True,
+                   algorithm=(result.algorithm + "; " if result.algorithm else "") + "wedge preimage chain")
