@@ -218,7 +218,11 @@ def _neg(v):
 
 
 def _s(sgn, v) -> str:
-    return str(v if sgn > 0 else _neg(v))
+    """A coordinate as written in the part file: in the basis of its number
+    field (:func:`exactgrasp.numbers.field.field_text`), so that the
+    read-back coordinates of one point, arc or step share a field."""
+    from ..numbers.field import field_text
+    return field_text(v if sgn > 0 else _neg(v))
 
 
 # --------------------------------------------------------------- planning
@@ -244,22 +248,25 @@ class _StepPlan:
         self.p = p
         self.kind = step_kind(p)
         u, a, v = _angles(p)
+        # the corner normals q (falling side) and q' (rising side) are the
+        # breakpoint normals turned by Pythagorean angles, so that the arcs'
+        # corners stay in the breakpoint's field
         if self.kind == INTERIOR:
             d = min(a - u, v - a) * frac
-            self.q = pythagorean_between(a - d, p.start, p.fixed, d / 4)
-            self.q2 = pythagorean_between(a + d, p.fixed, p.end, d / 4)
+            self.q = _Rot(a - d - u, d / 4)
+            self.q2 = _Rot(v - a - d, d / 4, -1)
             cu, cv = math.cos(a - u), math.cos(v - a)
-            cq, cq2 = math.cos(a - self.q.rad_from(u)), math.cos(self.q2.rad_from(u) - a)
+            cq, cq2 = math.cos(a - u - self.q.phi), math.cos(v + self.q2.phi - a)
             lo, hi = cu / cq2, (cq / cv if cv > 0 else math.inf)
         elif self.kind == DECREASING:
             d = (v - u) * frac
-            self.q, self.q2 = pythagorean_between(v - d, p.start, p.end, d / 4), None
-            lo, hi = math.cos(v - u), math.cos(v - self.q.rad_from(u))
+            self.q, self.q2 = _Rot(v - d - u, d / 4), None
+            lo, hi = math.cos(v - u), math.cos(v - u - self.q.phi)
         else:
             d = (v - u) * frac
-            self.q, self.q2 = None, pythagorean_between(u + d, p.start, p.end, d / 4)
+            self.q, self.q2 = None, _Rot(v - u - d, d / 4, -1)
             c = math.cos(v - u)
-            lo, hi = 1 / math.cos(self.q2.rad_from(u) - u), (1 / c if c > 0 else math.inf)
+            lo, hi = 1 / math.cos(v + self.q2.phi - u), (1 / c if c > 0 else math.inf)
         self.l = math.log(lo) if lo > 0 else -math.inf
         self.h = math.log(hi) if hi < math.inf else math.inf
 
@@ -341,109 +348,205 @@ def _rot(n):
     return (n[1], -n[0])
 
 
-def _unit(o, norm):
-    return (_div(o.y, norm), _div(o.x, norm))
+_NORMALS: dict = {}
+
+
+def unit_normal(o):
+    """The unit normal ``n(w) = (W_y, W_x) / |W|`` of the breakpoint
+    orientation o exactly, both coordinates in *one* number field (cached
+    per orientation).  For an irrational slope sigma (W = (+-1, sigma), the
+    input's own exact direction, :class:`~exactgrasp.duality.closure.low_degree_vector`)
+    the field is ``Q(gamma)`` with ``gamma = sigma + sqrt(1 + sigma^2)``:
+    then ``sigma = (gamma^2 - 1) / (2 gamma)`` and
+    ``|W| = (gamma^2 + 1) / (2 gamma)``, so ``Q(gamma) = Q(sigma, |W|)`` and
+    ``n(w) = ((gamma^2 - 1), +-2 gamma) / (gamma^2 + 1)``; the minimal
+    polynomial of gamma is that of sigma with ``(y^2 - 1) / (2 y)``
+    substituted (no resultant).  Rational directions keep ``Q(|W|)``, a
+    quadratic field in closed form."""
+    hit = _NORMALS.get(o)
+    if hit is not None:
+        return hit
+    W = low_degree_vector(o)
+    x, y = W.x, W.y
+    if _rat(x) and _rat(y):
+        nrm = _norm(W)
+        n = (_div(y, nrm), _div(x, nrm))
+    else:
+        sx, sigma = x, y  # |sx| = 1, sigma irrational
+        from ..numbers.field import field_of, unit_normal_field
+        n = unit_normal_field(sigma, sx)
+    _NORMALS[o] = n
+    return n
+
+
+class _Rot:
+    """A rotation by an angle phi in (0, pi) with rational cosine and sine
+    (a Pythagorean angle: ``tan(phi/2)`` rational), close to a target
+    angle; ``sign`` -1 turns clockwise.  The rotated unit normal of a
+    breakpoint stays in the breakpoint's field."""
+
+    __slots__ = ("c", "s", "phi")
+
+    def __init__(self, target: float, tol: float, sign: int = 1):
+        den = max(4, int(4 / max(tol, 1e-300)))
+        t = Fraction(math.tan(target / 2)).limit_denominator(den)
+        if t <= 0:  # pragma: no cover - targets are positive
+            t = Fraction(1, den)
+        self.c = (1 - t * t) / (1 + t * t)
+        self.s = sign * 2 * t / (1 + t * t)
+        self.phi = sign * 2 * math.atan(float(t))
+
+    def of(self, n):
+        """The unit normal n = n(theta) turned to n(theta + phi)."""
+        return (_add(_mul(self.c, n[0]), _mul(self.s, n[1])), _sub(_mul(self.c, n[1]), _mul(self.s, n[0])))
+
+
+def _dotp(ax, ay, bx, by):
+    return ax * bx + ay * by
+
+
+def _pos_dot(P, Q) -> bool:
+    return _positive(_dotp, P[0], P[1], Q[0], Q[1])
+
+
+def _neg_dot(P, Q) -> bool:
+    return _positive(lambda ax, ay, bx, by: -(ax * bx + ay * by), P[0], P[1], Q[0], Q[1])
+
+
+def _psub(p, r):
+    return (_sub(p[0], r[0]), _sub(p[1], r[1]))
+
+
+def _between(lo: float, hi: float) -> Fraction:
+    if not lo < hi:
+        raise ConstructionFailed("empty interval for a corner")
+    return simplest_between(Fraction(lo), Fraction(hi))
+
+
+def _side(t, n, rot, h_target, ang_w, ang_q, ang_x, dlt):
+    """The arc about a point of the breakpoint ray (unit normal n, support
+    t) through ``P = t n`` to the corner ``G = C + R n(q)``, q = w turned by
+    ``rot``, with R rational such that G's support at the orientation x
+    (the stable edge's normal or the far end) is in ``(h_target - 3 dlt/4,
+    h_target - dlt/4)``: returns C, P, G (exact, in n's field) and the
+    float ``G . n'(x)``."""
+    tf = float(t)
+    cx0 = math.cos(ang_x - ang_w)
+    cq = math.cos(ang_x - ang_q)
+    if not cq > cx0:
+        raise ConstructionFailed("corner direction outside its step")
+    lo = (h_target - 0.75 * dlt - tf * cx0) / (cq - cx0)
+    hi = (h_target - 0.25 * dlt - tf * cx0) / (cq - cx0)
+    lo, hi = max(lo, 0.0), min(hi, tf)
+    R = _between(lo, hi)
+    C = _scale(_sub(t, R), n)
+    G = _padd(C, _scale(R, rot.of(n)))
+    P = _scale(t, n)
+    return C, P, G
+
+
+def _perp_float(R, t, ang_w, ang_q, ang_x):
+    """G . n'(x) in floats for G = (t - R) n(w) + R n(q)."""
+    Rf, tf = float(R), float(t)
+    return (tf - Rf) * math.sin(ang_w - ang_x) + Rf * math.sin(ang_q - ang_x)
 
 
 def _interior(p, sp, tu, tv, feats):
-    """Falling arc about a point of ray u, corner, stable edge of normal a on
-    the line ``x . (A.y, A.x) = eta`` (eta rational: support ``h(a) = eta /
-    |A|``), corner, rising arc about a point of ray v: coordinates in Q(|U|)
-    and Q(|V|) respectively."""
-    U, A, V = _vecs(p)
-    nu_, nv_ = _norm(U), _norm(V)
-    UA, VA = dot(U, A), dot(V, A)
-    qA, q2A = _ndot(sp.q.n, A), _ndot(sp.q2.n, A)
-    fu, fv = float(UA) / float(nu_), float(VA) / float(nv_)
-    eta = _pick(max(float(tu) * fu, float(tv) * fv), min(float(tu) * float(qA), float(tv) * float(q2A)))
-    # eta > t_u UA/|U|, eta > t_v VA/|V| (radii > 0); eta < t_u qA, t_v q2A (radii < t)
-    if not (_positive(lambda e, n, t, d: e * n - t * d, eta, nu_, tu, UA)
-            and _positive(lambda e, n, t, d: e * n - t * d, eta, nv_, tv, VA)
-            and eta < tu * qA and eta < tv * q2A):
-        raise ConstructionFailed("stable edge offset out of range")
-    R = _div(_sub(_mul(eta, nu_), _mul(tu, UA)), _sub(_mul(qA, nu_), UA))
-    C = _scale(_sub(tu, R), _unit(U, nu_))
-    E1 = _padd(C, _scale(R, sp.q.n))
-    R2 = _div(_sub(_mul(eta, nv_), _mul(tv, VA)), _sub(_mul(q2A, nv_), VA))
-    C2 = _scale(_sub(tv, R2), _unit(V, nv_))
-    E2 = _padd(C2, _scale(R2, sp.q2.n))
-    PU = _scale(tu, _unit(U, nu_))
-    PV = _scale(tv, _unit(V, nv_))
-    feats += [("arc", C, PU, E1), ("corner", E1), ("corner", E2), ("arc", C2, E2, PV)]
-
-
-def _edge_frame(p, r):
-    """The step's end vectors and norms, n'(r), and the products with the
-    rational unit normal r that the end steps use: |U| cos(r - u),
-    |V| cos(v - r), |U| sin(r - u), |V| sin(v - r) (exact), and their
-    unit-length floats for planning."""
-    U, _, V = _vecs(p)
-    nu_, nv_ = _norm(U), _norm(V)
-    dr = _rot(r)
-    rU, rV = _ndot(r, U), _ndot(r, V)
-    sU, sV = -_ndot(dr, U), _ndot(dr, V)
-    fl = (float(rU) / float(nu_), float(rV) / float(nv_), float(sU) / float(nu_), float(sV) / float(nv_))
-    return U, V, nu_, nv_, dr, rU, rV, sU, sV, fl
+    """Falling arc about a point of ray u (coordinates in u's field) to a
+    corner G, an edge to the corner E1 on the stable line of normal a
+    (``x . (A_y, A_x) = kappa |A|^2``, coordinates in the slope field of a),
+    the stable edge to E2, an edge to the corner G' of the rising arc about
+    a point of ray v (v's field).  Every coordinate lies in *one* field;
+    only edges join two fields."""
+    u, a, v = _angles(p)
+    A = low_degree_vector(p.fixed)
+    nu_, nv_ = unit_normal(p.start), unit_normal(p.end)
+    qf, q2f = u + sp.q.phi, v + sp.q2.phi
+    tuf, tvf = float(tu), float(tv)
+    lo_h = max(tuf * math.cos(a - u), tvf * math.cos(v - a))
+    hi_h = min(tuf * math.cos(a - qf), tvf * math.cos(q2f - a))
+    if not lo_h < hi_h:
+        raise ConstructionFailed("empty window for the stable edge")
+    h = lo_h + (hi_h - lo_h) / 2
+    # the corners' perpendicular offsets along the stable line (G . n'(a)),
+    # at the radii that reach h exactly (floats, for the slack only)
+    gp = (tuf - (h - tuf * math.cos(a - u)) / (math.cos(a - qf) - math.cos(a - u))) * math.sin(u - a) + \
+         (h - tuf * math.cos(a - u)) / (math.cos(a - qf) - math.cos(a - u)) * math.sin(qf - a)
+    gp2 = (tvf - (h - tvf * math.cos(v - a)) / (math.cos(q2f - a) - math.cos(v - a))) * math.sin(v - a) + \
+          (h - tvf * math.cos(v - a)) / (math.cos(q2f - a) - math.cos(v - a)) * math.sin(q2f - a)
+    dlt = min(abs(gp) * math.tan(a - qf), abs(gp2) * math.tan(q2f - a), gp * gp / h, gp2 * gp2 / h, hi_h - lo_h) / 16
+    C, PU, G = _side(tu, nu_, sp.q, h, u, qf, a, dlt)
+    C2, PV, G2 = _side(tv, nv_, sp.q2, h, v, q2f, a, dlt)
+    Af = math.hypot(float(A.x), float(A.y))
+    kappa = _between((h - dlt / 4) / Af, h / Af)  # h(a) = E . n(a) = kappa |A|
+    e1 = _between(0.8 * gp / Af, 0.7 * gp / Af)  # E1 . n'(a) = e1 |A| < 0: before the foot
+    e2 = _between(0.7 * gp2 / Af, 0.8 * gp2 / Af)
+    if not (e1 < 0 < e2):
+        raise ConstructionFailed("stable edge corners on the wrong side of the foot")
+    Arot, Aperp = (A.y, A.x), (A.x, _neg(A.y))
+    base = _scale(kappa, Arot)
+    E1 = _padd(base, _scale(e1, Aperp))
+    E2 = _padd(base, _scale(e2, Aperp))
+    d1, d2 = _psub(E1, G), _psub(G2, E2)
+    nq, nq2 = sp.q.of(nu_), sp.q2.of(nv_)
+    ok = (_neg_dot(d1, nq) and _pos_dot(d1, Arot) and _neg_dot(G, d1) and _neg_dot(E1, d1)
+          and _neg_dot(d2, Arot) and _pos_dot(d2, nq2) and _pos_dot(E2, d2) and _pos_dot(G2, d2))
+    if not ok:
+        raise ConstructionFailed("stable edge corners out of range")
+    feats += [("arc", C, PU, G), ("corner", G), ("corner", E1), ("corner", E2), ("corner", G2), ("arc", C2, G2, PV)]
 
 
 def _decreasing(p, sp, tu, tv, feats):
-    """Arc about a point of ray u up to the rational normal r, where its
-    support is the rational eta; edge of normal r to the corner E2 on the
-    line of normal v at t_v; edge of normal v onto the ramp's arc."""
-    r = sp.q.n
-    U, V, nu_, nv_, dr, rU, rV, sU, sV, (cru, cvr, sru, svr) = _edge_frame(p, r)
-    t_u, t_v = float(tu), float(tv)
-    emax = (t_v / svr + t_u * sru / (1 - cru)) / (cvr / svr + sru / (1 - cru))
-    eta = _pick(max(t_u * cru, t_v / cvr), min(t_u, emax))
-    # R = (eta - t_u cru)/(1 - cru) in [0, t_u); sigma = (t_v - eta cvr)/svr < 0;
-    # the edge at r runs forward: sigma > -(t_u - R) sru
-    ok = (_positive(lambda e, n, t, d: e * n - t * d, eta, nu_, tu, rU) and eta < tu
-          and _positive(lambda e, d, t, n: e * d - t * n, eta, rV, tv, nv_)
-          and _positive(lambda e, tu, tv, nu, nv, rU, rV, sU, sV:
-                        (tv * nv - e * rV) * (nu - rU) + (tu - e) * sU * sV,
-                        eta, tu, tv, nu_, nv_, rU, rV, sU, sV))
-    if not ok:
-        raise ConstructionFailed("decreasing step's offsets out of range")
-    R = _div(_sub(_mul(eta, nu_), _mul(tu, rU)), _sub(nu_, rU))
-    C = _scale(_sub(tu, R), _unit(U, nu_))
-    E1 = _padd(C, _scale(R, r))
-    sigma = _div(_sub(_mul(tv, nv_), _mul(eta, rV)), sV)
-    E2 = _padd(_scale(eta, r), _scale(sigma, dr))
-    PU = _scale(tu, _unit(U, nu_))
-    feats += [("arc", C, PU, E1), ("corner", E2)]
+    """Arc about a point of ray u (u's field) to a corner G, an edge to the
+    corner E2 on the line of normal v through ``P_v = t_v n(v)`` (v's
+    field), the edge of normal v onto the ramp's arc."""
+    u, _, v = _angles(p)
+    nu_, nv_ = unit_normal(p.start), unit_normal(p.end)
+    qf = u + sp.q.phi
+    tuf, tvf = float(tu), float(tv)
+    if not tuf * math.cos(v - u) < tvf < tuf * math.cos(v - qf):
+        raise ConstructionFailed("decreasing step's ratio outside its window")
+    R0 = (tvf - tuf * math.cos(v - u)) / (math.cos(v - qf) - math.cos(v - u))
+    gp = _perp_float(R0, tu, u, qf, v)
+    dlt = min(abs(gp) * math.tan(v - qf), gp * gp / tvf, tvf - tuf * math.cos(v - u)) / 16
+    C, PU, G = _side(tu, nu_, sp.q, tvf, u, qf, v, dlt)
+    e = _between(0.8 * gp, 0.7 * gp)
+    nd = _rot(nv_)
+    E2 = _padd(_scale(tv, nv_), _scale(e, nd))
+    d = _psub(E2, G)
+    nq = sp.q.of(nu_)
+    if not (e < 0 and _neg_dot(d, nq) and _pos_dot(d, nv_) and _neg_dot(G, d) and _neg_dot(E2, d)):
+        raise ConstructionFailed("decreasing step's corners out of range")
+    feats += [("arc", C, PU, G), ("corner", G), ("corner", E2)]
 
 
 def _increasing(p, sp, tu, tv, feats):
-    """The mirror image of :func:`_decreasing`: edge of normal u from the
-    ramp's arc to the corner E1, edge of normal r (rational) at the rational
-    offset eta, arc about a point of ray v."""
-    r = sp.q2.n
-    U, V, nu_, nv_, dr, rU, rV, sU, sV, (cru, cvr, sru, svr) = _edge_frame(p, r)
-    t_u, t_v = float(tu), float(tv)
-    emax = (t_v * svr / (1 - cvr) + t_u / sru) / (svr / (1 - cvr) + cru / sru)
-    eta = _pick(max(t_u / cru, t_v * cvr), min(t_v, emax))
-    # sigma = (eta cru - t_u)/sru > 0; R' = (eta - t_v cvr)/(1 - cvr) in [0, t_v);
-    # the edge at r runs forward: (t_v - R') svr > sigma
-    ok = (_positive(lambda e, d, t, n: e * d - t * n, eta, rU, tu, nu_) and eta < tv
-          and _positive(lambda e, n, t, d: e * n - t * d, eta, nv_, tv, rV)
-          and _positive(lambda e, tu, tv, nu, nv, rU, rV, sU, sV:
-                        (tv - e) * sV * sU - (e * rU - tu * nu) * (nv - rV),
-                        eta, tu, tv, nu_, nv_, rU, rV, sU, sV))
-    if not ok:
-        raise ConstructionFailed("increasing step's offsets out of range")
-    sigma = _div(_sub(_mul(eta, rU), _mul(tu, nu_)), sU)
-    E1 = _padd(_scale(eta, r), _scale(sigma, dr))
-    R2 = _div(_sub(_mul(eta, nv_), _mul(tv, rV)), _sub(nv_, rV))
-    C2 = _scale(_sub(tv, R2), _unit(V, nv_))
-    E2 = _padd(C2, _scale(R2, r))
-    PV = _scale(tv, _unit(V, nv_))
-    feats += [("corner", E1), ("arc", C2, E2, PV)]
+    """The mirror image of :func:`_decreasing`: the edge of normal u from the
+    ramp's arc to the corner E1 (u's field), an edge to the corner G' of the
+    arc about a point of ray v (v's field)."""
+    u, _, v = _angles(p)
+    nu_, nv_ = unit_normal(p.start), unit_normal(p.end)
+    q2f = v + sp.q2.phi
+    tuf, tvf = float(tu), float(tv)
+    if not tvf * math.cos(v - u) < tuf < tvf * math.cos(q2f - u):
+        raise ConstructionFailed("increasing step's ratio outside its window")
+    R0 = (tuf - tvf * math.cos(v - u)) / (math.cos(q2f - u) - math.cos(v - u))
+    gp = _perp_float(R0, tv, v, q2f, u)
+    dlt = min(abs(gp) * math.tan(q2f - u), gp * gp / tuf, tuf - tvf * math.cos(v - u)) / 16
+    C2, PV, G2 = _side(tv, nv_, sp.q2, tuf, v, q2f, u, dlt)
+    e = _between(0.7 * gp, 0.8 * gp)
+    nd = _rot(nu_)
+    E1 = _padd(_scale(tu, nu_), _scale(e, nd))
+    d = _psub(G2, E1)
+    nq2 = sp.q2.of(nv_)
+    if not (e > 0 and _neg_dot(d, nu_) and _pos_dot(d, nq2) and _pos_dot(E1, d) and _pos_dot(G2, d)):
+        raise ConstructionFailed("increasing step's corners out of range")
+    feats += [("corner", E1), ("corner", G2), ("arc", C2, G2, PV)]
 
 
 def _ramp(p, t, feats):
-    U, _, V = _vecs(p)
-    PU = _scale(t, _unit(U, _norm(U)))
-    PV = _scale(t, _unit(V, _norm(V)))
+    PU = _scale(t, unit_normal(p.start))
+    PV = _scale(t, unit_normal(p.end))
     feats.append(("arc", (0, 0), PU, PV))
 
 

@@ -18,6 +18,7 @@ from fractions import Fraction
 from functools import total_ordering
 from math import gcd
 
+from .field import same_field
 from .real import Real, ball_sign, certified_sign, as_real, ball_to_float, expression_sign, to_ball, working_precision, _same_quadratic_field
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
@@ -78,7 +79,7 @@ def _slope(x, y):
     """y / x (x != 0) exactly: closed form in one quadratic field, else one
     elimination (:meth:`Real.from_expression`), never a chain of pairwise
     operations."""
-    if _is_rat(x) or _is_rat(y) or _same_quadratic_field([as_real(x), as_real(y)]):
+    if _is_rat(x) or _is_rat(y) or _same_quadratic_field([as_real(x), as_real(y)]) or same_field(x, y):
         return as_real(y) / as_real(x)
     return Real.from_expression(lambda a, b: b, (x, y), den=lambda a, b: a)
 
@@ -947,7 +948,7 @@ def slope(x, y):
     """
     from .real import square
     X, Y = as_real(x), as_real(y)
-    if X.is_rational() or Y.is_rational() or _same_quadratic_field([X, Y]):
+    if X.is_rational() or Y.is_rational() or _same_quadratic_field([X, Y]) or same_field(X, Y):
         return _slope(X, Y)
     q = _rational_slope(X, Y)
     if q is not None:

@@ -76,12 +76,14 @@ class Real:
     'sqrt(3)/2'
     """
 
-    __slots__ = ("_q", "_f", "_lo", "_hi", "_balls", "_hash", "_quad")
+    __slots__ = ("_q", "_f", "_lo", "_hi", "_balls", "_hash", "_quad", "_fe")
 
     def __init__(self, value=0):
         self._quad = None
+        self._fe = None
         if isinstance(value, Real):
             self._q, self._f, self._lo, self._hi = value._q, value._f, value._lo, value._hi
+            self._fe = value._fe
         elif isinstance(value, _RATIONAL_TYPES) and not isinstance(value, bool):
             self._q = Fraction(value)
             self._f = self._lo = self._hi = None
@@ -100,6 +102,7 @@ class Real:
         r._balls = {}
         r._hash = None
         r._quad = None
+        r._fe = None  # (NumberField, polynomial) once known (numbers.field)
         ball = P.ROOT_BALLS.get((tuple(int(c) for c in f.coeffs()), r._lo, r._hi))
         if ball is not None:
             r._balls["root"] = ball
@@ -325,6 +328,8 @@ class Real:
                 FILTER_STATS["filter"] += 1
                 return 1
         FILTER_STATS["exact"] += 1
+        if _field.equal(self, other):
+            return 0  # one field, one polynomial
         if self._f == other._f:
             lo, hi = max(self._lo, other._lo), min(self._hi, other._hi)
             if lo < hi and P.sign_at(self._f, lo) * P.sign_at(self._f, hi) < 0:
@@ -345,6 +350,10 @@ class Real:
             return False
         if not isinstance(other, Real) and self._q is None:
             return False
+        if isinstance(other, Real):
+            e = _field.equal(self, other)
+            if e is not None:
+                return e
         return self._cmp(other) == 0
 
     def __ne__(self, other):
@@ -461,6 +470,8 @@ class Real:
         if self._quad is not None:
             a, b, D = self._quad
             r._quad = (a + q, b, D)
+        K, h = _field.field_rep(self)
+        r._fe = (K, h + P.fq(q))
         return r
 
     def _scale(self, q: Fraction) -> "Real":
@@ -481,6 +492,8 @@ class Real:
         if self._quad is not None:
             a, b, D = self._quad
             r._quad = (a * q, b * q, D)
+        K, h = _field.field_rep(self)
+        r._fe = (K, h * P.fq(q))
         return r
 
     def __neg__(self):
@@ -509,6 +522,9 @@ class Real:
         quick = _quadratic_op(self, other, False)
         if quick is not None:
             return quick
+        quick = _field.add(self, other)
+        if quick is not None:
+            return as_real(quick)
         # Res_y(f(y), g(x - y))
         x, y = P.BIVARIATE.gens()
         fy = _in_var(self._f, y)
@@ -543,6 +559,9 @@ class Real:
         quick = _quadratic_op(self, other, True)
         if quick is not None:
             return quick
+        quick = _field.mul(self, other)
+        if quick is not None:
+            return as_real(quick)
         # Res_y(f(y), y^m g(x / y))
         x, y = P.BIVARIATE.gens()
         fy = _in_var(self._f, y)
@@ -564,7 +583,10 @@ class Real:
         # make 0 lie strictly outside the closed isolating interval
         self._exclude_zero()
         g = P.primitive(flint.fmpz_poly(list(reversed([int(c) for c in self._f.coeffs()]))))
-        return Real._algebraic(g, 1 / self._hi, 1 / self._lo)
+        r = Real._algebraic(g, 1 / self._hi, 1 / self._lo)
+        K, h = _field.field_rep(self)
+        r._fe = (K, K.inverse_poly(h))
+        return r
 
     def __truediv__(self, other):
         if isinstance(other, _RATIONAL_TYPES) and not isinstance(other, bool):
@@ -1145,6 +1167,12 @@ def expression_sign(fn, args) -> int:
     if _same_quadratic_field(args):
         # one field Q(sqrt D): the value in closed form (no elimination)
         return as_real(fn(*args)).sign()
+    if _field.shares_fields(args):
+        # arguments that share number fields (numbers.field): evaluated
+        # pairwise, sums and products inside a field are polynomial
+        # arithmetic and the value's sign is exact (no eliminant over the
+        # product of the arguments' degrees)
+        return as_real(fn(*args)).sign()
     cost = elimination_cost(args)
     if cost > _COSTLY_ELIMINATION:
         # a costly eliminant: a non-zero value is usually decided by balls
@@ -1344,7 +1372,12 @@ def square(x) -> "Real":
         return Real(x._q * x._q)
     if x._quad is not None:
         return x * x
+    if x._fe is not None and x._fe[0].gen is not x:
+        return x * x  # in its field: no Graeffe step (which would lose the field)
     cs = [int(c) for c in x._f.coeffs()]
     E, O = flint.fmpz_poly(cs[0::2]), flint.fmpz_poly(cs[1::2])
     z = flint.fmpz_poly([0, 1])
     return Real._from_candidates(E * E - z * O * O, lambda prec: x._ball(prec) * x._ball(prec))
+
+
+from . import field as _field  # noqa: E402 - below Real (numbers.field builds on it)

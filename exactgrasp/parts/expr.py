@@ -77,6 +77,7 @@ from functools import lru_cache
 
 from ..algebra.poly import fmpq_poly, fq
 from ..numbers import Real
+from ..numbers.field import field_degree, same_field
 
 __all__ = [
     "ExprError",
@@ -277,6 +278,13 @@ class _NumberDomain:
     def _check_binary(a, b):
         """Refuse, before computing, an operation whose eliminant is too big."""
         ra, rb = isinstance(a, Real), isinstance(b, Real)
+        if ra and rb and same_field(a, b):
+            # one number field: polynomial arithmetic modulo its defining
+            # polynomial, no eliminant (exactgrasp.numbers.field)
+            if field_degree(a) > MAX_ALGEBRAIC_DEGREE:
+                raise _limit(f"arithmetic in a number field of degree {field_degree(a)} is over the limit of "
+                             f"{MAX_ALGEBRAIC_DEGREE}")
+            return
         if ra and rb:
             da, db = a.degree, b.degree
             if da * db > MAX_ALGEBRAIC_DEGREE:
@@ -316,8 +324,9 @@ class _NumberDomain:
         if a == 0 and k < 0:
             raise _Fail("division by zero (0 to a negative power)")
         if isinstance(a, Real):
-            d, h = a.degree, _height(a)
-            if d * d > MAX_ALGEBRAIC_DEGREE or abs(k) * d * (h + 1) > MAX_ALGEBRAIC_BITS:
+            # a power stays in a's number field (polynomial arithmetic in it)
+            d, h = field_degree(a), _height(a)
+            if d > MAX_ALGEBRAIC_DEGREE or abs(k) * d * (h + 1) > MAX_ALGEBRAIC_BITS:
                 raise _limit(f"the power {k} of an algebraic number of degree {d} is over the size limits")
         elif abs(k) * _qbits(a) > MAX_BITS:
             raise _limit(f"the power {k} would have more than {MAX_BITS} bits (limit)")
