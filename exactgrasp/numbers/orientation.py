@@ -236,7 +236,11 @@ class Orientation:
             # same half-plane and the balls cannot separate them: equal
             # orientations are told by their canonical keys (one exact slope
             # each, cached) instead of an exact cross product of algebraic
-            # coordinates, whose degree is the product of theirs
+            # coordinates, whose degree is the product of theirs; first the
+            # cheap exact test of a rational ratio (antipodal edges of a
+            # centrally symmetric part, vectors scaled by rationals)
+            if _rational_multiple(self, other):
+                return 0
             if self._key() == other._key():
                 return 0
             c = _cross(self.x, self.y, other.x, other.y)
@@ -256,6 +260,8 @@ class Orientation:
             return False
         if _dot_ball_negative(ax, ay, bx, by):
             return False  # opposite directions (theta and theta + pi)
+        if _rational_multiple(self, other):
+            return True
         return self._key() == other._key()
 
     def __lt__(self, other):
@@ -958,6 +964,40 @@ def slope(x, y):
         k = Real.sqrt(_slope(X2, Y2))
         return k if X.sign() * Y.sign() > 0 else -k
     return _slope(X, Y)
+
+
+def _rational_multiple(a, b) -> bool:
+    """True when b's direction vector is a positive rational multiple of
+    a's, proven exactly (``b.x == q a.x`` and ``b.y == q a.y``: rational
+    scalings and comparisons of minimal polynomials), q the simplest
+    rational in a ball of the ratio of the larger coordinates; False proves
+    nothing.  The antipodal edges of a centrally symmetric part, computed
+    from their own end-points, are told equal this way without the slope
+    of vectors whose coordinates lie in different fields."""
+    from .real import _Prec, _arb_bounds
+    if _canon_known(a) and _canon_known(b):
+        return False  # the keys are there already: compare them
+    ax, ay, bx, by = a.x, a.y, b.x, b.y
+    prec = 128
+    with _Prec(prec + 32):
+        A, B = to_ball(ax, prec), to_ball(bx, prec)
+        if abs(A) < abs(to_ball(ay, prec)):
+            ax, ay, bx, by = ay, ax, by, bx
+            A, B = to_ball(ax, prec), to_ball(bx, prec)
+        if A.contains(0):
+            return False
+        r = B / A
+    if not r.is_finite() or not r > 0:
+        return False
+    lo, hi = _arb_bounds(r)
+    q = _simplest_in(lo, hi)
+    if q <= 0 or q.denominator.bit_length() + abs(q.numerator).bit_length() > prec // 2:
+        return False
+    return as_real(ax) * q == as_real(bx) and as_real(ay) * q == as_real(by)
+
+
+def _canon_known(o) -> bool:
+    return o._canon is not None
 
 
 def _rational_slope(X, Y):

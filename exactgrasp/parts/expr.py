@@ -325,8 +325,10 @@ class _NumberDomain:
             raise _Fail("division by zero (0 to a negative power)")
         if isinstance(a, Real):
             # a power stays in a's number field (polynomial arithmetic in it)
+            # (its coefficients there grow like k times the height of a's
+            # minimal polynomial)
             d, h = field_degree(a), _height(a)
-            if d > MAX_ALGEBRAIC_DEGREE or abs(k) * d * (h + 1) > MAX_ALGEBRAIC_BITS:
+            if d > MAX_ALGEBRAIC_DEGREE or abs(k) * (h + 1) > MAX_ALGEBRAIC_BITS:
                 raise _limit(f"the power {k} of an algebraic number of degree {d} is over the size limits")
         elif abs(k) * _qbits(a) > MAX_BITS:
             raise _limit(f"the power {k} would have more than {MAX_BITS} bits (limit)")
@@ -603,9 +605,17 @@ def _make_root(coeffs, lo, hi):
     if not lo < hi:
         raise _Fail(f"root() needs lo < hi, got ({lo}, {hi})")
     try:
-        return _NumberDomain._norm(Real.root(ints, lo, hi))
+        return _NumberDomain._norm(_root(tuple(ints), lo, hi))
     except ValueError as e:
         raise _Fail(str(e)) from None
+
+
+@lru_cache(maxsize=4096)
+def _root(ints, lo, hi):
+    """One Real per root() literal: a number written in the basis of its
+    field repeats its generator's literal (exactgrasp.numbers.field), and
+    isolating the roots again would cost more than the field arithmetic."""
+    return Real.root(list(ints), lo, hi)
 
 
 def _describe(tok) -> str:
