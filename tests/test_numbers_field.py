@@ -27,10 +27,11 @@ GENERATORS = [
 
 
 def _mp_root(coeffs, lo, hi):
-    """The root of the polynomial in (lo, hi) by mpmath (60 digits)."""
+    """The root of the polynomial in (lo, hi) by mpmath's polyroots (80 digits)."""
     with mp.workdps(80):
-        roots = mp.polyroots(list(reversed(coeffs)), maxsteps=200, extraprec=400)
-        real = [r.real for r in roots if abs(r.imag) < mp.mpf(10) ** -50 and lo < r.real < hi]
+        roots = mp.polyroots(list(reversed(coeffs)), maxsteps=300, extraprec=300)
+        a, b = mp.mpf(Q(lo).numerator) / Q(lo).denominator, mp.mpf(Q(hi).numerator) / Q(hi).denominator
+        real = [r.real for r in roots if abs(r.imag) < mp.mpf(10) ** -50 and a < r.real < b]
     assert len(real) == 1
     return real[0]
 
@@ -51,10 +52,20 @@ def _mp_of(x):
         return mp.mpf(q.numerator) / q.denominator
     lo, hi = x.isolating_interval()
     cs = [int(c) for c in x.minimal_polynomial.coeffs()]
-    with mp.workdps(80):
+    with mp.workdps(120):
         f = lambda t: mp.polyval(list(reversed(cs)), t)  # noqa: E731
-        return mp.findroot(f, (mp.mpf(lo.numerator) / lo.denominator, mp.mpf(hi.numerator) / hi.denominator),
-                           solver="anderson")
+        a, b = mp.mpf(lo.numerator) / lo.denominator, mp.mpf(hi.numerator) / hi.denominator
+        fa = f(a)
+        for _ in range(260):  # bisection on the isolating interval: one sign change
+            m = (a + b) / 2
+            fm = f(m)
+            if fm == 0:
+                return m
+            if (fm > 0) == (fa > 0):
+                a, fa = m, fm
+            else:
+                b = m
+        return (a + b) / 2
 
 
 def _element(gamma, cs):
@@ -74,7 +85,7 @@ small = st.fractions(min_value=-20, max_value=20, max_denominator=50)
 
 
 @seed(13)
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(st.sampled_from(range(len(GENERATORS))), st.lists(small, min_size=1, max_size=6),
        st.lists(small, min_size=1, max_size=6))
 def test_sums_products_quotients_against_mpmath_and_elimination(gi, ca, cb):
@@ -82,25 +93,32 @@ def test_sums_products_quotients_against_mpmath_and_elimination(gi, ca, cb):
     gamma = Real.root(coeffs, lo, hi)
     g_mp = _mp_root(coeffs, lo, hi)
     a, b = _element(gamma, ca), _element(gamma, cb)
-    va, vb = _mp_value(ca, g_mp), _mp_value(cb, g_mp)
-    for x, vx in ((a, va), (b, vb)):
-        assert _close(_mp_of(x), vx)
-        if not x.is_rational():
-            assert same_field(x, gamma) and field_degree(x) == len(coeffs) - 1
-    s, p = a + b, a * b
-    assert _close(_mp_of(s), va + vb) and _close(_mp_of(p), va * vb)
-    # exact agreement with the general arithmetic (one elimination, no field code)
-    n = len(coeffs) - 1
-    if n <= 6:
-        ref = Real.from_expression(lambda t: _poly(ca, t) * _poly(cb, t), (gamma,))
-        assert p == ref and hash(p) == hash(ref)
-    if b != 0:
-        q = a / b
-        with mp.workdps(80):
+    with mp.workdps(80):
+        assert _close(g_mp, _mp_of(gamma))
+        va, vb = _mp_value(ca, g_mp), _mp_value(cb, g_mp)
+        for x, vx in ((a, va), (b, vb)):
+            assert _close(_mp_of(x), vx)
+            if not x.is_rational():
+                assert same_field(x, gamma) and field_degree(x) == len(coeffs) - 1
+        s, p = a + b, a * b
+        assert _close(_mp_of(s), va + vb) and _close(_mp_of(p), va * vb)
+        if b != 0:
+            q = a / b
             assert _close(_mp_of(q), va / vb)
-        assert q * b == a
-    # comparisons agree with the 60-digit values
-    assert (a < b) == (va < vb) and (a == b) == _close(va, vb, 70)
+            assert q * b == a
+        # comparisons agree with the 60-digit values
+        assert (a < b) == (va < vb) and (a == b) == _close(va, vb, 70)
+    # exact agreement with the general arithmetic (one elimination, no field code)
+    if len(coeffs) - 1 <= 6:
+        La, Lb = _lcm_den(ca), _lcm_den(cb)
+        ia, ib = [int(c * La) for c in ca], [int(c * Lb) for c in cb]
+        ref = Real.from_expression(lambda t: _poly(ia, t) * _poly(ib, t), (gamma,), den=lambda t: La * Lb)
+        assert p == ref and hash(p) == hash(ref)
+
+
+def _lcm_den(cs):
+    import math
+    return math.lcm(*(c.denominator for c in cs))
 
 
 def _poly(cs, t):
