@@ -162,10 +162,21 @@ def test_infeasible_quartic_has_exact_reason():
     assert not r.feasible and "right end" in r.reason and not r.verified
 
 
-def test_cli_budget_one_line_and_no_file(tmp_path, capsys):
+def test_cli_budget_one_line_and_no_file(tmp_path, capsys, monkeypatch):
     """dual --budget: over the CPU budget one line (exit 2) and no file;
-    a non-positive budget is a usage error."""
+    a non-positive budget is a usage error.  The duals of these families
+    now take about a second of CPU, so the forked child is given a job that
+    never ends (it inherits the patched function) and must be stopped by
+    RLIMIT_CPU."""
+    import importlib
     from support import assert_one_line_error, run
+    dual_module = importlib.import_module("exactgrasp.duality.dual")
+
+    def forever(*args, **kwargs):
+        x = 0
+        while True:
+            x += 1
+    monkeypatch.setattr(dual_module, "_build_and_verify", forever)
     part = tmp_path / "cam.json"
     part.write_text(json.dumps(bezier_part(2, 3)))
     out = tmp_path / "d.json"
@@ -174,3 +185,76 @@ def test_cli_budget_one_line_and_no_file(tmp_path, capsys):
     assert_one_line_error(e, "budget")
     code, o, e = run(capsys, "dual", str(part), "--mu", "1/4", "--budget", "0")
     assert code == 2 and "--budget" in e
+
+
+# ------------------------------------------- the rows of benchmark family (f)
+
+def _bench():
+    import importlib.util
+    from pathlib import Path
+    path = Path(__file__).resolve().parent.parent / "benchmarks" / "bench_duality.py"
+    spec = importlib.util.spec_from_file_location("bench_duality_f", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _f_row(name):
+    B = _bench()
+    if name == "cubic":
+        return gamma_d_of(part_from_dict(B.six_arc_cubic_part()), Q(1, 4))
+    if name == "hexagon":
+        return gamma_d_of(part_from_dict(B.SQRT_HEXAGON), Q(1, 10))
+    return B.algebraic_stepramp(3, int(name), 7)
+
+
+def _assert_same_pieces(got, want):
+    """Breakpoint by breakpoint: the same kinds, the same exact start and
+    end orientations, the same exact fixed points."""
+    assert len(got.pieces) == len(want.pieces)
+    for a, b in zip(got.pieces, want.pieces):
+        assert a.kind == b.kind and a.start == b.start and a.end == b.end
+        assert (a.fixed is None) == (b.fixed is None)
+        if a.fixed is not None:
+            assert a.fixed == b.fixed
+
+
+@pytest.mark.parametrize("name, degree", [("2", 2), ("4", 4), ("cubic", 5), ("hexagon", 4)])
+def test_benchmark_family_f_rows_verified_breakpoint_by_breakpoint(name, degree):
+    """The rows of benchmarks/README.md family (f) (the synthetic slopes in
+    Q(2^(1/k)) for k = 2, 4; six cubic Bezier arcs at mu = 1/4; the hexagon
+    in sqrt 2, 3, 5, 7 at mu = 1/10): the dual is built and verified, and
+    the zero-friction Gamma of its part file -- read back here by the
+    ordinary loader and recomputed by hull and grasp code, independently of
+    the DualResult -- equals the input piece by piece; the 50-digit support
+    oracle agrees.  Every coordinate of the file lies in one number field
+    (the breakpoint fields of docs/duality.md), so each costs seconds."""
+    from exactgrasp.mechanics.grasp import grasp_function
+    from exactgrasp.parts.loader import loads_part
+    g = validate(_f_row(name))
+    assert breakpoint_degree(g) == degree
+    r = dual(g, verify_budget_s=None)  # in process: r.gamma_dual is the recomputed function
+    assert r.feasible and r.verified and r.convex, r.reason
+    _assert_same_pieces(r.gamma_dual, g)
+    back = loads_part(r.to_part_file_json(), source="<test>")
+    _assert_same_pieces(validate(grasp_function(convex_hull(back))), g)
+    check_against_oracle(g, r, samples=4)
+    # coordinates in a breakpoint field: degree at most 2 k (k the slopes' degree)
+    assert r.sizes["max_degree"] <= 2 * degree
+
+
+def test_the_written_coordinates_share_fields():
+    """The part file writes each coordinate in the basis of its number field
+    (c0 + c1*G + ... + c_(n-1)*G**(n-1), G one root() literal), so numbers
+    read back from one step share a field and combine without resultants."""
+    from exactgrasp.numbers.field import same_field
+    from exactgrasp.parts.expr import parse_number
+    r = dual(validate(_f_row("4")), verify_budget_s=None)
+    pts = r.part_json["points"]
+    texts = [t for p in pts for t in p if "root(" in t]
+    assert texts and all(t.count("root(") >= 1 for t in texts)
+    shared = 0
+    for x, y in pts:
+        if "root(" in x and "root(" in y:
+            shared += same_field(parse_number(x), parse_number(y))
+    assert shared > 0
