@@ -16,19 +16,20 @@ support point ``t_w n(w)`` has coordinates in ``Q(|W|)`` (W the exact
 direction vector of w), and joins consecutive breakpoints by:
 
 * a **ramp** [u, v): the arc about O of radius ``t_u = t_v`` (h constant);
-* an **interior step** [u, v) with fixed point a: on the side where
-  ``t cos(angle to a)`` is larger, the support point itself is a corner (the
-  paper's straight edge); on the other side a circular arc centred on *its*
-  breakpoint's ray, tangent to the ray's normal there, with radius R, followed
-  by a corner at a rational normal q near a; the two meet along the stable
-  edge of normal a.  An arc centred at ``(t_w - R) n(w)`` has
-  ``h(theta) = (t_w - R) cos(theta - w) + R``: strictly monotone away from w,
-  and by choosing R in [0, t_w) the value at a sweeps the whole interval
-  ``[t_w cos(a - w), t_w cos(a - q))``.  R solves one linear equation and
-  lies in ``Q(|U|, |V|)``;
+* an **interior step** [u, v) with fixed point a: a circular arc centred on
+  the ray of u, tangent to the ray's normal there, with rational radius R,
+  from ``P_u`` to the corner ``G`` at the normal q = u turned by a
+  Pythagorean angle (rational cosine and sine), a short edge to the corner
+  ``E1`` on the stable line of normal a (rational offset: ``h(a) = kappa
+  |A|``), the stable edge to ``E2``, a short edge to the corner ``G'`` of
+  the mirror-image arc centred on the ray of v.  An arc centred at
+  ``(t_w - R) n(w)`` has ``h(theta) = (t_w - R) cos(theta - w) + R``:
+  strictly monotone away from w, and by choosing R in [0, t_w) the value
+  at a sweeps ``[t_w cos(a - w), t_w cos(a - q))``;
 * a **decreasing step** [u, v) (fixed point v, a ramp follows): the arc
-  centred on ray u from the support point at u to a corner at a rational
-  normal q, then the edge of normal v onto the ramp's arc;
+  centred on ray u to a corner G, a short edge to the corner E2 on the line
+  of normal v through ``P_v``, then the edge of normal v onto the ramp's
+  arc;
 * an **increasing step** (fixed point u, a ramp precedes): the mirror image.
 
 The distances only have to satisfy, per step, a ratio ``t_v / t_u`` in an
@@ -41,10 +42,13 @@ the windows, re-planned after every rounding), rounded to the simplest
 rationals inside a margin, and every window condition is then decided
 exactly (certified signs); the last step lands on ``t_0`` exactly.
 
-Sizes: every coordinate lies in ``Q(|U|, |V|)`` for the step [u, v) it
-belongs to (degree <= 4 for rational input directions), the distances are
-simple rationals: neither degree nor bit size grows with the number of
-pieces.
+Sizes: every coordinate lies in *one* number field -- the breakpoint field
+``Q(gamma_w)``, ``gamma_w = sigma + sqrt(1 + sigma^2)`` for the slope sigma
+of w (:func:`unit_normal`; quadratic for rational directions), or the
+slope field of a fixed point -- and is written in that field's basis
+(:func:`exactgrasp.numbers.field.field_text`); only edges join two fields.
+The distances and offsets are simple rationals: neither degree nor bit
+size grows with the number of pieces.
 """
 from __future__ import annotations
 
