@@ -373,7 +373,7 @@ def growth_summary(rows):
               f"{'-' if sb is None else f'{sb:.2f}'} | {tb} | {max(r.sizes['max_degree'] for r in rs)} |")
     # the polygon-derived and synthetic inputs (rational directions); the curved parts
     # (4 or 8 pieces, algebraic breakpoints) would only blur the slopes
-    arc = [r for r in built if r.construction == "arc-chain" and r.family != "d"]
+    arc = [r for r in built if r.construction == "arc-chain" and r.family not in ("d", "f")]
     if arc:
         allb = sorted(arc, key=lambda r: r.pieces)
         st = sb = None

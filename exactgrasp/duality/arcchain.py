@@ -61,7 +61,7 @@ from ..numbers.orientation import ccw_between
 from ..numbers.rationals import simplest_between
 from ..numbers.real import as_real, simplify_number as _q
 from .chain import ConstructionFailed
-from .closure import dot, half_turn, low_degree_vector
+from .closure import half_turn, low_degree_vector
 from .stepramp import step_kind, INTERIOR, DECREASING, INCREASING
 
 __all__ = ["ArcChain", "arc_chain", "pythagorean_between"]
@@ -333,20 +333,6 @@ def _positive(fn, *args) -> bool:
     return certified_sign(fn, *args) > 0
 
 
-def _pick(lo: float, hi: float) -> Fraction:
-    """The simplest rational in the middle half of the float interval
-    (lo, hi) (a planning choice; every condition is then checked exactly)."""
-    if not lo < hi:
-        raise ConstructionFailed("empty interval for the stable edge's offset")
-    w = hi - lo
-    return simplest_between(Fraction(lo + w / 4), Fraction(hi - w / 4))
-
-
-def _vecs(p):
-    V = low_degree_vector
-    return V(p.start), (None if p.fixed is None else V(p.fixed)), V(p.end)
-
-
 def _rot(n):
     """n'(theta) for the unit normal n = n(theta) = (sin, cos): (cos, -sin)."""
     return (n[1], -n[0])
@@ -377,7 +363,7 @@ def unit_normal(o):
         n = (_div(y, nrm), _div(x, nrm))
     else:
         sx, sigma = x, y  # |sx| = 1, sigma irrational
-        from ..numbers.field import field_of, unit_normal_field
+        from ..numbers.field import unit_normal_field
         n = unit_normal_field(sigma, sx)
     _NORMALS[o] = n
     return n
