@@ -258,3 +258,16 @@ def test_the_written_coordinates_share_fields():
         if "root(" in x and "root(" in y:
             shared += same_field(parse_number(x), parse_number(y))
     assert shared > 0
+
+
+def test_symmetric_cubic_arch_closes_but_gets_the_arc_chain():
+    """A symmetric cubic arch over a wedge at mu = 1/4 (breakpoints of
+    degree 5, 16 pieces): the paper's chain closes (reported), but its
+    vertices would be products across many fields (over the 120 s budget
+    before); the default is then the arc-chain, verified in seconds."""
+    arch = {"name": "arch", "curves": [{"x": "-2*(1-t)**3 - 3*(1-t)**2*t + 3*(1-t)*t**2 + 2*t**3",
+                                        "y": "9*t*(1-t)", "t": [0, 1]}], "polygon": [[-2, 0], [0, -2], [2, 0]]}
+    g = _gamma(arch, "1/4")
+    assert breakpoint_degree(g) == 5 and len(g.pieces) == 16
+    r = _check_dual(g)
+    assert r.closes and r.construction == "arc-chain"

@@ -143,7 +143,8 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     gamma : StepRampFunction
         Validated first (:func:`~exactgrasp.duality.stepramp.validate`).
     construction : None, "paper", "arc-chain" or "projection-chain"
-        None: the paper's where it closes, else the arc-chain.  Forcing
+        None: the paper's where it closes and the breakpoints have degree
+        at most 2, else the arc-chain.  Forcing
         "paper" on an input where it does not close returns an unverified,
         infeasible-looking result with the reason.
     verify_budget_s : float or None
@@ -171,7 +172,11 @@ def dual(gamma: StepRampFunction, name: str = "dual", source=None, construction:
     res.timings["checks_s"] = time.perf_counter() - t0
     if not ok:
         return res
-    use = construction or (PAPER if closes else CORRECTED)
+    # the paper's chain where it closes -- unless the breakpoints have degree
+    # above 2: its vertices are products along the chain of numbers of many
+    # fields (pairwise resultants), while the arc-chain keeps every
+    # coordinate in one field (docs/duality.md, "Algebraic breakpoints")
+    use = construction or (PAPER if closes and deg <= 2 else CORRECTED)
     if use == PAPER and not closes:
         res.feasible = True
         res.reason = "the paper's chain does not close on this input" if pd else preason
