@@ -192,3 +192,25 @@ def test_one_field_object_per_algebraic_number():
     b = parse_number("root(x**4 - 2, 1, 2)")
     assert field_of(a) is field_of(b)
     assert field_rep(Real(Q(1, 2))) is None
+
+
+def test_the_field_registry_is_bounded_and_forgetting_is_safe(monkeypatch):
+    """Past its limit the registry starts afresh; numbers made before keep
+    their field, and arithmetic between a number of the forgotten field and
+    one of the new field object (equal generators) is still exact."""
+    import exactgrasp.numbers.field as fm
+    monkeypatch.setattr(fm, "FIELD_REGISTRY_LIMIT", 3)
+    monkeypatch.setattr(fm, "_FIELDS", {})
+    monkeypatch.setattr(fm, "_count", 0)
+    gens = [Real.root([-k, 0, 1], 1, k) for k in (2, 3, 5)]     # sqrt 2, sqrt 3, sqrt 5
+    old = field_of(gens[0])
+    x = gens[0] * gens[0] + gens[0]                               # 2 + sqrt 2 in the old field object
+    for g in gens[1:]:
+        field_of(g)
+    fresh = Real.root([-2, 0, 1], 1, 2)                           # sqrt 2 again, after the registry filled
+    field_of(Real.root([-7, 0, 1], 1, 7))                         # the 4th entry: the registry starts afresh
+    new = field_of(Real.root([-2, 0, 0, 0, 1], 1, 2) ** 2)        # a new sqrt 2 object after the reset
+    assert new is not old
+    y = x - fresh                                                 # must be exactly 2
+    assert y == Real(Q(2)) and y.is_rational()
+    assert len(fm._FIELDS) <= 3

@@ -114,8 +114,14 @@ class NumberField:
         return f"NumberField(Q({self.gen}))"
 
 
-#: minimal polynomial coefficients -> the fields of its roots made so far
+#: minimal polynomial coefficients -> the fields of its roots made so far.
+#: Bounded: past FIELD_REGISTRY_LIMIT entries it starts afresh (a long sweep
+#: must not grow without end).  Forgetting is safe: numbers keep their own
+#: field objects, and numbers of two different field objects -- even of equal
+#: generators -- simply use the general arithmetic of exactgrasp.numbers.real.
 _FIELDS: dict = {}
+FIELD_REGISTRY_LIMIT = 20000
+_count = 0
 
 
 def field_of(x: Real) -> NumberField:
@@ -125,9 +131,14 @@ def field_of(x: Real) -> NumberField:
     for K in _FIELDS.get(key, ()):
         if K.gen is x or K.gen == x:
             return K
+    global _count
+    if _count >= FIELD_REGISTRY_LIMIT:
+        _FIELDS.clear()
+        _count = 0
     K = NumberField(x)
     x._fe = (K, _X)
     _FIELDS.setdefault(key, []).append(K)
+    _count += 1
     return K
 
 
