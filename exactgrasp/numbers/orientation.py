@@ -21,6 +21,7 @@ from math import gcd
 from .real import Real, ball_sign, certified_sign, as_real, ball_to_float, expression_sign, to_ball, working_precision, _same_quadratic_field
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
+           "simplest_direction_between", "minus_turn",
            "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
            "sums_equal", "ball_direction_outside"]
 
@@ -499,6 +500,25 @@ class _Difference(Orientation):
         return display_measure_degrees(self._b, self._a)
 
 
+def minus_turn(phi: Orientation, T: Orientation) -> Orientation:
+    """phi - T, keeping a kept difference ``a - b`` flat as ``a - (b + T)``
+    (b + T is b.plus_pi() for T = pi, a quarter turn by swapping coordinates
+    for T = pi/2, else one exact sum), so that comparisons of the result are
+    measure comparisons of plain orientations: their ties are settled
+    termwise (:func:`sums_equal`) instead of by building nested
+    differences."""
+    if type(phi) is not _Difference:
+        return phi - T
+    b = phi._b
+    if T == PI:
+        bt = b.plus_pi()
+    elif T == HALF_PI:
+        bt = Orientation(-b.y, b.x) if type(b) is not _Difference else b + T
+    else:
+        bt = b + T
+    return _Difference(phi._a, bt)
+
+
 def _as_arc(o: Orientation):
     """(u, v): the angle o in [0, 2 pi) is the ccw measure of [u, v)."""
     if type(o) is _Difference:
@@ -752,6 +772,10 @@ def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -
     for prec in (64, 256):
         if not maybe_multiple_of_2pi(a.angle_ball(prec) + b.angle_ball(prec) - c.angle_ball(prec) - d.angle_ball(prec)):
             return False
+    # termwise: a = c + s pi and b = d + t pi with s + t even (a copy of a
+    # symmetric part's arc against its rotation by pi): keys only, no sum
+    if _pairs_match(a, b, c, d) or _pairs_match(a, b, d, c):
+        return True
     # canonical directions: positive multiples of the coordinates (so the
     # signs below are those of the true products), at most one irrational
     # coordinate each and, for angles of one quadratic field, no elimination
@@ -782,6 +806,44 @@ def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -
     # cost far less than one in four variables, whose eliminant has the
     # product of all four degrees
     return _product(a, b, False) == _product(c, d, False)
+
+
+def _same_or_opposite(u: Orientation, v: Orientation):
+    """1 if u == v, -1 if u == v + pi, None otherwise (or when a difference is
+    involved): canonical keys and angle balls only, nothing is built."""
+    if type(u) is _Difference or type(v) is _Difference:
+        return None
+    if u is v:
+        return 1
+    if u._pi is v:
+        return -1
+    for prec in (64, 256):
+        bu, bv = u.angle_ball(prec), v.angle_ball(prec)
+        with working_precision(prec + 16):
+            same = maybe_multiple_of_2pi(bu - bv)
+            opp = maybe_multiple_of_2pi(bu - bv + _const(prec + 16, "2pi") / 2)
+        if not same and not opp:
+            return None
+        if same != opp:
+            break
+    else:
+        return None
+    ku, kv = u._key(), v._key()
+    if ku[1] != kv[1]:
+        return None
+    if ku[0] == kv[0]:
+        return 1
+    return -1 if ku[0] == -kv[0] else None
+
+
+def _pairs_match(a, b, c, d) -> bool:
+    """a + b == c + d proven termwise: a = c (mod pi) and b = d (mod pi)
+    with an even number of half turns (None of the tests builds a sum)."""
+    s = _same_or_opposite(a, c)
+    if s is None:
+        return False
+    t = _same_or_opposite(b, d)
+    return t is not None and s == t
 
 
 def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -> int:
@@ -930,6 +992,98 @@ def simplest_slope_between(lo: "Orientation", hi: "Orientation", precisions=(64,
         if wide == narrow:
             return wide
     return None
+
+
+_CANDIDATES = ((1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (-1, 1), (-1, -1), (1, -1))
+
+
+def _is_int_dir(o, x, y) -> bool:
+    """o is exactly the integer direction (x, y) (reduced), known without arithmetic."""
+    return type(o) is not _Difference and type(o.x) is int and type(o.y) is int and o.x == x and o.y == y
+
+
+def simplest_direction_between(lo: "Orientation", hi: "Orientation", precisions=(64, 256)):
+    """The simplest rational direction strictly inside the open ccw arc
+    (lo, hi), as a primitive integer pair ``(x, y)``, decided on angle balls
+    only, or None when the balls cannot decide it (the caller then runs the
+    exact comparisons, planning/nice.py, which give the same answer).
+
+    "Simplest" is that of :func:`exactgrasp.planning.nice.nice_direction`:
+    the first of the axes (0, 90, 180, 270 degrees) and diagonals (45, 135,
+    225, 315) inside the arc, else the direction whose slope, after the
+    quarter turns that bring the arc into the first quadrant, is the
+    simplest fraction inside (wide and narrow rational enclosures of the
+    two slopes agreeing, as in :func:`simplest_slope_between`).  Nothing is
+    constructed: an end kept as a difference of algebraic angles
+    (``_Difference``, the planner's class boundaries) is only enclosed.
+
+    >>> simplest_direction_between(Orientation(10, 1), Orientation(10, 3))
+    (4, 1)
+    >>> simplest_direction_between(Orientation(1, -1), Orientation(1, 1))
+    (1, 0)
+    """
+    import flint
+    from .rationals import simplest_between
+
+    for prec in precisions:
+        M = _measure_ball(lo, hi, prec)
+        if M is None or not M > 0:
+            continue
+        undecided = False
+        for x, y in _CANDIDATES:
+            if _is_int_dir(lo, x, y) or _is_int_dir(hi, x, y):
+                continue                          # an end of the open arc
+            m = _measure_ball(lo, Orientation._from_ints(x, y), prec)
+            if m is None:
+                undecided = True
+                break
+            if m > 0 and m < M:
+                return (x, y)
+            if not m > M:
+                undecided = True
+                break
+        if undecided:
+            continue
+        # the arc lies inside one open 45-degree sector: q quarter turns
+        # bring lo into [0, 90) degrees; the slopes are tangents there
+        with working_precision(prec + 16):
+            pi = flint.arb.pi()
+            axis = next((k for k, (x, y) in enumerate(_CANDIDATES[:4]) if _is_int_dir(lo, x, y)), None)
+            if axis is not None:           # lo on an axis: q exact, lo's slope 0 after the turns
+                q, a = axis, flint.arb(0)
+            else:
+                t = _measure_ball(ZERO, lo, prec)
+                if t is None:
+                    continue
+                q = (t / (pi / 2)).floor().unique_fmpz()
+                if q is None:
+                    continue
+                q = int(q)
+                a = t - q * (pi / 2)
+            b = a + M
+            if not (a >= 0 and b < pi / 2):
+                continue
+            bl, bh = a.tan(), b.tan()
+            if not (bl.is_finite() and bh.is_finite()):
+                continue
+            l1, l2 = _frac_bounds(bl)
+            h1, h2 = _frac_bounds(bh)
+        if l2 >= h1 or l1 < 0:
+            continue
+        if l1 == 0 and not _is_int_dir(lo, *_quarters(1, 0, q)):
+            continue
+        wide = simplest_between(max(l1, Fraction(0)), h2, closed=False)
+        narrow = simplest_between(l2, h1, closed=False)
+        if wide == narrow:
+            return _quarters(wide.denominator, wide.numerator, q)
+    return None
+
+
+def _quarters(x: int, y: int, q: int):
+    """(x, y) turned by q quarter turns counter-clockwise."""
+    for _ in range(q % 4):
+        x, y = -y, x
+    return (x, y)
 
 
 def slope(x, y):

@@ -36,6 +36,15 @@ Limits (checked before the work they guard; exceeding one raises
 
 =============================  =========================================
 ``MAX_TEXT_LENGTH``            10,000 characters of expression text
+``MAX_CANONICAL_TEXT_LENGTH``  1,200,000 characters for a number in the
+                               canonical form the library prints, one
+                               ``root(P, lo, hi)`` (optionally negated;
+                               an ``atan2`` of two such numbers twice
+                               that): its cost is bounded by
+                               ``MAX_ROOT_DEGREE`` and ``MAX_BITS``, which
+                               are checked, and every value the library
+                               writes must read back (257 coefficients of
+                               14,000 bits are about 1.08 million digits)
 ``MAX_LITERAL_DIGITS``         1,000 digits in one number literal (and in
                                a JSON integer)
 ``MAX_DECIMAL_EXPONENT``       ``|e| <= 1000`` in a literal like ``1e-3``
@@ -86,6 +95,7 @@ __all__ = [
     "parse_orientation",
     "format_polynomial",
     "MAX_TEXT_LENGTH",
+    "MAX_CANONICAL_TEXT_LENGTH",
     "MAX_LITERAL_DIGITS",
     "MAX_DECIMAL_EXPONENT",
     "MAX_DEPTH",
@@ -99,6 +109,9 @@ __all__ = [
 ]
 
 MAX_TEXT_LENGTH = 10_000
+MAX_CANONICAL_TEXT_LENGTH = 1_200_000
+#: one canonical algebraic number: ``root(P, lo, hi)`` with no parenthesis inside
+_CANONICAL_ROOT = re.compile(r"\s*-?\s*root\([^()]*\)\s*")
 MAX_LITERAL_DIGITS = 1000
 MAX_DECIMAL_EXPONENT = 1000
 MAX_DEPTH = 100
@@ -628,9 +641,15 @@ def _check_scalar(value, what: str):
         return value
     if not isinstance(value, str):
         raise ExprError(f"expected {what} (a JSON integer or a string), got {type(value).__name__}")
-    if len(value) > MAX_TEXT_LENGTH:
+    if len(value) > MAX_TEXT_LENGTH and not _long_canonical_ok(value):
         raise ExprLimitError(f"expression of {len(value)} characters is over the limit of {MAX_TEXT_LENGTH}")
     return value
+
+
+def _long_canonical_ok(text: str, limit: int = MAX_CANONICAL_TEXT_LENGTH) -> bool:
+    """A text over MAX_TEXT_LENGTH is still read when it is one canonical
+    ``root(P, lo, hi)`` (what the library prints) within ``limit``."""
+    return len(text) <= limit and _CANONICAL_ROOT.fullmatch(text) is not None
 
 
 def _run(text: str, domain, what: str):
@@ -677,6 +696,8 @@ def parse_number(value):
     text = _check_scalar(value, "an exact number")
     if isinstance(text, int):
         return text
+    if len(text) > MAX_TEXT_LENGTH:   # a long canonical root: not kept in the cache
+        return _parse_number_text.__wrapped__(text)
     return _parse_number_text(text)
 
 
@@ -747,7 +768,7 @@ def parse_orientation(text: str):
     from ..numbers import Orientation
     if not isinstance(text, str):
         raise ExprError("an orientation must be a string atan2(Y, X)")
-    if len(text) > MAX_TEXT_LENGTH:
+    if len(text) > MAX_TEXT_LENGTH and len(text) > 2 * MAX_CANONICAL_TEXT_LENGTH + 32:
         raise ExprLimitError(f"orientation text longer than the limit of {MAX_TEXT_LENGTH} characters")
     t = text.strip()
     if not (t.startswith("atan2") and t[5:].lstrip().startswith("(") and t.endswith(")")):
@@ -756,6 +777,8 @@ def parse_orientation(text: str):
     args = _split_top_level(inner)
     if len(args) != 2:
         raise ExprError(f"{_quote(t)}: atan2 takes two numbers, atan2(Y, X)")
+    if len(text) > MAX_TEXT_LENGTH and not all(len(a) <= MAX_TEXT_LENGTH or _long_canonical_ok(a) for a in args):
+        raise ExprLimitError(f"orientation text longer than the limit of {MAX_TEXT_LENGTH} characters")
     y, x = (parse_number(a) for a in args)
     try:
         return Orientation(x, y)

@@ -17,7 +17,7 @@ exact comparison of orientations.
 from __future__ import annotations
 
 from ..numbers import Orientation
-from ..numbers.orientation import ccw_between, simplest_slope_between
+from ..numbers.orientation import ccw_between, simplest_direction_between, simplest_slope_between
 from ..numbers.rationals import simplest_by_comparison
 
 __all__ = ["nice_direction"]
@@ -32,7 +32,14 @@ def _inside(lo, x, hi):
 
 def nice_direction(lo: Orientation, hi: Orientation) -> Orientation:
     """The simplest rational direction strictly inside the open ccw arc (lo, hi)
-    (lo == hi: the circle minus lo)."""
+    (lo == hi: the circle minus lo).  Angle balls decide first
+    (:func:`~exactgrasp.numbers.orientation.simplest_direction_between`: the
+    same answer, and an end kept as a difference of algebraic angles is never
+    built); exact comparisons when they cannot."""
+    if lo is not hi:
+        fast = simplest_direction_between(lo, hi)
+        if fast is not None:
+            return Orientation._from_ints(*fast)
     for x, y in _AXES + _DIAG:
         o = Orientation(x, y)
         if _inside(lo, o, hi):

@@ -198,7 +198,8 @@ def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_no
     if method == "interval":
         raise ValueError(f"the interval certificate does not apply: {applies(amap)}")
     if use_hulls:
-        out = search_hulls(amap, max_levels=max_levels, progress=progress)
+        out = _open_first(amap, lambda **kw: search_hulls(amap, max_levels=max_levels, progress=progress, **kw),
+                          lambda L: search_hulls(amap, max_levels=L, progress=progress, open_only=False))
         if not amap.deterministic:
             algorithm = ("guaranteed-plan hull search against the friction adversary (Gamma_2 moves the lower end, "
                          "Gamma_1 the upper end)")
@@ -212,7 +213,9 @@ def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_no
                 out = ex
                 algorithm += "; certified by the exact-state search over every class"
     else:
-        out = search_states(amap, max_nodes=max_nodes, progress=progress)
+        out = _open_first(amap, lambda **kw: search_states(amap, max_nodes=max_nodes, progress=progress, **kw),
+                          lambda L: search_states(amap, max_nodes=max_nodes, progress=progress, open_only=False,
+                                                  max_depth=L))
         if not amap.deterministic:
             algorithm = "exact-state search against the friction adversary (guaranteed plans)"
         else:
@@ -267,6 +270,33 @@ OPTIMALITY_DEPTH2 = ("proven: no shorter plan (the first squeeze leaves one stat
                      "for every action of a class)")
 OPTIMALITY_RAMPS = ("proven by the interval lower bound (Algorithm A'): the verified plan meets the lower bound on "
                     "the preimage widths")
+
+
+def _open_first(amap, search, shorter):
+    """Search acting inside open classes first (simple rational actions,
+    positive margin; docs/planning.md, "Boundary actions"), and on class
+    boundaries only when that is needed: for a step function boundaries are
+    redundant (search.boundaries_redundant: the open search is the complete
+    one); otherwise a plan of L squeezes found inside open classes is
+    replaced only by a strictly shorter one that acts on boundaries (the
+    full search up to L - 1 squeezes, skipped when the interval lower bound
+    of Algorithm A' already says L), and without an open plan the full
+    search runs as before."""
+    from .search import boundaries_redundant
+    if boundaries_redundant(amap):
+        return search()
+    out = search(open_only=True)
+    if out.actions is None:
+        return search(open_only=False)
+    L = len(out.actions)
+    if L <= 1:
+        return out
+    if amap.deterministic and amap.has_ramps and amap.monotone and ramp_lower_bound(amap)[0] == L:
+        return out
+    alt = shorter(L - 1)
+    if alt.actions is not None and len(alt.actions) < L:
+        return alt
+    return out
 
 
 def _interval_result(amap, progress, base, verify=True) -> PlanResult:

@@ -44,11 +44,11 @@ import networkx as nx
 
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
-from ..numbers.orientation import ccw_between
+from ..numbers.orientation import ccw_between, minus_turn
 from .nice import nice_direction
 from .state import FULL, State
 
-__all__ = ["Hull", "action_classes", "search_states", "search_hulls", "hulls_of", "hull_image", "SearchOutcome"]
+__all__ = ["Hull", "action_classes", "boundaries_redundant", "search_states", "search_hulls", "hulls_of", "hull_image", "SearchOutcome"]
 
 _ZERO = Orientation(1, 0)
 
@@ -74,7 +74,7 @@ def reduce_mod(phi: Orientation, T: Orientation, copies: int) -> Orientation:
     for _ in range(copies + 1):
         if phi < T:
             return phi
-        phi = phi - T
+        phi = minus_turn(phi, T)
     return phi  # pragma: no cover
 
 
@@ -115,13 +115,36 @@ def _is_goal(state: State, copies: int) -> bool:
 
 # ------------------------------------------------------------ exact states
 
-def search_states(amap, max_nodes: int = 20000, progress=None) -> SearchOutcome:
+def boundaries_redundant(amap) -> bool:
+    """Are the "at" classes (actions exactly on a class boundary) redundant?
+
+    True for a step function (deterministic, no ramps): every state after
+    the first squeeze is a set of point masses, and since each piece is
+    left-closed (``piece_at`` is right-continuous), a point p with
+    p - phi0 = t (a piece start) goes where it goes for phi slightly below
+    phi0; so the image at a boundary phi0 is the image of the open class
+    just below phi0, which is the same for every action of that class up to
+    rotation.  Searching open classes only is then complete, and every
+    action is a simple rational direction instead of an algebraic
+    difference of breakpoints (of high degree on curved parts)."""
+    return amap.deterministic and not amap.has_ramps
+
+
+def search_states(amap, max_nodes: int = 20000, progress=None, open_only: bool | None = None,
+                  max_depth: int | None = None) -> SearchOutcome:
     """Breadth-first search over exact states, every class of every node.
 
     ``amap`` is a :class:`~exactgrasp.planning.maps.DeterministicAction` or
     :class:`~exactgrasp.planning.maps.NondeterministicAction`.  The result's
     ``complete`` is True when the map is a step function (deterministic, no
-    ramps) and the search ran to a goal or to exhaustion within ``max_nodes``."""
+    ramps) and the search ran to a goal or to exhaustion within ``max_nodes``.
+
+    ``open_only``: act only inside open classes (None: exactly when the
+    boundary classes are redundant, :func:`boundaries_redundant`, which
+    keeps the search complete).  ``max_depth``: look for plans of at most
+    this many squeezes (then stop, not complete)."""
+    if open_only is None:
+        open_only = boundaries_redundant(amap)
     G = nx.DiGraph()
     T, k = amap.period, amap.copies
     if T is None:
@@ -160,8 +183,12 @@ def search_states(amap, max_nodes: int = 20000, progress=None) -> SearchOutcome:
         src, depth = queue.popleft()
         if progress is not None:
             progress(depth, len(ids))
+        if max_depth is not None and depth >= max_depth:
+            return SearchOutcome(None, False, G, levels=depth)
         s = world[src]
         for cls in action_classes(s.feature_angles(), amap.starts, T, k):
+            if open_only and cls[0] == "at":
+                continue
             phi = cls[3]
             t = amap.image(s, phi)
             nid, goal = add(t, depth + 1, src, cls, phi)
@@ -471,15 +498,20 @@ def _img_hull(pl, ph, h, phi):
     return Hull(lo, hi, lc, hc)
 
 
-def search_hulls(amap, max_levels: int | None = None, progress=None, open_only: bool = False) -> SearchOutcome:
+def search_hulls(amap, max_levels: int | None = None, progress=None, open_only: bool | None = None) -> SearchOutcome:
     """Level-by-level search over non-dominated hulls (monotone maps only).
 
     Returns the actions of the shortest plan among the classes' actions; for
     a step function the classes are exact and the plan is optimal.
     ``open_only``: act only inside open classes (never on a class boundary),
-    the search for plans with a positive margin (docs/planning.md, "Margins")."""
+    the search for plans with a positive margin (docs/planning.md, "Margins");
+    for a step function this loses nothing (:func:`boundaries_redundant`;
+    None, the default: open classes only exactly then).
+    Plans of at most ``max_levels`` squeezes are looked for."""
     if not amap.monotone:
         raise ValueError("search_hulls needs a monotone map")
+    if open_only is None:
+        open_only = boundaries_redundant(amap)
     g, T, k = amap.g_lo, amap.period, amap.copies
     G = nx.DiGraph()
     G.add_node(0, label="S^1", depth=0, goal=False)
@@ -504,6 +536,8 @@ def search_hulls(amap, max_levels: int | None = None, progress=None, open_only: 
         for h, nid, acts in frontier:
             if h.is_point():
                 return SearchOutcome(acts, exact_classes, G, levels=level)
+        if level == max_levels:
+            break
         if progress is not None:
             progress(level, G.number_of_nodes())
         cands = []
@@ -614,9 +648,9 @@ def search_hulls_margin(amap, max_levels: int, width: int = 32, progress=None, f
 
 
 def _spread(lo: Orientation, hi: Orientation):
-    """Actions inside the open class (lo, hi), each with twice its exact
-    distance to the nearer class end (the width of the centred window it
-    leaves): the simplest rational direction of the class and the simplest
+    """Actions inside the open class (lo, hi), each with its exact distance
+    to the nearer class end (half the width of the centred window it leaves;
+    only compared): the simplest rational direction of the class and the simplest
     ones on either side of it (small integers, so that sums of actions stay
     small along a plan)."""
     m = nice_direction(lo, hi)
@@ -630,10 +664,12 @@ def _spread(lo: Orientation, hi: Orientation):
 
 
 def _twice_nearer(lo, phi, hi):
+    """The nearer distance m from phi to an end of (lo, hi); the window is
+    2m wide, but m < pi, so comparing m compares the widths: m is kept (a
+    difference of angles, compared on balls, never built by doubling)."""
     a = _ZERO if phi == lo else _sub(phi, lo)
     b = _ZERO if phi == hi else _sub(hi, phi)
-    m = a if a < b else b
-    return m + m
+    return a if a < b else b
 
 
 class _WKey:

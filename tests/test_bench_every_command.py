@@ -1,0 +1,213 @@
+"""The survey's inputs (benchmarks/bench_every_command.py, issue 13) as tests.
+
+Each documented input family is planned on at zero friction and under
+deterministic friction (mu = 1/4, path reading) with a CPU-time limit that
+is generous for CI on 2 cores (60 s; the real time is printed, see
+benchmarks/README.md for the table).  Every plan is verified exactly by the
+planner; here it is also replayed by an independent float simulation of the
+squeezes written in this file: starts on a seeded random grid, each squeeze
+psi -> phi + g(psi - phi) evaluated from the pieces' float angles (a start
+within 1e-6 degrees of a breakpoint is skipped: the measure-zero set the
+exact plan may treat either way), and every start must end at the plan's
+final orientation modulo the period.
+
+The printed forms must read back: the longest exact forms these commands
+print are parsed again (exactgrasp/parts/expr.py) and compared exactly.
+"""
+from __future__ import annotations
+
+import importlib.util
+import json
+import os
+import random
+import time
+
+import pytest
+
+from exactgrasp.cli.analysis import analyse
+from exactgrasp.cli.plan import build_map
+from exactgrasp.cli.options import parse_mu_option
+from exactgrasp.mechanics.steps import RAMP
+from exactgrasp.planning import plan
+from exactgrasp.planning.verify import as_action_map
+
+from support import run
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+_spec = importlib.util.spec_from_file_location("bench_every_command",
+                                               os.path.join(ROOT, "benchmarks", "bench_every_command.py"))
+bench = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(bench)
+
+CPU_LIMIT = 60.0
+
+
+def _float_replay(amap, actions_deg, final_deg, period_deg, n=720, seed=13):
+    """Push seeded random starts through the squeezes in floats; return the
+    number of starts checked (each must end at final modulo the period)."""
+    ps = amap.g.pieces
+    starts = [p.start.degrees() for p in ps]
+    kinds = [p.kind for p in ps]
+    fixed = [None if p.kind == RAMP else p.fixed.degrees() for p in ps]
+
+    def g(x):
+        x %= 360.0
+        best, bi = -1.0, len(ps) - 1          # the last piece wraps past 0
+        for i, s in enumerate(starts):
+            if s <= x and s > best:
+                best, bi = s, i
+        near = min(min(abs(x - s), 360 - abs(x - s)) for s in starts)
+        return (x if kinds[bi] == RAMP else fixed[bi]), near
+
+    rng = random.Random(seed)
+    checked = 0
+    for _ in range(n):
+        psi = rng.uniform(0, 360)
+        ok = True
+        for phi in actions_deg:
+            v, near = g(psi - phi)
+            if near < 1e-6:
+                ok = False
+                break
+            psi = (v + phi) % 360.0
+        if not ok:
+            continue
+        d = (psi - final_deg) % period_deg
+        assert min(d, period_deg - d) < 1e-6, (psi, final_deg, period_deg)
+        checked += 1
+    return checked
+
+
+CASES = [(p, m) for p in bench.PARTS for m in ("zero", "deterministic")]
+
+
+@pytest.mark.parametrize("part, model", CASES)
+def test_plan_within_cpu_limit_and_replayed_in_floats(tmp_path, part, model):
+    path = tmp_path / "part.json"
+    path.write_text(json.dumps(bench.PARTS[part]))
+    t0 = time.process_time()
+    spec, hull, gamma = analyse(str(path))
+    mu = None if model == "zero" else parse_mu_option(bench.MU)
+    m = build_map(hull, gamma, model, None if model == "zero" else "path", mu, str(path))
+    r = plan(m)
+    cpu = time.process_time() - t0
+    print(f"{part}, {model}: {cpu:.2f} s CPU, feasible {r.feasible}, {r.length} squeezes")
+    assert cpu < CPU_LIMIT
+    if not r.feasible:
+        # no plan is a legitimate answer only with its reason (e.g. friction above mu_disk)
+        assert r.reason
+        return
+    assert r.verified
+    amap = as_action_map(m)
+    period = r.period_deg or 360.0
+    # the exact actions, and the printed decimals (safe within the certified margin)
+    exact = [a.degrees() for a in r.actions]
+    assert _float_replay(amap, exact, r.final.degrees(), period) > 600
+    if r.typed_degrees:
+        assert _float_replay(amap, [float(q) for q in r.typed_degrees], r.final.degrees(), period) > 600
+
+
+def test_open_class_actions_are_simple_rational_directions_on_the_arch():
+    """The arch over a wedge at mu = 1/4 (issue 13: more than 10 minutes
+    before): every action is a small integer direction (inside an open
+    class, never on a high-degree class boundary), the plan meets the
+    interval lower bound of Algorithm A' and has a positive margin."""
+    spec, hull, gamma = analyse(_write(bench.PARTS["arch over wedge"]))
+    m = build_map(hull, gamma, "deterministic", "path", parse_mu_option("1/4"), "arch")
+    t0 = time.process_time()
+    r = plan(m)
+    print(f"arch over wedge, deterministic 1/4: {time.process_time() - t0:.2f} s CPU")
+    assert r.feasible and r.optimal and r.length == r.lower_bound == 7
+    assert all(a.is_rational() and max(abs(a.x), abs(a.y)) < 100 for a in r.actions)
+    assert r.margin is not None and r.margin.ok and r.margin_lower_deg > 0
+
+
+def _write(d):
+    import tempfile
+    f = tempfile.NamedTemporaryFile("w", suffix=".json", delete=False)
+    json.dump(d, f)
+    f.close()
+    return f.name
+
+
+@pytest.mark.parametrize("part", ["quartic t^4-t^2", "quartic bowl", "mixed arcs + cubic"])
+@pytest.mark.parametrize("command", [["bounds"], ["frictional", "--mu", "1/4"], ["grasp"]])
+def test_printed_exact_forms_read_back(tmp_path, capsys, part, command):
+    """Every exact form a command prints parses back to the same value
+    (Orientation or Real; exact equality), however long."""
+    from exactgrasp.parts.expr import parse_number, parse_orientation
+    path = tmp_path / "part.json"
+    path.write_text(json.dumps(bench.PARTS[part]))
+    code, out, err = run(capsys, command[0], str(path), *command[1:], "--json")
+    assert code == 0, err
+    forms = list(bench.exact_forms(json.loads(out)))
+    assert forms
+    for s in sorted(forms, key=len)[-5:]:
+        if s.startswith("atan2("):
+            o = parse_orientation(s)
+            assert str(o) == s
+        elif s.startswith(("root(", "-root(", "sqrt(", "-sqrt(")) and " " not in s.replace(", ", ""):
+            v = parse_number(s)
+            assert str(v) == s
+
+
+def test_long_canonical_root_reads_back_and_limits_stay():
+    """A canonical root(...) longer than MAX_TEXT_LENGTH (the library can
+    print one: degree up to MAX_ROOT_DEGREE, MAX_BITS per coefficient) reads
+    back; other long texts still hit the limit."""
+    from exactgrasp.numbers import Orientation
+    from exactgrasp.parts.expr import (MAX_TEXT_LENGTH, ExprLimitError, parse_number,
+                                       parse_orientation)
+    rng = random.Random(3)
+    P = " + ".join(f"{rng.randint(10 ** 300, 10 ** 301)}*x**{k}" for k in range(1, 41)) + f" - {10 ** 300}"
+    r = parse_number(f"root({P}, 0, 1)")
+    s = str(r)
+    assert len(s) > MAX_TEXT_LENGTH
+    assert parse_number(s) == r and str(parse_number(s)) == s
+    o = Orientation(1, r)
+    assert parse_orientation(str(o)) == o
+    with pytest.raises(ExprLimitError):
+        parse_number("1+" * 6000 + "1")
+    with pytest.raises(ExprLimitError):
+        parse_number("(" + s + ")")
+
+
+def test_simplest_direction_by_balls_matches_the_exact_descent():
+    """numbers.orientation.simplest_direction_between (balls only) gives the
+    answer of nice_direction's exact comparisons whenever it answers, on
+    seeded random rational arcs and on kept differences of algebraic angles."""
+    import exactgrasp.planning.nice as nice
+    from exactgrasp.numbers import Orientation, Real
+    from exactgrasp.numbers.orientation import simplest_direction_between
+
+    def exact(lo, hi):
+        orig = nice.simplest_direction_between
+        nice.simplest_direction_between = lambda a, b: None
+        try:
+            return nice.nice_direction(lo, hi)
+        finally:
+            nice.simplest_direction_between = orig
+    rng = random.Random(5)
+    answered = 0
+    alg = [Orientation(1, Real.sqrt(2)), Orientation(Real.sqrt(3), -1), Orientation(-2, Real.sqrt(5) - 1),
+           Orientation(0, 1), Orientation(1, 0), Orientation(-1, 1)]
+    pairs = []
+    for _ in range(400):
+        pairs.append((Orientation(rng.randint(-40, 40) or 1, rng.randint(-40, 40)),
+                      Orientation(rng.randint(-40, 40) or 1, rng.randint(-40, 40))))
+    for a in alg:
+        for b in alg:
+            if not a == b:
+                pairs.append((a - b, b))
+                pairs.append((b, a - b))
+                pairs.append((a, b))
+    for lo, hi in pairs:
+        if lo == hi:
+            continue
+        f = simplest_direction_between(lo, hi)
+        if f is None:
+            continue
+        answered += 1
+        e = exact(lo, hi)
+        assert (e.x, e.y) == f, (lo, hi)
+    assert answered > 0.9 * len(pairs)
