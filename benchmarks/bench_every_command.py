@@ -104,7 +104,8 @@ def run_cell(part_path, argv, timeout, tmp, root=ROOT):
     ``getrusage(RUSAGE_CHILDREN)``), not wall time: the machine this runs
     on may be shared, and CPU time does not depend on its load.  The
     timeout is a CPU limit (``RLIMIT_CPU``, inherited by the worker process
-    the CLI starts), with a wall-clock backstop of 30 times it."""
+    the CLI starts), with a wall-clock backstop of 60 times it (the whole process group
+    is ended then)."""
     cmd = [sys.executable, "-m", "exactgrasp", argv[0], part_path] + argv[1:] + ["--json"]
     if argv[0] == "symmetral":
         cmd += ["-o", os.path.join(tmp, "sym.json")]
@@ -116,11 +117,16 @@ def run_cell(part_path, argv, timeout, tmp, root=ROOT):
     def limit():
         resource.setrlimit(resource.RLIMIT_CPU, (lim, lim + 1))
     c0 = _children_cpu()
+    # a session of its own, so that a timeout ends the CLI's worker process too
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp,
+                            preexec_fn=limit, start_new_session=True)
     try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=30 * timeout, env=env, cwd=tmp,
-                           preexec_fn=limit)
+        out, err = proc.communicate(timeout=60 * timeout)
     except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
         return _children_cpu() - c0, "T/O", ""
+    p = subprocess.CompletedProcess(cmd, proc.returncode, out, err)
     dt = _children_cpu() - c0
     if dt >= timeout or p.returncode in (-signal.SIGXCPU, -signal.SIGKILL, 128 + signal.SIGXCPU):
         return dt, "T/O", ""

@@ -44,7 +44,12 @@ CPU_LIMIT = 60.0
 
 def _float_replay(amap, actions_deg, final_deg, period_deg, n=720, seed=13):
     """Push seeded random starts through the squeezes in floats; return the
-    number of starts checked (each must end at final modulo the period)."""
+    number of starts checked (each must end at final modulo the period; with
+    final None, all at one orientation).  Pieces are left-closed: a value
+    within 1e-9 degrees below a piece start is read as on it (the point
+    masses a step collapses onto a breakpoint sit exactly there); a random
+    start within 1e-6 degrees of a breakpoint at the first squeeze is
+    skipped."""
     ps = amap.g.pieces
     starts = [p.start.degrees() for p in ps]
     kinds = [p.kind for p in ps]
@@ -52,9 +57,11 @@ def _float_replay(amap, actions_deg, final_deg, period_deg, n=720, seed=13):
 
     def g(x):
         x %= 360.0
+        if x > 360.0 - 1e-9:
+            x = 0.0
         best, bi = -1.0, len(ps) - 1          # the last piece wraps past 0
         for i, s in enumerate(starts):
-            if s <= x and s > best:
+            if s <= x + 1e-9 and s > best:
                 best, bi = s, i
         near = min(min(abs(x - s), 360 - abs(x - s)) for s in starts)
         return (x if kinds[bi] == RAMP else fixed[bi]), near
@@ -63,15 +70,12 @@ def _float_replay(amap, actions_deg, final_deg, period_deg, n=720, seed=13):
     checked = 0
     for _ in range(n):
         psi = rng.uniform(0, 360)
-        ok = True
-        for phi in actions_deg:
-            v, near = g(psi - phi)
-            if near < 1e-6:
-                ok = False
-                break
-            psi = (v + phi) % 360.0
-        if not ok:
+        if g(psi - actions_deg[0])[1] < 1e-6:
             continue
+        for phi in actions_deg:
+            psi = (g(psi - phi)[0] + phi) % 360.0
+        if final_deg is None:
+            final_deg = psi
         d = (psi - final_deg) % period_deg
         assert min(d, period_deg - d) < 1e-6, (psi, final_deg, period_deg)
         checked += 1
@@ -104,7 +108,8 @@ def test_plan_within_cpu_limit_and_replayed_in_floats(tmp_path, part, model):
     exact = [a.degrees() for a in r.actions]
     assert _float_replay(amap, exact, r.final.degrees(), period) > 600
     if r.typed_degrees:
-        assert _float_replay(amap, [float(q) for q in r.typed_degrees], r.final.degrees(), period) > 600
+        # the printed decimals move the final orientation by their rounding: all starts agree on one
+        assert _float_replay(amap, [float(q) for q in r.typed_degrees], None, period) > 600
 
 
 def test_open_class_actions_are_simple_rational_directions_on_the_arch():

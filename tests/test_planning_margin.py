@@ -94,12 +94,19 @@ def float_orients(fm, actions_deg, starts=720):
 # ------------------------------------------------------------ knife edges
 
 def test_old_pie_plan_is_a_knife_edge_and_the_new_one_is_not():
+    from exactgrasp.planning.search import search_states
+    from exactgrasp.planning.verify import as_action_map
     h, g = gamma_of("pie-40")
-    old = plan(g, margin=False)
+    # the exact-state search acting on class boundaries too (the planner's search before it acted inside
+    # open classes first: docs/planning.md, "Boundary actions")
+    old = search_states(as_action_map(g), open_only=False)
     c = certify_margin(g, old.actions)
     assert not c.ok and "knife edge" in c.reason
+    # the planner's own plan, before any centring, is no knife edge now: its actions lie in open classes
+    assert certify_margin(g, plan(g, margin=False).actions).ok
     # a 1e-9 degree error on one squeeze breaks the old plan, exactly
-    assert not all(verify_plan(g, old.actions[:-1] + [turn(old.actions[-1], s * 1e-9)]).ok for s in (1, -1))
+    assert not all(verify_plan(g, old.actions[:i] + [turn(old.actions[i], s * 1e-9)] + old.actions[i + 1:]).ok
+                   for i in range(len(old.actions)) for s in (1, -1))
     new = plan(g)
     assert new.length == 3 and new.optimal
     assert new.margin_kind == MarginKind.EXACT and new.margin_deg > 2.4
@@ -128,8 +135,12 @@ def test_pie_margin_inside_and_just_beyond():
 def test_ellipse_path_mu_quarter_is_robust():
     h, g = gamma_of("ellipse-3x2")
     gd = path_map(h, g, Fraction(1, 4))
-    old = plan(gd, margin=False)
+    from exactgrasp.planning.search import search_hulls
+    from exactgrasp.planning.verify import as_action_map
+    old = search_hulls(as_action_map(gd), open_only=False)   # the search acting on class boundaries too
     assert not certify_margin(gd, old.actions).ok          # the earlier planner's knife edge
+    # the planner acts inside open classes first (docs/planning.md, "Boundary actions"): no knife edge
+    assert certify_margin(gd, plan(gd, margin=False).actions).ok
     r = plan(gd)
     assert r.length == 4 == r.lower_bound and r.optimal
     assert r.margin_deg > 5 and r.margin_kind == MarginKind.EXACT
@@ -280,8 +291,10 @@ def test_step_function_margin_is_near_the_proven_best():
 
 
 def test_typed_decimals_of_a_knife_edge_are_refused():
+    from exactgrasp.planning.search import search_states
+    from exactgrasp.planning.verify import as_action_map
     h, g = gamma_of("pie-40")
-    old = plan(g, margin=False)
+    old = search_states(as_action_map(g), open_only=False)     # a plan acting on class boundaries
     degs = [Fraction(round(a.degrees(), 4)).limit_denominator(10 ** 4) for a in old.actions]
     assert not certify_typed(g, degs).ok
 

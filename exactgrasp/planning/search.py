@@ -44,7 +44,7 @@ import networkx as nx
 
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
-from ..numbers.orientation import ccw_between, minus_turn
+from ..numbers.orientation import ccw_between, display_measure_degrees, minus_turn
 from .nice import nice_direction
 from .state import FULL, State
 
@@ -648,9 +648,9 @@ def search_hulls_margin(amap, max_levels: int, width: int = 32, progress=None, f
 
 
 def _spread(lo: Orientation, hi: Orientation):
-    """Actions inside the open class (lo, hi), each with its exact distance
-    to the nearer class end (half the width of the centred window it leaves;
-    only compared): the simplest rational direction of the class and the simplest
+    """Actions inside the open class (lo, hi), each with twice its distance
+    to the nearer class end (the width of the centred window it leaves, in
+    degrees, for ranking only): the simplest rational direction of the class and the simplest
     ones on either side of it (small integers, so that sums of actions stay
     small along a plan)."""
     m = nice_direction(lo, hi)
@@ -663,13 +663,15 @@ def _spread(lo: Orientation, hi: Orientation):
     return out
 
 
-def _twice_nearer(lo, phi, hi):
-    """The nearer distance m from phi to an end of (lo, hi); the window is
-    2m wide, but m < pi, so comparing m compares the widths: m is kept (a
-    difference of angles, compared on balls, never built by doubling)."""
-    a = _ZERO if phi == lo else _sub(phi, lo)
-    b = _ZERO if phi == hi else _sub(hi, phi)
-    return a if a < b else b
+def _twice_nearer(lo, phi, hi) -> float:
+    """Twice the distance from phi to the nearer end of (lo, hi), in degrees,
+    each distance correctly rounded from angle enclosures
+    (:func:`~exactgrasp.numbers.orientation.display_measure_degrees`: a
+    function of the exact values, so equal widths rank equal).  It only
+    ranks the beam of :func:`search_hulls_margin`, a heuristic: the plan
+    chosen is verified and its margin certified exactly afterwards, so no
+    difference of algebraic angles is built (or tied exactly) here."""
+    return 2 * min(display_measure_degrees(lo, phi), display_measure_degrees(phi, hi))
 
 
 class _WKey:
