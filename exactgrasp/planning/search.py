@@ -151,7 +151,7 @@ def search_states(amap, max_nodes: int = 20000, progress=None, open_only: bool |
         G.add_node(0, label="S^1", depth=0, goal=False)
         return SearchOutcome(None, True, G, exhausted=True)
     exact_classes = amap.deterministic and not amap.has_ramps
-    ids = {FULL.key(): 0}
+    ids = {_StateKey(FULL.key()): 0}
     G.add_node(0, label=FULL.label(), depth=0, goal=False, points=0, arcs=0)
     first = amap.image_full()
     parent = {0: None}
@@ -159,7 +159,7 @@ def search_states(amap, max_nodes: int = 20000, progress=None, open_only: bool |
     queue = deque()
 
     def add(state, depth, src, cls, phi):
-        key = state.key()
+        key = _StateKey(state.key())
         if key in ids:
             nid = ids[key]
             G.add_edge(src, nid, **_edge_attrs(cls, phi))
@@ -197,6 +197,33 @@ def search_states(amap, max_nodes: int = 20000, progress=None, open_only: bool |
         if len(ids) > max_nodes:
             return SearchOutcome(None, False, G, levels=depth)
     return SearchOutcome(None, exact_classes, G, exhausted=True)
+
+
+class _StateKey:
+    """A state's rotation key for the search's table: hashed by the correctly
+    rounded degrees of its lengths and gaps (a function of the exact values,
+    so equal keys hash equal, and no difference of algebraic angles is built
+    to hash it), compared exactly."""
+
+    __slots__ = ("key", "_h")
+
+    def __init__(self, key):
+        self.key = key
+        self._h = hash(tuple(_sig(v) for v in key))
+
+    def __hash__(self):
+        return self._h
+
+    def __eq__(self, other):
+        return self._h == other._h and self.key == other.key
+
+
+def _sig(v):
+    if isinstance(v, tuple):
+        return tuple(_sig(u) for u in v)
+    if isinstance(v, Orientation):
+        return v.degrees()
+    return v
 
 
 def _edge_attrs(cls, phi):
