@@ -1,6 +1,6 @@
 """Survey: every documented input family through every command, timed.
 
-Issue 13 ("curvature everywhere"): no documented input may be
+The aim ("curvature everywhere"): no documented input may be
 pathologically slow; the aim is every command under 10 s on each family.
 This script writes each family's part file to a temporary directory, runs
 ``python -m exactgrasp COMMAND PART ... --json`` in a fresh subprocess (one
@@ -16,7 +16,7 @@ back within the part/expression limits (exactgrasp/parts/expr.py).
     python3 benchmarks/bench_every_command.py --timeout 20 --only arch --commands plan-det-path
     python3 benchmarks/bench_every_command.py --json OUT.json --forms FORMS.json
 
-The families are the documented ones (docs/part-files.md; issue 13):
+The families are the documented ones (docs/part-files.md, benchmarks/README.md):
 regular polygons with r = sqrt(2), a part translated by an algebraic
 vector, a cubic Bezier arch over a wedge, a quartic bowl, the quartic
 y = t^4 - t^2, a half ellipse with a square-root vertex, a D shape (a

@@ -1,4 +1,4 @@
-"""The survey's inputs (benchmarks/bench_every_command.py, issue 13) as tests.
+"""The survey's inputs (benchmarks/bench_every_command.py) as tests.
 
 Each documented input family is planned on at zero friction and under
 deterministic friction (mu = 1/4, path reading) with a CPU-time limit that
@@ -124,7 +124,7 @@ def test_plan_within_cpu_limit_and_replayed_in_floats(tmp_path, part, model):
 
 
 def test_open_class_actions_are_simple_rational_directions_on_the_arch():
-    """The arch over a wedge at mu = 1/4 (issue 13: more than 10 minutes
+    """The arch over a wedge at mu = 1/4 (more than 10 minutes
     before): every action is a small integer direction (inside an open
     class, never on a high-degree class boundary), the plan meets the
     interval lower bound of Algorithm A' and has a positive margin."""

@@ -242,7 +242,8 @@ def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_no
     elif lower is not None and lower == n_act:
         optimal, why = True, OPTIMALITY_RAMPS
     elif out.complete:
-        optimal, why = True, "proven: breadth-first search over every exact action class (complete for step functions)"
+        optimal, why = True, ("proven: breadth-first search over every exact action class (complete for step "
+                              "functions, where an action on a class boundary acts like the open class below it)")
     elif n_act <= 3 and depth2_complete:
         # the search tried every class of the second squeeze on the one state the first leaves (up to
         # rotation), and whether a squeeze ends in one orientation depends only on its class

@@ -48,7 +48,8 @@ from ..numbers.orientation import ccw_between, display_measure_degrees, minus_tu
 from .nice import nice_direction
 from .state import FULL, State
 
-__all__ = ["Hull", "action_classes", "boundaries_redundant", "search_states", "search_hulls", "hulls_of", "hull_image", "SearchOutcome"]
+__all__ = ["Hull", "action_classes", "boundaries_redundant", "search_states",
+           "search_hulls", "hulls_of", "hull_image", "SearchOutcome"]
 
 _ZERO = Orientation(1, 0)
 
