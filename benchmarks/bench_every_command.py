@@ -115,7 +115,8 @@ def run_cell(part_path, argv, timeout, tmp, root=ROOT):
     lim = max(1, int(timeout + 0.999))
 
     def limit():
-        resource.setrlimit(resource.RLIMIT_CPU, (lim, lim + 1))
+        # the soft limit only: a command with its own CPU budget (dual --budget) may still set its own
+        resource.setrlimit(resource.RLIMIT_CPU, (lim, resource.getrlimit(resource.RLIMIT_CPU)[1]))
     c0 = _children_cpu()
     # a session of its own, so that a timeout ends the CLI's worker process too
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp,
