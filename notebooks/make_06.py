@@ -70,22 +70,28 @@ Image("fig9-pie-robust.png")
 md(r"""
 ## A knife-edge plan fails under a 1e-9 degree error
 
-The plan the planner found before margins existed acts *on* a class boundary: its third squeeze puts an
-end of the hull of possible orientations exactly on a piece start of the grasp function. It orients only
-for exact angles. Turning its third action by $10^{-9}$ degrees (exactly, as a rational direction) leaves
-an arc of orientations; the robust plan does not notice.
+A search that also acts *on* class boundaries (the exact-state search over every class, as the planner
+did before it acted inside open classes first) finds a plan whose squeeze puts an end of the hull of
+possible orientations exactly on a piece start of the grasp function. It orients only for exact angles.
+Turning one of its actions by $10^{-9}$ degrees (exactly, as a rational direction) leaves an arc of
+orientations; the robust plan does not notice.
 """)
 code(r"""
-old = plan(g, margin=False)
+from exactgrasp.planning.search import search_hulls, search_states
+from exactgrasp.planning.verify import as_action_map
+old = search_states(as_action_map(g), open_only=False)
 c = certify_margin(g, old.actions)
 print("old plan:", [f"{a.degrees():.6f}" for a in old.actions], "->", c.reason)
-for s in (1, -1):
-    v = verify_plan(g, old.actions[:-1] + [turn(old.actions[-1], s * 1e-9)])
-    print(f"  third action {'+' if s > 0 else '-'}1e-9 deg: orients = {v.ok}  {v.reason}")
-    w = verify_plan(g, r.actions[:-1] + [turn(r.actions[-1], s * 1e-9)])
-    print(f"  robust plan, same error:   orients = {w.ok}")
-    assert w.ok
-assert not all(verify_plan(g, old.actions[:-1] + [turn(old.actions[-1], s * 1e-9)]).ok for s in (1, -1))
+fails = []
+for i in range(len(old.actions)):
+    for s in (1, -1):
+        v = verify_plan(g, old.actions[:i] + [turn(old.actions[i], s * 1e-9)] + old.actions[i + 1:])
+        print(f"  action {i + 1} {'+' if s > 0 else '-'}1e-9 deg: orients = {v.ok}  {v.reason}")
+        fails.append(not v.ok)
+        w = verify_plan(g, r.actions[:i] + [turn(r.actions[i], s * 1e-9)] + r.actions[i + 1:])
+        print(f"  robust plan, same error:   orients = {w.ok}")
+        assert w.ok
+assert any(fails)
 """)
 md(r"""
 ## Inside and just beyond the margin
@@ -116,7 +122,7 @@ code(r"""
 ell = convex_hull(load_builtin("ellipse-3x2"))
 ge = grasp_function(ell)
 gd = deterministic_map(ge, frictional_orientations(ell, Fraction(1, 4)), "path")
-old = plan(gd, margin=False)
+old = search_hulls(as_action_map(gd), open_only=False)     # acting on class boundaries too
 re = plan(gd)
 print("old:", [f"{a.degrees():.3f}" for a in old.actions], "margin ok:", certify_margin(gd, old.actions).ok)
 print("new:", re.actions_deg, f"margin {re.margin_deg:.4f} deg ({re.margin_kind.value}); optimal length: {re.optimal}")

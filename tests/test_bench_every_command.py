@@ -146,8 +146,18 @@ def _write(d):
     return f.name
 
 
+def _closes_at_end(s: str, start: int) -> bool:
+    """The parenthesis opened at s[start] closes at the last character."""
+    depth = 0
+    for i in range(start, len(s)):
+        depth += {"(": 1, ")": -1}.get(s[i], 0)
+        if depth == 0:
+            return i == len(s) - 1
+    return False
+
+
 @pytest.mark.parametrize("part", ["quartic t^4-t^2", "quartic bowl", "mixed arcs + cubic"])
-@pytest.mark.parametrize("command", [["bounds"], ["frictional", "--mu", "1/4"], ["grasp"]])
+@pytest.mark.parametrize("command", [["bounds"], ["frictional", "--mu", "1/4"], ["grasp"], ["plan"]])
 def test_printed_exact_forms_read_back(tmp_path, capsys, part, command):
     """Every exact form a command prints parses back to the same value
     (Orientation or Real; exact equality), however long."""
@@ -158,13 +168,17 @@ def test_printed_exact_forms_read_back(tmp_path, capsys, part, command):
     assert code == 0, err
     forms = list(bench.exact_forms(json.loads(out)))
     assert forms
+    checked = 0
     for s in sorted(forms, key=len)[-5:]:
-        if s.startswith("atan2("):
+        if s.startswith("atan2(") and _closes_at_end(s, 5):
             o = parse_orientation(s)
             assert str(o) == s
-        elif s.startswith(("root(", "-root(", "sqrt(", "-sqrt(")) and " " not in s.replace(", ", ""):
+            checked += 1
+        elif s.startswith(("root(", "-root(")) and _closes_at_end(s, s.index("(")):
             v = parse_number(s)
             assert str(v) == s
+            checked += 1
+    assert checked
 
 
 def test_long_canonical_root_reads_back_and_limits_stay():
