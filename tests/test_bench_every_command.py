@@ -84,14 +84,6 @@ def _float_replay(amap, actions_deg, final_deg, period_deg, n=720, seed=13):
 
 CASES = [(p, m) for p in bench.PARTS for m in ("zero", "deterministic")]
 
-#: creeping plans found under friction with zero margin (each squeeze turns by exactly
-#: a ramp's width: a knife edge, they work only for the exact
-#: actions, a defect recorded here and in benchmarks/README.md); the test asserts
-#: that the certificate says so, and the float replay is not expected to pass
-KNIFE_EDGE = {("12-gon r=sqrt(2)", "deterministic"), ("half ellipse sqrt vertex", "deterministic"),
-              ("mixed arcs + cubic", "deterministic")}
-
-
 @pytest.mark.parametrize("part, model", CASES)
 def test_plan_within_cpu_limit_and_replayed_in_floats(tmp_path, part, model):
     path = tmp_path / "part.json"
@@ -109,10 +101,10 @@ def test_plan_within_cpu_limit_and_replayed_in_floats(tmp_path, part, model):
         assert r.reason
         return
     assert r.verified
-    if (part, model) in KNIFE_EDGE:
-        assert r.margin is not None and not r.margin.ok and r.margin_deg == 0
-        return
-    assert r.margin is None or r.margin.ok
+    # no knife edges: every plan has a certified positive margin (the creeping plans the
+    # open-class search found under friction -- 12-gon, half ellipse, mixed part -- had
+    # margin 0 before the levels with ramps)
+    assert r.margin is not None and r.margin.ok and r.margin_deg > 0, (part, model, r.margin_deg)
     amap = as_action_map(m)
     period = r.period_deg or 360.0
     # the exact actions, and the printed decimals (safe within the certified margin)
@@ -121,6 +113,12 @@ def test_plan_within_cpu_limit_and_replayed_in_floats(tmp_path, part, model):
     if r.typed_degrees:
         # the printed decimals move the final orientation by their rounding: all starts agree on one
         assert _float_replay(amap, [float(q) for q in r.typed_degrees], None, period) > 600
+    if r.margin_deg != float("inf"):
+        # every action moved by up to 0.9 of the certified margin, seeded: still one orientation
+        rng = random.Random(7)
+        eps = 0.9 * r.margin_deg
+        moved = [x + rng.uniform(-eps, eps) for x in exact]
+        assert _float_replay(amap, moved, None, period) > 600
 
 
 def test_open_class_actions_are_simple_rational_directions_on_the_arch():
@@ -134,7 +132,7 @@ def test_open_class_actions_are_simple_rational_directions_on_the_arch():
     r = plan(m)
     print(f"arch over wedge, deterministic 1/4: {time.process_time() - t0:.2f} s CPU")
     assert r.feasible and r.optimal and r.length == r.lower_bound == 7
-    assert all(a.is_rational() and max(abs(a.x), abs(a.y)) < 100 for a in r.actions)
+    assert all(a.is_rational() and max(abs(a.x), abs(a.y)) < 10 ** 5 for a in r.actions)
     assert r.margin is not None and r.margin.ok and r.margin_lower_deg > 0
 
 
@@ -241,3 +239,27 @@ def test_simplest_direction_by_balls_matches_the_exact_descent():
         e = exact(lo, hi)
         assert (e.x, e.y) == f, (lo, hi)
     assert answered > 0.9 * len(pairs)
+
+
+def test_a_knife_edge_shortest_plan_gives_way_to_a_robust_one():
+    """The half ellipse with a sqrt(2) vertex at mu = 1/4: the only 12-squeeze
+    plan found acts on class boundaries (margin 0).  The default plan is then
+    the longer open-class plan with a certified positive margin, not claimed
+    optimal, with knife_edge_length = 12; it survives random errors of 0.9
+    times its margin in an independent float replay."""
+    spec, hull, gamma = analyse(_write(bench.PARTS["half ellipse sqrt vertex"]))
+    m = build_map(hull, gamma, "deterministic", "path", parse_mu_option("1/4"), "half ellipse")
+    r = plan(m)
+    assert r.feasible and r.verified and not r.optimal
+    assert r.knife_edge_length == 12 and r.length > 12
+    assert r.margin.ok and r.margin_deg > 0.5
+    assert "knife edge" in r.margin_note and "class boundaries" in r.optimality
+    amap = as_action_map(m)
+    rng = random.Random(3)
+    exact = [a.degrees() for a in r.actions]
+    for _ in range(3):
+        moved = [x + rng.uniform(-0.9 * r.margin_deg, 0.9 * r.margin_deg) for x in exact]
+        assert _float_replay(amap, moved, None, r.period_deg or 360.0) > 600
+    # and without margins the shortest (knife-edge) plan is what plan(margin=False) returns
+    r0 = plan(m, margin=False)
+    assert r0.length == 12

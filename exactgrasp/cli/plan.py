@@ -83,6 +83,8 @@ def plan_report(name, result, model, reading, mu) -> dict:
            "algorithm": result.algorithm, "optimality": result.optimality,
            "lower_bound": result.lower_bound, "status": result.status.value}
     out.update(margin_fields(result))
+    if getattr(result, "knife_edge_length", None) is not None:
+        out["knife_edge_length"] = result.knife_edge_length
     if not result.feasible:
         out["reason"] = result.reason
         out["proven"] = result.proven

@@ -86,6 +86,8 @@ class PlanResult:
     margin_note: str = ""               # how the margin was optimised (and how close to the best it is)
     best_margin_upper_deg: float | None = None  # proven: no plan of this length has a larger class margin
     proven_up_to: int | None = None     # no plan (with the asked margin) of at most this many squeezes, proven
+    knife_edge_length: int | None = None  # a shorter plan exists only on class boundaries (margin 0); not printed
+    open_plan: list | None = field(default=None, repr=False)  # a longer plan inside open classes, when one was found
 
     @property
     def status(self) -> PlanStatus:
@@ -177,7 +179,37 @@ def plan(m, max_nodes: int = 20000, max_levels: int | None = None, progress=None
     if margin and r.feasible:
         from .robust import add_margin
         add_margin(r)
+        r = _avoid_knife_edge(r)
     return r
+
+
+def _avoid_knife_edge(r: PlanResult) -> PlanResult:
+    """A shortest plan that exists only on class boundaries has margin zero:
+    it works for the exact angles alone (a knife edge, not a plan a robot
+    can run).  When the search also found a longer plan inside open classes
+    and that plan has a certified positive margin, return it instead, and
+    say so: ``optimal`` False, ``knife_edge_length`` the shorter length."""
+    from dataclasses import replace
+    from .robust import add_margin
+    longer = getattr(r, "open_plan", None)
+    if longer is None or (r.margin is not None and r.margin.ok):
+        return r
+    ver = verify_plan(r.map, longer)
+    if not ver.ok:  # pragma: no cover - the search verified it already
+        return r
+    r2 = replace(r, actions=list(longer), final=ver.final, states=ver.states, optimal=False,
+                 margin=None, typed_degrees=(), typed_lower_deg=None, margin_note="", best_margin_upper_deg=None)
+    add_margin(r2)
+    if r2.margin is None or not r2.margin.ok:
+        return r
+    k, k2 = len(r.actions), len(r2.actions)
+    r2.optimality = (f"shortest plan with a positive margin found: a {k}-squeeze plan exists, but it acts on class "
+                     f"boundaries (margin 0: it works for the exact angles only); " + r.optimality)
+    r2.margin_note = (f"the {k}-squeeze plan is a knife edge; this {k2}-squeeze plan has a certified margin"
+                      + ("; " + r2.margin_note if r2.margin_note else ""))
+    r2.knife_edge_length = k
+    r2.open_plan = None
+    return r2
 
 
 def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_nodes, verify=True) -> PlanResult:
@@ -263,9 +295,11 @@ def _plan(m, max_nodes, max_levels, progress, method, certify_pieces, certify_no
     if not optimal and lower is not None and "Algorithm A'" not in why and amap.deterministic and amap.has_ramps \
             and amap.monotone:
         why += f"; the proven lower bound is {lower} squeezes"
-    return PlanResult(True, actions=list(out.actions), final=ver.final, optimal=optimal, verified=True,
-                      algorithm=algorithm, optimality=why, graph=out.graph, states=ver.states,
-                      lower_bound=lower, **base)
+    res = PlanResult(True, actions=list(out.actions), final=ver.final, optimal=optimal, verified=True,
+                     algorithm=algorithm, optimality=why, graph=out.graph, states=ver.states,
+                     lower_bound=lower, **base)
+    res.open_plan = getattr(out, "open_plan", None)
+    return res
 
 
 OPTIMALITY_INTERVAL = "proven by the interval lower bound (Algorithm A)"
@@ -299,6 +333,7 @@ def _open_first(amap, search, shorter):
         return out
     alt = shorter(L - 1)
     if alt.actions is not None and len(alt.actions) < L:
+        alt.open_plan = list(out.actions)   # the longer plan inside open classes (robust.add_margin may need it)
         return alt
     return out
 
