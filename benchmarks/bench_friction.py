@@ -468,7 +468,7 @@ def worker_pair(idx, runs):
     from exactgrasp.parts import branch
     from exactgrasp.parts.hull import convex_hull
     from exactgrasp.mechanics import friction
-    from exactgrasp.mechanics.diameter import contact_events, _sorted
+    from exactgrasp.mechanics.diameter import contact_events, ordered_pair
 
     a, b = MU.numerator, MU.denominator
     km, kp = ("comb", b, -a), ("comb", b, a)
@@ -482,7 +482,7 @@ def worker_pair(idx, runs):
     ev = next(e for e in events if e.kind == "arc-arc" and e.upper.feature.arc is spec.curves[0])
     u, l = ev.upper, ev.lower
     A, B = u.feature, l.feature
-    lo_t, hi_t = _sorted(u.t_start, u.t_end)
+    lo_t, hi_t = ordered_pair(u.t_start, u.t_end)
     emit("info", kinds=kinds, theta=(ev.start.degrees(), ev.start.degrees() + (ev.end - ev.start).degrees()))
 
     # ---- cheap elimination stages, cold, medians
@@ -492,7 +492,7 @@ def worker_pair(idx, runs):
         t = time.process_time()
         tf = u.t_start if ev.start == u.start else A.param_at(ev.start, lo_t, hi_t)
         tt = u.t_end if ev.end == u.end else A.param_at(ev.end, lo_t, hi_t)
-        lo, hi = _sorted(tf, tt)
+        lo, hi = ordered_pair(tf, tt)
         t1 = time.process_time()
         akey, bkey = branch._key(A), branch._key(B)
         par, facs, _tan, sup, dpr = branch._pair_system(akey, bkey)
@@ -510,7 +510,7 @@ def worker_pair(idx, runs):
             st[k_].append(v)
     emit("stages", **{k_: median(v) for k_, v in st.items()}, lib_deg=(Rm.degree(), Rp.degree()),
          nroots=nroots, nfac=len(facs), F_deg=list(Fb.degrees()), par_deg=list(par.degrees()))
-    slo, shi = _sorted(l.t_start, l.t_end)
+    slo, shi = ordered_pair(l.t_start, l.t_end)
 
     def coeffs(f):
         return [int(c) for c in f.coeffs()]

@@ -105,3 +105,39 @@ def test_the_number_floor_imports_no_geometry():
                 bad.append((module, m))
     assert bad == []
 
+
+
+def private_imports(source: str, module: str, is_package: bool = False):
+    """(importing module, imported dotted name) for every ``from M import _x``
+    of a private name from *another* module of the package (STYLE: private
+    helpers are not imported across modules; make them public or move them).
+    Importing a public name under a private alias (``import f as _f``) is fine."""
+    out = []
+    base = module.split(".") if is_package else module.split(".")[:-1]
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                anchor = base[:len(base) - (node.level - 1)]
+                mod = ".".join(anchor + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            if not mod.startswith("exactgrasp") or mod == module:
+                continue
+            for a in node.names:
+                if a.name.startswith("_") and not a.name.startswith("__"):
+                    out.append(f"{module} imports {mod}.{a.name}")
+    return out
+
+
+def test_the_private_import_checker_sees_them():
+    src = "from .diameter import _sorted, contact_events as _ce\nfrom ..numbers.real import _Prec\n"
+    got = private_imports(src, "exactgrasp.mechanics.x")
+    assert got == ["exactgrasp.mechanics.x imports exactgrasp.mechanics.diameter._sorted",
+                   "exactgrasp.mechanics.x imports exactgrasp.numbers.real._Prec"]
+
+
+def test_no_private_helper_is_imported_across_modules():
+    bad = []
+    for path, module, source in _sources():
+        bad += private_imports(source, module, path.name == "__init__.py")
+    assert not bad, "\n".join(bad)

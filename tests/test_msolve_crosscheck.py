@@ -22,7 +22,7 @@ import pytest
 
 from exactgrasp import PartSpec, RationalArc, convex_hull
 from exactgrasp.mechanics import friction
-from exactgrasp.mechanics.diameter import _sorted, contact_events
+from exactgrasp.mechanics.diameter import ordered_pair, contact_events
 from exactgrasp.numbers import Orientation, Real
 from exactgrasp.parts import branch
 
@@ -106,15 +106,15 @@ def arc_systems(e, mu):
     them up (driven by the upper arc)."""
     u, l = e.upper, e.lower
     A, B = u.feature, l.feature
-    lo, hi = _sorted(u.t_start, u.t_end)
+    lo, hi = ordered_pair(u.t_start, u.t_end)
     t_from = u.t_start if e.start == u.start else A.param_at(e.start, lo, hi)
     t_to = u.t_end if e.end == u.end else A.param_at(e.end, lo, hi)
-    tlo, thi = _sorted(t_from, t_to)
+    tlo, thi = ordered_pair(t_from, t_to)
     a, b = mu.numerator, mu.denominator
     part = branch.ArcPartner(B, l.t_start, l.t_end, same_direction=False, kind=("comb", b, -a))
     Fb = branch.branch_factor(A, part, tlo, thi)
     _, _, _, sup, dpr = branch._pair_system(branch._key(A), branch._key(B))
-    slo, shi = _sorted(l.t_start, l.t_end)
+    slo, shi = ordered_pair(l.t_start, l.t_end)
     return Fb, dpr * b - sup * a, dpr * b + sup * a, (tlo, thi), (F(slo), F(shi))
 
 

@@ -24,7 +24,8 @@ from exactgrasp import Orientation, PartSpec, convex_hull, grasp_function
 from exactgrasp.mechanics.push import push_function
 from exactgrasp.planning.intervals import interval_plan
 from exactgrasp.planning.push import ActionKind, PushGraspAction, plan_push_grasp, verify_mixed_plan
-from exactgrasp.planning.push_intervals import (_Family, _angle_of_deg, chain_actions, chain_certificate,
+from exactgrasp.planning.robust import angle_of_deg as _angle_of_deg
+from exactgrasp.planning.push_intervals import (_Family, chain_actions, chain_certificate,
                                                 mixed_applies, mixed_interval_plan, mixed_margin_chain)
 from exactgrasp.planning.search import action_classes
 from exactgrasp.planning.state import FULL
@@ -109,8 +110,8 @@ def test_vectorised_levels_equal_the_exact_sweep():
         fam = _Family([(ActionKind.SQUEEZE, sq.g), (ActionKind.PUSH_GRASP, pa.step_function())], 1)
         w = fam.widest_step()
         for E in (None, _angle_of_deg(0.5), _angle_of_deg(3.0)):
-            from exactgrasp.planning.intervals import _angle_bounds
-            eb = None if E is None else _angle_bounds(E)
+            from exactgrasp.planning.intervals import angle_bounds
+            eb = None if E is None else angle_bounds(E)
             cur = w
             for _ in range(4):
                 a, b = fam.level(cur, E, eb), fam.level_exact(cur, E, eb)

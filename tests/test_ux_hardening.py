@@ -446,7 +446,7 @@ def test_friction_maps_with_the_index_equal_the_maps_without(monkeypatch):
             fast = _maps(gamma, F)
             used += not F.full and len(F.intervals) >= 8
             with monkeypatch.context() as m:
-                m.setattr(friction_maps._FIndex, "candidates", lambda self, s, e, F=F: list(F.intervals))
+                m.setattr(friction_maps.FIndex, "candidates", lambda self, s, e, F=F: list(F.intervals))
                 slow = _maps(gamma, F)
             assert fast == slow, (spec.name, mu)
     assert used >= 3  # the index was exercised

@@ -128,8 +128,8 @@ def real_roots_irreducible(f: fmpz_poly):
         if not z.imag.is_zero():
             continue
         m, r = z.real.mid(), z.real.rad()
-        mq = Fraction(*_man_exp_to_pq(m))
-        rq = Fraction(*_man_exp_to_pq(r))
+        mq = Fraction(*man_exp_to_pq(m))
+        rq = Fraction(*man_exp_to_pq(r))
         balls.append((mq - rq, mq + rq, z.real))
     balls.sort(key=lambda b: b[0])
     res = []
@@ -239,7 +239,7 @@ def _floor(q: Fraction) -> int:
     return q.numerator // q.denominator
 
 
-def _man_exp_to_pq(x):
+def man_exp_to_pq(x):
     man, exp = x.man_exp()
     man, exp = int(man), int(exp)
     if exp >= 0:
@@ -300,7 +300,7 @@ def real_roots_between_irreducible(g: fmpz_poly, lo, hi):
 _SHIFT1 = fmpz_poly([1, 1])
 
 
-def _descartes(g: fmpz_poly, n: int, a: Fraction, b: Fraction) -> int:
+def descartes_bound(g: fmpz_poly, n: int, a: Fraction, b: Fraction) -> int:
     """Sign variations of (1 + x)^n g(a + (b - a)/(1 + x)): an upper bound on
     the number of roots of g in (a, b), exact when it is 0 or 1."""
     q = flint.fmpq_poly([int(c) for c in g.coeffs()])(flint.fmpq_poly([fq(a), fq(b - a)])).numer()
@@ -325,7 +325,7 @@ def _isolate_between(g: fmpz_poly, lo: Fraction, hi: Fraction):
     out, todo = [], [(lo, hi)]
     while todo:
         a, b = todo.pop()
-        v = _descartes(g, n, a, b)
+        v = descartes_bound(g, n, a, b)
         if v == 0:
             continue
         if v == 1:
@@ -445,7 +445,7 @@ def _newton_guess(f, df, lo, hi, width):
                 break
         else:
             return None
-        m = Fraction(*_man_exp_to_pq(x))
+        m = Fraction(*man_exp_to_pq(x))
     except (ValueError, ZeroDivisionError, OverflowError):
         return None
     finally:

@@ -306,7 +306,7 @@ class Outline:
 
 # ------------------------------------------------------------- checks
 
-def _segments_cross(a, b, c, d) -> bool:
+def segments_cross(a, b, c, d) -> bool:
     """Exact: do the closed segments ab and cd meet?"""
     d1 = sgn(cross(vsub(b, a), vsub(c, a)))
     d2 = sgn(cross(vsub(b, a), vsub(d, a)))

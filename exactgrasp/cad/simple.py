@@ -199,11 +199,11 @@ def _other(pt, shared):
 
 
 def _line_line(p, q, shared):
-    from .outline import _segments_cross, cross, dot, vsub
+    from .outline import segments_cross, cross, dot, vsub
 
     a, b, c, d = p.a, p.b, q.a, q.b
     if not shared:
-        if not _segments_cross(a, b, c, d):
+        if not segments_cross(a, b, c, d):
             return None
         den = cross(vsub(b, a), vsub(d, c))
         if sgn(den) == 0:  # collinear and overlapping: an end of one lies on the other

@@ -232,7 +232,7 @@ def _ellipse_branch_from_library(inst, pfacs, arcs, polys, t, s, a, b, checked):
     also checks par, D and d against the library's _pair_system there."""
     from ..parts import branch
     from ..parts.hull import convex_hull
-    from ..mechanics.diameter import contact_events, _sorted
+    from ..mechanics.diameter import contact_events, ordered_pair
     XA, YA, WA, XB, YB, WB = (sp.expand(e.subs(inst)) for e in arcs)
     hull = convex_hull(part_spec({"ellipse": {"a": inst[a], "b": inst[b]}}))
 
@@ -246,7 +246,7 @@ def _ellipse_branch_from_library(inst, pfacs, arcs, polys, t, s, a, b, checked):
         if not (same_arc(u.feature, XA, YA, WA, t) and same_arc(l.feature, XB, YB, WB, s)):
             continue
         partner = branch.ArcPartner(l.feature, l.t_start, l.t_end, same_direction=False, kind="dprime")
-        lo, hi = _sorted(u.t_start, u.t_end)
+        lo, hi = ordered_pair(u.t_start, u.t_end)
         F = branch.branch_factor(u.feature, partner, lo, hi)
         par_l, _facs, _tg, sup_l, dpr_l = branch._pair_system(branch._key(u.feature), branch._key(l.feature))
         Fs = from_mpoly(F, (t, s))

@@ -56,7 +56,8 @@ from ..numbers.real import simplify_number as _simp
 from ..parts.expr import format_polynomial
 from ..parts.arcs import ArcGeom
 from ..parts.circles import CircleArc
-from ..parts.hull import Hull, Vertex, convex_hull, _overlap
+from ..parts.envelope import overlap as _overlap
+from ..parts.hull import Hull, Vertex, convex_hull
 from ..parts.loader import loads_part
 from ..parts.model import PartSpec, RationalArc
 from ..parts import branch

@@ -44,7 +44,7 @@ from ..numbers import Orientation, Real, as_real, rational_between
 from ..numbers.orientation import measure, measure_cmp
 from ..parts import branch
 from ..parts.hull import Hull
-from .diameter import contact_events, _sorted
+from .diameter import contact_events, ordered_pair
 from .friction import contact_points, frictional_orientations
 from . import circle_friction as _circ
 from . import curve_friction as _curve
@@ -143,7 +143,7 @@ def slope_ratio(event, theta: Orientation):
 
 
 def _param(piece, th):
-    lo, hi = _sorted(piece.t_start, piece.t_end)
+    lo, hi = ordered_pair(piece.t_start, piece.t_end)
     return piece.feature.param_at(th, lo, hi)
 
 
@@ -196,7 +196,7 @@ def _extreme_ratio(pairs, largest=True):
     """The exact max (or min) of the slope ratios at ``(event, theta)``
     pairs, deciding with balls first: only the candidates whose balls
     overlap the winner's are built exactly (ties built and compared)."""
-    from ..numbers.real import _Prec
+    from ..numbers.real import Precision
     exact = {}
     alive = list(range(len(pairs)))
     for prec in (64, 256, 1024):
@@ -204,7 +204,7 @@ def _extreme_ratio(pairs, largest=True):
         for i in alive:
             if i in exact:
                 continue
-            with _Prec(prec + 32):
+            with Precision(prec + 32):
                 b = _ratio_ball(*pairs[i], prec)
             if b is None:
                 exact[i] = _ratio(*pairs[i])
@@ -326,7 +326,7 @@ def _interior_candidates(e):
     if u.is_arc and l.is_arc:
         A, B = u.feature, l.feature
         partner = branch.ArcPartner(B, l.t_start, l.t_end, same_direction=False, kind="dprime")
-        lo, hi = _sorted(u.t_start, u.t_end)
+        lo, hi = ordered_pair(u.t_start, u.t_end)
         F = branch.branch_factor(A, partner, lo, hi)
         akey, bkey = branch._key(A), branch._key(B)
         _, _, _, d, D = branch._pair_system(akey, bkey)
@@ -359,10 +359,10 @@ def _interior_candidates(e):
     # one arc and one point: univariate
     if u.is_arc:
         A, pt = u.feature, l.feature.point
-        lo, hi = _sorted(u.t_start, u.t_end)
+        lo, hi = ordered_pair(u.t_start, u.t_end)
     else:
         A, pt = l.feature, u.feature.point
-        lo, hi = _sorted(l.t_start, l.t_end)
+        lo, hi = ordered_pair(l.t_start, l.t_end)
     D = branch.point_poly(A, pt, "dprime")
     d = branch.point_poly(A, pt, "support")
     J = D.derivative() * d - D * d.derivative()

@@ -80,7 +80,7 @@ from ..numbers import Orientation, Real, as_real, certified_sign
 from ..numbers.real import simplify_number as _simplify, minimal_polynomial_coefficients, root_of
 from ..algebra.norms import eliminant
 from ..numbers.orientation import ccw_between
-from ..parts.circles import CircleArc, orientation_between, _f_sign, tangent_normal
+from ..parts.circles import CircleArc, orientation_between, support_sign, tangent_normal
 
 __all__ = ["is_circle_event", "CircleEventData", "circle_data", "frictional_arcs", "strictly_frictional",
            "slope_ratio", "critical_ratios", "contact_points"]
@@ -167,7 +167,7 @@ def _forms(data: CircleEventData, mu: Fraction):
 def _sign_rho_minus_gn(rho2, g, theta: Orientation) -> int:
     """sign(rho - g.n(theta)) for rho > 0 with rho**2 = rho2, n the unit
     normal: certified signs on the input numbers, nothing built."""
-    return _f_sign(1, rho2, g, theta)
+    return support_sign(1, rho2, g, theta)
 
 
 def _roots(rho2, g):

@@ -292,7 +292,7 @@ def arc_event_runs(e: ContactEvent, kind, merge_equal=True):
     u, l = e.upper, e.lower
     if u.is_arc:
         A = u.feature
-        lo, hi = _sorted(u.t_start, u.t_end)
+        lo, hi = ordered_pair(u.t_start, u.t_end)
         t_from = u.t_start if e.start == u.start else A.param_at(e.start, lo, hi)
         t_to = u.t_end if e.end == u.end else A.param_at(e.end, lo, hi)
         if l.is_arc:
@@ -302,14 +302,14 @@ def arc_event_runs(e: ContactEvent, kind, merge_equal=True):
         return branch.sign_runs(A, t_from, t_to, e.start, e.end, partner, merge_equal=merge_equal)
     # upper vertex, lower arc: drive by the lower arc's parameter
     B = l.feature
-    lo, hi = _sorted(l.t_start, l.t_end)
+    lo, hi = ordered_pair(l.t_start, l.t_end)
     s_from = l.t_start if e.start.plus_pi() == l.start else B.param_at(e.start.plus_pi(), lo, hi)
     s_to = l.t_end if e.end.plus_pi() == l.end else B.param_at(e.end.plus_pi(), lo, hi)
     partner = _point_partner(u.feature, kind)
     return branch.sign_runs(B, s_from, s_to, e.start, e.end, partner, flip=True, merge_equal=merge_equal)
 
 
-def _sorted(a, b):
+def ordered_pair(a, b):
     return (a, b) if a < b else (b, a)
 
 

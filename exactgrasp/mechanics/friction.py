@@ -37,7 +37,7 @@ from fractions import Fraction
 from ..numbers import Orientation, certified_sign
 from ..numbers.orientation import ccw_between, ccw_precedes, arc_intersection, display_end_degrees, display_measure_degrees
 from ..parts.hull import Hull
-from .diameter import contact_events, ContactEvent, _sorted, arc_event_runs
+from .diameter import contact_events, ContactEvent, ordered_pair, arc_event_runs
 from . import circle_friction as _circ
 from . import curve_friction as _curve
 
@@ -118,10 +118,10 @@ def _vv_frictional(e: ContactEvent, alpha: Orientation):
         (px, py), (qx, qy) = e.upper.feature.point, e.lower.feature.point
         star = Orientation(py - qy, px - qx)
     lo, hi = star - alpha, star + alpha
-    return _intersect_arcs(lo, hi, e.start, e.end)
+    return intersect_arcs(lo, hi, e.start, e.end)
 
 
-def _intersect_arcs(lo, hi, s, e):
+def intersect_arcs(lo, hi, s, e):
     """Open arc (lo, hi) intersected with [s, e) (see arc_intersection)."""
     return arc_intersection(lo, hi, s, e)
 
@@ -188,7 +188,7 @@ def contact_points(e: ContactEvent, theta: Orientation):
     def pt(piece, th):
         if not piece.is_arc:
             return piece.feature.point
-        lo, hi = _sorted(piece.t_start, piece.t_end)
+        lo, hi = ordered_pair(piece.t_start, piece.t_end)
         return piece.feature.point(piece.feature.param_at(th, lo, hi))
     return pt(e.upper, theta), pt(e.lower, theta.plus_pi())
 
@@ -248,4 +248,3 @@ def frictional_orientations(hull: Hull, mu, events=None) -> FrictionalSet:
     return FrictionalSet(arcs[k:] + arcs[:k], mu=mu, boundary_counts=counts)
 
 
-_contact_points = contact_points  # backwards-compatible private name

@@ -26,7 +26,7 @@ from __future__ import annotations
 from ..numbers import Orientation, Interval
 from ..numbers.orientation import ccw_between, ccw_sort_key, display_measure_degrees
 from .steps import Piece, StepRampFunction, STEP, RAMP
-from .friction import FrictionalSet, _intersect_arcs
+from .friction import FrictionalSet, intersect_arcs
 
 __all__ = ["deterministic_map", "NondeterministicMap", "DETERMINISTIC_READINGS",
            "NONDETERMINISTIC_READINGS"]
@@ -34,15 +34,15 @@ __all__ = ["deterministic_map", "NondeterministicMap", "DETERMINISTIC_READINGS",
 DETERMINISTIC_READINGS = ("path", "literal")
 NONDETERMINISTIC_READINGS = ("wedge", "interval")
 
-_ID = "id"
+IDENTITY_RULE = "id"
 ZERO_ORIENTATION = Orientation(1, 0)
 PI_ORIENTATION = Orientation(-1, 0)
 
 
-def _f_arcs_in(F: FrictionalSet, s: Orientation, e: Orientation, index=None):
+def f_arcs_in(F: FrictionalSet, s: Orientation, e: Orientation, index=None):
     """F intersected with [s, e) as sorted open arcs (a, b) (a may equal s).
 
-    With ``index`` (an :class:`_FIndex` of F) only the arcs of F that may
+    With ``index`` (an :class:`FIndex` of F) only the arcs of F that may
     meet [s, e) are intersected (exactly); the others are excluded by their
     correctly rounded degree spans, which is what keeps a whole map linear
     in the number of pieces and arcs instead of their product."""
@@ -50,12 +50,12 @@ def _f_arcs_in(F: FrictionalSet, s: Orientation, e: Orientation, index=None):
         return [(s, e)]
     out = []
     for lo, hi in (F.intervals if index is None else index.candidates(s, e)):
-        out += _intersect_arcs(lo, hi, s, e)
-    out.sort(key=lambda ab: _key_from(s)(ab[0]))
+        out += intersect_arcs(lo, hi, s, e)
+    out.sort(key=lambda ab: key_from(s)(ab[0]))
     return out
 
 
-class _FIndex:
+class FIndex:
     """The arcs of F sorted on the unwrapped degree line (each also shifted
     by -360 and +360), for finding the arcs that may meet an interval.
 
@@ -104,11 +104,11 @@ class _FIndex:
         return out
 
 
-def _key_from(base):
+def key_from(base):
     return ccw_sort_key(base)
 
 
-def _segments(gamma: StepRampFunction):
+def gamma_segments(gamma: StepRampFunction):
     """Yield (kind, s, e, b): kind "up" (increasing to b), "down" (decreasing
     to b) or "ramp"; each a left-closed right-open arc [s, e)."""
     for p in gamma.pieces:
@@ -122,9 +122,9 @@ def _segments(gamma: StepRampFunction):
             yield ("down", b, p.end, b, False)
 
 
-def _walk(kind, s, e, b, arcs, rule):
+def walk_rule(kind, s, e, b, arcs, rule):
     """Pieces (start, end, value) for one segment; value is an Orientation or
-    _ID.  ``rule(kind, gap_start, gap_end, prev_f_end, next_f_start)`` gives the
+    IDENTITY_RULE.  ``rule(kind, gap_start, gap_end, prev_f_end, next_f_start)`` gives the
     value of a non-frictional gap."""
     out = []
     cur = s
@@ -132,20 +132,20 @@ def _walk(kind, s, e, b, arcs, rule):
     for (fa, fb) in arcs:
         if not fa == cur:
             out.append((cur, fa, rule(kind, cur, fa, prev_end, fa, b)))
-        out.append((fa, fb, _ID))
+        out.append((fa, fb, IDENTITY_RULE))
         cur, prev_end = fb, fb
     if not cur == e:
         out.append((cur, e, rule(kind, cur, e, prev_end, None, b)))
     return out
 
 
-def _rule_path(kind, g0, g1, prev_f_end, next_f_start, b):
+def rule_path(kind, g0, g1, prev_f_end, next_f_start, b):
     if kind == "up":
         return next_f_start if next_f_start is not None else b
     return prev_f_end if prev_f_end is not None else b
 
 
-def _rule_gamma(kind, g0, g1, prev_f_end, next_f_start, b):
+def rule_gamma(kind, g0, g1, prev_f_end, next_f_start, b):
     return b
 
 
@@ -153,20 +153,20 @@ def _build(gamma: StepRampFunction, F: FrictionalSet, choose):
     """Assemble a step-ramp function; ``choose(kind)`` returns the gap rule
     and whether F is an identity ramp on that kind of segment."""
     pieces = []
-    index = None if F.full or len(F.intervals) < 8 else _FIndex(F)
-    for kind, s, e, b, full in _segments(gamma):
+    index = None if F.full or len(F.intervals) < 8 else FIndex(F)
+    for kind, s, e, b, full in gamma_segments(gamma):
         if kind == "ramp":
             if full:
                 return gamma
-            pieces.append((s, e, _ID))
+            pieces.append((s, e, IDENTITY_RULE))
             continue
         rule, f_is_id = choose(kind)
-        arcs = _f_arcs_in(F, s, e, index) if f_is_id else []
-        pieces += _walk(kind, s, e, b, arcs, rule)
-    return _assemble(pieces)
+        arcs = f_arcs_in(F, s, e, index) if f_is_id else []
+        pieces += walk_rule(kind, s, e, b, arcs, rule)
+    return assemble(pieces)
 
 
-def _assemble(pieces):
+def assemble(pieces):
     merged = []
     for s, e, v in pieces:
         if s == e:
@@ -180,16 +180,16 @@ def _assemble(pieces):
         merged[0] = (last[0], merged[0][1], last[2])
     if len(merged) == 1:
         s, e, v = merged[0]
-        if v is _ID:
+        if v is IDENTITY_RULE:
             zero = Orientation(1, 0)
             return StepRampFunction([Piece(RAMP, zero, zero, None, full=True)])
-    out = [Piece(RAMP, s, e) if v is _ID else Piece(STEP, s, e, v) for s, e, v in merged]
+    out = [Piece(RAMP, s, e) if v is IDENTITY_RULE else Piece(STEP, s, e, v) for s, e, v in merged]
     # F and Gamma commute with the half turn (the jaws swap), so does the map
     return StepRampFunction(out, pi_periodic=True)
 
 
 def _same(u, v):
-    if u is _ID or v is _ID:
+    if u is IDENTITY_RULE or v is IDENTITY_RULE:
         return u is v
     return u == v
 
@@ -198,7 +198,7 @@ def deterministic_map(gamma: StepRampFunction, F: FrictionalSet, reading: str = 
     """Gamma_d under deterministic friction, in the "path" or "literal" reading."""
     if reading not in DETERMINISTIC_READINGS:
         raise ValueError(f"reading must be one of {', '.join(DETERMINISTIC_READINGS)}, not {reading!r}")
-    rule = _rule_path if reading == "path" else _rule_gamma
+    rule = rule_path if reading == "path" else rule_gamma
     return _build(gamma, F, lambda kind: (rule, True))
 
 
@@ -232,13 +232,13 @@ class NondeterministicMap:
             # way round for the min); off F only Gamma(theta)
             def choose(kind):
                 moving_to_max = (kind == "up") == maximum
-                return _rule_gamma, not moving_to_max
+                return rule_gamma, not moving_to_max
         else:
             # wedge: outcomes are closure(F) on the way plus Gamma(theta): the
             # far end is Gamma(theta), the near end is the first wedge point
             def choose(kind):
                 moving_to_max = (kind == "up") == maximum
-                return (_rule_gamma, False) if moving_to_max else (_rule_path, True)
+                return (rule_gamma, False) if moving_to_max else (rule_path, True)
         return _build(self.gamma, self.F, choose)
 
     def breakpoints(self):
@@ -267,10 +267,10 @@ class NondeterministicMap:
         if self.F.full:
             return [(lo, hi)]
         for fa, fb in self.F.intervals:
-            for a, c in _closed_intersection(fa, fb, lo, hi):
+            for a, c in closed_intersection(fa, fb, lo, hi):
                 out.append((a, c))
         out.append((b, b))
-        return _union_sorted(out, lo)
+        return union_sorted(out, lo)
 
     def outcomes_of_interval(self, interval: Interval):
         """Closure of the union of the outcome sets of all starts in the
@@ -279,7 +279,7 @@ class NondeterministicMap:
         paper's image of an interval is the smallest arc containing them."""
         if interval.full:
             half = PI_ORIENTATION
-            return _union_sorted(self.outcomes_of_interval(Interval(ZERO_ORIENTATION, half))
+            return union_sorted(self.outcomes_of_interval(Interval(ZERO_ORIENTATION, half))
                                  + self.outcomes_of_interval(Interval(half, ZERO_ORIENTATION)), ZERO_ORIENTATION)
         s, e = interval.start, interval.end
         F = self.F
@@ -293,14 +293,14 @@ class NondeterministicMap:
                 for x in (fa, fb):
                     if interval.contains(x):
                         cuts.add(x)
-        key = _key_from(s)
+        key = key_from(s)
         pts = sorted(cuts, key=key)
         arcs = []
         for i, x in enumerate(pts):
             y = pts[i + 1] if i + 1 < len(pts) else e
             arcs += self.outcomes(x)                 # the breakpoint itself
             arcs += self._open_outcomes(x, y)         # the open sub-interval (x, y)
-        return _union_sorted(arcs, s)
+        return union_sorted(arcs, s)
 
     def _open_outcomes(self, x, y):
         """Closure of the outcomes of the starts in the open arc (x, y), on
@@ -318,7 +318,7 @@ class NondeterministicMap:
             return [(lo, hi)]
         out = [(b, b)]
         for fa, fb in self.F.intervals:
-            out += _closed_intersection(fa, fb, lo, hi)
+            out += closed_intersection(fa, fb, lo, hi)
         return out
 
     def to_json(self):
@@ -326,14 +326,14 @@ class NondeterministicMap:
                 "lower": self.lower.to_json()}
 
 
-def _closed_intersection(fa, fb, lo, hi):
+def closed_intersection(fa, fb, lo, hi):
     """closure((fa, fb)) intersected with the closed arc [lo, hi]."""
     res = []
     if lo == hi:
         if ccw_between(fa, lo, fb) or lo == fb:
             res.append((lo, lo))
         return res
-    for a, c in _intersect_arcs(fa, fb, lo, hi):
+    for a, c in intersect_arcs(fa, fb, lo, hi):
         res.append((a, c))
     if fb == lo:
         res.append((lo, lo))
@@ -343,10 +343,10 @@ def _closed_intersection(fa, fb, lo, hi):
     return res
 
 
-def _union_sorted(arcs, base):
+def union_sorted(arcs, base):
     """Union of closed arcs, as disjoint arcs in counter-clockwise order from
     base (an arc reaching round to the first one is joined with it)."""
-    key = _key_from(base)
+    key = key_from(base)
     arcs = sorted(arcs, key=lambda ac: key(ac[0]))
     out = []
     for a, c in arcs:

@@ -32,9 +32,9 @@ from fractions import Fraction
 from ..errors import ExactGraspError
 from ..numbers import Interval, Orientation
 from .friction import FrictionalSet
-from .friction_maps import (_ID, DETERMINISTIC_READINGS, PI_ORIENTATION, ZERO_ORIENTATION, _FIndex, _assemble,
-                            _f_arcs_in, _key_from, _closed_intersection, _rule_gamma, _rule_path, _segments,
-                            _union_sorted, _walk,
+from .friction_maps import (IDENTITY_RULE, DETERMINISTIC_READINGS, PI_ORIENTATION, ZERO_ORIENTATION, FIndex, assemble,
+                            f_arcs_in, key_from, closed_intersection, rule_gamma, rule_path, gamma_segments,
+                            union_sorted, walk_rule,
                             deterministic_map)
 from .steps import RAMP, StepRampFunction
 
@@ -129,20 +129,20 @@ def _build_split(gamma: StepRampFunction, F_up: FrictionalSet, F_down: Frictiona
         if F.full or len(F.intervals) < 8:
             return None
         if id(F) not in idx:
-            idx[id(F)] = _FIndex(F)
+            idx[id(F)] = FIndex(F)
         return idx[id(F)]
 
     pieces = []
-    for kind, s, e, b, full in _segments(gamma):
+    for kind, s, e, b, full in gamma_segments(gamma):
         if kind == "ramp":
             if full:
                 return gamma
-            pieces.append((s, e, _ID))
+            pieces.append((s, e, IDENTITY_RULE))
             continue
         F = F_up if kind == "up" else F_down
-        arcs = _f_arcs_in(F, s, e, index(F))
-        pieces += _walk(kind, s, e, b, arcs, rule)
-    return _assemble(pieces)
+        arcs = f_arcs_in(F, s, e, index(F))
+        pieces += walk_rule(kind, s, e, b, arcs, rule)
+    return assemble(pieces)
 
 
 def range_extremes(gamma: StepRampFunction, F_lo: FrictionalSet, F_hi: FrictionalSet, reading: str = "path"):
@@ -150,7 +150,7 @@ def range_extremes(gamma: StepRampFunction, F_lo: FrictionalSet, F_hi: Frictiona
     (module docstring), as step-ramp functions."""
     if reading not in DETERMINISTIC_READINGS:
         raise ValueError(f"reading must be one of {', '.join(DETERMINISTIC_READINGS)}, not {reading!r}")
-    rule = _rule_path if reading == "path" else _rule_gamma
+    rule = rule_path if reading == "path" else rule_gamma
     return _build_split(gamma, F_lo, F_hi, rule), _build_split(gamma, F_hi, F_lo, rule)
 
 
@@ -219,14 +219,14 @@ class FrictionRangeMap:
         if lo == hi:
             return [(lo, lo)]
         if self.reading == "literal":
-            return _union_sorted(list(ends), lo)
+            return union_sorted(list(ends), lo)
         F = self.F_hi
         if F.full:
             return [(lo, hi)]
         arcs = list(ends)
         for fa, fb in F.intervals:
-            arcs += _closed_intersection(fa, fb, lo, hi)
-        return _union_sorted(arcs, lo)
+            arcs += closed_intersection(fa, fb, lo, hi)
+        return union_sorted(arcs, lo)
 
     def outcomes_of_interval(self, interval: Interval):
         """Closure of the union of the outcomes of the starts in
@@ -238,7 +238,7 @@ class FrictionRangeMap:
         is then cut down as in :meth:`outcomes`."""
         if interval.full:
             half = PI_ORIENTATION
-            return _union_sorted(self.outcomes_of_interval(Interval(ZERO_ORIENTATION, half))
+            return union_sorted(self.outcomes_of_interval(Interval(ZERO_ORIENTATION, half))
                                  + self.outcomes_of_interval(Interval(half, ZERO_ORIENTATION)), ZERO_ORIENTATION)
         s, e = interval.start, interval.end
         cuts = [s]
@@ -246,7 +246,7 @@ class FrictionRangeMap:
             for p in g.pieces:
                 if not p.full and interval.contains(p.start) and not any(p.start == c for c in cuts):
                     cuts.append(p.start)
-        key = _key_from(s)
+        key = key_from(s)
         cuts.sort(key=key)
         arcs = []
         for i, x in enumerate(cuts):
@@ -261,7 +261,7 @@ class FrictionRangeMap:
                 arcs += parts
             else:
                 arcs += self._cut(lo, hi, [(lo, lo), (hi, hi)])
-        return _union_sorted(arcs, s)
+        return union_sorted(arcs, s)
 
     def to_json(self):
         return {"mu_range": self.mu_range.strings(), "upper": self.upper.to_json(), "lower": self.lower.to_json()}

@@ -77,7 +77,7 @@ class NumberField:
         """The number ``g(gamma)``: a Fraction when g is constant, else a Real
         tagged with this field (minimal polynomial from the multiplication
         matrix, the root picked by balls)."""
-        from .real import _fmpq_to_fmpz, _roots_in_window
+        from .real import fmpq_to_fmpz, roots_in_window
         g = self.reduce(g)
         FIELD_STATS["ops"] += 1
         if g.degree() <= 0:
@@ -91,8 +91,8 @@ class NumberField:
             cols.append([col[i] for i in range(n)])
             col = self.reduce(col * _X)
         m = flint.fmpq_mat(n, n, [cols[j][i] for i in range(n) for j in range(n)])
-        f = _fmpq_to_fmpz(m.minpoly())
-        found = _roots_in_window(f, lambda prec: self.ball(g, prec))
+        f = fmpq_to_fmpz(m.minpoly())
+        found = roots_in_window(f, lambda prec: self.ball(g, prec))
         if len(found) != 1:  # pragma: no cover - the value is a root of its minimal polynomial
             raise ArithmeticError("field element: no root of the minimal polynomial matches its ball")
         r = found[0]

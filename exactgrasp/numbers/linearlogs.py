@@ -32,7 +32,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
-from .orientation import ZERO, Orientation, _measure_ball
+from .orientation import ZERO, Orientation, measure_ball
 from .real import Real, as_real, working_precision
 
 __all__ = ["Arc", "CosRatio", "LinearLog", "ZERO_LOG"]
@@ -82,7 +82,7 @@ class LinearLog:
             mu = flint.arb(flint.fmpq(self.mu.numerator, self.mu.denominator))
             cache = {}
             for arc in self.arcs:
-                m = _measure_ball(arc.a, arc.b, prec) if not arc.a == arc.b else flint.arb(0)
+                m = measure_ball(arc.a, arc.b, prec) if not arc.a == arc.b else flint.arb(0)
                 if m is None:
                     return None
                 A += arc.k * m
@@ -90,7 +90,7 @@ class LinearLog:
                 key = (id(c.a), id(c.b))
                 m = cache.get(key)
                 if m is None:
-                    m = _measure_ball(c.a, c.b, prec) if not c.a == c.b else flint.arb(0)
+                    m = measure_ball(c.a, c.b, prec) if not c.a == c.b else flint.arb(0)
                     if m is None:
                         return None
                     cache[key] = m

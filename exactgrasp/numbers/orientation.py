@@ -19,7 +19,7 @@ from functools import total_ordering
 from math import gcd
 
 from .field import same_field
-from .real import Real, ball_sign, certified_sign, as_real, ball_to_float, expression_sign, to_ball, working_precision, _same_quadratic_field
+from .real import Real, ball_sign, certified_sign, as_real, ball_to_float, expression_sign, to_ball, working_precision, same_quadratic_field
 
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
            "simplest_direction_between", "minus_turn",
@@ -80,7 +80,7 @@ def _slope(x, y):
     """y / x (x != 0) exactly: closed form in one quadratic field, else one
     elimination (:meth:`Real.from_expression`), never a chain of pairwise
     operations."""
-    if _is_rat(x) or _is_rat(y) or _same_quadratic_field([as_real(x), as_real(y)]) or same_field(x, y):
+    if _is_rat(x) or _is_rat(y) or same_quadratic_field([as_real(x), as_real(y)]) or same_field(x, y):
         return as_real(y) / as_real(x)
     return Real.from_expression(lambda a, b: b, (x, y), den=lambda a, b: a)
 
@@ -449,9 +449,9 @@ class Orientation:
 
     def __str__(self):
         """``atan2(Y, X)`` of the canonical direction (:meth:`direction`)."""
-        from .real import _unlimited_int_str
+        from .real import unlimited_int_str
         X, Y = self.direction()
-        with _unlimited_int_str():  # exact output has no digit limit
+        with unlimited_int_str():  # exact output has no digit limit
             return f"atan2({Y}, {X})"
 
     def __repr__(self):
@@ -577,10 +577,10 @@ def maybe_multiple_of_2pi(ball) -> bool:
 
 
 def _frac_bounds(b):
-    from ..algebra.poly import _man_exp_to_pq
+    from ..algebra.poly import man_exp_to_pq
     m, r = b.mid(), b.rad()
-    mq = Fraction(*_man_exp_to_pq(m))
-    rq = Fraction(*_man_exp_to_pq(r))
+    mq = Fraction(*man_exp_to_pq(m))
+    rq = Fraction(*man_exp_to_pq(r))
     return mq - rq, mq + rq
 
 
@@ -755,7 +755,7 @@ def display_measure_degrees(a: Orientation, b: Orientation) -> float:
 
 # ------------------------------------------------- measures by comparison
 
-def _measure_ball(a: Orientation, b: Orientation, prec: int):
+def measure_ball(a: Orientation, b: Orientation, prec: int):
     """An arb ball of the ccw measure of [a, b) in [0, 2 pi), or None when
     the ball of b - a straddles a multiple of 2 pi at this precision."""
     import flint
@@ -803,7 +803,7 @@ def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -
     if all(_is_rat(v) for v in args):
         qs = [_rat(v) for v in args]
         return cross(*qs) == 0 and dot(*qs) > 0
-    if _same_quadratic_field([as_real(v) for v in args]):
+    if same_quadratic_field([as_real(v) for v in args]):
         # one field Q(sqrt D): the expressions in closed form, no elimination
         return expression_sign(cross, args) == 0 and certified_sign(dot, *args) > 0
     if a == c and b == d or a == d and b == c:
@@ -860,8 +860,8 @@ def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) 
     (b - a == d - c iff b + c == d + a), never by building a difference."""
     m1 = m2 = None
     for prec in (64, 256, 1024):
-        m1 = _measure_ball(a, b, prec) if not a == b else _zero_ball()
-        m2 = _measure_ball(c, d, prec) if not c == d else _zero_ball()
+        m1 = measure_ball(a, b, prec) if not a == b else _zero_ball()
+        m2 = measure_ball(c, d, prec) if not c == d else _zero_ball()
         if m1 is None or m2 is None:
             continue
         if m1 < m2:
@@ -872,8 +872,8 @@ def measure_cmp(a: Orientation, b: Orientation, c: Orientation, d: Orientation) 
         return 0
     prec = 2048
     while True:
-        m1 = _measure_ball(a, b, prec) if not a == b else _zero_ball()
-        m2 = _measure_ball(c, d, prec) if not c == d else _zero_ball()
+        m1 = measure_ball(a, b, prec) if not a == b else _zero_ball()
+        m2 = measure_ball(c, d, prec) if not c == d else _zero_ball()
         if m1 is not None and m2 is not None:
             if m1 < m2:
                 return -1
@@ -1033,14 +1033,14 @@ def simplest_direction_between(lo: "Orientation", hi: "Orientation", precisions=
     from .rationals import simplest_between
 
     for prec in precisions:
-        M = _measure_ball(lo, hi, prec)
+        M = measure_ball(lo, hi, prec)
         if M is None or not M > 0:
             continue
         undecided = False
         for x, y in _CANDIDATES:
             if _is_int_dir(lo, x, y) or _is_int_dir(hi, x, y):
                 continue                          # an end of the open arc
-            m = _measure_ball(lo, Orientation._from_ints(x, y), prec)
+            m = measure_ball(lo, Orientation._from_ints(x, y), prec)
             if m is None:
                 undecided = True
                 break
@@ -1059,7 +1059,7 @@ def simplest_direction_between(lo: "Orientation", hi: "Orientation", precisions=
             if axis is not None:           # lo on an axis: q exact, lo's slope 0 after the turns
                 q, a = axis, flint.arb(0)
             else:
-                t = _measure_ball(ZERO, lo, prec)
+                t = measure_ball(ZERO, lo, prec)
                 if t is None:
                     continue
                 q = (t / (pi / 2)).floor().unique_fmpz()
@@ -1108,7 +1108,7 @@ def slope(x, y):
     """
     from .real import square
     X, Y = as_real(x), as_real(y)
-    if X.is_rational() or Y.is_rational() or _same_quadratic_field([X, Y]) or same_field(X, Y):
+    if X.is_rational() or Y.is_rational() or same_quadratic_field([X, Y]) or same_field(X, Y):
         return _slope(X, Y)
     q = _rational_slope(X, Y)
     if q is not None:
@@ -1128,12 +1128,12 @@ def _rational_multiple(a, b) -> bool:
     nothing.  The antipodal edges of a centrally symmetric part, computed
     from their own end-points, are told equal this way without the slope
     of vectors whose coordinates lie in different fields."""
-    from .real import _Prec, _arb_bounds
+    from .real import Precision, arb_bounds
     if _canon_known(a) and _canon_known(b):
         return False  # the keys are there already: compare them
     ax, ay, bx, by = a.x, a.y, b.x, b.y
     prec = 128
-    with _Prec(prec + 32):
+    with Precision(prec + 32):
         A, B = to_ball(ax, prec), to_ball(bx, prec)
         if abs(A) < abs(to_ball(ay, prec)):
             ax, ay, bx, by = ay, ax, by, bx
@@ -1143,7 +1143,7 @@ def _rational_multiple(a, b) -> bool:
         r = B / A
     if not r.is_finite() or not r > 0:
         return False
-    lo, hi = _arb_bounds(r)
+    lo, hi = arb_bounds(r)
     q = _simplest_in(lo, hi)
     if q <= 0 or q.denominator.bit_length() + abs(q.numerator).bit_length() > prec // 2:
         return False
@@ -1161,13 +1161,13 @@ def _rational_slope(X, Y):
     normals of parts with algebraic coordinates are often rational directions
     whose coordinates have high degree; this avoids a division eliminating
     over the product of their degrees."""
-    from .real import _Prec, _arb_bounds
+    from .real import Precision, arb_bounds
     prec = 256
-    with _Prec(prec + 32):
+    with Precision(prec + 32):
         b = to_ball(Y, prec) / to_ball(X, prec)
     if not b.is_finite():
         return None
-    lo, hi = _arb_bounds(b)
+    lo, hi = arb_bounds(b)
     q = _simplest_in(lo, hi)
     if q.denominator.bit_length() + abs(q.numerator).bit_length() > prec // 2:
         return None  # no simple rational in a narrow ball: not a rational slope of that size

@@ -209,14 +209,14 @@ class Real:
                 # the ball also narrows the isolating interval (callers such
                 # as rational_between read it after asking for a ball); the
                 # root is irrational, so it lies strictly inside
-                lo, hi = _arb_bounds(b)
+                lo, hi = arb_bounds(b)
                 if lo > self._lo:
                     self._lo = lo
                 if hi < self._hi:
                     self._hi = hi
                 self._balls[prec] = b
                 return b
-        with _Prec(prec + 16):
+        with Precision(prec + 16):
             if self._q is not None:
                 b = flint.arb(P.fq(self._q))
             else:
@@ -400,7 +400,7 @@ class Real:
             factors.append(g)
         prec = 64
         while len(factors) > 1 and prec <= 4096:
-            with _Prec(prec + 32):
+            with Precision(prec + 32):
                 target = ball_of_value(prec)
                 keep = [g for g in factors if _horner_arb([int(c) for c in g.coeffs()], target).contains(0)]
             if keep:
@@ -412,10 +412,10 @@ class Real:
                 c = g.coeffs()
                 cands.append(Real(Fraction(-int(c[0]), int(c[1]))))
             else:
-                cands += _roots_in_window(g, ball_of_value)
+                cands += roots_in_window(g, ball_of_value)
         prec = 64
         while True:
-            with _Prec(prec + 32):
+            with Precision(prec + 32):
                 target = ball_of_value(prec)
             hits = [c for c in cands if c._ball(prec).overlaps(target)]
             if len(hits) == 1:
@@ -465,7 +465,7 @@ class Real:
         # f(x - q): compose with a linear polynomial over Q, then clear denominators
         f = flint.fmpq_poly([int(c) for c in self._f.coeffs()])
         lin = flint.fmpq_poly([P.fq(-q), 1])
-        g = _fmpq_to_fmpz(f(lin))
+        g = fmpq_to_fmpz(f(lin))
         r = Real._algebraic(g, self._lo + q, self._hi + q)
         if self._quad is not None:
             a, b, D = self._quad
@@ -645,7 +645,7 @@ class Real:
 
     # ------------------------------------------------------------- printing
     def __str__(self):
-        with _unlimited_int_str():
+        with unlimited_int_str():
             return self._str()
 
     def _str(self):
@@ -704,7 +704,7 @@ class working_precision:
         return False
 
 
-class _unlimited_int_str:
+class unlimited_int_str:
     """Exact output may need integers longer than Python's default 4300-digit
     str() limit; lift it while printing (input limits are enforced by the
     parser, not by this)."""
@@ -720,7 +720,7 @@ class _unlimited_int_str:
         return False
 
 
-_Prec = working_precision  # the one precision context (old private name)
+Precision = working_precision  # the one precision context (old private name)
 
 
 def current_precision() -> int:
@@ -840,25 +840,25 @@ def _eliminant(num, args, den):
     return E.eliminate(num, den, slots, [a._f for a in alg])
 
 
-def _roots_in_window(g, ball_of_value):
+def roots_in_window(g, ball_of_value):
     """[the root of the irreducible g (degree >= 2) that the value's balls
     enclose, with the ball as its isolating interval], or [] when g has no
     root there.  Descartes' rule on the window decides: 0 sign variations
     proves there is no root, 1 proves exactly one; more and the precision
     doubles (a few counts instead of isolating every root of g, which is
     slow for high degrees and for clustered roots)."""
-    from ..algebra.poly import _man_exp_to_pq, _descartes
+    from ..algebra.poly import man_exp_to_pq, descartes_bound
     n = g.degree()
     prec = 64
     while True:
-        with _Prec(prec + 32):
+        with Precision(prec + 32):
             w = ball_of_value(prec)
         if w.is_finite():
-            m = Fraction(*_man_exp_to_pq(w.mid()))
-            r = Fraction(*_man_exp_to_pq(w.rad()))
+            m = Fraction(*man_exp_to_pq(w.mid()))
+            r = Fraction(*man_exp_to_pq(w.rad()))
             r = r + r / 4 + abs(m) / (1 << (prec + 8)) + Fraction(1, 1 << (4 * prec))
             lo, hi = m - r, m + r
-            v = _descartes(g, n, lo, hi)
+            v = descartes_bound(g, n, lo, hi)
             if v == 0:
                 return []
             if v == 1:
@@ -882,7 +882,7 @@ def _quadratic_form(x: "Real"):
     return x._quad
 
 
-def _arb_bounds(b):
+def arb_bounds(b):
     """Exact rational end-points (mid -+ rad) of an arb ball."""
     mm, me = b.mid().man_exp()
     rm, re_ = b.rad().man_exp()
@@ -898,7 +898,7 @@ def _quadratic_ball(quad, prec: int):
     a, b, D = quad
     wp = prec + 40
     for _ in range(4):
-        with _Prec(wp):
+        with Precision(wp):
             v = flint.arb(P.fq(a)) + flint.arb(P.fq(b)) * flint.arb(D).sqrt()
             if not v.contains(0) and v.rad() < _pow2(-prec) * abs(v.mid()):
                 return v
@@ -906,7 +906,7 @@ def _quadratic_ball(quad, prec: int):
     return None
 
 
-def _same_quadratic_field(args):
+def same_quadratic_field(args):
     """True when every irrational argument is a quadratic irrational and all
     lie in one field Q(sqrt D) (products of their radicands are squares)."""
     D0 = None
@@ -960,7 +960,7 @@ def _quadratic_op(x: "Real", y: "Real", multiply: bool):
     return _from_quadratic(a1 + a2, b1 + b2, D1)
 
 
-def _fmpq_to_fmpz(f: "flint.fmpq_poly") -> "flint.fmpz_poly":
+def fmpq_to_fmpz(f: "flint.fmpq_poly") -> "flint.fmpz_poly":
     coeffs = [Fraction(int(c.p), int(c.q)) for c in f.coeffs()]
     return P.primitive(P.poly_from_fractions(coeffs))
 
@@ -1092,7 +1092,7 @@ def ball_sign(fn, args, precs=(64, 160, 640)):
     (-1, None)
     """
     for prec in precs:
-        with _Prec(prec + 32):
+        with Precision(prec + 32):
             v = fn(*[to_ball(a, prec) for a in args])
         if v > 0:
             FILTER_STATS["filter"] += 1
@@ -1164,7 +1164,7 @@ def expression_sign(fn, args) -> int:
     if all(a._q is not None for a in args):
         v = Fraction(fn(*[a._q for a in args]))
         return (v > 0) - (v < 0)
-    if _same_quadratic_field(args):
+    if same_quadratic_field(args):
         # one field Q(sqrt D): the value in closed form (no elimination)
         return as_real(fn(*args)).sign()
     if _field.shares_fields(args):
@@ -1178,7 +1178,7 @@ def expression_sign(fn, args) -> int:
         # a costly eliminant: a non-zero value is usually decided by balls
         # of a few thousand bits, far cheaper (a zero still needs the proof)
         for prec in (1280, 5120):
-            with _Prec(prec + 32):
+            with Precision(prec + 32):
                 v = fn(*[to_ball(a, prec) for a in args])
             if v > 0:
                 return 1
@@ -1205,7 +1205,7 @@ def expression_sign(fn, args) -> int:
         bound = flint.arb(P.fq(Fraction(a0, a0 + mx)))
     prec = 64
     while True:
-        with _Prec(prec + 32):
+        with Precision(prec + 32):
             v = fn(*[to_ball(a, prec) for a in args])
             if v > 0:
                 return 1
@@ -1228,7 +1228,7 @@ def poly_sign_at(f, x) -> int:
         return P.sign_at(f, x._q)
     coeffs = [int(c) for c in f.coeffs()]
     prec = 64
-    with _Prec(prec + 32):
+    with Precision(prec + 32):
         b = _horner_arb(coeffs, x._ball(prec))
     if b > 0 or b < 0:
         FILTER_STATS["filter"] += 1
@@ -1238,7 +1238,7 @@ def poly_sign_at(f, x) -> int:
         return 0
     while True:
         prec *= 2
-        with _Prec(prec + 32):
+        with Precision(prec + 32):
             b = _horner_arb(coeffs, x._ball(prec))
         if b > 0:
             return 1
@@ -1291,13 +1291,13 @@ def ball_to_float(ball_at, max_prec: int = 1 << 16) -> float:
     correctly), so the result is the correctly rounded value.  Raises
     OverflowError beyond the float range; returns the midpoint's float if
     max_prec does not settle it (the value would be a float tie)."""
-    from ..algebra.poly import _man_exp_to_pq
+    from ..algebra.poly import man_exp_to_pq
     prec = 64
     while True:
         b = ball_at(prec)
         if b.is_finite():
-            m = Fraction(*_man_exp_to_pq(b.mid()))
-            r = Fraction(*_man_exp_to_pq(b.rad()))
+            m = Fraction(*man_exp_to_pq(b.mid()))
+            r = Fraction(*man_exp_to_pq(b.rad()))
             lo, hi = float(m - r), float(m + r)
             if lo == hi or prec >= max_prec:
                 return lo if lo == hi else float(m)

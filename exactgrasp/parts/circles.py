@@ -151,7 +151,7 @@ def _sgn(v) -> int:
     return (v > 0) - (v < 0)
 
 
-def _f_sign(sr, rho2, w, theta: Orientation) -> int:
+def support_sign(sr, rho2, w, theta: Orientation) -> int:
     """sign of rho - w.n(theta), n(theta) = (theta.y, theta.x)/|theta|:
     sign(rho |theta| - L), L = w.(theta.y, theta.x).  A ball filter on the
     inputs first; exact arithmetic (:func:`_sign_rho_sqrtN_minus_L`) only
@@ -207,8 +207,8 @@ def _tangent_orientations(rho, sr, rho2, w, window=None):
         return [o]
     sgns = (1, -1)
     if window is not None:
-        from ..numbers.real import working_precision as _Prec, to_ball
-        with _Prec(96):
+        from ..numbers.real import working_precision as Precision, to_ball
+        with Precision(96):
             bw = (to_ball(wx, 64), to_ball(wy, 64))
             br = sr * to_ball(rho2, 64).sqrt()
             bq = (to_ball(W2, 64) - to_ball(rho2, 64)).sqrt()
@@ -349,7 +349,7 @@ def support_difference_runs(rho, sr, rho2, w, lo: Orientation, hi: Orientation):
     for s, e in zip(pts, pts[1:]):
         if s == e:
             continue
-        sign = _f_sign(sr, rho2, w, orientation_between(s, e))
+        sign = support_sign(sr, rho2, w, orientation_between(s, e))
         if runs and runs[-1][2] == sign:
             runs[-1] = (runs[-1][0], e, sign)
         else:

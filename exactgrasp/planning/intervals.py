@@ -41,13 +41,13 @@ from .nice import nice_direction
 
 __all__ = ["IntervalPlan", "interval_plan", "applies", "ramp_lower_bound"]
 
-_P = 64
+ENCLOSURE_BITS = 64
 _ZERO = Orientation(1, 0)
 
 
-def _ball_bounds(b):
+def ball_bounds(b):
     """Integer bounds (lo, hi) with lo <= 2^P * b <= hi for an arb ball b."""
-    s = b * (2 ** _P)
+    s = b * (2 ** ENCLOSURE_BITS)
     m, e = s.lower().man_exp()
     lo = int(m) << int(e) if e >= 0 else int(m) >> int(-e)
     m, e = s.upper().man_exp()
@@ -55,25 +55,25 @@ def _ball_bounds(b):
     return lo, hi
 
 
-def _angle_bounds(o: Orientation):
+def angle_bounds(o: Orientation):
     """Certified integer bounds of 2^P times the angle of o in [0, 2 pi)."""
-    with working_precision(_P + 64, exactly=True):
+    with working_precision(ENCLOSURE_BITS + 64, exactly=True):
         if o.is_rational():
             b = atan2_ball(o.y, o.x)
         else:
-            b = o.angle_ball(_P + 32)
+            b = o.angle_ball(ENCLOSURE_BITS + 32)
         h = o.half()
         pi = pi_ball()
         if (h == 0 and b.mid() < -1) or (h == 1 and b.mid() < 1.5):
             b = b + 2 * pi
-        lo, hi = _ball_bounds(b)
+        lo, hi = ball_bounds(b)
     # the representative lies in its half: clamp (keeps the bounds certified)
     return lo, hi
 
 
-def _two_pi_bounds():
-    with working_precision(_P + 64, exactly=True):
-        return _ball_bounds(2 * pi_ball())
+def two_pi_bounds():
+    with working_precision(ENCLOSURE_BITS + 64, exactly=True):
+        return ball_bounds(2 * pi_ball())
 
 
 def applies(amap) -> str:
@@ -119,7 +119,7 @@ class IntervalPlan:
     stalled: bool = False
 
 
-class _Lift:
+class Lift:
     """Lifted starts and fixed points with certified integer enclosures."""
 
     def __init__(self, g):
@@ -127,10 +127,10 @@ class _Lift:
         self.n = n = len(ps)
         self.s = [p.start for p in ps]
         self.f = [p.fixed for p in ps]
-        tp = _two_pi_bounds()
+        tp = two_pi_bounds()
         self.tp = tp
-        sb = [_angle_bounds(o) for o in self.s]
-        fb = [_angle_bounds(o) for o in self.f]
+        sb = [angle_bounds(o) for o in self.s]
+        fb = [angle_bounds(o) for o in self.f]
         # wraps of the fixed points: one descent going round (monotone)
         c = 0
         for i in range(1, n):
@@ -153,18 +153,18 @@ class _Lift:
 _LIFTS = {}
 
 
-def lift_of(g) -> _Lift:
-    """The :class:`_Lift` of a step function, built once per function (Algorithm A and the
+def lift_of(g) -> Lift:
+    """The :class:`Lift` of a step function, built once per function (Algorithm A and the
     margin-optimal class search of :mod:`~exactgrasp.planning.robust` share it)."""
     hit = _LIFTS.get(id(g))
     if hit is None or hit[0] is not g:
         if len(_LIFTS) > 16:
             _LIFTS.clear()
-        hit = _LIFTS[id(g)] = (g, _Lift(g))
+        hit = _LIFTS[id(g)] = (g, Lift(g))
     return hit[1]
 
 
-def _lt(x, y, u, v, exact):
+def lt_differences(x, y, u, v, exact):
     """x - y < u - v for lifted enclosures (x, y, u, v: (lo, hi) pairs),
     i.e. x + v < u + y; ``exact()`` decides (-1/0/1 for x - y vs u - v) when
     the enclosures overlap."""
@@ -200,10 +200,10 @@ def interval_plan(amap, progress=None) -> IntervalPlan:
 
     def width_lt(a, e, c, d):
         """S_e - S_a < S_d - S_c."""
-        return _lt(SL[e], SL[a], SL[d], SL[c], lambda: measure_cmp(st(a), st(e), st(c), st(d)))
+        return lt_differences(SL[e], SL[a], SL[d], SL[c], lambda: measure_cmp(st(a), st(e), st(c), st(d)))
 
     def img_lt_img(j, i, b, a):
-        return _lt(FL[j], FL[i], FL[b], FL[a], lambda: measure_cmp(fx(i), fx(j), fx(a), fx(b)))
+        return lt_differences(FL[j], FL[i], FL[b], FL[a], lambda: measure_cmp(fx(i), fx(j), fx(a), fx(b)))
 
     # the hull of the fixed points (any first squeeze): the shortest run of N of them
     hi0 = 0
@@ -286,8 +286,8 @@ class RampLift:
         self.n = n = len(ps)
         self.N = n // amap.copies
         self.ps = ps
-        self.tp = _two_pi_bounds()
-        self.sb = [_angle_bounds(p.start) for p in ps]
+        self.tp = two_pi_bounds()
+        self.sb = [angle_bounds(p.start) for p in ps]
         self.r = r = next(k for k, p in enumerate(ps) if p.kind == RAMP)
         fmult = {}
         prev_o = ps[(r + 1) % n].start
@@ -306,7 +306,7 @@ class RampLift:
         if prev_m + (1 if ps[r].start < prev_o else 0) != 1:
             raise ValueError("the map does not wrap exactly once")
         self.fmult = fmult
-        self.fb = {k: _angle_bounds(ps[k].fixed) for k in fmult}
+        self.fb = {k: angle_bounds(ps[k].fixed) for k in fmult}
 
     def s(self, i):
         q, k = divmod(i, self.n)
@@ -406,12 +406,12 @@ def hull_length_lo(amap, state):
     hs = hulls_of(state, amap.period, amap.copies)
     if not hs:
         return None
-    tp = _two_pi_bounds()
+    tp = two_pi_bounds()
     out = None
     for h in hs:
         if h.is_point():
             return 0
-        lo, hi = _angle_bounds(h.lo), _angle_bounds(h.hi)
+        lo, hi = angle_bounds(h.lo), angle_bounds(h.hi)
         wrap = 1 if h.hi < h.lo else 0
         v = hi[0] + wrap * tp[0] - lo[1]
         out = v if out is None else min(out, v)

@@ -108,7 +108,7 @@ class MarginCertificate:
 _INDEX = {}
 
 
-def _piece_index(g, p):
+def piece_index(g, p):
     hit = _INDEX.get(id(g))
     if hit is not None and hit[0] is g:
         return hit[1][id(p)]
@@ -260,7 +260,7 @@ class Tracker:
                 p = g._piece_left_of(r)
             else:
                 p = g._piece_left_of(r) if (kind == "open" and tag == "hi") else g.piece_at(r)
-            k = _piece_index(g, p)
+            k = piece_index(g, p)
             if cls is not None and germ is None:
                 want = cls[0 if tag == "lo" else 1]
                 if want != k:
@@ -279,7 +279,7 @@ class Tracker:
             # (docs/planning.md, "Uncertain friction"); the two-sided slacks keep each end in its piece of it
             new.append(amap.collapses(rel[0], rel[1], self.hi[2] == "open"))
         else:
-            new.append(_collapses(amap.g_hi, pcs[0], pcs[1], cls_i[1], rel[0], rel[1]))
+            new.append(hull_collapses(amap.g_hi, pcs[0], pcs[1], cls_i[1], rel[0], rel[1]))
         return out, new, tuple(cls_i)
 
     def advance(self, a, new, cls_i):
@@ -303,7 +303,7 @@ def _pointwise(amap) -> bool:
     return getattr(amap, "is_mu_range", False)
 
 
-def _collapses(g_hi, p_lo, p_hi, k_hi, r_lo, r_hi) -> bool:
+def hull_collapses(g_hi, p_lo, p_hi, k_hi, r_lo, r_hi) -> bool:
     """Both ends land on steps and every piece of g_hi met going ccw from
     r_lo to r_hi (the hull, on the lift) is a step with the lower end's fixed
     point: the whole hull goes to that one orientation (for a
@@ -316,7 +316,7 @@ def _collapses(g_hi, p_lo, p_hi, k_hi, r_lo, r_hi) -> bool:
     q = g_hi.piece_at(r_lo) if not g_hi is None else p_hi
     ps = g_hi.pieces
     n = len(ps)
-    k = _piece_index(g_hi, q)
+    k = piece_index(g_hi, q)
     if k == k_hi and not (_measure(q.start, r_lo) < _measure(q.start, r_hi) or r_lo == r_hi):
         k_stop = None                     # the hull wraps round: a full turn of pieces
     else:
@@ -549,7 +549,7 @@ def _certify_states(amap, acts) -> MarginCertificate:
         for _, c, s in feats:
             r = c + acts[s] - a_i
             p = g.piece_at(r)
-            k = _piece_index(g, p)
+            k = piece_index(g, p)
             slacks += _two_sided(amap, g, p, k, r, i, s, det, "point")
             if p.kind == _R:
                 nf.append(("p", c, s))
@@ -558,7 +558,7 @@ def _certify_states(amap, acts) -> MarginCertificate:
         for (ca, sa), (cb, sb) in arcs:
             ra, rb = ca + acts[sa] - a_i, cb + acts[sb] - a_i
             pa, pb = g.piece_at(ra), g._piece_left_of(rb)
-            ka, kb = _piece_index(g, pa), _piece_index(g, pb)
+            ka, kb = piece_index(g, pa), piece_index(g, pb)
             slacks += _two_sided(amap, g, pa, ka, ra, i, sa, det, "arc start")
             slacks += _two_sided(amap, g, pb, kb, rb, i, sb, det, "arc end")
             n = len(g.pieces)
@@ -687,7 +687,7 @@ _STARTS = {}
 
 
 def _typed_collapses(g_hi, p_lo, p_hi, k_hi, r_lo, r_hi, prec) -> bool:
-    """:func:`_collapses` with the relative ends given as balls."""
+    """:func:`hull_collapses` with the relative ends given as balls."""
     if p_lo.kind == RAMP or p_hi.kind == RAMP or p_lo.full or p_hi.full:
         return False
     F = p_lo.fixed

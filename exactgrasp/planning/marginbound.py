@@ -38,7 +38,7 @@ from __future__ import annotations
 import math
 
 from ..mechanics.steps import RAMP
-from .intervals import _P, RampLift, hull_length_lo
+from .intervals import ENCLOSURE_BITS, RampLift, hull_length_lo
 
 __all__ = ["ramp_margin_infeasible", "ramp_margin_upper_deg", "MAX_PIECES"]
 
@@ -188,14 +188,14 @@ def ramp_margin_upper_deg(amap, k: int, rel: float = 1e-6):
         else:
             lo = mid
     # hi proven infeasible: no plan has class margin >= hi / 4 (rad * 2^-64); in degrees, rounded up
-    return hi / 2.0 ** _P / 4 * 180 / math.pi * (1 + 1e-12)
+    return hi / 2.0 ** ENCLOSURE_BITS / 4 * 180 / math.pi * (1 + 1e-12)
 
 
 # ------------------------------------------- plans that aim for the bound
 
 def _float_levels(lift, k: int, E: float):
     """:func:`_levels` in float64 radians (a guide for :func:`ramp_margin_plan`; decides nothing)."""
-    sc = 2.0 ** _P
+    sc = 2.0 ** ENCLOSURE_BITS
     ys = _levels(lift, k, int(E * sc))
     return [y / sc for y in ys]
 
@@ -213,7 +213,7 @@ def ramp_margin_plan(amap, k: int, E: float):
     lift = _lift_of(amap)
     if lift is None:
         return None
-    sc = 2.0 ** _P
+    sc = 2.0 ** ENCLOSURE_BITS
     ys = _float_levels(lift, k, E)
     if len(ys) < k - 1:
         return None

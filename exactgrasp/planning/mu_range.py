@@ -64,13 +64,13 @@ class MuRangeAction(NondeterministicAction):
     def collapses(self, lo: Orientation, hi: Orientation, hi_open: bool) -> bool:
         """Does the relative arc [lo, hi] lie in one run of steps of
         Gamma_d(HI) with one fixed point (``hi_open``: hi itself excluded)?"""
-        from .margin import _collapses, _piece_index
+        from .margin import hull_collapses, piece_index
         g = self.g_collapse
         if len(g.pieces) == 1 and g.pieces[0].full:
             return False
         p_lo = g.piece_at(lo)
         p_hi = g._piece_left_of(hi) if (hi_open and not lo == hi) else g.piece_at(hi)
-        return _collapses(g, p_lo, p_hi, _piece_index(g, p_hi), lo, hi)
+        return hull_collapses(g, p_lo, p_hi, piece_index(g, p_hi), lo, hi)
 
     def state_collapses(self, state: State, phi: Orientation) -> bool:
         """Does the squeeze at phi collapse the state, for every mu (some hull
@@ -111,14 +111,14 @@ def verify_range(amap: MuRangeAction, actions, start: State = FULL) -> RangeVeri
     squeeze that state lies in one step run of Gamma_d(HI), or when it ends
     as one orientation modulo the period."""
     from .search import hulls_of
-    from .verify import _as_orientation
+    from .verify import as_orientation
     if amap.period is None:
         return RangeVerification(False, None, (), "the map is a single full ramp: the part behaves like a disk")
     s = start
     states = []
     at = None
     for i, a in enumerate(actions):
-        a = _as_orientation(a)
+        a = as_orientation(a)
         if at is None and i > 0 and amap.state_collapses(s, a):
             at = i + 1
         s = amap.image(s, a)
@@ -158,7 +158,7 @@ def search_range(amap: MuRangeAction, max_levels: int | None = None, progress=No
     import networkx as nx
     from ..numbers.orientation import display_measure_degrees
     from .nice import nice_direction
-    from .search import (SearchOutcome, _cheap_rep, _edge_attrs, _non_dominated, action_classes, hull_image,
+    from .search import (SearchOutcome, cheap_rep, edge_attrs, non_dominated, action_classes, hull_image,
                          hulls_of)
     T, k = amap.period, amap.copies
     G = nx.DiGraph()
@@ -176,7 +176,7 @@ def search_range(amap: MuRangeAction, max_levels: int | None = None, progress=No
     for h in hulls_of(first, T, k):
         nid = G.number_of_nodes()
         G.add_node(nid, label=h.label(), depth=1, goal=False, measure_deg=h.length.degrees())
-        G.add_edge(0, nid, **_edge_attrs(("any", _ZERO, _ZERO, _ZERO), _ZERO))
+        G.add_edge(0, nid, **edge_attrs(("any", _ZERO, _ZERO, _ZERO), _ZERO))
         frontier.append((h, nid, [_ZERO]))
     seen = [h for h, _, _ in frontier]
     for level in range(1, max_levels + 1):
@@ -186,7 +186,7 @@ def search_range(amap: MuRangeAction, max_levels: int | None = None, progress=No
         cands = []
         for h, nid, acts in frontier:
             feats = [h.lo] if h.is_point() else [h.lo, h.hi]
-            for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep):
+            for cls in action_classes(feats, amap.starts, T, k, rep=cheap_rep):
                 if open_only and cls[0] == "at":
                     continue
                 phi = cls[3]
@@ -205,10 +205,10 @@ def search_range(amap: MuRangeAction, max_levels: int | None = None, progress=No
                 phi = nice
             nid2 = G.number_of_nodes()
             G.add_node(nid2, label="one orientation for every mu", depth=level + 1, goal=True, measure_deg=0.0)
-            G.add_edge(nid, nid2, **_edge_attrs((cls[0], cls[1], cls[2], phi), phi))
+            G.add_edge(nid, nid2, **edge_attrs((cls[0], cls[1], cls[2], phi), phi))
             return SearchOutcome(acts + [phi], False, G, levels=level)
         cands = [c for c in cands if not any(o.at_least_as_good(c[0]) for o in seen)]
-        keep = _non_dominated([c[0] for c in cands])
+        keep = non_dominated([c[0] for c in cands])
         if not keep:
             return SearchOutcome(None, False, G, exhausted=True, levels=level)
         nxt = []
@@ -217,10 +217,10 @@ def search_range(amap: MuRangeAction, max_levels: int | None = None, progress=No
                 if c[0] is h2:
                     nid2 = G.number_of_nodes()
                     G.add_node(nid2, label=h2.label(), depth=level + 1, goal=False, measure_deg=h2.length.degrees())
-                    G.add_edge(c[1], nid2, **_edge_attrs(c[3], c[3][3]))
+                    G.add_edge(c[1], nid2, **edge_attrs(c[3], c[3][3]))
                     nxt.append((h2, nid2, c[2]))
                     break
-        seen = _non_dominated(seen + keep)
+        seen = non_dominated(seen + keep)
         frontier = nxt
     return SearchOutcome(None, False, G, levels=max_levels)
 
@@ -314,7 +314,7 @@ def search_range_margin(amap: MuRangeAction, max_levels: int | None = None, widt
     least class width so far); the goal is the first level where some open
     class puts a hull into one step run of Gamma_d(HI), and of those the
     widest is returned.  Sound, not complete; None when none is found."""
-    from .search import SearchOutcome, _WKey, _spread, action_classes, hull_image, hulls_of, _cheap_rep
+    from .search import SearchOutcome, WKey, spread_actions, action_classes, hull_image, hulls_of, cheap_rep
     import networkx as nx
     T, k = amap.period, amap.copies
     G = nx.DiGraph()
@@ -331,25 +331,25 @@ def search_range_margin(amap: MuRangeAction, max_levels: int | None = None, widt
             progress(level, len(front))
         cands, goals = [], []
         for h, w, acts in front:
-            for cls in action_classes([h.lo, h.hi], amap.starts, T, k, rep=_cheap_rep):
+            for cls in action_classes([h.lo, h.hi], amap.starts, T, k, rep=cheap_rep):
                 if cls[0] != "open":
                     continue
                 budget -= 3
                 if budget < 0:
                     return SearchOutcome(None, False, G, levels=level)
-                for phi, cw in _spread(cls[1], cls[2]):
+                for phi, cw in spread_actions(cls[1], cls[2]):
                     w2 = cw if w is None or cw < w else w
                     if amap.collapses(h.lo - phi, h.hi - phi, not h.hc):
                         goals.append((w2, acts + [phi]))
                     else:
                         cands.append((hull_image(amap, h, phi), w2, acts + [phi]))
         if goals:
-            best = max(goals, key=lambda gl: _WKey(gl[0]))
+            best = max(goals, key=lambda gl: WKey(gl[0]))
             return SearchOutcome(best[1], False, G, levels=level)
-        cands.sort(key=lambda c: _WKey(c[1]), reverse=True)
+        cands.sort(key=lambda c: WKey(c[1]), reverse=True)
         keep = []
         for c in cands:
-            if any(o[0].at_least_as_good(c[0]) and not _WKey(o[1]) < _WKey(c[1]) for o in keep):
+            if any(o[0].at_least_as_good(c[0]) and not WKey(o[1]) < WKey(c[1]) for o in keep):
                 continue
             keep.append(c)
         if len(keep) > width:
@@ -414,7 +414,7 @@ def _path_graph(amap, actions, ver):
     """The plan as a path graph: each node the hull of the orientations
     possible for some mu after that squeeze (exact labels)."""
     import networkx as nx
-    from .search import _edge_attrs, hulls_of
+    from .search import edge_attrs, hulls_of
     G = nx.DiGraph()
     G.add_node(0, label="S^1", depth=0, goal=False)
     for d, (a, st) in enumerate(zip(actions, ver.states), 1):
@@ -422,5 +422,5 @@ def _path_graph(amap, actions, ver):
         label = "S^1" if not hs else hs[0].label()
         goal = ver.collapsed_at is not None and d >= ver.collapsed_at
         G.add_node(d, label=label, depth=d, goal=goal)
-        G.add_edge(d - 1, d, **_edge_attrs(("any", a, a, a) if d == 1 else ("at", a, a, a), a))
+        G.add_edge(d - 1, d, **edge_attrs(("any", a, a, a) if d == 1 else ("at", a, a, a), a))
     return G

@@ -342,7 +342,7 @@ def _interval_result(amap, progress, base, verify=True) -> PlanResult:
     """Algorithm A with its certificate, as a PlanResult with a path graph."""
     import networkx as nx
     from ..numbers.orientation import display_measure_degrees
-    from .search import _edge_attrs
+    from .search import edge_attrs
     algorithm = "A (step function: widest runs with shorter images, two-pointer sweep; interval lower bound)"
     r = interval_plan(amap, progress=progress)
     G = nx.DiGraph()
@@ -355,7 +355,7 @@ def _interval_result(amap, progress, base, verify=True) -> PlanResult:
         G.add_node(d, label=f"{{{lo}}}" if point else f"[{lo}, {hi}]", depth=d, goal=d == len(r.actions),
                    measure_deg=0.0 if point else display_measure_degrees(lo, hi))
         cls = ("any", phi, phi, phi) if d == 1 else ("open", r.classes[d - 2][0], r.classes[d - 2][1], phi)
-        G.add_edge(d - 1, d, **_edge_attrs(cls, phi))
+        G.add_edge(d - 1, d, **edge_attrs(cls, phi))
     G.graph["lower_bound"] = r.lower_bound
     G.graph["widths_deg"] = ", ".join(f"{w:.6f}" for w in r.widths_deg)
     if verify:

@@ -41,9 +41,9 @@ from ..mechanics.steps import RAMP
 from ..numbers import Orientation
 from ..numbers.orientation import measure_cmp
 from ..numbers.real import pi_ball
-from .intervals import _Lift, _angle_bounds
+from .intervals import Lift, angle_bounds
 from .nice import nice_direction
-from .robust import _angle_of_deg
+from .robust import angle_of_deg
 
 __all__ = ["mixed_applies", "MixedIntervalPlan", "mixed_interval_plan", "mixed_margin_chain",
            "chain_actions", "chain_certificate", "ChainCertificate", "best_mixed_plan"]
@@ -85,10 +85,10 @@ class _Map:
         self.N = 1 if self.single else self.n // copies
         if not self.single:
             import numpy as np
-            from .intervals import _P
-            self.lift = _Lift(g)
+            from .intervals import ENCLOSURE_BITS
+            self.lift = Lift(g)
             self.SL, self.FL = self.lift.SL, self.lift.FL
-            sc = float(2 ** _P)
+            sc = float(2 ** ENCLOSURE_BITS)
             # float64 radians of the lifted values (enclosure midpoints, error below 1e-14): a filter only
             self.S = np.array([(lo + hi) / 2 / sc for lo, hi in self.SL], dtype=float)
             self.F = np.array([(lo + hi) / 2 / sc for lo, hi in self.FL], dtype=float)
@@ -358,7 +358,7 @@ def mixed_margin_chain(fam: _Family, k: int, E: Orientation):
     (first, runs) or None."""
     if k < 2:
         return None
-    eb = _angle_bounds(E)
+    eb = angle_bounds(E)
     levels = [fam.widest_step()]
     if levels[0] is None:
         return None
@@ -457,7 +457,7 @@ def best_mixed_plan(maps, copies: int, k: int, rel: float = 1e-5, iters: int = 4
             break
         mid = (lo_deg + hi_deg) / 2 if (lo_deg > 0 and hi_deg / lo_deg < 8) else \
             math.sqrt(max(lo_deg, hi_deg * 1e-9) * hi_deg)
-        E = _angle_of_deg(mid)
+        E = angle_of_deg(mid)
         ch = mixed_margin_chain(fam, k, E)
         Ed = E.degrees()
         if ch is not None:
@@ -489,8 +489,8 @@ class _Table:
     image of the circle."""
 
     def __init__(self, sb, fb, ramp, copies, L1):
-        from .intervals import _two_pi_bounds
-        tp = _two_pi_bounds()
+        from .intervals import two_pi_bounds
+        tp = two_pi_bounds()
         n = len(sb)
         S, c = [], 0
         for k, b in enumerate(sb):
@@ -526,13 +526,13 @@ class _Table:
 
 
 def _ball_int_bounds(ball):
-    from .intervals import _ball_bounds
+    from .intervals import ball_bounds
     from ..numbers.real import working_precision
     with working_precision(160, exactly=True):
         two_pi = 2 * pi_ball()
         if float(ball.mid()) < 0:
             ball = ball + two_pi
-        return _ball_bounds(ball)
+        return ball_bounds(ball)
 
 
 def squeeze_table(amap, copies: int):
@@ -544,8 +544,8 @@ def squeeze_table(amap, copies: int):
         return None
     if any(p.kind != RAMP and not p.contains(p.fixed) for p in ps):
         return None
-    sb = [_angle_bounds(p.start) for p in ps]
-    fb = {k: _angle_bounds(p.fixed) for k, p in enumerate(ps) if p.kind != RAMP}
+    sb = [angle_bounds(p.start) for p in ps]
+    fb = {k: angle_bounds(p.fixed) for k, p in enumerate(ps) if p.kind != RAMP}
     T = Orientation(1, 0) if copies == 1 else None
     if T is None:
         return None
@@ -563,7 +563,7 @@ def push_table(pf, copies: int, prec: int = 128):
         return None
     sb = [_ball_int_bounds(m.angle_ball(prec)) for m in pf.maxima]
     fx = pf.fixed_points()
-    fb = {k: _angle_bounds(o) for k, o in enumerate(fx)}
+    fb = {k: angle_bounds(o) for k, o in enumerate(fx)}
     try:
         t = _Table(sb, fb, [False] * len(sb), copies, 0)
     except ValueError:
@@ -574,15 +574,15 @@ def push_table(pf, copies: int, prec: int = 128):
 
 
 def _hull_lo(hs):
-    from .intervals import _two_pi_bounds
+    from .intervals import two_pi_bounds
     if not hs:
         return None
-    tp = _two_pi_bounds()
+    tp = two_pi_bounds()
     out = None
     for h in hs:
         if h.is_point():
             return 0
-        lo, hi = _angle_bounds(h.lo), _angle_bounds(h.hi)
+        lo, hi = angle_bounds(h.lo), angle_bounds(h.hi)
         wrap = 1 if h.hi < h.lo else 0
         v = hi[0] + wrap * tp[0] - lo[1]
         out = v if out is None else min(out, v)

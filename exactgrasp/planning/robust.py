@@ -77,8 +77,8 @@ def _dir(x):
 
 
 def _pq(m):
-    from ..algebra.poly import _man_exp_to_pq
-    return _man_exp_to_pq(m)
+    from ..algebra.poly import man_exp_to_pq
+    return man_exp_to_pq(m)
 
 
 def centre_plan(amap, actions, band: Fraction = Fraction(1, 100), classes=None, compare: bool = True):
@@ -327,7 +327,7 @@ def add_margin(result):
 
 # ------------------------------------------- step functions: best class margin
 
-def _angle_of_deg(deg: float) -> Orientation:
+def angle_of_deg(deg: float) -> Orientation:
     """A rational direction at about ``deg`` degrees in [0, 180) (double-angle
     form of a rational tangent, so every value is exact)."""
     import math
@@ -344,7 +344,7 @@ def margin_chain(amap, k: int, E: Orientation):
     iff the hull of the fixed points plus E fits in ``X_{k-1}``
     (docs/planning.md, "Margins").  Every comparison exact (enclosures first)."""
     from ..numbers.orientation import measure_cmp
-    from .intervals import _angle_bounds, lift_of
+    from .intervals import angle_bounds, lift_of
     g = amap.g
     copies = amap.copies
     if k < 2:
@@ -356,7 +356,7 @@ def margin_chain(amap, k: int, E: Orientation):
     n = lift.n
     N = n // copies
     SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed
-    eb = _angle_bounds(E)
+    eb = angle_bounds(E)
     cache = {}
 
     def fxe(j):
@@ -439,17 +439,17 @@ class _FloatLift:
 
     def __init__(self, lift):
         import numpy as np
-        from .intervals import _P
-        sc = float(2 ** _P)
+        from .intervals import ENCLOSURE_BITS
+        sc = float(2 ** ENCLOSURE_BITS)
         self.np = np
         self.S = np.array([(lo + hi) / 2 / sc for lo, hi in lift.SL], dtype=float)
         self.F = np.array([(lo + hi) / 2 / sc for lo, hi in lift.FL], dtype=float)
         self.E = 0.0
 
     def set_E(self, E):
-        from .intervals import _P, _angle_bounds
-        eb = _angle_bounds(E)
-        self.E = (eb[0] + eb[1]) / 2 / float(2 ** _P)
+        from .intervals import ENCLOSURE_BITS, angle_bounds
+        eb = angle_bounds(E)
+        self.E = (eb[0] + eb[1]) / 2 / float(2 ** ENCLOSURE_BITS)
 
     def guide(self, k, N, hull, best, Es):
         """Which of the window widths ``Es`` (radians, a numpy array) admit a
@@ -561,14 +561,14 @@ def _mid_direction(lo: Orientation, hi: Orientation) -> Orientation:
     from ..numbers.orientation import ccw_between
     with working_precision(160, exactly=True):
         a = lo._turn_ball(160)
-        w = _measure_ball(lo, hi)
+        w = measure_ball(lo, hi)
         phi = _dir(a + w / 2)
     if not phi == lo and not phi == hi and ccw_between(lo, phi, hi):
         return phi
     return nice_direction(lo, hi)
 
 
-def _measure_ball(lo, hi):
+def measure_ball(lo, hi):
     """The ccw measure of (lo, hi) as a ball in [0, 2 pi)."""
     d = hi._turn_ball(160) - lo._turn_ball(160)
     if d < 0:
@@ -615,7 +615,7 @@ def best_step_plan(amap, k: int, rel: float = 1e-5, iters: int = 40):
         for mid, want in ((gb[0] * (1 - rel / 4), True), (gb[1] * (1 + rel / 4), False)):
             if mid <= lo_deg or mid >= hi_deg:
                 continue
-            E = _angle_of_deg(mid)
+            E = angle_of_deg(mid)
             ch = margin_chain(amap, k, E)
             if ch is not None:
                 best = ch
@@ -634,7 +634,7 @@ def best_step_plan(amap, k: int, rel: float = 1e-5, iters: int = 40):
         else:
             mid = (lo_deg + hi_deg) / 2 if (lo_deg > 0 and hi_deg / lo_deg < 8) else \
                 math.sqrt(max(lo_deg, hi_deg * 1e-9) * hi_deg)
-        E = _angle_of_deg(mid)
+        E = angle_of_deg(mid)
         ch = margin_chain(amap, k, E)
         if ch is not None:
             best = ch
@@ -687,8 +687,8 @@ def _small_guide_bracket(amap, k, hi_deg, rel, lift, memo):
     functions: the staircase as sorted lists, one width at a time."""
     import bisect
     import math
-    from .intervals import _P
-    sc = float(2 ** _P)
+    from .intervals import ENCLOSURE_BITS
+    sc = float(2 ** ENCLOSURE_BITS)
     S = [(lo + hi) / 2 / sc for lo, hi in lift.SL]
     F = [(lo + hi) / 2 / sc for lo, hi in lift.FL]
     N = lift.n // amap.copies
@@ -734,7 +734,7 @@ def _chain_memo(amap):
     """(lift, memo) for :func:`margin_chain` with the hull of the fixed points
     (``memo["hi0"]``) and the widest step (``memo["best"]``) found exactly."""
     from ..numbers.orientation import measure_cmp
-    from .intervals import _lt, lift_of
+    from .intervals import lt_differences, lift_of
     g = amap.g
     base = _CHAIN_BASE.get(id(g))
     if base is None or base[0] is not g:
@@ -749,12 +749,12 @@ def _chain_memo(amap):
         SL, FL, st, fx = lift.SL, lift.FL, lift.start, lift.fixed
         hi0 = 0
         for i in range(1, N):
-            if _lt(FL[i + N - 1], FL[i], FL[hi0 + N - 1], FL[hi0],
+            if lt_differences(FL[i + N - 1], FL[i], FL[hi0 + N - 1], FL[hi0],
                    lambda: measure_cmp(fx(i), fx(i + N - 1), fx(hi0), fx(hi0 + N - 1))):
                 hi0 = i
         best = 0
         for i in range(1, N):
-            if _lt(SL[best + 1], SL[best], SL[i + 1], SL[i],
+            if lt_differences(SL[best + 1], SL[best], SL[i + 1], SL[i],
                    lambda: measure_cmp(st(best), st(best + 1), st(i), st(i + 1))):
                 best = i
         memo["hi0"], memo["best"] = hi0, best
@@ -787,7 +787,7 @@ def best_ramp_plan(amap, k: int, rel: float = 1e-4, iters: int = 24):
         out = ramp_margin_plan(amap, k, math.radians(e_deg))
         if out is None:
             return None
-        acts = [_angle_of_deg(math.degrees(a) % 360.0) for a in out[0]]
+        acts = [angle_of_deg(math.degrees(a) % 360.0) for a in out[0]]
         acts[0] = _ZERO
         cert = certify_margin(amap, acts, out[1], check_exact=False)
         if not cert.ok or cert.slack is None or not verify_plan(amap, acts).ok:
@@ -826,7 +826,7 @@ def _simplify(amap, acts, cert, cls, rel: float = 1e-6):
     from .verify import verify_plan
     if not cert.ok or cert.slack is None:
         return acts, cert
-    d = _angle_of_deg(cert.margin_deg * rel)
+    d = angle_of_deg(cert.margin_deg * rel)
     if d == _ZERO:
         return acts, cert
     new = [acts[0]] + [nice_direction(a - d, a + d) for a in acts[1:]]

@@ -163,13 +163,13 @@ def search_states(amap, max_nodes: int = 20000, progress=None, open_only: bool |
         key = _StateKey(state.key())
         if key in ids:
             nid = ids[key]
-            G.add_edge(src, nid, **_edge_attrs(cls, phi))
+            G.add_edge(src, nid, **edge_attrs(cls, phi))
             return nid, False
         nid = len(ids)
         ids[key] = nid
         goal = _is_goal(state, k)
         G.add_node(nid, label=state.label(), depth=depth, goal=goal, points=len(state.points), arcs=len(state.arcs))
-        G.add_edge(src, nid, **_edge_attrs(cls, phi))
+        G.add_edge(src, nid, **edge_attrs(cls, phi))
         parent[nid] = (src, phi)
         world[nid] = state
         queue.append((nid, depth))
@@ -227,7 +227,7 @@ def _sig(v):
     return v
 
 
-def _edge_attrs(cls, phi):
+def edge_attrs(cls, phi):
     kind, lo, hi, _ = cls
     return {"action": str(phi), "action_deg": phi.degrees(), "class": kind,
             "class_lo": str(lo), "class_hi": str(hi)}
@@ -244,7 +244,7 @@ def _path(parent, nid):
 
 # ------------------------------------------------------------------ hulls
 
-def _cheap_rep(lo: Orientation, hi: Orientation) -> Orientation:
+def cheap_rep(lo: Orientation, hi: Orientation) -> Orientation:
     """Some direction strictly inside the open ccw arc (lo, hi): the sum of the
     two direction vectors for arcs below 180 degrees (a positive combination
     lies inside the cone), else the simplest one."""
@@ -335,7 +335,7 @@ def hulls_of(state: State, T, copies):
             j = (i + 1) % m
             last = (i + per) % m
             out.append(Hull(starts[j], ends[last], closed_s[j], closed_s[last]))
-    return _non_dominated(out)
+    return non_dominated(out)
 
 
 class _Key:
@@ -348,7 +348,7 @@ class _Key:
         return self.o < other.o
 
 
-def _non_dominated(hulls):
+def non_dominated(hulls):
     out = []
     for h in hulls:
         if any(o.at_least_as_good(h) for o in out):
@@ -492,7 +492,7 @@ def _det_candidates(g, h: Hull, T, copies, open_only=False):
             cur[tag] = (i - 1) % n
         if in_period:
             nxt = groups[gi + 1][0] if gi + 1 < m else groups[0][0]
-            rep = _cheap_rep(phi, nxt)
+            rep = cheap_rep(phi, nxt)
             cls = ("open", phi, nxt, rep)
             consider(cls, cur["lo"], None if point else cur["hi"], rep)
     if point:
@@ -556,7 +556,7 @@ def search_hulls(amap, max_levels: int | None = None, progress=None, open_only: 
     for h in hulls_of(first, T, k):
         nid = G.number_of_nodes()
         G.add_node(nid, label=h.label(), depth=1, goal=h.is_point(), measure_deg=h.length.degrees())
-        G.add_edge(0, nid, **_edge_attrs(("any", _ZERO, _ZERO, _ZERO), _ZERO))
+        G.add_edge(0, nid, **edge_attrs(("any", _ZERO, _ZERO, _ZERO), _ZERO))
         frontier.append((h, nid, [_ZERO]))
     seen = [h for h, _, _ in frontier]
     for level in range(1, max_levels + 1):
@@ -575,13 +575,13 @@ def search_hulls(amap, max_levels: int | None = None, progress=None, open_only: 
             else:
                 feats = [h.lo] if h.is_point() else [h.lo, h.hi]
                 pairs = [(cls, hull_image(amap, h, cls[3]))
-                         for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep)
+                         for cls in action_classes(feats, amap.starts, T, k, rep=cheap_rep)
                          if not (open_only and cls[0] == "at")]
             for cls, h2 in pairs:
                 if any(o.at_least_as_good(h2) for o in seen):
                     continue
                 cands.append((h2, nid, acts + [cls[3]], cls))
-        keep = _non_dominated([c[0] for c in cands])
+        keep = non_dominated([c[0] for c in cands])
         # the kept ones act with the simplest rational angle of their class when
         # that is as good (always for step functions: the image only rotates)
         for i, c in enumerate(cands):
@@ -601,10 +601,10 @@ def search_hulls(amap, max_levels: int | None = None, progress=None, open_only: 
                     nid2 = G.number_of_nodes()
                     G.add_node(nid2, label=h2.label(), depth=level + 1, goal=h2.is_point(),
                                measure_deg=h2.length.degrees())
-                    G.add_edge(c[1], nid2, **_edge_attrs(c[3], c[3][3]))
+                    G.add_edge(c[1], nid2, **edge_attrs(c[3], c[3][3]))
                     nxt.append((h2, nid2, c[2]))
                     break
-        seen = _non_dominated(seen + keep)
+        seen = non_dominated(seen + keep)
         frontier = nxt
     return SearchOutcome(None, False, G, levels=max_levels)
 
@@ -635,7 +635,7 @@ def search_hulls_margin(amap, max_levels: int, width: int = 32, progress=None, f
     for level in range(1, max_levels + 1):
         done = [f for f in front if f[0].is_point()]
         if done:
-            best = max(done, key=lambda f: _WKey(f[1]))
+            best = max(done, key=lambda f: WKey(f[1]))
             if frontier is None:
                 return SearchOutcome(best[2], False, G, levels=level)
             frontier[level] = best[2]
@@ -649,21 +649,21 @@ def search_hulls_margin(amap, max_levels: int, width: int = 32, progress=None, f
         cands = []
         for h, w, acts in front:
             feats = [h.lo, h.hi]
-            for cls in action_classes(feats, amap.starts, T, k, rep=_cheap_rep):
+            for cls in action_classes(feats, amap.starts, T, k, rep=cheap_rep):
                 if cls[0] != "open":
                     continue
                 budget -= 3
                 if budget < 0:
                     return SearchOutcome(None, False, G, levels=level)
-                for phi, cw in _spread(cls[1], cls[2]):
+                for phi, cw in spread_actions(cls[1], cls[2]):
                     h2 = hull_image(amap, h, phi)
                     w2 = cw if w is None or cw < w else w
                     cands.append((h2, w2, acts + [phi]))
         # Pareto front: drop a candidate when another fits inside it and is at least as wide
-        cands.sort(key=lambda c: _WKey(c[1]), reverse=True)
+        cands.sort(key=lambda c: WKey(c[1]), reverse=True)
         keep = []
         for c in cands:
-            if any(o[0].at_least_as_good(c[0]) and not _WKey(o[1]) < _WKey(c[1]) for o in keep):
+            if any(o[0].at_least_as_good(c[0]) and not WKey(o[1]) < WKey(c[1]) for o in keep):
                 continue
             keep.append(c)
         if len(keep) > width:       # keep the extremes and an even spread between them
@@ -675,7 +675,7 @@ def search_hulls_margin(amap, max_levels: int, width: int = 32, progress=None, f
     return SearchOutcome(None, False, G, levels=max_levels)
 
 
-def _spread(lo: Orientation, hi: Orientation):
+def spread_actions(lo: Orientation, hi: Orientation):
     """Actions inside the open class (lo, hi), each with twice its distance
     to the nearer class end (the width of the centred window it leaves, in
     degrees, for ranking only): the simplest rational direction of the class and the simplest
@@ -702,7 +702,7 @@ def _twice_nearer(lo, phi, hi) -> float:
     return 2 * min(display_measure_degrees(lo, phi), display_measure_degrees(phi, hi))
 
 
-class _WKey:
+class WKey:
     """Order of class widths, None standing for unbounded."""
 
     __slots__ = ("o",)

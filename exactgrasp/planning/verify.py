@@ -41,7 +41,7 @@ def as_action_map(m):
     return DeterministicAction(m)
 
 
-def _as_orientation(a):
+def as_orientation(a):
     if isinstance(a, Orientation):
         return a
     from fractions import Fraction
@@ -77,7 +77,7 @@ def verify_plan(m, actions, start: State = FULL) -> Verification:
     s = start
     states = []
     for a in actions:
-        s = amap.image(s, _as_orientation(a))
+        s = amap.image(s, as_orientation(a))
         states.append(s)
     k = max(amap.copies, 1)
     if s.is_points() and len(s.points) == k:

@@ -302,13 +302,13 @@ def plot_friction_cones(hull, theta, mu, path, title=None, format=None, F=None):
     import matplotlib
 
     from ..mechanics import contact_events, frictional_orientations
-    from ..mechanics.friction import _contact_points, parse_mu
+    from ..mechanics.friction import contact_points, parse_mu
 
     mu = parse_mu(mu)
     if F is None:
         F = frictional_orientations(hull, mu)
     frictional = F.contains(theta)
-    p, q = _contact_points(_event_at(contact_events(hull), theta), theta)
+    p, q = contact_points(_event_at(contact_events(hull), theta), theta)
     th = theta.radians()
     from ..display import display_atan_degrees, display_scale
 

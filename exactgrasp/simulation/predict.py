@@ -22,7 +22,7 @@ measurement with a stated tolerance; it takes no decision of the library.
 from __future__ import annotations
 
 from ..mechanics import NondeterministicMap, deterministic_map, frictional_orientations
-from ..mechanics.friction_maps import _union_sorted
+from ..mechanics.friction_maps import union_sorted
 from ..numbers import Interval, Orientation
 from ..numbers.orientation import display_measure_degrees
 
@@ -83,7 +83,7 @@ class Predictor:
                 else:
                     rel = nmap.outcomes_of_interval(Interval(rl, rh)) + nmap.outcomes(rh)
                 arcs += [(phi + a, phi + b) for a, b in rel]
-            state = _union_sorted(arcs, _ZERO)
+            state = union_sorted(arcs, _ZERO)
             out.append(state)
         return out
 
