@@ -317,11 +317,15 @@ def test_every_feature_of_the_dual_is_on_its_hull(seed):
     assert len(circles) == len(r.part_spec.arcs)
 
 
-def test_high_degree_breakpoints_run_under_the_budget_not_refused():
+def test_high_degree_breakpoints_run_under_the_budget_not_refused(monkeypatch):
     """A cubic-and-circle part whose Gamma_d has breakpoints of degree 5 is
     no longer refused by degree: the dual is built and verified in a child
-    under the CPU budget, and a budget too small for this input is said in
-    one line (feasible, nothing handed out, never an unverified part)."""
+    under the CPU budget (about a second of CPU since the number fields of
+    exactgrasp.numbers.field), and a budget too small for the work is said
+    in one line (feasible, nothing handed out, never an unverified part).
+    For the second half the child is given a job that never ends, so the
+    budget, not the input's speed, decides."""
+    import importlib
     import sys
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).parent))
@@ -329,7 +333,16 @@ def test_high_degree_breakpoints_run_under_the_budget_not_refused():
     from exactgrasp.duality.dual import breakpoint_degree
     g = gamma_d_of(part_from_dict(random_part(0)), "1/10")
     assert breakpoint_degree(g) == 5
-    r = dual(g, verify_budget_s=1)
+    ok = dual(g, verify_budget_s=60)
+    assert ok.feasible and ok.verified and ok.part_spec is not None
+    dual_module = importlib.import_module("exactgrasp.duality.dual")
+
+    def forever(*args, **kwargs):
+        x = 0
+        while True:
+            x += 1
+    monkeypatch.setattr(dual_module, "_build_and_verify", forever)
+    r = dual(g, verify_budget_s=0.5)
     assert r.feasible and not r.verified and r.part_json is None and r.part_spec is None
     assert "budget" in r.reason and "degree 5" in r.reason and "out of reach" not in r.reason
 
