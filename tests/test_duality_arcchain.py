@@ -319,19 +319,28 @@ def test_every_feature_of_the_dual_is_on_its_hull(seed):
 
 def test_high_degree_breakpoints_run_under_the_budget_not_refused():
     """A cubic-and-circle part whose Gamma_d has breakpoints of degree 5 is
-    no longer refused by degree: the dual is built and verified in a child
-    under the CPU budget, and a budget too small for this input is said in
-    one line (feasible, nothing handed out, never an unverified part)."""
+    not refused by degree: the dual is built and verified in a child under
+    the CPU budget (it used to need more than 1 CPU s; since the
+    construction's checks keep cross-field differences as pairs it fits
+    under a small budget).  A budget too small for an input (the degree-6
+    synthetic row of benchmark family (f), about 9 CPU s) is said in one
+    line (feasible, nothing handed out, never an unverified part)."""
     import sys
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).parent))
     from test_stress import random_part
+    from test_duality_degree import _f_row
     from exactgrasp.duality.dual import breakpoint_degree
     g = gamma_d_of(part_from_dict(random_part(0)), "1/10")
     assert breakpoint_degree(g) == 5
-    r = dual(g, verify_budget_s=1)
+    r = dual(g, verify_budget_s=60)
+    assert r.feasible and r.verified and r.part_json is not None
+    check_against_oracle(g, r, samples=3)
+    g6 = _f_row("6")
+    assert breakpoint_degree(g6) == 6
+    r = dual(g6, verify_budget_s=1)
     assert r.feasible and not r.verified and r.part_json is None and r.part_spec is None
-    assert "budget" in r.reason and "degree 5" in r.reason and "out of reach" not in r.reason
+    assert "budget" in r.reason and "degree 6" in r.reason and "out of reach" not in r.reason
 
 
 def test_ellipse_with_a_vertex_verified_within_a_small_budget():

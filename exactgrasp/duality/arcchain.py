@@ -396,15 +396,43 @@ def _dotp(ax, ay, bx, by):
 
 
 def _pos_dot(P, Q) -> bool:
-    return _positive(_dotp, P[0], P[1], Q[0], Q[1])
+    return _dot_sign(P, Q) > 0
 
 
 def _neg_dot(P, Q) -> bool:
-    return _positive(lambda ax, ay, bx, by: -(ax * bx + ay * by), P[0], P[1], Q[0], Q[1])
+    return _dot_sign(P, Q) < 0
+
+
+class _Diff:
+    """The vector ``P - Q`` of two points kept as the pair (never summed):
+    P and Q often lie in different number fields, where the exact
+    difference costs resultants (degree 200 for fields of degree 20 and
+    10); its signs are decided by :func:`_dot_sign` from the four
+    coordinates, through the certified filter."""
+
+    __slots__ = ("p", "q")
+
+    def __init__(self, p, q):
+        self.p, self.q = p, q
 
 
 def _psub(p, r):
-    return (_sub(p[0], r[0]), _sub(p[1], r[1]))
+    return _Diff(p, r)
+
+
+def _dot_sign(D, V) -> int:
+    """sign of ``D . V`` for a vector D (a point or a :class:`_Diff`) and a
+    point V; a difference against a difference enters as its four
+    coordinates."""
+    if isinstance(D, _Diff) and isinstance(V, _Diff):
+        return certified_sign(lambda px, py, qx, qy, rx, ry, sx, sy: (px - qx) * (rx - sx) + (py - qy) * (ry - sy),
+                              D.p[0], D.p[1], D.q[0], D.q[1], V.p[0], V.p[1], V.q[0], V.q[1])
+    if isinstance(V, _Diff):
+        D, V = V, D
+    if isinstance(D, _Diff):
+        return certified_sign(lambda px, py, qx, qy, vx, vy: (px - qx) * vx + (py - qy) * vy,
+                              D.p[0], D.p[1], D.q[0], D.q[1], V[0], V[1])
+    return certified_sign(_dotp, D[0], D[1], V[0], V[1])
 
 
 def _between(lo: float, hi: float) -> Fraction:
