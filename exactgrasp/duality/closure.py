@@ -91,19 +91,74 @@ def paper_closure_product(g):
     """(P, G, lam): the chain's scale after half a turn is P sqrt(G) times
     the first vertex's, and the ray it lands on is -lam times the first ray;
     P = prod over steps of (u.a)/(v.a), G = prod over ramps of |u|^2/|v|^2."""
-    P, G = 1, 1
     half = half_turn(g)
     V = low_degree_vector  # the condition is invariant under positive scalings of the rays
+    pn, pd, gn, gd = [], [], [], []
     for p in half:
         u, v = V(p.start), V(p.end)
         if p.kind == RAMP:
-            G = G * ratio(dot(u, u), dot(v, v))
+            gn.append(dot(u, u))
+            gd.append(dot(v, v))
         else:
             a = V(p.fixed)
-            P = P * ratio(dot(u, a), dot(v, a))
+            pn.append(dot(u, a))
+            pd.append(dot(v, a))
     u0, um = V(half[0].start), V(half[-1].end)
     lam = ratio(-dot(um, u0), dot(u0, u0))
-    return P, G, lam
+    return cancelled_quotient(pn, pd), cancelled_quotient(gn, gd), lam
+
+
+def cancelled_quotient(nums, dens):
+    """``prod(nums) / prod(dens)`` exactly, with equal factors of the two
+    lists cancelled first (exact equality: different minimal polynomials
+    tell two numbers apart at once) and the rest multiplied field by field
+    (:mod:`exactgrasp.numbers.field`: products inside one field are
+    polynomial arithmetic), so that numbers of different fields are
+    multiplied -- by resultants -- only when nothing cancels.  On a
+    mirror-symmetric part every step's factor ``(u.a)/(v.a)`` meets its
+    mirror image's reciprocal: the product is 1 without any multiplication
+    across fields (the paper's chain on the cubic arch over a wedge at
+    mu = 1/4: 6.6 CPU s of resultants before).
+
+    >>> from exactgrasp.numbers import Real
+    >>> s, t = Real.sqrt(2), Real.sqrt(3)
+    >>> cancelled_quotient([s, t, 3], [t, 6, s])
+    Fraction(1, 2)
+    """
+    rest = list(dens)
+    top = []
+    for x in nums:
+        for i, y in enumerate(rest):
+            if x == y:
+                del rest[i]
+                break
+        else:
+            top.append(x)
+    return ratio(_field_product(top), _field_product(rest))
+
+
+def _field_product(xs):
+    """The exact product of xs, rationals first, then each field's numbers
+    together, then the fields' products."""
+    from ..numbers.field import field_rep
+    q = Fraction(1)
+    groups = {}
+    for x in xs:
+        if isinstance(x, (int, Fraction)):
+            q *= x
+            continue
+        rep = field_rep(x)
+        if rep is None:
+            q *= x.to_fraction()
+            continue
+        groups.setdefault(id(rep[0]), []).append(x)
+    out = q.numerator if q.denominator == 1 else q
+    for grp in sorted(groups.values(), key=len, reverse=True):
+        acc = grp[0]
+        for x in grp[1:]:
+            acc = acc * x
+        out = ratio(out * acc, 1) if not isinstance(out, (int, Fraction)) or out != 1 else ratio(acc, 1)
+    return out
 
 
 def _closure_ball_excludes_zero(g, precs=(64, 256)) -> bool:
