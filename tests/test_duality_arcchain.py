@@ -119,17 +119,18 @@ def _exact_to_mpf(v):
         return mp.mpf(b.mid().str(70, radius=False))
 
 
-def support_oracle(part_json):
+def support_oracle(part_json, conv=None):
     """h(theta) of the part file's hull as a function of theta (mpmath):
     max over corners of p . n and over arcs of c . n + r where n lies in
     the arc's normal range, else its end-points (a convex body's support
     function is the max of its features' supports)."""
-    corners = [(_mpf(x), _mpf(y)) for x, y in part_json["points"]]
+    num = conv or _mpf  # conv: for exact numbers instead of part-file strings
+    corners = [(num(x), num(y)) for x, y in part_json["points"]]
     arcs = []
     for a in part_json["arcs"]:
-        c = tuple(_mpf(v) for v in a["center"])
-        f = tuple(_mpf(v) for v in a["from"])
-        t = tuple(_mpf(v) for v in a["to"])
+        c = tuple(num(v) for v in a["center"])
+        f = tuple(num(v) for v in a["from"])
+        t = tuple(num(v) for v in a["to"])
         r = mp.sqrt((f[0] - c[0]) ** 2 + (f[1] - c[1]) ** 2)
         a0 = mp.atan2(f[1] - c[1], f[0] - c[0])
         a1 = mp.atan2(t[1] - c[1], t[0] - c[0])
@@ -155,7 +156,11 @@ def check_against_oracle(g, r, samples=5):
     strictly decreasing towards each step's fixed point and increasing away
     from it -- the definition of the grasp function, checked at 50 digits."""
     assert r.verified
-    h = support_oracle(r.part_json)
+    check_support(g, support_oracle(r.part_json), samples)
+
+
+def check_support(g, h, samples=5):
+    """:func:`check_against_oracle` for a support function h (mpmath)."""
     with mp.workdps(50):
         for p in g.pieces[: len(g.pieces) // 2]:
             # angles of the exact end-points (the float ones are too coarse)

@@ -271,3 +271,49 @@ def test_symmetric_cubic_arch_closes_but_gets_the_arc_chain():
     assert breakpoint_degree(g) == 5 and len(g.pieces) == 16
     r = _check_dual(g)
     assert r.closes and r.construction == "arc-chain"
+
+
+def _exact_part_dict(chain):
+    """The chain's part file (both halves) with the exact numbers instead of
+    their strings (the same features as ArcChain.part_dict)."""
+    from exactgrasp.duality.arcchain import _neg
+    pts, arcs, seen = [], [], set()
+    for sgn in (1, -1):
+        s = (lambda v: v) if sgn > 0 else _neg
+        for f in chain.features:
+            if f[0] == "corner":
+                P = (s(f[1][0]), s(f[1][1]))
+                if P not in seen:
+                    seen.add(P)
+                    pts.append(P)
+            else:
+                _, c, p, q = f
+                arcs.append({"center": [s(c[0]), s(c[1])], "from": [s(q[0]), s(q[1])], "to": [s(p[0]), s(p[1])]})
+    return {"points": pts, "arcs": arcs}
+
+
+def test_degree_ten_row_construction_fast_and_right_file_over_the_limits():
+    """Benchmark family (f), slopes in Q(2^(1/10)) (breakpoints of degree 10,
+    coordinates in fields of degree 20): the arc-chain construction used to
+    run 217 CPU s (its exact checks summed numbers of two fields, degree-200
+    resultants) and then found no configuration; keeping those differences
+    as pairs under the certified filter, it is built at the first
+    refinement in well under a second.  Its support function, evaluated at
+    50 digits from the exact coordinates (no hull, no grasp code), is the
+    input's: constant on ramps, falling towards and rising away from every
+    fixed point.  ``dual`` still hands nothing out, and says why in one
+    line: the written coordinates (19 copies of a 1432-character root()
+    generator each) are over the part-file limits."""
+    import time
+    from exactgrasp.duality.arcchain import arc_chain
+    from test_duality_arcchain import _exact_to_mpf, check_support, support_oracle
+    g = validate(_f_row("10"))
+    assert breakpoint_degree(g) == 10
+    c0 = time.process_time()
+    chain = arc_chain(g)
+    assert time.process_time() - c0 < 20  # measured 0.14 CPU s
+    assert chain.closes()
+    check_support(g, support_oracle(_exact_part_dict(chain), conv=_exact_to_mpf), samples=4)
+    r = dual(g, verify_budget_s=60)
+    assert r.feasible and not r.verified and r.part_json is None and r.part_spec is None
+    assert "part-file limits" in r.reason and "characters is over the limit" in r.reason
