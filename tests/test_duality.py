@@ -394,3 +394,67 @@ def test_paper_closes_filter_agrees_with_the_exact_products(monkeypatch):
     assert fast[-1] and not all(fast)
     monkeypatch.setattr(closure, "_closure_ball_excludes_zero", lambda g: False)
     assert [closure.paper_closes(validate(g)) for g in inputs] == fast
+
+
+@given(st.lists(st.tuples(st.integers(1, 9), st.sampled_from([2, 3, 5, 6])), min_size=1, max_size=5),
+       st.randoms(use_true_random=False))
+@settings(max_examples=30, deadline=None)
+def test_cancelled_quotient_is_the_plain_quotient(terms, rnd):
+    """closure.cancelled_quotient (equal factors cancelled, the rest
+    multiplied field by field) equals prod(nums)/prod(dens) computed
+    naively, on factors a + sqrt(D) shuffled into both lists."""
+    from exactgrasp.duality.closure import cancelled_quotient
+    from exactgrasp.numbers import Real
+    xs = [a + Real.sqrt(D) for a, D in terms]
+    nums = xs + [Q(2, 3)]
+    dens = [x for x in xs if rnd.random() < 0.6] + [Q(5)]
+    rnd.shuffle(dens)
+    want = Q(1)
+    for x in nums:
+        want = want * x
+    for x in dens:
+        want = want / x
+    assert cancelled_quotient(nums, dens) == want
+
+
+def test_paper_closes_on_a_mirror_symmetric_cubic_arch_fast():
+    """benchmarks/bench_every_command.py's cubic arch over a wedge at mu =
+    1/4 (mirror-symmetric: breakpoints of degree 5 in many fields): the
+    paper's chain closes -- decided exactly in well under a second (6.6 CPU
+    s of resultants before the factors were cancelled) -- and the closure
+    product, recomputed at 50 digits from the orientations, is 1."""
+    import time
+    import mpmath as mp
+    from exactgrasp.duality import validate
+    from exactgrasp.duality.closure import half_turn
+    from exactgrasp.mechanics.steps import RAMP
+    from exactgrasp.numbers import Real
+    part = part_from_dict({"curves": [{"x": "-2*(1-t)**3 - 3*(1-t)**2*t + 3*(1-t)*t**2 + 2*t**3",
+                                       "y": "9*t*(1-t)", "t": [0, 1]}], "polygon": [[-2, 0], [0, -2], [2, 0]]})
+    g = validate(gamma_d_of(part, Q(1, 4)))
+    c0 = time.process_time()
+    assert paper_closes(g)
+    assert time.process_time() - c0 < 2
+    with mp.workdps(60):
+        def num(v):  # 60 digits of an exact coordinate (a ball's midpoint for a Real)
+            if isinstance(v, Real):
+                return mp.mpf(v._ball(220).mid().str(70, radius=False))
+            return mp.mpf(Q(v).numerator) / Q(v).denominator
+
+        def vec(o):
+            return [num(o.x), num(o.y)]
+
+        def dot(a, b):
+            return a[0] * b[0] + a[1] * b[1]
+        half = half_turn(g)
+        P = G = mp.mpf(1)
+        for p in half:
+            u, v = vec(p.start), vec(p.end)
+            if p.kind == RAMP:
+                G *= dot(u, u) / dot(v, v)
+            else:
+                a = vec(p.fixed)
+                P *= dot(u, a) / dot(v, a)
+        u0, um = vec(half[0].start), vec(half[-1].end)
+        lam = -dot(um, u0) / dot(u0, u0)
+        assert abs((P * lam) ** 2 * G - 1) < mp.mpf(10) ** -40
