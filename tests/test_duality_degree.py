@@ -317,3 +317,4 @@ def test_degree_ten_row_construction_fast_and_right_file_over_the_limits():
     r = dual(g, verify_budget_s=60)
     assert r.feasible and not r.verified and r.part_json is None and r.part_spec is None
     assert "part-file limits" in r.reason and "characters is over the limit" in r.reason
+    assert r.timings["cpu_s"] < 20  # built and refused in the child in well under the budget

@@ -230,6 +230,7 @@ def _build_and_verify(g, use, name, source, keep=True):
         # construction's search for a closing configuration came back empty
         # (a known limitation, docs/duality.md): say so, hand out nothing
         timings["construct_s"] = time.perf_counter() - t1
+        timings["cpu_s"] = time.process_time() - c1
         return "failed", {"reason": f"a dual exists (closure theorem) but the {use} construction found no closing "
                                     f"configuration: {e}", "timings": timings}
     if not chain.closes():  # pragma: no cover
@@ -244,6 +245,7 @@ def _build_and_verify(g, use, name, source, keep=True):
         # honest failure: the construction exists but its file is over the
         # loader's size limits (too many refined links); never hand it out
         timings["verify_s"] = time.perf_counter() - t2
+        timings["cpu_s"] = time.process_time() - c1
         return "failed", {"reason": f"the dual was built but its coordinates exceed the part-file limits: {e}",
                           "timings": timings}
     hull = convex_hull(spec)
