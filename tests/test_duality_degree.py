@@ -276,10 +276,9 @@ def test_symmetric_cubic_arch_closes_but_gets_the_arc_chain():
 def _exact_part_dict(chain):
     """The chain's part file (both halves) with the exact numbers instead of
     their strings (the same features as ArcChain.part_dict)."""
-    from exactgrasp.duality.arcchain import _neg
     pts, arcs, seen = [], [], set()
     for sgn in (1, -1):
-        s = (lambda v: v) if sgn > 0 else _neg
+        s = (lambda v: v) if sgn > 0 else (lambda v: -v)
         for f in chain.features:
             if f[0] == "corner":
                 P = (s(f[1][0]), s(f[1][1]))
