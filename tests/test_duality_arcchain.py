@@ -119,17 +119,18 @@ def _exact_to_mpf(v):
         return mp.mpf(b.mid().str(70, radius=False))
 
 
-def support_oracle(part_json):
+def support_oracle(part_json, conv=None):
     """h(theta) of the part file's hull as a function of theta (mpmath):
     max over corners of p . n and over arcs of c . n + r where n lies in
     the arc's normal range, else its end-points (a convex body's support
     function is the max of its features' supports)."""
-    corners = [(_mpf(x), _mpf(y)) for x, y in part_json["points"]]
+    num = conv or _mpf  # conv: for exact numbers instead of part-file strings
+    corners = [(num(x), num(y)) for x, y in part_json["points"]]
     arcs = []
     for a in part_json["arcs"]:
-        c = tuple(_mpf(v) for v in a["center"])
-        f = tuple(_mpf(v) for v in a["from"])
-        t = tuple(_mpf(v) for v in a["to"])
+        c = tuple(num(v) for v in a["center"])
+        f = tuple(num(v) for v in a["from"])
+        t = tuple(num(v) for v in a["to"])
         r = mp.sqrt((f[0] - c[0]) ** 2 + (f[1] - c[1]) ** 2)
         a0 = mp.atan2(f[1] - c[1], f[0] - c[0])
         a1 = mp.atan2(t[1] - c[1], t[0] - c[0])
@@ -155,7 +156,11 @@ def check_against_oracle(g, r, samples=5):
     strictly decreasing towards each step's fixed point and increasing away
     from it -- the definition of the grasp function, checked at 50 digits."""
     assert r.verified
-    h = support_oracle(r.part_json)
+    check_support(g, support_oracle(r.part_json), samples)
+
+
+def check_support(g, h, samples=5):
+    """:func:`check_against_oracle` for a support function h (mpmath)."""
     with mp.workdps(50):
         for p in g.pieces[: len(g.pieces) // 2]:
             # angles of the exact end-points (the float ones are too coarse)
@@ -317,34 +322,30 @@ def test_every_feature_of_the_dual_is_on_its_hull(seed):
     assert len(circles) == len(r.part_spec.arcs)
 
 
-def test_high_degree_breakpoints_run_under_the_budget_not_refused(monkeypatch):
+def test_high_degree_breakpoints_run_under_the_budget_not_refused():
     """A cubic-and-circle part whose Gamma_d has breakpoints of degree 5 is
-    no longer refused by degree: the dual is built and verified in a child
-    under the CPU budget (about a second of CPU since the number fields of
-    exactgrasp.numbers.field), and a budget too small for the work is said
-    in one line (feasible, nothing handed out, never an unverified part).
-    For the second half the child is given a job that never ends, so the
-    budget, not the input's speed, decides."""
-    import importlib
+    not refused by degree: the dual is built and verified in a child under
+    the CPU budget (it used to need more than 1 CPU s; since the
+    construction's checks keep cross-field differences as pairs it fits
+    under a small budget).  A budget too small for an input (the degree-6
+    synthetic row of benchmark family (f), about 9 CPU s) is said in one
+    line (feasible, nothing handed out, never an unverified part)."""
     import sys
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).parent))
     from test_stress import random_part
+    from test_duality_degree import _f_row
     from exactgrasp.duality.dual import breakpoint_degree
     g = gamma_d_of(part_from_dict(random_part(0)), "1/10")
     assert breakpoint_degree(g) == 5
-    ok = dual(g, verify_budget_s=60)
-    assert ok.feasible and ok.verified and ok.part_spec is not None
-    dual_module = importlib.import_module("exactgrasp.duality.dual")
-
-    def forever(*args, **kwargs):
-        x = 0
-        while True:
-            x += 1
-    monkeypatch.setattr(dual_module, "_build_and_verify", forever)
-    r = dual(g, verify_budget_s=0.5)
+    r = dual(g, verify_budget_s=60)
+    assert r.feasible and r.verified and r.part_json is not None
+    check_against_oracle(g, r, samples=3)
+    g6 = _f_row("6")
+    assert breakpoint_degree(g6) == 6
+    r = dual(g6, verify_budget_s=1)
     assert r.feasible and not r.verified and r.part_json is None and r.part_spec is None
-    assert "budget" in r.reason and "degree 5" in r.reason and "out of reach" not in r.reason
+    assert "budget" in r.reason and "degree 6" in r.reason and "out of reach" not in r.reason
 
 
 def test_ellipse_with_a_vertex_verified_within_a_small_budget():
