@@ -24,7 +24,7 @@ from .real import Real, ball_sign, certified_sign, as_real, ball_to_float, expre
 __all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
            "simplest_direction_between", "minus_turn",
            "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
-           "sums_equal", "ball_direction_outside"]
+           "sums_equal", "ball_direction_outside", "kept_sum", "kept_negation", "plain_rational"]
 
 
 def _is_rat(v) -> bool:
@@ -312,12 +312,16 @@ class Orientation:
 
     # ---------------------------------------------------------- arithmetic
     def __add__(self, other: "Orientation") -> "Orientation":
+        if type(other) is _Difference:
+            return kept_sum(self, other)
         a, b, c, d = self.x, self.y, other.x, other.y
         if type(a) is int and type(b) is int and type(c) is int and type(d) is int:
             return Orientation(a * c - b * d, a * d + b * c)
         return _product(self, other, False)
 
     def __sub__(self, other: "Orientation") -> "Orientation":
+        if type(other) is _Difference:
+            return _Difference(self, other)
         a, b, c, d = self.x, self.y, other.x, other.y
         if type(a) is int and type(b) is int and type(c) is int and type(d) is int:
             return Orientation(a * c + b * d, b * c - a * d)
@@ -505,6 +509,81 @@ class _Difference(Orientation):
         if self._xy is not None or self._a == self._b:
             return Orientation.degrees(self) if self._xy is not None else 0.0
         return display_measure_degrees(self._b, self._a)
+
+    def __sub__(self, other: "Orientation") -> "Orientation":
+        """(a - b) - c, still kept: ``a - (b + c)`` when b and c are integer
+        directions (one Gaussian-integer product), else the nested pair."""
+        b = self._b
+        if plain_rational(b) and plain_rational(other):
+            return _kept(self._a, b + other)
+        return _Difference(self, other)
+
+    def __add__(self, other: "Orientation") -> "Orientation":
+        """(a - b) + c, still kept (:func:`kept_sum`)."""
+        return kept_sum(self, other)
+
+    def is_rational(self) -> bool:
+        return False if self._xy is None else Orientation.is_rational(self)
+
+
+def plain_rational(o: Orientation) -> bool:
+    """An integer direction that is not a kept pair (nothing is built to tell)."""
+    return type(o) is not _Difference and type(o.x) is int and type(o.y) is int
+
+
+def _kept(a: Orientation, b: Orientation) -> Orientation:
+    """a - b kept as a pair, or built when both are integer directions."""
+    if plain_rational(a) and plain_rational(b):
+        return a - b
+    if plain_rational(b) and b.x > 0 and b.y == 0:
+        return a          # minus zero
+    return _Difference(a, b)
+
+
+def kept_negation(o: Orientation) -> Orientation:
+    """-o without building anything: (a - b) -> (b - a); a plain direction
+    (x, y) -> (x, -y), its canonical key negated (no new division)."""
+    if type(o) is _Difference:
+        return _Difference(o._b, o._a)
+    if plain_rational(o):
+        return Orientation._from_ints(o.x, -o.y)
+    n = Orientation.__new__(Orientation)
+    n.x, n.y, n._pi = o.x, -o.y, None
+    k = o._canon
+    n._canon = None if k is None else ((k[0], -k[1]) if k[0] != 0 else (0, -k[1]))
+    if len(_NEGATIONS) > 50000:
+        _NEGATIONS.clear()
+    _NEGATIONS[id(n)] = (n, o)
+    return n
+
+
+#: kept negations (id -> (negation, source)), so that -o and o cancel as terms
+_NEGATIONS = {}
+
+
+def kept_sum(a: Orientation, b: Orientation) -> Orientation:
+    """a + b for the planner's states, kept as the difference
+    ``a - (-b)`` instead of built: a sum of two algebraic angles (a
+    breakpoint of degree 20 plus an action that is itself a difference of
+    breakpoints) costs an elimination whose degree is the product of
+    theirs, while comparisons of the kept pair are decided on angle balls
+    with exact ties settled termwise (:func:`measure_cmp`, :func:`sums_equal`).
+    Integer directions are multiplied exactly; an algebraic constant plus an
+    integer direction stays the pair (constant, integer offset), and adding
+    more integer directions only updates the offset."""
+    if plain_rational(a) and plain_rational(b):
+        return a + b
+    if type(b) is _Difference and type(a) is not _Difference:
+        a, b = b, a
+    if type(a) is _Difference and plain_rational(b):
+        if plain_rational(a._b):
+            return _kept(a._a, a._b - b)        # (c - r) + q = c - (r - q)
+        return _Difference(a, kept_negation(b))
+    if plain_rational(b):
+        return _kept(a, kept_negation(b))
+    if plain_rational(a):
+        return _kept(b, kept_negation(a))
+    return _Difference(a, kept_negation(b))
 
 
 def minus_turn(phi: Orientation, T: Orientation) -> Orientation:
@@ -779,6 +858,9 @@ def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -
     for prec in (64, 256):
         if not maybe_multiple_of_2pi(a.angle_ball(prec) + b.angle_ball(prec) - c.angle_ball(prec) - d.angle_ball(prec)):
             return False
+    if any(type(o) is _Difference for o in (a, b, c, d)):
+        # kept pairs: flatten to signed plain terms, cancel, decide the rest
+        return _terms_vanish([(1, a), (1, b), (-1, c), (-1, d)])
     # termwise: a = c + s pi and b = d + t pi with s + t even (a copy of a
     # symmetric part's arc against its rotation by pi): keys only, no sum
     if _pairs_match(a, b, c, d) or _pairs_match(a, b, d, c):
@@ -813,6 +895,73 @@ def sums_equal(a: Orientation, b: Orientation, c: Orientation, d: Orientation) -
     # cost far less than one in four variables, whose eliminant has the
     # product of all four degrees
     return _product(a, b, False) == _product(c, d, False)
+
+
+def _flatten(o: Orientation, sign: int, out: list):
+    """Append the signed plain terms of o (kept pairs and kept negations
+    unfolded; nothing is built)."""
+    while True:
+        if type(o) is _Difference:
+            _flatten(o._a, sign, out)
+            o, sign = o._b, -sign
+            continue
+        n = _NEGATIONS.get(id(o))
+        if n is not None and n[0] is o:
+            o, sign = n[1], -sign
+            continue
+        out.append((sign, o))
+        return
+
+
+def _terms_vanish(signed) -> bool:
+    """Is the sum of the signed angles zero modulo 2 pi, exactly?  The
+    angles are flattened into plain terms; identical terms of opposite
+    signs cancel, integer directions are multiplied into one Gaussian
+    integer; the at most four terms left are decided by :func:`sums_equal`
+    on plain orientations (termwise tests, canonical directions), and only
+    a longer remainder builds its sums."""
+    terms = []
+    for sg, o in signed:
+        _flatten(o, sg, terms)
+    rx, ry = 1, 0
+    rest = []
+    for sg, o in terms:
+        if plain_rational(o):
+            x, y = o.x, (o.y if sg > 0 else -o.y)
+            rx, ry = rx * x - ry * y, rx * y + ry * x
+            continue
+        for i, (sg2, o2) in enumerate(rest):
+            if sg2 == -sg and o2 is o:
+                del rest[i]
+                break
+        else:
+            rest.append((sg, o))
+    g = gcd(rx, ry)
+    rat = Orientation._from_ints(rx // g, ry // g)
+    if not (rat.x > 0 and rat.y == 0):
+        rest.append((1, rat))
+    if not rest:
+        return True
+    if len(rest) == 1:
+        return rest[0][1] == ZERO
+    pos = [o for sg, o in rest if sg > 0]
+    neg = [o for sg, o in rest if sg < 0]
+    # sum(pos) == sum(neg); move terms so each side has at most two
+    while len(pos) > 2 and len(neg) < 2:
+        neg.append(kept_negation(pos.pop()))
+    while len(neg) > 2 and len(pos) < 2:
+        pos.append(kept_negation(neg.pop()))
+    if len(pos) <= 2 and len(neg) <= 2:
+        pos += [ZERO] * (2 - len(pos))
+        neg += [ZERO] * (2 - len(neg))
+        return sums_equal(pos[0], pos[1], neg[0], neg[1])
+    # more than four algebraic terms: build the two sides (exact, slow; not met in the survey)
+    acc_p, acc_n = pos[0], neg[0]
+    for o in pos[1:]:
+        acc_p = _product(acc_p, o, False)
+    for o in neg[1:]:
+        acc_n = _product(acc_n, o, False)
+    return acc_p == acc_n
 
 
 def _same_or_opposite(u: Orientation, v: Orientation):

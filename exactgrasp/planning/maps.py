@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from ..mechanics.steps import RAMP, STEP, StepRampFunction
 from ..numbers import Orientation
+from ..numbers.orientation import kept_sum
 from .state import State, image, image_full
 
 __all__ = ["DeterministicAction", "NondeterministicAction", "is_monotone", "period_of"]
@@ -77,7 +78,7 @@ class DeterministicAction:
 
     def single(self, psi: Orientation, phi: Orientation) -> Orientation:
         """World orientation after squeezing world orientation psi at phi."""
-        return self.g(psi - phi) + phi
+        return kept_sum(self.g(psi - phi), phi)
 
 
 class NondeterministicAction:
@@ -129,24 +130,24 @@ class NondeterministicAction:
         for p in state.points:
             for a, c in self.nmap.outcomes(p - phi):
                 if a == c:
-                    pts.append(a + phi)
+                    pts.append(kept_sum(a, phi))
                 else:
-                    pts += [a + phi, c + phi]
-                    opens.append((a + phi, c + phi))
+                    pts += [kept_sum(a, phi), kept_sum(c, phi)]
+                    opens.append((kept_sum(a, phi), kept_sum(c, phi)))
         for a, b in state.arcs:
             for lo, hi in self.nmap.outcomes_of_interval(Interval(a - phi, b - phi)):
                 if lo == hi:
-                    pts.append(lo + phi)
+                    pts.append(kept_sum(lo, phi))
                 else:
-                    pts += [lo + phi, hi + phi]
-                    opens.append((lo + phi, hi + phi))
+                    pts += [kept_sum(lo, phi), kept_sum(hi, phi)]
+                    opens.append((kept_sum(lo, phi), kept_sum(hi, phi)))
         return State.make(pts, opens)
 
     def image_full_at(self, phi=_ZERO) -> State:
         """The image of every start: the two open half circles (the circle up
         to two points, measure zero) pushed through separately."""
         half = Orientation(-1, 0)
-        return self.image(State((), ((_ZERO + phi, half + phi), (half + phi, _ZERO + phi))), phi)
+        return self.image(State((), ((kept_sum(_ZERO, phi), kept_sum(half, phi)), (kept_sum(half, phi), kept_sum(_ZERO, phi)))), phi)
 
     def image_full(self) -> State:
         return self.image_full_at(_ZERO)

@@ -44,7 +44,7 @@ import networkx as nx
 
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
-from ..numbers.orientation import ccw_between, display_measure_degrees, minus_turn
+from ..numbers.orientation import ccw_between, display_measure_degrees, kept_sum, minus_turn, plain_rational as _plain_rational
 from .nice import nice_direction
 from .state import FULL, State
 
@@ -369,8 +369,9 @@ def hull_image(amap, h: Hull, phi: Orientation) -> Hull:
     if h.is_point():
         v, w = amap.point_range(rlo)
         if v == w:
-            return Hull(v + phi, v + phi, True, True)
-        return Hull(v + phi, w + phi, True, True)
+            u = kept_sum(v, phi)
+            return Hull(u, u, True, True)
+        return Hull(kept_sum(v, phi), kept_sum(w, phi), True, True)
     if h.lc:
         lo, lc = amap.point_range(rlo)[0], True
         if g.piece_at(rlo).kind == RAMP and lo == rlo:
@@ -385,12 +386,16 @@ def hull_image(amap, h: Hull, phi: Orientation) -> Hull:
         q = g_hi._piece_left_of(rhi)
         hi, hc = (rhi, False) if q.kind == RAMP else (q.fixed, True)
     if lo == hi:
-        return Hull(lo + phi, lo + phi, True, True)
-    return Hull(lo + phi, hi + phi, lc, hc)
+        u = kept_sum(lo, phi)
+        return Hull(u, u, True, True)
+    return Hull(kept_sum(lo, phi), kept_sum(hi, phi), lc, hc)
 
 
 def _sub(a: Orientation, b: Orientation) -> Orientation:
-    """a - b; integer directions on the fast path (no re-validation)."""
+    """a - b; integer directions on the fast path (no re-validation), a kept
+    pair otherwise (nothing is built)."""
+    if not (_plain_rational(a) and _plain_rational(b)):
+        return a - b
     ax, ay, bx, by = a.x, a.y, b.x, b.y
     if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
         return Orientation._from_ints(ax * bx + ay * by, ay * bx - ax * by)
@@ -398,6 +403,8 @@ def _sub(a: Orientation, b: Orientation) -> Orientation:
 
 
 def _add(a: Orientation, b: Orientation) -> Orientation:
+    if not (_plain_rational(a) and _plain_rational(b)):
+        return kept_sum(a, b)
     ax, ay, bx, by = a.x, a.y, b.x, b.y
     if type(ax) is int and type(ay) is int and type(bx) is int and type(by) is int:
         return Orientation._from_ints(ax * bx - ay * by, ax * by + ay * bx)

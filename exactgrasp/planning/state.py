@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from ..mechanics.steps import RAMP, StepRampFunction
 from ..numbers import Orientation
-from ..numbers.orientation import ccw_between
+from ..numbers.orientation import ccw_between, kept_sum
 
 __all__ = ["State", "FULL", "image", "image_full"]
 
@@ -84,7 +84,7 @@ class State:
     def rotated(self, phi: Orientation) -> "State":
         if self.full:
             return self
-        return State.make([p + phi for p in self.points], [(a + phi, b + phi) for a, b in self.arcs])
+        return State.make([kept_sum(p, phi) for p in self.points], [(kept_sum(a, phi), kept_sum(b, phi)) for a, b in self.arcs])
 
     def key(self):
         """A hashable key equal for states that differ by a rotation (the
@@ -242,7 +242,7 @@ def image(state: State, g: StepRampFunction, phi: Orientation) -> State:
         return image_full(g, phi)
     pts, arcs = [], []
     for p in state.points:
-        pts.append(g(p - phi) + phi)
+        pts.append(kept_sum(g(p - phi), phi))
     for a, b in state.arcs:
         ra, rb = a - phi, b - phi
         over = _pieces_over(g, ra, rb)
@@ -252,12 +252,12 @@ def image(state: State, g: StepRampFunction, phi: Orientation) -> State:
                 if q.full:
                     arcs.append((a, b))
                     continue
-                lo = a if k == 0 else q.start + phi
-                hi = b if k == last else q.end + phi
+                lo = a if k == 0 else kept_sum(q.start, phi)
+                hi = b if k == last else kept_sum(q.end, phi)
                 if not lo == hi:
                     arcs.append((lo, hi))
             else:
-                pts.append(q.fixed + phi)
+                pts.append(kept_sum(q.fixed, phi))
     return State.make(pts, arcs)
 
 
@@ -268,7 +268,7 @@ def image_full(g: StepRampFunction, phi: Orientation = _ZERO) -> State:
         if q.kind == RAMP:
             if q.full:
                 return FULL
-            arcs.append((q.start + phi, q.end + phi))
+            arcs.append((kept_sum(q.start, phi), kept_sum(q.end, phi)))
         else:
-            pts.append(q.fixed + phi)
+            pts.append(kept_sum(q.fixed, phi))
     return State.make(pts, arcs)
