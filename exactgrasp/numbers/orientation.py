@@ -470,11 +470,12 @@ class _Difference(Orientation):
     built.  Reading ``x`` or ``y`` (or printing) builds the exact direction
     once (:func:`_product`)."""
 
-    __slots__ = ("_a", "_b", "_xy")
+    __slots__ = ("_a", "_b", "_xy", "_bound")
 
     def __init__(self, a: Orientation, b: Orientation):
         self._a, self._b, self._xy = a, b, None
         self._canon = self._pi = None
+        self._bound = None
 
     def _force(self):
         if self._xy is None:
@@ -513,6 +514,8 @@ class _Difference(Orientation):
     def __sub__(self, other: "Orientation") -> "Orientation":
         """(a - b) - c, still kept: ``a - (b + c)`` when b and c are integer
         directions (one Gaussian-integer product), else the nested pair."""
+        if _cheap_pair(self, other):
+            return Orientation.__sub__(self, other)     # low degree: built as before
         b = self._b
         if plain_rational(b) and plain_rational(other):
             return _kept(self._a, b + other)
@@ -561,6 +564,37 @@ def kept_negation(o: Orientation) -> Orientation:
 _NEGATIONS = {}
 
 
+#: build a sum or difference exactly when the product of the operands'
+#: degree bounds is at most this (an elimination of that degree costs well
+#: under a millisecond; the arch's breakpoints, degree 20, cost 10 s for a
+#: sum of two of them), else keep the pair
+KEEP_ABOVE_DEGREE = 16
+
+
+def degree_bound(o: Orientation) -> int:
+    """An upper bound on the algebraic degree of o's coordinates (1 for
+    integer directions); for a kept pair the product of its terms' bounds
+    (cached): nothing is built."""
+    if type(o) is _Difference:
+        if o._bound is None:
+            o._bound = (_coords_degree(o._xy) if o._xy is not None
+                        else min(10 ** 6, degree_bound(o._a) * degree_bound(o._b)))
+        return o._bound
+    return _coords_degree((o.x, o.y))
+
+
+def _coords_degree(xy) -> int:
+    d = 1
+    for v in xy:
+        if isinstance(v, Real):
+            d = max(d, v.degree)
+    return d
+
+
+def _cheap_pair(a: Orientation, b: Orientation) -> bool:
+    return degree_bound(a) * degree_bound(b) <= KEEP_ABOVE_DEGREE
+
+
 def kept_sum(a: Orientation, b: Orientation) -> Orientation:
     """a + b for the planner's states, kept as the difference
     ``a - (-b)`` instead of built: a sum of two algebraic angles (a
@@ -573,6 +607,10 @@ def kept_sum(a: Orientation, b: Orientation) -> Orientation:
     more integer directions only updates the offset."""
     if plain_rational(a) and plain_rational(b):
         return a + b
+    if _cheap_pair(a, b):
+        # low degree (square-root data: regular polygons, translated parts): one
+        # cheap product, cheaper than keeping the pair through every comparison
+        return _product(a, b, False)
     if type(b) is _Difference and type(a) is not _Difference:
         a, b = b, a
     if type(a) is _Difference and plain_rational(b):
