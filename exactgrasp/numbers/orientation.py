@@ -501,8 +501,12 @@ class _Difference(Orientation):
         return 0 if measure_cmp(b, a, ZERO, PI) < 0 else 1
 
     def angle_ball(self, prec: int = 64):
-        with working_precision(prec + 16):
-            return self._a.angle_ball(prec) - self._b.angle_ball(prec)
+        cache = self._angle_cache()
+        b = cache.get(prec)
+        if b is None:
+            with working_precision(prec + 16):
+                b = cache[prec] = self._a.angle_ball(prec) - self._b.angle_ball(prec)
+        return b
 
     def degrees(self) -> float:
         """Float degrees in [0, 360) for display, from angle balls (the
