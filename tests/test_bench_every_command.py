@@ -121,6 +121,33 @@ def test_plan_within_cpu_limit_and_replayed_in_floats(tmp_path, part, model):
         assert _float_replay(amap, moved, None, period) > 600
 
 
+#: the non-deterministic cells brought under the 10 s aim by kept sums
+#: (benchmarks/README.md: arch 12.0 -> 0.8 s, t^4 - t^2 > 20 -> 4.3 s, mixed 10.1 -> 8.2 s CPU)
+NONDET_CASES = ["arch over wedge", "quartic t^4-t^2", "mixed arcs + cubic"]
+
+
+@pytest.mark.parametrize("part", NONDET_CASES)
+def test_guaranteed_plan_within_cpu_limit(tmp_path, part):
+    """``plan --model nondeterministic --mu 1/4`` (the hull search against
+    the friction adversary) within the CI limit; a plan found is verified
+    exactly against every outcome and has a certified positive margin, no
+    plan comes with its reason."""
+    path = tmp_path / "part.json"
+    path.write_text(json.dumps(bench.PARTS[part]))
+    t0 = time.process_time()
+    spec, hull, gamma = analyse(str(path))
+    m = build_map(hull, gamma, "nondeterministic", "wedge", parse_mu_option(bench.MU), str(path))
+    r = plan(m)
+    cpu = time.process_time() - t0
+    print(f"{part}, nondeterministic: {cpu:.2f} s CPU, feasible {r.feasible}, {r.length} squeezes")
+    assert cpu < CPU_LIMIT
+    if not r.feasible:
+        assert r.reason
+        return
+    assert r.verified
+    assert r.margin is not None and r.margin.ok and r.margin_deg > 0
+
+
 def test_open_class_actions_are_simple_rational_directions_on_the_arch():
     """The arch over a wedge at mu = 1/4 (more than 10 minutes
     before): every action is a small integer direction (inside an open

@@ -274,3 +274,57 @@ def test_equality_of_algebraic_orientations_uses_filters_then_keys():
     e = Orientation(r2 + r3, 1)
     f = Orientation(1, r3 - r2)         # (r2 + r3)(r3 - r2) = 1: the same slope as e's reciprocal
     assert Orientation(1, r2 + r3) != e and f == Orientation(1, 1 / (r2 + r3))
+
+
+# ------------------------------------------------------------------ kept sums
+
+def _quintic_orientation(seed: int) -> Orientation:
+    """(1, r) for r a real root of a seeded random quintic x^5 + a x + b
+    (degree 5, no symmetry): the slope degree of a curved part's breakpoint."""
+    import random
+    rng = random.Random(seed)
+    while True:
+        a, b = rng.randint(-9, 9), rng.randint(-9, 9)
+        import flint
+        roots = Real.roots(flint.fmpz_poly([b, a, 0, 0, 0, 1]))
+        irr = [r for r in roots if not r.is_rational() and r.degree == 5]
+        if irr:
+            return Orientation(rng.choice([1, -1]), irr[0])
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_kept_sum_is_the_exact_sum_without_building_it(seed):
+    """kept_sum of two degree-5 angles (product of degrees 25 > the bound,
+    so the pair is kept, not built) equals the sum built exactly, orders
+    like it against seeded rational directions and matches mpmath.atan2 at
+    50 digits; a kept pair plus integer directions stays (constant, offset)."""
+    from exactgrasp.numbers.orientation import _Difference, _product, kept_negation, kept_sum
+    a, b = _quintic_orientation(seed), _quintic_orientation(seed + 100)
+    s = kept_sum(a, b)
+    assert type(s) is _Difference                      # kept, nothing built yet
+    exact = _product(a, b, False)
+    assert abs(s.degrees() - float(mpmath.degrees((mp_angle(a) + mp_angle(b)) % two_pi()))) < 1e-9
+    for q in [Orientation(1, 0), Orientation(3, -7), Orientation(-2, 5), Orientation(0, -1)]:
+        assert (s < q) == (exact < q) and (q < s) == (q < exact)
+    assert s == exact and exact == s
+    # adding integer directions only moves the integer offset: the constant is the same object
+    q1, q2 = Orientation(2, 1), Orientation(-1, 4)
+    t = kept_sum(kept_sum(s, q1), q2)
+    assert type(t) is _Difference and t._a is s and t._b.is_rational()
+    assert t == kept_sum(s, q1 + q2)
+    assert t == _product(exact, q1 + q2, False)
+    # ties decided termwise: (a + b) - b == a, (a + b) + (-a) == b, and a near miss is not equal
+    assert s - b == a
+    assert kept_sum(s, kept_negation(a)) == b
+    assert not kept_sum(s, q1) == kept_sum(s, q2)
+    assert not s - b == kept_sum(a, Orientation(10 ** 6, 1))
+
+
+def test_kept_sum_builds_low_degree_sums():
+    """Square-root data is built (one cheap product), as before kept sums."""
+    from exactgrasp.numbers.orientation import _Difference, kept_sum
+    a = Orientation(1, Real.sqrt(2))
+    b = Orientation(Real.sqrt(3), 1)
+    s = kept_sum(a, b)
+    assert type(s) is not _Difference
+    assert abs(s.degrees() - float(mpmath.degrees(mp_angle(a) + mp_angle(b)))) < 1e-9
