@@ -13,7 +13,6 @@ exactly, with its verification built in.
 from __future__ import annotations
 
 import json
-import math
 import time
 from dataclasses import dataclass, field
 
@@ -263,60 +262,22 @@ def _build_and_verify(g, use, name, source, keep=True):
 
 def _in_child(job, budget_s):
     """Run ``job()`` (returning ("ok" | "failed", payload)) in a forked child
-    under RLIMIT_CPU = budget_s and return its result without the exact
-    objects (part_json, sizes, timings, verdict: plain data, sent back as
-    JSON); None when the child ran out of CPU time.  Where fork is not
-    available: in process, no limit."""
-    import os
-    import signal
+    under RLIMIT_CPU = budget_s (:func:`exactgrasp.cpu_limit.call_with_cpu_limit`)
+    and return its result without the exact objects (part_json, sizes,
+    timings, verdict: plain data, sent back as JSON); None when the child ran
+    out of CPU time."""
+    from ..cpu_limit import ChildError, call_with_cpu_limit
+
+    def plain():
+        kind, payload = job()
+        for k in ("spec", "gamma_dual", "chain"):
+            payload.pop(k, None)
+        return [kind, payload]
     try:
-        import resource
-        fork = os.fork
-    except (ImportError, AttributeError):  # pragma: no cover - not POSIX
-        return job()
-    r, w = os.pipe()
-    pid = fork()
-    if pid == 0:  # the child: one JSON message, then exit without cleanup
-        try:
-            os.close(r)
-            lim = max(1, int(math.ceil(budget_s)))
-            resource.setrlimit(resource.RLIMIT_CPU, (lim, lim + 1))
-            kind, payload = job()
-            for k in ("spec", "gamma_dual", "chain"):
-                payload.pop(k, None)
-            msg = json.dumps([kind, payload]).encode()
-        except BaseException as e:  # noqa: BLE001 - reported to the parent
-            msg = json.dumps(["error", {"reason": f"{type(e).__name__}: {e}"}]).encode()
-        try:
-            view = memoryview(msg)
-            while view:
-                n = os.write(w, view)
-                view = view[n:]
-        finally:
-            os._exit(0)
-    os.close(w)
-    chunks = []
-    try:
-        while True:
-            chunk = os.read(r, 1 << 16)
-            if not chunk:
-                break
-            chunks.append(chunk)
-    finally:
-        os.close(r)
-        try:
-            os.kill(pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        os.waitpid(pid, 0)
-    data = b"".join(chunks)
-    if not data:
-        return None  # killed by the CPU limit
-    try:
-        kind, payload = json.loads(data)
-    except ValueError:  # pragma: no cover - cut short by the limit mid-message
-        return None
-    return kind, payload
+        out = call_with_cpu_limit(plain, budget_s)
+    except ChildError as e:
+        return "error", {"reason": str(e)}
+    return None if out is None else tuple(out)
 
 
 def _bits(c) -> tuple:

@@ -22,18 +22,65 @@ otherwise.
   of :func:`~exactgrasp.planning.critical.critical_friction_plan`.
 
 Every exact answer is also checked on a ladder of rational mu below and
-above it with the planner (verified plans, proven non-existence).
+above it with the planner (verified plans, proven non-existence).  For the
+deterministic model the ladder is a cross-check, not part of the proof
+(Gamma_d has a step for every mu < mu_disk, decided exactly): its points
+are the simplest rationals in windows below mu* (short data, so short
+exact computations), and each plan runs under a CPU budget; a point whose
+budget runs out is reported as "budget" (undecided), never as an answer.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import Enum
 from fractions import Fraction
+from typing import NamedTuple
 
 from ..mechanics import NondeterministicMap, deterministic_map, frictional_orientations, grasp_function
 from ..mechanics.bounds import theorem3_bounds
 from .planner import plan
 
-__all__ = ["MuStar", "exact_critical_friction"]
+__all__ = ["LADDER_BUDGET_S", "LadderEntry", "LadderStatus", "MuStar", "exact_critical_friction", "ladder_mu"]
+
+#: CPU seconds the planner gets at each point of the deterministic ladder (a cross-check, not the proof)
+LADDER_BUDGET_S = 3.0
+
+
+class LadderStatus(Enum):
+    """The planner's answer at one ladder point."""
+    PLAN = "plan"            # a verified plan
+    NO_PLAN = "no plan"      # proven: no plan exists
+    BUDGET = "budget"        # a search or CPU budget ran out: undecided
+
+
+class LadderEntry(NamedTuple):
+    """One point of the ladder: the planner at a rational mu."""
+    mu: Fraction
+    plan: bool               # a verified plan was found
+    proven: bool             # no plan, proven
+    squeezes: int | None     # the plan's length
+
+    #: the CPU budget ran out (see :class:`CpuBudgetEntry`)
+    cpu_budget = False
+
+    @property
+    def status(self) -> LadderStatus:
+        return LadderStatus.PLAN if self.plan else LadderStatus.NO_PLAN if self.proven else LadderStatus.BUDGET
+
+    def describe(self) -> str:
+        if self.plan:
+            return f"mu = {self.mu}: verified plan of {self.squeezes} squeezes"
+        if self.proven:
+            return f"mu = {self.mu}: proven: no plan"
+        if self.cpu_budget:
+            return f"mu = {self.mu}: budget (the CPU budget ran out; undecided)"
+        return f"mu = {self.mu}: budget (no plan found within the search budget; undecided)"
+
+
+class CpuBudgetEntry(LadderEntry):
+    """A ladder point whose CPU budget ran out: plan and proven False."""
+    __slots__ = ()
+    cpu_budget = True
 
 
 @dataclass
@@ -46,7 +93,7 @@ class MuStar:
     mu1: object
     mu2: object
     proof: dict
-    ladder: list = field(default_factory=list)   # (mu, plan found: bool, proven: bool, squeezes)
+    ladder: list = field(default_factory=list)   # LadderEntry: the planner at rational mu
     wedge: object = None                         # the WedgeCritical of the wedge reading (polygons)
 
 
@@ -67,33 +114,73 @@ def _float(v):
     return float(v) if v is not None else None
 
 
-def exact_critical_friction(hull, model="deterministic", reading="path", ladder=(Fraction(1, 2), Fraction(7, 8)),
-                            max_levels=400):
-    """mu* for one model and reading (module docstring)."""
+def ladder_mu(md, t) -> Fraction:
+    """The ladder point for the fraction t of mu* = md: the simplest rational
+    in [9t/10 md, t md] (short numerator and denominator, so F's ends and the
+    plan's exact numbers stay small), strictly below md (checked exactly)."""
+    t = Fraction(t)
+    mdq = _as_fraction(md)
+    if mdq is not None:
+        lo, hi = mdq * t * Fraction(9, 10), mdq * t
+    else:
+        # a rational lower bound of md: its float rounded down a little, then checked exactly
+        m = Fraction(float(md)) * (1 - Fraction(1, 10 ** 9))
+        if not m < md:  # pragma: no cover - a float that far off would be a bug
+            raise ValueError("ladder_mu: the float of mu_disk is not below it")
+        lo, hi = m * t * Fraction(9, 10), m * t
+    from ..numbers.rationals import simplest_between
+    mu = simplest_between(lo, hi)
+    if not (0 < mu and mu < md):  # pragma: no cover - the window lies in (0, md)
+        raise ValueError("ladder_mu: the point is not in (0, mu*)")
+    return mu
+
+
+def _ladder_point(hull, gamma, mu, model, reading, max_levels, budget_s) -> LadderEntry:
+    """The planner at one ladder point, in a child process under ``budget_s``
+    CPU seconds (None: in process, no limit)."""
+    def job():
+        r = plan(_map(hull, gamma, mu, model, reading), max_levels=max_levels)
+        return [bool(r.feasible and r.verified), bool(r.proven), len(r.actions) if r.feasible else None]
+    if budget_s is None:
+        ok, proven, k = job()
+    else:
+        from ..cpu_limit import call_with_cpu_limit
+        out = call_with_cpu_limit(job, budget_s)
+        if out is None:
+            return CpuBudgetEntry(mu, False, False, None)
+        ok, proven, k = out
+    return LadderEntry(mu, ok, proven, k)
+
+
+def exact_critical_friction(hull, model="deterministic", reading="path", ladder=(Fraction(1, 2), Fraction(3, 4)),
+                            max_levels=400, ladder_budget_s: float | None = LADDER_BUDGET_S):
+    """mu* for one model and reading (module docstring).
+
+    ``ladder``: fractions t of mu* where the deterministic model's planner
+    cross-checks the proof "below" (at :func:`ladder_mu`, the simplest
+    rational in [9t/10 mu*, t mu*]); ``ladder_budget_s``: its CPU seconds per
+    point (None: no limit)."""
     gamma = grasp_function(hull)
     b = theorem3_bounds(hull, gamma)
     mu1, mu2 = b.mu1, b.mu2
     md = b.mu_disk
     if model == "deterministic":
         mdq = _as_fraction(md)
-        steps = []
-        below = [(mdq if mdq is not None else Fraction(_float(md)).limit_denominator(10 ** 6)) * t for t in ladder]
-        for mu in below:
-            r = plan(_map(hull, gamma, mu, model, reading), max_levels=max_levels)
-            steps.append((mu, r.feasible and r.verified, r.proven, len(r.actions) if r.feasible else None))
+        below = [ladder_mu(md, t) for t in ladder]
+        steps = [_ladder_point(hull, gamma, mu, model, reading, max_levels, ladder_budget_s) for mu in below]
         at = None
         if mdq is not None:
             g = _map(hull, gamma, mdq, model, reading)
             at = len(g.pieces) == 1 and g.pieces[0].kind == "ramp"
             r = plan(g, max_levels=max_levels)
-            steps.append((mdq, r.feasible, r.proven, None))
+            steps.append(LadderEntry(mdq, bool(r.feasible), bool(r.proven), None))
+        budget_note = ("" if ladder_budget_s is None else
+                       f" (a cross-check, not part of the proof: the simplest rationals in [9t/10, t] mu* for "
+                       f"t = {', '.join(str(Fraction(t)) for t in ladder)}, {ladder_budget_s:g} s CPU each)")
         proof = {
             "below": "for mu < mu_disk the set where |d'|/d > mu is open and non-empty, so Gamma_d has a step, and "
                      "Algorithm A' orients every deterministic step-ramp map with a step (docs/planning.md); "
-                     "checked on the ladder: " + "; ".join(
-                         f"mu = {m}: " + (f"verified plan of {k} squeezes" if ok else
-                                          ("proven: no plan" if pr else "no plan found (search budget)"))
-                         for m, ok, pr, k in steps[:len(below)]),
+                     f"checked on the ladder{budget_note}: " + "; ".join(e.describe() for e in steps[:len(below)]),
             "above": "for mu > mu_disk every orientation is frictional (F is the whole circle): Gamma_d is the "
                      "identity and no squeeze changes anything",
             "at": ("at mu = mu_disk F misses only the finitely many orientations where |d'|/d attains its supremum, "
@@ -107,7 +194,7 @@ def exact_critical_friction(hull, model="deterministic", reading="path", ladder=
         steps = []
         for mu in (Fraction(1, 1000), Fraction(1, 10)):
             r = plan(_map(hull, gamma, mu, model, reading), max_levels=max_levels)
-            steps.append((mu, r.feasible, r.proven, None))
+            steps.append(LadderEntry(mu, bool(r.feasible), bool(r.proven), None))
         r0 = plan(gamma, max_levels=max_levels)
         proof = {"below": "at mu = 0 (zero friction) Gamma has a plan (Goldberg's algorithm)"
                           + (f": {len(r0.actions)} squeezes, verified" if r0.feasible else ": NOT found"),
@@ -137,9 +224,10 @@ def _wedge_result(hull, gamma, w, model, reading, mu1, mu2, max_levels):
     lo, hi = w.below.mu, w.above.mu
     steps = []
     r = plan(_map(hull, gamma, lo, model, reading), max_levels=max_levels)
-    steps.append((lo, r.feasible and r.verified, r.proven, len(r.actions) if r.feasible else None))
+    steps.append(LadderEntry(lo, bool(r.feasible and r.verified), bool(r.proven),
+                             len(r.actions) if r.feasible else None))
     r2 = plan(_map(hull, gamma, hi, model, reading), max_levels=max_levels, margin=False)
-    steps.append((hi, r2.feasible, r2.proven or not w.above.plan, None))
+    steps.append(LadderEntry(hi, bool(r2.feasible), bool(r2.proven or not w.above.plan), None))
     margin = ""
     if r.feasible and r.margin is not None and r.margin.ok:
         margin = f", margin {r.margin_deg:.3g} deg"
@@ -183,7 +271,9 @@ def to_json(res: MuStar, part: str) -> dict:
            "mu_star_float": _float(res.mu_star), "mu_star_side": res.side, "exact": res.mu_star is not None,
            "mu1": None if res.mu1 is None else str(res.mu1), "mu2": None if res.mu2 is None else str(res.mu2),
            "proof": res.proof,
-           "ladder": [{"mu": str(m), "plan": bool(f), "proven": bool(p), "squeezes": k} for m, f, p, k in res.ladder]}
+           "ladder": [{"mu": str(e.mu), "plan": bool(e.plan), "proven": bool(e.proven), "squeezes": e.squeezes,
+                       "status": e.status.value, "cpu_budget": e.cpu_budget}
+                      for e in res.ladder]}
     w = res.wedge
     if w is not None and w.kind == "interior":
         out["mu_star_polynomial"] = [str(c) for c in w.polynomial]
