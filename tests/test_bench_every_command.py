@@ -263,3 +263,93 @@ def test_a_knife_edge_shortest_plan_gives_way_to_a_robust_one():
     # and without margins the shortest (knife-edge) plan is what plan(margin=False) returns
     r0 = plan(m, margin=False)
     assert r0.length == 12
+
+
+# --- critical --model deterministic on every family (issue 13's aim: under 10 s; CI limit 60 s) ---
+
+def _num(s) -> float:
+    """A coordinate of the survey's part files as a float (the test's own constants)."""
+    import sympy
+    return float(sympy.sympify(str(s)))
+
+
+def _boundary_points(d) -> "list[tuple[float, float]]":
+    """Dense float samples of a survey part's outline, read from its JSON by
+    this test (independent of exactgrasp's loader): vertices, curve samples
+    and arc samples; the part is their convex hull."""
+    import math
+
+    import sympy
+    pts = []
+    if "regular_polygon" in d:
+        n, r = d["regular_polygon"]["n"], _num(d["regular_polygon"]["r"])
+        pts += [(r * math.cos(2 * math.pi * k / n), r * math.sin(2 * math.pi * k / n)) for k in range(n)]
+    for key in ("polygon", "points"):
+        pts += [(_num(x), _num(y)) for x, y in d.get(key, [])]
+    t = sympy.Symbol("t")
+    for c in d.get("curves", []):
+        fx = sympy.lambdify(t, sympy.sympify(c["x"]), "math")
+        fy = sympy.lambdify(t, sympy.sympify(c["y"]), "math")
+        t0, t1 = (_num(v) for v in c["t"])
+        pts += [(fx(t0 + (t1 - t0) * i / 3000), fy(t0 + (t1 - t0) * i / 3000)) for i in range(3001)]
+    for a in d.get("arcs", []):
+        cx, cy = (_num(v) for v in a["center"])
+        fx, fy = (_num(v) - c for v, c in zip(a["from"], (cx, cy)))
+        tx, ty = (_num(v) - c for v, c in zip(a["to"], (cx, cy)))
+        r, a0 = math.hypot(fx, fy), math.atan2(fy, fx)
+        sweep = (math.atan2(ty, tx) - a0) % (2 * math.pi)          # counter-clockwise from "from" to "to"
+        pts += [(cx + r * math.cos(a0 + sweep * i / 1500), cy + r * math.sin(a0 + sweep * i / 1500))
+                for i in range(1501)]
+    return pts
+
+
+def _float_mu_disk(d) -> float:
+    """sup |d'|/d of the width function, in floats: d(theta) = the spread of
+    the outline's projections on (cos theta, sin theta), d' by central
+    differences on a fine grid (one-sided limits at a polygon's kinks are
+    approached from the grid)."""
+    import numpy as np
+    P = np.array(_boundary_points(d))
+    h = 1e-5
+    best = 0.0
+    for chunk in np.array_split(np.linspace(0, np.pi, 18000, endpoint=False), 12):
+        def width(th):
+            proj = np.cos(th)[:, None] * P[:, 0] + np.sin(th)[:, None] * P[:, 1]
+            return proj.max(axis=1) - proj.min(axis=1)
+        w0, wp, wm = width(chunk), width(chunk + h), width(chunk - h)
+        best = max(best, float(np.max(np.maximum(np.abs(wp - w0), np.abs(w0 - wm)) / h / w0)))
+    return best
+
+
+@pytest.mark.parametrize("part", list(bench.PARTS))
+def test_critical_deterministic_within_cpu_limit_equals_bounds_mu_disk(tmp_path, part):
+    """``critical PART --model deterministic`` (fresh process) on every survey
+    family: within the CPU limit (the aim is 10 s, the table in
+    benchmarks/README.md), mu* printed exactly as ``bounds --json`` prints
+    mu_disk (another command, another process), and equal to sup |d'|/d of
+    the outline in floats (an oracle written here: projections of dense
+    samples).  The ladder is a cross-check: every point is a verified plan or
+    "budget", never a proven "no plan" below mu*, and at least one point is
+    decided on the polygons and on the parts where plans are short."""
+    path = tmp_path / "part.json"
+    path.write_text(json.dumps(bench.PARTS[part]))
+    dt, status, out = bench.run_cell(str(path), bench.COMMANDS["critical"], CPU_LIMIT, str(tmp_path))
+    print(f"critical {part}: {dt:.2f} s CPU")
+    assert status == "ok", status
+    rep = json.loads(out)
+    _, status_b, out_b = bench.run_cell(str(path), bench.COMMANDS["bounds"], CPU_LIMIT, str(tmp_path))
+    assert status_b == "ok", status_b
+    bounds = json.loads(out_b)
+    assert rep["exact"] is True and rep["mu_star"] == bounds["mu_disk"]
+    assert rep["mu_star_side"] == "no plan"
+    oracle = _float_mu_disk(bench.PARTS[part])
+    assert abs(rep["mu_star_float"] - oracle) < 2e-3 * max(1.0, oracle), (rep["mu_star_float"], oracle)
+    from fractions import Fraction
+    below = [e for e in rep["ladder"] if Fraction(e["mu"]) < Fraction(rep["mu_star_float"]) * (1 - Fraction(1, 10 ** 6))]
+    assert below
+    for e in below:
+        assert e["status"] in ("plan", "budget"), e
+        assert (e["status"] == "plan") == e["plan"] and (e["squeezes"] is not None) == e["plan"]
+        assert Fraction(e["mu"]).denominator < 100                    # simple rational points
+    if part in ("12-gon r=sqrt(2)", "8-gon r=sqrt(2)", "translated quad", "quartic bowl", "mixed arcs + cubic"):
+        assert any(e["status"] == "plan" for e in below)

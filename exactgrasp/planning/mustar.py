@@ -40,10 +40,12 @@ from ..mechanics import NondeterministicMap, deterministic_map, frictional_orien
 from ..mechanics.bounds import theorem3_bounds
 from .planner import plan
 
-__all__ = ["LADDER_BUDGET_S", "LadderEntry", "LadderStatus", "MuStar", "exact_critical_friction", "ladder_mu"]
+__all__ = ["CpuBudgetEntry", "LADDER_BUDGET_S", "LADDER_FALLBACK", "LADDER_FALLBACK_BUDGET_S", "LadderEntry", "LadderStatus", "MuStar", "exact_critical_friction", "ladder_mu"]
 
 #: CPU seconds the planner gets at each point of the deterministic ladder (a cross-check, not the proof)
 LADDER_BUDGET_S = 3.0
+#: when no ladder point finds a plan within its budget: one more point, lower (shorter plans), with this budget
+LADDER_FALLBACK, LADDER_FALLBACK_BUDGET_S = Fraction(1, 4), 2.0
 
 
 class LadderStatus(Enum):
@@ -168,6 +170,12 @@ def exact_critical_friction(hull, model="deterministic", reading="path", ladder=
         mdq = _as_fraction(md)
         below = [ladder_mu(md, t) for t in ladder]
         steps = [_ladder_point(hull, gamma, mu, model, reading, max_levels, ladder_budget_s) for mu in below]
+        if below and ladder_budget_s is not None and not any(e.plan for e in steps):
+            mu = ladder_mu(md, LADDER_FALLBACK)
+            if mu not in below:
+                below.append(mu)
+                steps.append(_ladder_point(hull, gamma, mu, model, reading, max_levels,
+                                           min(ladder_budget_s, LADDER_FALLBACK_BUDGET_S)))
         at = None
         if mdq is not None:
             g = _map(hull, gamma, mdq, model, reading)
@@ -176,7 +184,9 @@ def exact_critical_friction(hull, model="deterministic", reading="path", ladder=
             steps.append(LadderEntry(mdq, bool(r.feasible), bool(r.proven), None))
         budget_note = ("" if ladder_budget_s is None else
                        f" (a cross-check, not part of the proof: the simplest rationals in [9t/10, t] mu* for "
-                       f"t = {', '.join(str(Fraction(t)) for t in ladder)}, {ladder_budget_s:g} s CPU each)")
+                       f"t = {', '.join(str(Fraction(t)) for t in ladder)}, {ladder_budget_s:g} s CPU each; "
+                       f"when none finds a plan, t = {LADDER_FALLBACK} with "
+                       f"{min(ladder_budget_s, LADDER_FALLBACK_BUDGET_S):g} s)")
         proof = {
             "below": "for mu < mu_disk the set where |d'|/d > mu is open and non-empty, so Gamma_d has a step, and "
                      "Algorithm A' orients every deterministic step-ramp map with a step (docs/planning.md); "
