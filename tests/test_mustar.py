@@ -82,3 +82,38 @@ def test_cli_critical_wedge_triangle_json(capsys):
 def test_wedge_on_a_curved_part_is_a_bracket():
     res = exact_critical_friction(_hull({"ellipse": {"a": 3, "b": 2}}), "nondeterministic", "wedge")
     assert res.mu_star is None and res.bracket is not None and "needs a polygon" in res.proof["at"]
+
+
+def test_ladder_points_are_simplest_rationals_below_mu_star():
+    # the 12-gon with r = sqrt(2): mu_disk = tan 15 deg = 2 - sqrt(3) (irrational); ladder_mu(md, t) is the
+    # simplest rational in [9t/10, t] md, checked here by brute force over denominators
+    import math
+    from exactgrasp.planning.mustar import ladder_mu
+    from exactgrasp.mechanics.bounds import theorem3_bounds
+    h = _hull({"regular_polygon": {"n": 12, "r": "sqrt(2)"}})
+    md = theorem3_bounds(h).mu_disk
+    x = 2 - math.sqrt(3)
+    assert abs(float(md) - x) < 1e-15
+    for t in (Fraction(1, 2), Fraction(3, 4), Fraction(1, 4)):
+        mu = ladder_mu(md, t)
+        assert 0 < mu < md and float(t) * 0.9 * x <= mu <= float(t) * x
+        for q in range(1, mu.denominator):          # no smaller denominator in the window
+            assert not any(float(t) * 0.9 * x <= Fraction(p, q) <= float(t) * x
+                           for p in range(math.floor(q * x * float(t) * 0.9), math.ceil(q * x * float(t)) + 1))
+    assert ladder_mu(Fraction(3), Fraction(1, 2)) == Fraction(3, 2)
+
+
+def test_deterministic_ladder_reports_budget_not_an_answer():
+    # a CPU budget of 1 s cannot plan at the ladder points of the quartic y = t^4 - t^2 (several seconds each,
+    # benchmarks/README.md): the entries say "budget" and the proof says so; the exact mu* is unaffected
+    from exactgrasp.planning.mustar import LadderStatus
+    h = _hull({"curves": [{"x": "t", "y": "t**4 - t**2", "t": [-2, 2]}]})
+    res = exact_critical_friction(h, "deterministic", "path", ladder=(Fraction(3, 4),), ladder_budget_s=1)
+    assert res.side == "no plan" and abs(float(res.mu_star) - 2.0924502890997503) < 1e-12
+    assert res.ladder and all(e.status in (LadderStatus.BUDGET, LadderStatus.PLAN) for e in res.ladder)
+    assert any(e.status is LadderStatus.BUDGET and e.cpu_budget for e in res.ladder)
+    rep = to_json(res, "quartic")
+    for e in rep["ladder"]:
+        assert e["status"] in ("budget", "plan")
+        if e["status"] == "budget":
+            assert e["cpu_budget"] is True and "CPU budget ran out" in rep["proof"]["below"]
