@@ -17,6 +17,11 @@ Between them the value is found by bisection on rational mu with exact
 decisions (a verified plan, or none found).  "None found" by the hull search
 is not a proof, so the bracket's upper end stays the proven one; the
 bisection point where plans stop being found is reported as ``found_below``.
+
+With a CPU budget (``budget_s``) every evaluation runs in a child process
+under what is left of it (:mod:`exactgrasp.cpu_limit`); an evaluation that
+runs out decides nothing and the bisection stops there: ``lo`` is still a
+verified plan and ``hi`` the proven end, only the bracket is wider.
 """
 from __future__ import annotations
 
@@ -50,9 +55,37 @@ def _feasible(hull, gamma, mu, model, reading, **kw):
     return r
 
 
+def _budgeted(budget_s):
+    """An evaluator ``(hull, gamma, mu, model, reading, **kw) -> (feasible, proven, reason)``
+    or None when the budget is spent (``budget_s`` CPU seconds in all; None: no limit)."""
+    import resource
+    left = [budget_s]
+
+    def children_cpu():
+        r = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return r.ru_utime + r.ru_stime
+
+    def evaluate(hull, gamma, mu, model, reading, **kw):
+        def job():
+            r = _feasible(hull, gamma, mu, model, reading, **kw)
+            return [bool(r.feasible and r.verified), bool(r.proven), str(r.reason or "")]
+        if left[0] is None:
+            return tuple(job())
+        if left[0] < 1:
+            return None
+        from ..cpu_limit import call_with_cpu_limit
+        c0 = children_cpu()
+        out = call_with_cpu_limit(job, left[0])
+        left[0] -= children_cpu() - c0
+        return None if out is None else tuple(out)
+    return evaluate
+
+
 def critical_friction_plan(hull, model="nondeterministic", reading="wedge", tol=Fraction(1, 64), gamma=None,
-                           max_levels=60):
-    """Bracket mu* for one model and reading (module docstring)."""
+                           max_levels=60, budget_s: float | None = None):
+    """Bracket mu* for one model and reading (module docstring); ``budget_s``:
+    CPU seconds for all the planner's evaluations (None: no limit)."""
+    evaluate = _budgeted(budget_s)
     gamma = grasp_function(hull) if gamma is None else gamma
     md = _mu_disk(hull)
     mdq = Fraction(md) if isinstance(md, (int, Fraction)) else Fraction(md.to_fraction()) if md.is_rational() \
@@ -62,18 +95,27 @@ def critical_friction_plan(hull, model="nondeterministic", reading="wedge", tol=
         mdq = Fraction(rational_between(md, md + 1))  # a rational at or above mu_disk
     lo, hi = Fraction(0), mdq
     # a plan at (near) zero friction
-    r0 = _feasible(hull, gamma, Fraction(1, 10 ** 6), model, reading, max_levels=max_levels)
-    if not r0.feasible:
-        return CriticalFriction(model, reading, Fraction(0), Fraction(0) if r0.proven else md, Fraction(0),
-                                "at mu = 1/10^6 already: " + r0.reason)
+    r0 = evaluate(hull, gamma, Fraction(1, 10 ** 6), model, reading, max_levels=max_levels)
+    if r0 is None:
+        return CriticalFriction(model, reading, Fraction(0), md, Fraction(0),
+                                "for mu > mu_disk F is the whole circle and nothing ever rotates (the planner's "
+                                f"CPU budget of {budget_s:g} s ran out at mu = 1/10^6: the bracket is not narrowed)")
+    if not r0[0]:
+        return CriticalFriction(model, reading, Fraction(0), Fraction(0) if r0[1] else md, Fraction(0),
+                                "at mu = 1/10^6 already: " + r0[2])
     lo = Fraction(1, 10 ** 6)
     while hi - lo > tol:
         mid = (lo + hi) / 2
         mid = Fraction(mid).limit_denominator(max(64, int(4 / tol)))
         if not lo < mid < hi:
             break
-        r = _feasible(hull, gamma, mid, model, reading, max_levels=max_levels)
-        if r.feasible:
+        r = evaluate(hull, gamma, mid, model, reading, max_levels=max_levels)
+        if r is None:      # the budget ran out: this mu is undecided, the bracket stays as it is
+            return CriticalFriction(model, reading, lo, md, lo,
+                                    "for mu > mu_disk F is the whole circle and nothing ever rotates (the "
+                                    f"planner's CPU budget of {budget_s:g} s ran out at mu = {mid}: the bracket's "
+                                    "lower end is the last verified plan)")
+        if r[0]:
             lo = mid
         else:
             hi = mid

@@ -40,10 +40,12 @@ from ..mechanics import NondeterministicMap, deterministic_map, frictional_orien
 from ..mechanics.bounds import theorem3_bounds
 from .planner import plan
 
-__all__ = ["CpuBudgetEntry", "LADDER_BUDGET_S", "LADDER_FALLBACK", "LADDER_FALLBACK_BUDGET_S", "LadderEntry", "LadderStatus", "MuStar", "exact_critical_friction", "ladder_mu"]
+__all__ = ["BRACKET_BUDGET_S", "CpuBudgetEntry", "LADDER_BUDGET_S", "LADDER_FALLBACK", "LADDER_FALLBACK_BUDGET_S", "LadderEntry", "LadderStatus", "MuStar", "exact_critical_friction", "ladder_mu"]
 
 #: CPU seconds the planner gets at each point of the deterministic ladder (a cross-check, not the proof)
 LADDER_BUDGET_S = 3.0
+#: CPU seconds for the bisection of the wedge reading's bracket on parts the preimage chain does not cover
+BRACKET_BUDGET_S = 6.0
 #: when no ladder point finds a plan within its budget: one more point, lower (shorter plans), with this budget
 LADDER_FALLBACK, LADDER_FALLBACK_BUDGET_S = Fraction(1, 4), 2.0
 
@@ -220,7 +222,8 @@ def exact_critical_friction(hull, model="deterministic", reading="path", ladder=
         w = critical_wedge(hull, gamma)
     except (NotPolygonal, ValueError) as e:    # not a polygon, or mu* not isolated within the budgets
         from .critical import critical_friction_plan
-        c = critical_friction_plan(hull, model, reading, gamma=gamma, max_levels=60)
+        c = critical_friction_plan(hull, model, reading, gamma=gamma, max_levels=60,
+                                   budget_s=None if ladder_budget_s is None else BRACKET_BUDGET_S)
         proof = {"below": f"a verified plan at mu = {c.lo}", "above": c.proof_hi,
                  "at": f"not decided exactly: the wedge preimage chain needs a polygon and isolates mu* within "
                        f"its budgets ({e}); mu* lies in the bracket"}
