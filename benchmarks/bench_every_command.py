@@ -74,6 +74,7 @@ COMMANDS = {
     "dual": ["dual", "--mu", MU, "--budget", "50"],
     "symmetral": ["symmetral"],
     "critical": ["critical", "--model", "deterministic"],
+    "critical-wedge": ["critical", "--model", "nondeterministic", "--reading", "wedge"],
 }
 
 _MARKERS = ("root(", "atan2(", "sqrt(")
