@@ -353,3 +353,24 @@ def test_critical_deterministic_within_cpu_limit_equals_bounds_mu_disk(tmp_path,
         assert Fraction(e["mu"]).denominator < 100                    # simple rational points
     if part in ("12-gon r=sqrt(2)", "8-gon r=sqrt(2)", "translated quad", "quartic bowl", "mixed arcs + cubic"):
         assert any(e["status"] == "plan" for e in below)
+
+
+@pytest.mark.parametrize("part", ["half ellipse sqrt vertex", "D shape (circle/parabola)", "mixed arcs + cubic"])
+def test_critical_wedge_on_curved_parts_returns_its_bracket_within_cpu_limit(tmp_path, part):
+    """``critical --model nondeterministic --reading wedge`` on curved parts
+    (more than 60 s before; the bisection now has a CPU budget): the
+    certified bracket, its upper end the exact mu_disk of ``bounds --json``,
+    its lower end a rational below it (a verified plan there)."""
+    from fractions import Fraction
+    path = tmp_path / "part.json"
+    path.write_text(json.dumps(bench.PARTS[part]))
+    dt, status, out = bench.run_cell(str(path), bench.COMMANDS["critical-wedge"], CPU_LIMIT, str(tmp_path))
+    print(f"critical-wedge {part}: {dt:.2f} s CPU")
+    assert status == "ok", status
+    rep = json.loads(out)
+    _, _, out_b = bench.run_cell(str(path), bench.COMMANDS["bounds"], CPU_LIMIT, str(tmp_path))
+    assert rep["exact"] is False and rep["mu_star"] is None
+    lo, hi = rep["bracket"]
+    assert hi == json.loads(out_b)["mu_disk"]
+    assert 0 <= Fraction(lo) < rep["bracket_float"][1]
+    assert rep["proof"]["below"].startswith("a verified plan at mu = " + lo)
