@@ -265,7 +265,7 @@ def test_a_knife_edge_shortest_plan_gives_way_to_a_robust_one():
     assert r0.length == 12
 
 
-# --- critical --model deterministic on every family (issue 13's aim: under 10 s; CI limit 60 s) ---
+# --- critical --model deterministic on every family (the survey's aim: under 10 s; CI limit 60 s) ---
 
 def _num(s) -> float:
     """A coordinate of the survey's part files as a float (the test's own constants)."""
