@@ -21,7 +21,7 @@ from math import gcd
 from .field import same_field
 from .real import Real, ball_sign, certified_sign, as_real, ball_to_float, expression_sign, to_ball, working_precision, same_quadratic_field
 
-__all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key",
+__all__ = ["Orientation", "Interval", "ZERO", "PI", "HALF_PI", "ccw_between", "ccw_precedes", "ccw_sort_key", "OrderKey",
            "simplest_direction_between", "minus_turn",
            "arc_intersection", "display_measure_degrees", "display_end_degrees", "maybe_multiple_of_2pi", "measure_cmp", "measure",
            "sums_equal", "ball_direction_outside", "kept_sum", "kept_negation", "plain_rational"]
@@ -803,6 +803,25 @@ def ccw_sort_key(base: Orientation):
     """A sort key ordering orientations counter-clockwise from base."""
     from functools import cmp_to_key
     return cmp_to_key(lambda a, b: -1 if ccw_precedes(base, a, b) else (1 if ccw_precedes(base, b, a) else 0))
+
+
+class OrderKey:
+    """A sort key ordering orientations by ``<`` alone.  Inside tuple keys
+    (``(level, OrderKey(o))``) Python compares elements with ``==`` before
+    ``<``; this key has identity equality, so sorting never asks for an
+    exact equality test it does not need.
+
+    >>> keys = [OrderKey(Orientation(0, 1)), OrderKey(Orientation(1, 1)), OrderKey(Orientation(1, 0))]
+    >>> [round(k.o.degrees()) for k in sorted(keys)]
+    [0, 45, 90]
+    """
+    __slots__ = ("o",)
+
+    def __init__(self, o):
+        self.o = o
+
+    def __lt__(self, other):
+        return self.o < other.o
 
 
 def arc_intersection(lo: Orientation, hi: Orientation, s: Orientation, e: Orientation):

@@ -37,6 +37,7 @@ from fractions import Fraction
 
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
+from ..numbers.orientation import OrderKey
 from ..numbers.real import pi_ball, to_ball, working_precision
 
 __all__ = ["Slack", "MarginCertificate", "certify_margin", "certify_typed", "hull_ends", "action_windows",
@@ -163,14 +164,7 @@ def first_hull_ends(amap):
     return hit
 
 
-class _Key:
-    __slots__ = ("o",)
-
-    def __init__(self, o):
-        self.o = o
-
-    def __lt__(self, other):
-        return self.o < other.o
+_Key = OrderKey   # numbers.orientation: ordered by < alone
 
 
 def _breaks(amap, g):

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from ..mechanics.friction_range import FrictionRangeMap, MuRange
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
+from ..numbers.orientation import OrderKey
 from .maps import NondeterministicAction
 from .state import FULL, State
 
@@ -138,14 +139,7 @@ def verify_range(amap: MuRangeAction, actions, start: State = FULL) -> RangeVeri
                              "into one step of Gamma_d(HI)")
 
 
-class _Key:
-    __slots__ = ("o",)
-
-    def __init__(self, o):
-        self.o = o
-
-    def __lt__(self, other):
-        return self.o < other.o
+_Key = OrderKey   # numbers.orientation: ordered by < alone
 
 
 def search_range(amap: MuRangeAction, max_levels: int | None = None, progress=None, open_only: bool = True):

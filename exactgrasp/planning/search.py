@@ -44,7 +44,7 @@ import networkx as nx
 
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
-from ..numbers.orientation import ccw_between, display_measure_degrees, kept_sum, minus_turn, plain_rational as _plain_rational
+from ..numbers.orientation import ccw_between, display_measure_degrees, kept_sum, minus_turn, plain_rational as _plain_rational, OrderKey
 from .nice import nice_direction
 from .state import FULL, State
 
@@ -338,14 +338,7 @@ def hulls_of(state: State, T, copies):
     return non_dominated(out)
 
 
-class _Key:
-    __slots__ = ("o",)
-
-    def __init__(self, o):
-        self.o = o
-
-    def __lt__(self, other):
-        return self.o < other.o
+_Key = OrderKey   # numbers.orientation: ordered by < alone
 
 
 def non_dominated(hulls):

@@ -45,6 +45,7 @@ from ..mechanics import frictional_orientations, grasp_function
 from ..mechanics.diameter import contact_events
 from ..mechanics.steps import RAMP
 from ..numbers import Orientation
+from ..numbers.orientation import OrderKey
 from .maps import period_of
 
 __all__ = ["LA", "WedgeChain", "wedge_chain", "Record", "region", "NotPolygonal", "prove_no_plan"]
@@ -342,14 +343,7 @@ class _Setup:
         return out
 
 
-class _Key:
-    __slots__ = ("o",)
-
-    def __init__(self, o):
-        self.o = o
-
-    def __lt__(self, other):
-        return self.o < other.o
+_Key = OrderKey   # numbers.orientation: ordered by < alone
 
 
 def _staircases(S: _Setup):
