@@ -403,7 +403,12 @@ def hull_length_lo(amap, state):
     """A certified lower bound of 2^64 times the hull length of a state (the
     shortest closed arc holding one period's copy); None for an empty state."""
     from .search import hulls_of
-    hs = hulls_of(state, amap.period, amap.copies)
+    return hulls_length_lo(hulls_of(state, amap.period, amap.copies))
+
+
+def hulls_length_lo(hs):
+    """A certified lower bound of 2^64 times the shortest length of the hulls
+    ``hs`` (0 when one is a point); None for none."""
     if not hs:
         return None
     tp = two_pi_bounds()

@@ -574,19 +574,8 @@ def push_table(pf, copies: int, prec: int = 128):
 
 
 def _hull_lo(hs):
-    from .intervals import two_pi_bounds
-    if not hs:
-        return None
-    tp = two_pi_bounds()
-    out = None
-    for h in hs:
-        if h.is_point():
-            return 0
-        lo, hi = angle_bounds(h.lo), angle_bounds(h.hi)
-        wrap = 1 if h.hi < h.lo else 0
-        v = hi[0] + wrap * tp[0] - lo[1]
-        out = v if out is None else min(out, v)
-    return out
+    from .intervals import hulls_length_lo
+    return hulls_length_lo(hs)
 
 
 def mixed_ramp_lower_bound(tables, max_levels: int = 200):
