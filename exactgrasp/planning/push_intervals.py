@@ -511,12 +511,12 @@ class _Table:
         self.n, self.N, self.tp, self.ramp, self.L1 = n, n // copies, tp, ramp, L1
         self._S, self._F = S, F
 
-    def S(self, i):
+    def start_at(self, i):
         q, k = divmod(i, self.n)
         b = self._S[k]
         return b[0] + q * self.tp[0], b[1] + q * self.tp[1]
 
-    def F(self, i):
+    def fixed_at(self, i):
         q, k = divmod(i, self.n)
         b = self._F[k]
         return b[0] + q * self.tp[0], b[1] + q * self.tp[1]
@@ -569,7 +569,7 @@ def push_table(pf, copies: int, prec: int = 128):
     except ValueError:
         return None
     N = t.N
-    t.L1 = min(t.F(i + N - 1)[0] - t.F(i)[1] for i in range(N))
+    t.L1 = min(t.fixed_at(i + N - 1)[0] - t.fixed_at(i)[1] for i in range(N))
     return t
 
 
@@ -596,7 +596,7 @@ def mixed_ramp_lower_bound(tables, max_levels: int = 200):
     for t in tables:
         for i in range(t.n):
             if not t.is_ramp(i):
-                w = t.S(i + 1)[1] - t.S(i)[0]
+                w = t.start_at(i + 1)[1] - t.start_at(i)[0]
                 Whi = w if Whi is None else max(Whi, w)
     if Whi is None:
         return None, "no step"
@@ -611,18 +611,18 @@ def mixed_ramp_lower_bound(tables, max_levels: int = 200):
                 for j in range(i, i + N):
                     ri, rj = t.is_ramp(i), t.is_ramp(j)
                     if not ri and not rj:
-                        if not t.F(j)[0] - t.F(i)[1] < Whi:
+                        if not t.fixed_at(j)[0] - t.fixed_at(i)[1] < Whi:
                             continue
-                        w = t.S(j + 1)[1] - t.S(i)[0]
+                        w = t.start_at(j + 1)[1] - t.start_at(i)[0]
                     elif ri and not rj:
-                        x = max(t.S(i)[0], t.F(j)[0] - Whi)
-                        if not x < t.S(i + 1)[1]:
+                        x = max(t.start_at(i)[0], t.fixed_at(j)[0] - Whi)
+                        if not x < t.start_at(i + 1)[1]:
                             continue
-                        w = t.S(j + 1)[1] - x
+                        w = t.start_at(j + 1)[1] - x
                     elif not ri and rj:
-                        if j == i or not t.F(i)[1] + Whi > t.S(j)[0]:
+                        if j == i or not t.fixed_at(i)[1] + Whi > t.start_at(j)[0]:
                             continue
-                        w = min(t.S(j + 1)[1], t.F(i)[1] + Whi) - t.S(i)[0]
+                        w = min(t.start_at(j + 1)[1], t.fixed_at(i)[1] + Whi) - t.start_at(i)[0]
                     else:
                         w = Whi
                     if j == i + N - 1:
