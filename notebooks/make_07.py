@@ -51,7 +51,7 @@ import matplotlib.pyplot as plt
 from IPython.display import Image, display
 
 from exactgrasp import convex_hull, grasp_function
-from exactgrasp.duality import dual, from_pieces_json, gamma_d_of
+from exactgrasp.duality import dual, from_half_turn, from_pieces_json, gamma_d_of
 from exactgrasp.duality.realise import (Condition, SMALLEST_COUNTEREXAMPLE, check_conditions, realise,
                                         structure)
 from exactgrasp.mechanics import frictional_orientations
@@ -71,16 +71,7 @@ def table(g, name):
         print(f"  {i:2}  [{s:8.3f}, {s + p.measure_degrees():8.3f}) {p.kind:4} {k or '':10} {val}")
 
 
-def half_turn(rows):
-    # a step-ramp function from half a turn of pieces ("atan2(y, x)" strings); the other half by a turn of pi
-    def neg(s):
-        if s is None:
-            return None
-        y, x = s[len("atan2("):-1].split(", ")
-        return f"atan2({-int(y)}, {-int(x)})"
-    out = [{"kind": k, "start": s, "end": e, "fixed": f} for k, s, e, f in rows]
-    out += [{"kind": d["kind"], "start": neg(d["start"]), "end": neg(d["end"]), "fixed": neg(d["fixed"])} for d in out]
-    return from_pieces_json({"pieces": out})
+half_turn = from_half_turn   # exactgrasp.duality: half a turn of pieces, the other half by pi
 """)
 
 # ---------------------------------------------------------------- (1) conditions

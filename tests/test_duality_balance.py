@@ -16,7 +16,7 @@ from fractions import Fraction
 import mpmath
 import pytest
 
-from exactgrasp.duality import from_pieces_json
+from exactgrasp.duality import from_half_turn
 from exactgrasp.duality.balance import width_balance
 from exactgrasp.duality.realise import Condition, check_conditions, realise, structure
 from exactgrasp.duality.stepramp import gamma_d_of
@@ -89,15 +89,7 @@ def mp_sums(pieces_json, mu):
         return lo, hi
 
 
-def _pieces(rows):
-    def neg(s):
-        if s is None:
-            return None
-        y, x = s[len("atan2("):-1].split(", ")
-        return f"atan2({-int(y)}, {-int(x)})"
-    out = [{"kind": k, "start": s, "end": e, "fixed": f} for k, s, e, f in rows]
-    out += [{"kind": d["kind"], "start": neg(d["start"]), "end": neg(d["end"]), "fixed": neg(d["fixed"])} for d in out]
-    return from_pieces_json({"pieces": out})
+_pieces = from_half_turn   # exactgrasp.duality: half a turn of pieces, the other half by pi
 
 
 def _verified(res, g):

@@ -15,7 +15,7 @@ from fractions import Fraction
 import pytest
 
 from exactgrasp.cli import main
-from exactgrasp.duality import dual, from_pieces_json
+from exactgrasp.duality import dual, from_half_turn, from_pieces_json
 from exactgrasp.duality.realise import (Condition, SMALLEST_COUNTEREXAMPLE, balance_range, check_conditions, realise,
                                         structure)
 from exactgrasp.duality.stepramp import gamma_d_of
@@ -24,16 +24,7 @@ from exactgrasp.parts.hull import convex_hull
 from exactgrasp.parts.loader import loads_part
 
 
-def _pieces(rows):
-    """rows: (kind, start, end, fixed) with "atan2(y, x)" strings over half a turn; the other half by -."""
-    def neg(s):
-        if s is None:
-            return None
-        y, x = s[len("atan2("):-1].split(", ")
-        return f"atan2({-int(y)}, {-int(x)})"
-    out = [{"kind": k, "start": s, "end": e, "fixed": f} for k, s, e, f in rows]
-    out += [{"kind": d["kind"], "start": neg(d["start"]), "end": neg(d["end"]), "fixed": neg(d["fixed"])} for d in out]
-    return from_pieces_json({"pieces": out})
+_pieces = from_half_turn   # exactgrasp.duality: half a turn of pieces, the other half by pi
 
 
 def _independent_check(res, g):

@@ -5,7 +5,7 @@ below imports it.
 * :func:`dual` -- step-ramp function -> :class:`DualResult` (a GP part whose
   zero-friction grasp function is the input, verified by the general
   machinery, or the exact reason none exists).
-* :func:`gamma_d_of`, :func:`from_pieces_json`, :func:`load_pieces` -- inputs.
+* :func:`gamma_d_of`, :func:`from_pieces_json`, :func:`from_half_turn`, :func:`load_pieces` -- inputs.
 * :func:`feasibility`, :func:`paper_closes`, :func:`paper_defined` -- the
   closure theorem's predicates (docs/duality.md).
 * :func:`symmetral` -- Figure 6's first step, A -> (A - A)/2.
@@ -13,11 +13,11 @@ below imports it.
 from .closure import feasibility, paper_closes, paper_defined
 from .dual import DualResult, dual, coordinate_sizes, PAPER, CORRECTED
 from .errors import NotMonotoneError, StepRampInputError
-from .stepramp import canonical, from_pieces_json, gamma_d_of, load_pieces, validate
+from .stepramp import canonical, from_half_turn, from_pieces_json, gamma_d_of, load_pieces, validate
 from .symmetral import symmetral
 
 __all__ = ["dual", "DualResult", "coordinate_sizes", "PAPER", "CORRECTED", "feasibility", "paper_closes",
-           "paper_defined", "gamma_d_of", "from_pieces_json", "load_pieces", "validate", "canonical",
+           "paper_defined", "gamma_d_of", "from_half_turn", "from_pieces_json", "load_pieces", "validate", "canonical",
            "symmetral", "StepRampInputError", "NotMonotoneError"]
 
 

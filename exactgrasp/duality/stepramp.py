@@ -131,6 +131,25 @@ def gamma_d_of(spec_or_hull, mu, reading: str = "path") -> StepRampFunction:
     return gd
 
 
+def from_half_turn(rows) -> StepRampFunction:
+    """A step-ramp function of period pi from half a turn of pieces: rows
+    ``(kind, start, end, fixed)`` of exact orientation strings (``fixed``
+    None on a ramp), the other half the same pieces turned by pi (every grasp
+    function has period pi).  Validated as :func:`from_pieces_json`.
+
+    >>> g = from_half_turn([("ramp", "atan2(0, 1)", "atan2(1, 1)", None),
+    ...                     ("step", "atan2(1, 1)", "atan2(0, -1)", "atan2(1, 0)")])
+    >>> [(p.kind, round(p.start.degrees())) for p in g.pieces]
+    [('ramp', 0), ('step', 45), ('ramp', 180), ('step', 225)]
+    """
+    def turned(text):
+        return None if text is None else str(parse_orientation(text).plus_pi())
+    half = [{"kind": k, "start": s, "end": e, "fixed": f} for k, s, e, f in rows]
+    other = [{"kind": d["kind"], "start": turned(d["start"]), "end": turned(d["end"]), "fixed": turned(d["fixed"])}
+             for d in half]
+    return from_pieces_json({"pieces": half + other})
+
+
 def from_pieces_json(obj, source=None) -> StepRampFunction:
     """A step-ramp function from the JSON object ``grasp --json`` writes
     (its "pieces": "kind", exact "start", "end", "fixed" strings), validated
