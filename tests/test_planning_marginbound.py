@@ -40,16 +40,7 @@ def _digits():
         yield
 
 
-def hexagon(seed):
-    """The six random hexagons of tests/test_planning_margin.py (same construction)."""
-    rnd = random.Random(seed)
-    pts = []
-    for k in range(6):
-        th = 2 * math.pi * (k + 0.35 * (rnd.random() - 0.5)) / 6
-        rr = Fraction(rnd.randint(80, 120), 100)
-        pts.append((round(rr * Fraction(math.cos(th)).limit_denominator(50), 3),
-                    round(rr * Fraction(math.sin(th)).limit_denominator(50), 3)))
-    return convex_hull(PartSpec(f"hex{seed}", points=tuple((Fraction(x), Fraction(y)) for x, y in pts)))
+from test_planning_margin import hexagon   # the six random hexagons, one construction
 
 
 def path_map(h, mu):
